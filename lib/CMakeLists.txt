@@ -1,0 +1,36 @@
+# One static library per concern (see README "Layout"). A folder depends only on
+# folders listed before it. A folder with no sources yet is skipped.
+function(pgb_library name)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  if(NOT _src)
+    return()
+  endif()
+  add_library(pgb_${name} STATIC ${_src})
+  target_include_directories(pgb_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  foreach(dep ${ARG_DEPS})
+    if(TARGET ${dep} OR NOT dep MATCHES "^pgb_")
+      target_link_libraries(pgb_${name} PUBLIC ${dep})
+    endif()
+  endforeach()
+endfunction()
+
+pgb_library(core DEPS Eigen3::Eigen)
+target_compile_definitions(pgb_core PUBLIC
+  PGB_VERSION="${PROJECT_VERSION}" PGB_GIT_SHA="${PGB_GIT_SHA}")
+pgb_library(robot DEPS pgb_core urdfdom::urdfdom_model)
+pgb_library(world DEPS pgb_robot fcl)
+pgb_library(scene DEPS pgb_world pgb_robot pgb_core yaml-cpp urdfdom::urdfdom_model)
+pgb_library(push DEPS pgb_scene pgb_robot pgb_core)
+pgb_library(chomp DEPS pgb_world pgb_robot pgb_core)
+pgb_library(tasks DEPS pgb_scene pgb_push pgb_chomp)
+pgb_library(bench DEPS pgb_tasks nlohmann_json::nlohmann_json Threads::Threads)
+
+# Everything, for the app and the tests.
+add_library(pregrasp INTERFACE)
+foreach(l core robot world scene push chomp tasks bench)
+  if(TARGET pgb_${l})
+    target_link_libraries(pregrasp INTERFACE pgb_${l})
+  endif()
+endforeach()
+target_link_libraries(pregrasp INTERFACE nlohmann_json::nlohmann_json Threads::Threads)

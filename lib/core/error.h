@@ -1,0 +1,43 @@
+// Errors a user can act on: bad input names the file, line, column and key
+// path; results of algorithms use status enums instead (see chomp/, push/).
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace pgb {
+
+/// Documented process exit codes (README "Exit codes").
+enum ExitCode : int {
+  kExitOk = 0,
+  kExitCheckFailed = 1,  ///< a check or regression failed
+  kExitBadInput = 2,     ///< bad input file or command-line usage
+  kExitInterrupted = 130,
+};
+
+/// Where in an input file a value came from. line/column count from 1; 0 means unknown.
+struct SourceLocation {
+  std::string file;
+  int line = 0;
+  int column = 0;
+  std::string key;  ///< key path, e.g. "world.collision_objects[2].primitives[0].dimensions"
+
+  /// "file:line:column: key" with the unknown parts left out.
+  std::string str() const;
+};
+
+/// Thrown for any malformed user input (scene, seed, config or sweep file, CLI value).
+/// what() is the full message: "<file>:<line>:<col>: <key>: <message>".
+class InputError : public std::runtime_error {
+ public:
+  InputError(SourceLocation where, const std::string& message);
+  explicit InputError(const std::string& message);
+  const SourceLocation& where() const { return where_; }
+  const std::string& message() const { return message_; }
+
+ private:
+  SourceLocation where_;
+  std::string message_;
+};
+
+}  // namespace pgb

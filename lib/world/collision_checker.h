@@ -1,0 +1,60 @@
+// Exact collision checking with FCL, used to validate results (CHOMP itself
+// works on spheres and the distance field). Immutable after construction and
+// safe to share between threads: transforms are passed per query.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "robot/kinematics.h"
+
+namespace pgb {
+
+/// An object held by the robot: shapes in the object frame, the object frame
+/// rigidly attached to link `link` at `offset` (link -> object).
+struct AttachedObject {
+  std::string name = "object";
+  int link = 0;
+  Iso3 offset = Iso3::Identity();
+  std::vector<Shape> shapes;
+  /// Robot links the object may touch (the hand holding it).
+  std::set<int> touch_links;
+};
+
+struct CollisionReport {
+  bool collision = false;
+  double min_clearance_m = 0.0;  ///< smallest distance between checked pairs (<= 0 when colliding)
+  std::string pair;              ///< the first colliding pair, or the closest pair, "a|b"
+};
+
+class CollisionChecker {
+ public:
+  /// world: obstacles; allowed: extra pairs of names (link names, object ids, the
+  /// attached object's name) that are never checked.
+  CollisionChecker(const RobotModel& model, const std::vector<CollisionObject>& world,
+                   std::optional<AttachedObject> attached = std::nullopt,
+                   std::vector<std::pair<std::string, std::string>> allowed = {});
+  ~CollisionChecker();
+  CollisionChecker(CollisionChecker&&) noexcept;
+  CollisionChecker& operator=(CollisionChecker&&) noexcept;
+
+  /// Robot (moving links and static links), attached object, world, and self
+  /// collision (adjacent links excluded) at q. With distance=true also the min clearance.
+  CollisionReport check(const VecX& q, KinematicsData& data, bool distance = false) const;
+
+  /// Checks a trajectory (rows = waypoints), interpolating so that consecutive
+  /// checked configurations are at most max_step_rad apart in every joint.
+  /// Returns the first colliding report, with index of the waypoint segment in *segment.
+  CollisionReport checkTrajectory(const MatX& waypoints, KinematicsData& data,
+                                  double max_step_rad = 0.04, int* segment = nullptr) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace pgb

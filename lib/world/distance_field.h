@@ -1,0 +1,49 @@
+// Signed distance field over the workspace: a voxel grid of the exact signed
+// distance to the scene's primitives, read by trilinear interpolation with its
+// analytic gradient. Outside the grid the field falls back to the exact
+// distance to the primitives (continuous at the grid boundary up to the
+// interpolation error) with a central-difference gradient.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "core/geometry.h"
+
+namespace pgb {
+
+struct SdfOptions {
+  double resolution_m = 0.02;  ///< voxel edge, m; 0.005..0.05
+  /// Region covered by the grid (world frame, m). Empty box: the objects' bounds padded by padding_m.
+  Eigen::AlignedBox3d bounds;
+  double padding_m = 0.3;      ///< padding around the objects when bounds is empty, m
+  void validate() const;       ///< throws InputError naming the field
+};
+
+class DistanceField {
+ public:
+  DistanceField() = default;
+  /// Exact signed distance at every voxel centre: min over the shapes of all objects.
+  static DistanceField build(const std::vector<CollisionObject>& objects, const SdfOptions& options);
+
+  /// Interpolated signed distance at p (m); gradient (unit-ish, m/m) when non-null.
+  double distance(const Vec3& p, Vec3* gradient = nullptr) const;
+  /// Exact signed distance to the primitives (slow path; also the outside-grid fallback).
+  double exactDistance(const Vec3& p) const;
+
+  const Eigen::AlignedBox3d& bounds() const { return bounds_; }
+  double resolution() const { return res_; }
+  Eigen::Vector3i size() const { return n_; }
+  size_t bytes() const { return values_.size() * sizeof(float); }
+
+ private:
+  double voxel(int i, int j, int k) const;
+  std::vector<Shape> shapes_;
+  Eigen::AlignedBox3d bounds_;   ///< bounds_.min() is the centre of voxel (0,0,0)
+  double res_ = 0.02;
+  double inv_res_ = 50.0;
+  Eigen::Vector3i n_ = Eigen::Vector3i::Zero();
+  std::vector<float> values_;
+};
+
+}  // namespace pgb

@@ -1,0 +1,5 @@
+file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(pregrasp-microbench ${_src})
+target_link_libraries(pregrasp-microbench PRIVATE pregrasp benchmark::benchmark benchmark::benchmark_main)
+target_compile_definitions(pregrasp-microbench PRIVATE PGB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+set_target_properties(pregrasp-microbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
