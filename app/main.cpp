@@ -1,18 +1,49 @@
-// pregrasp-bench: command-line entry point. Sub-commands live in app/cmd_*.cpp.
+// pregrasp-bench: command-line entry point. Sub-commands live in app/cmd_*.cpp
+// and register themselves (app/command.h). Exit codes: core/error.h.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <iostream>
 
+#include "app/command.h"
 #include "core/error.h"
 
+namespace pgb::app {
+std::vector<CommandEntry>& commandRegistry() {
+  static std::vector<CommandEntry> registry;
+  return registry;
+}
+}  // namespace pgb::app
+
 int main(int argc, char** argv) {
-  CLI::App app{"pregrasp-bench: pregrasp manipulation as trajectory optimisation"};
-  app.set_version_flag("--version", std::string(PGB_VERSION) + " (" + PGB_GIT_SHA + ")");
-  app.require_subcommand(1);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);
-    return rc == 0 ? 0 : pgb::kExitBadInput;
+  using namespace pgb;
+  CLI::App cli{"pregrasp-bench: pregrasp manipulation as trajectory optimisation"};
+  cli.set_version_flag("--version", std::string(PGB_VERSION) + " (" + PGB_GIT_SHA + ")");
+  cli.require_subcommand(1);
+  auto& registry = app::commandRegistry();
+  std::sort(registry.begin(), registry.end(),
+            [](const auto& a, const auto& b) { return a.name < b.name; });
+  std::vector<std::pair<CLI::App*, std::function<int()>>> actions;
+  for (auto& entry : registry) {
+    CLI::App* sub = cli.add_subcommand(entry.name, entry.description);
+    actions.emplace_back(sub, entry.setup(*sub));
   }
-  return pgb::kExitOk;
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = cli.exit(e);
+    return rc == 0 ? kExitOk : kExitBadInput;
+  }
+  for (auto& [sub, action] : actions) {
+    if (!sub->parsed()) continue;
+    try {
+      return action();
+    } catch (const InputError& e) {
+      std::cerr << "error: " << e.what() << "\n";
+      return kExitBadInput;
+    } catch (const std::exception& e) {
+      std::cerr << "error: " << e.what() << "\n";
+      return kExitCheckFailed;
+    }
+  }
+  return kExitOk;
 }

@@ -32,7 +32,8 @@ class Rng {
   double uniform(double lo, double hi);
   /// Uniform integer in [0, n); n > 0.
   std::uint64_t below(std::uint64_t n);
-  /// Standard normal (Box–Muller, no cached second value, so draws stay independent of call history).
+  /// Standard normal (Box–Muller, no cached second value, so draws stay independent of call
+  /// history).
   double normal();
 
  private:

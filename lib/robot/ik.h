@@ -9,18 +9,18 @@
 namespace pgb {
 
 struct IkOptions {
-  int max_iterations = 150;           ///< per attempt
-  int restarts = 30;                  ///< random restarts after the seeded attempt
-  double position_tolerance_m = 1e-4; ///< success threshold on the position error
+  int max_iterations = 150;                 ///< per attempt
+  int restarts = 30;                        ///< random restarts after the seeded attempt
+  double position_tolerance_m = 1e-4;       ///< success threshold on the position error
   double orientation_tolerance_rad = 1e-3;  ///< success threshold on the rotation error
-  double damping = 1e-2;              ///< DLS damping lambda (dimensionless, squared in use)
-  double max_step_rad = 0.3;          ///< cap on a joint step per iteration
+  double damping = 1e-2;                    ///< DLS damping lambda (dimensionless, squared in use)
+  double max_step_rad = 0.3;                ///< cap on a joint step per iteration
   void validate() const;
 };
 
 struct IkResult {
   bool success = false;
-  VecX q;                        ///< solution (best attempt when not successful)
+  VecX q;  ///< solution (best attempt when not successful)
   double position_error_m = 0.0;
   double orientation_error_rad = 0.0;
   int attempts = 0;

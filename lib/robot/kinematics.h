@@ -15,9 +15,9 @@ namespace pgb {
 struct KinematicsData {
   explicit KinematicsData(const RobotModel& model);
   VecX q;
-  std::vector<Iso3> frames;        ///< world pose of frame k (0..dof), after forwardKinematics
-  std::vector<Vec3> axes_world;    ///< world axis of joint k (0..dof-1)
-  std::vector<Vec3> origins_world; ///< world position of joint k's frame
+  std::vector<Iso3> frames;         ///< world pose of frame k (0..dof), after forwardKinematics
+  std::vector<Vec3> axes_world;     ///< world axis of joint k (0..dof-1)
+  std::vector<Vec3> origins_world;  ///< world position of joint k's frame
 };
 
 /// Computes every frame's world pose at configuration q (size dof).
@@ -28,8 +28,8 @@ Iso3 linkPose(const RobotModel& model, const KinematicsData& data, int link);
 
 /// 6-D Jacobian of the frame (link pose * offset), at the frame's origin.
 Eigen::Matrix<double, 6, Eigen::Dynamic> frameJacobian(const RobotModel& model,
-                                                        const KinematicsData& data, int link,
-                                                        const Iso3& offset = Iso3::Identity());
+                                                       const KinematicsData& data, int link,
+                                                       const Iso3& offset = Iso3::Identity());
 
 /// 3 x dof Jacobian of a world point rigidly attached to frame `frame` (0..dof).
 /// Writes into J (resized as needed) without allocating when J has the right size.

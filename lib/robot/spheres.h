@@ -10,10 +10,10 @@
 namespace pgb {
 
 struct BodySphere {
-  int link = 0;                    ///< link index
-  int frame = 0;                   ///< frame it moves with (0 = static)
-  Vec3 center = Vec3::Zero();      ///< centre in the frame
-  double radius = 0.0;             ///< m
+  int link = 0;                ///< link index
+  int frame = 0;               ///< frame it moves with (0 = static)
+  Vec3 center = Vec3::Zero();  ///< centre in the frame
+  double radius = 0.0;         ///< m
 };
 
 struct SphereOptions {

@@ -15,10 +15,10 @@ enum class TaskType { Book, Drill };
 const char* toString(TaskType t);
 
 struct RobotSpec {
-  std::string urdf;                 ///< absolute path (resolved against the scene file)
-  Iso3 base_pose = Iso3::Identity();///< world <- URDF base link
-  std::string base_link;            ///< chain base
-  std::string tip_link;             ///< chain tip (the hand frame)
+  std::string urdf;                   ///< absolute path (resolved against the scene file)
+  Iso3 base_pose = Iso3::Identity();  ///< world <- URDF base link
+  std::string base_link;              ///< chain base
+  std::string tip_link;               ///< chain tip (the hand frame)
   /// Optional configuration used as the first IK seed (size dof), rad.
   std::optional<VecX> home;
 };
@@ -27,18 +27,18 @@ struct RobotSpec {
 /// support; its frame is at the box centre.
 struct ObjectSpec {
   std::string name = "object";
-  Vec3 size = Vec3::Zero();         ///< full extents, m
+  Vec3 size = Vec3::Zero();  ///< full extents, m
   double mass_kg = 0.0;
-  Pose2 start;                      ///< start pose on the support (world x, y, heading)
-  Iso3 grasp = Iso3::Identity();    ///< T_g: object pose in the tip frame (eq. 13)
+  Pose2 start;                    ///< start pose on the support (world x, y, heading)
+  Iso3 grasp = Iso3::Identity();  ///< T_g: object pose in the tip frame (eq. 13)
   /// Heading symmetry order: 1 (none), 2 (pi), 4 (pi/2). A book whose spine is grasped has 1.
   int symmetry = 1;
 };
 
 /// The support surface: the top face of a box collision object.
 struct SupportSpec {
-  std::string id;                   ///< collision object id
-  double top_z = 0.0;               ///< world height of the top face, m
+  std::string id;                                 ///< collision object id
+  double top_z = 0.0;                             ///< world height of the top face, m
   Eigen::Vector2d min = Eigen::Vector2d::Zero();  ///< top face extent (world, axis aligned), m
   Eigen::Vector2d max = Eigen::Vector2d::Zero();
 };
@@ -48,9 +48,9 @@ struct SupportSpec {
 /// the free coordinates bounded by [free_min, free_max] (in the frame).
 struct ConstraintSurface {
   std::string name;
-  Iso3 frame = Iso3::Identity();    ///< T_c
-  std::array<bool, 6> select{};     ///< constrained components of (x, y, z, roll, pitch, yaw)
-  Vec3 free_min = Vec3::Zero();     ///< bounds of the free (x, y, yaw) in the frame
+  Iso3 frame = Iso3::Identity();  ///< T_c
+  std::array<bool, 6> select{};   ///< constrained components of (x, y, z, roll, pitch, yaw)
+  Vec3 free_min = Vec3::Zero();   ///< bounds of the free (x, y, yaw) in the frame
   Vec3 free_max = Vec3::Zero();
 };
 
@@ -61,7 +61,7 @@ struct GoalSpec {
 
 struct Scene {
   std::string name;
-  std::string file;                 ///< the YAML file it came from
+  std::string file;  ///< the YAML file it came from
   TaskType task = TaskType::Book;
   RobotSpec robot;
   std::vector<CollisionObject> world;

@@ -14,17 +14,19 @@ namespace pgb {
 
 struct SdfOptions {
   double resolution_m = 0.02;  ///< voxel edge, m; 0.005..0.05
-  /// Region covered by the grid (world frame, m). Empty box: the objects' bounds padded by padding_m.
+  /// Region covered by the grid (world frame, m). Empty box: the objects' bounds padded by
+  /// padding_m.
   Eigen::AlignedBox3d bounds;
-  double padding_m = 0.3;      ///< padding around the objects when bounds is empty, m
-  void validate() const;       ///< throws InputError naming the field
+  double padding_m = 0.3;  ///< padding around the objects when bounds is empty, m
+  void validate() const;   ///< throws InputError naming the field
 };
 
 class DistanceField {
  public:
   DistanceField() = default;
   /// Exact signed distance at every voxel centre: min over the shapes of all objects.
-  static DistanceField build(const std::vector<CollisionObject>& objects, const SdfOptions& options);
+  static DistanceField build(const std::vector<CollisionObject>& objects,
+                             const SdfOptions& options);
 
   /// Interpolated signed distance at p (m); gradient (unit-ish, m/m) when non-null.
   double distance(const Vec3& p, Vec3* gradient = nullptr) const;
@@ -39,7 +41,7 @@ class DistanceField {
  private:
   double voxel(int i, int j, int k) const;
   std::vector<Shape> shapes_;
-  Eigen::AlignedBox3d bounds_;   ///< bounds_.min() is the centre of voxel (0,0,0)
+  Eigen::AlignedBox3d bounds_;  ///< bounds_.min() is the centre of voxel (0,0,0)
   double res_ = 0.02;
   double inv_res_ = 50.0;
   Eigen::Vector3i n_ = Eigen::Vector3i::Zero();

@@ -110,8 +110,8 @@ TEST(Geometry, SignedDistanceMatchesSurfaceSampling) {
       surface.push_back(s.pose * (lo * dir));
     }
     for (int k = 0; k < 50; ++k) {
-      const Vec3 p = s.pose.translation() + Vec3(r.uniform(-0.5, 0.5), r.uniform(-0.5, 0.5),
-                                                 r.uniform(-0.5, 0.5));
+      const Vec3 p = s.pose.translation() +
+                     Vec3(r.uniform(-0.5, 0.5), r.uniform(-0.5, 0.5), r.uniform(-0.5, 0.5));
       double best = 1e9;
       for (const Vec3& q : surface) best = std::min(best, (p - q).norm());
       const double d = signedDistance(s, p);
