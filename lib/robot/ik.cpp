@@ -1,0 +1,92 @@
+#include "robot/ik.h"
+
+#include <cmath>
+#include <limits>
+
+#include "core/error.h"
+
+namespace pgb {
+
+void IkOptions::validate() const {
+  const auto fail = [](const std::string& field, const std::string& rule, double v) {
+    throw InputError("ik." + field + ": expected " + rule + ", got " + std::to_string(v));
+  };
+  if (max_iterations < 1) fail("max_iterations", "an integer >= 1", max_iterations);
+  if (restarts < 0) fail("restarts", "an integer >= 0", restarts);
+  if (!(position_tolerance_m > 0)) fail("position_tolerance_m", "a number > 0", position_tolerance_m);
+  if (!(orientation_tolerance_rad > 0))
+    fail("orientation_tolerance_rad", "a number > 0", orientation_tolerance_rad);
+  if (!(damping >= 0)) fail("damping", "a number >= 0", damping);
+  if (!(max_step_rad > 0)) fail("max_step_rad", "a number > 0", max_step_rad);
+}
+
+namespace {
+
+struct PoseError {
+  Eigen::Matrix<double, 6, 1> e;  // position (m), rotation vector (rad), world frame
+  double pos = 0, rot = 0;
+};
+
+PoseError poseError(const Iso3& current, const Iso3& target) {
+  PoseError pe;
+  pe.e.head<3>() = target.translation() - current.translation();
+  pe.e.tail<3>() = rotationLog(target.linear() * current.linear().transpose());
+  pe.pos = pe.e.head<3>().norm();
+  pe.rot = pe.e.tail<3>().norm();
+  return pe;
+}
+
+// One damped-least-squares descent from q; returns the final error.
+PoseError descend(const RobotModel& model, KinematicsData& data, int link, const Iso3& offset,
+                  const Iso3& target, VecX& q, const IkOptions& opt, const VecX& lo,
+                  const VecX& hi) {
+  forwardKinematics(model, data, q);
+  PoseError err = poseError(linkPose(model, data, link) * offset, target);
+  const double lambda2 = opt.damping * opt.damping;
+  for (int it = 0; it < opt.max_iterations; ++it) {
+    if (err.pos <= opt.position_tolerance_m && err.rot <= opt.orientation_tolerance_rad) break;
+    const auto J = frameJacobian(model, data, link, offset);
+    const Eigen::Matrix<double, 6, 6> JJt =
+        J * J.transpose() + lambda2 * Eigen::Matrix<double, 6, 6>::Identity();
+    VecX dq = J.transpose() * JJt.ldlt().solve(err.e);
+    const double step = dq.cwiseAbs().maxCoeff();
+    if (step > opt.max_step_rad) dq *= opt.max_step_rad / step;
+    q = (q + dq).cwiseMax(lo).cwiseMin(hi);
+    forwardKinematics(model, data, q);
+    err = poseError(linkPose(model, data, link) * offset, target);
+  }
+  return err;
+}
+
+}  // namespace
+
+IkResult solveIk(const RobotModel& model, KinematicsData& data, int link, const Iso3& offset,
+                 const Iso3& target, const VecX& q_seed, const IkOptions& options, Rng& rng) {
+  const VecX lo = model.lowerLimits(), hi = model.upperLimits();
+  IkResult best;
+  best.position_error_m = best.orientation_error_rad = std::numeric_limits<double>::infinity();
+  for (int attempt = 0; attempt <= options.restarts; ++attempt) {
+    VecX q(model.dof());
+    if (attempt == 0 && q_seed.size() == model.dof()) {
+      q = q_seed.cwiseMax(lo).cwiseMin(hi);
+    } else {
+      for (int i = 0; i < model.dof(); ++i) q[i] = rng.uniform(lo[i], hi[i]);
+    }
+    const PoseError err = descend(model, data, link, offset, target, q, options, lo, hi);
+    best.attempts = attempt + 1;
+    const bool ok =
+        err.pos <= options.position_tolerance_m && err.rot <= options.orientation_tolerance_rad;
+    if (ok || err.pos + err.rot < best.position_error_m + best.orientation_error_rad) {
+      best.q = q;
+      best.position_error_m = err.pos;
+      best.orientation_error_rad = err.rot;
+    }
+    if (ok) {
+      best.success = true;
+      return best;
+    }
+  }
+  return best;
+}
+
+}  // namespace pgb
