@@ -99,15 +99,15 @@
       <mass value="10.76768767"/>
       <inertia ixx="0.1348803304" ixy="0.0001248460354" ixz="-0.002130410362" iyy="0.09046329998" iyz="0.0006855502817" izz="0.1132836903"/>
     </inertial>
-    <!-- shoulder turret (rotates with J1), below the shoulder centre -->
+    <!-- shoulder turret (rotates with J1), 0.06 m to 0.18 m below the shoulder centre -->
     <visual>
-      <origin xyz="0 0 -0.1" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.09" length="0.16"/></geometry>
+      <origin xyz="0 0 -0.12" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.09" length="0.12"/></geometry>
       <material name="white"/>
     </visual>
     <collision>
-      <origin xyz="0 0 -0.1" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.09" length="0.16"/></geometry>
+      <origin xyz="0 0 -0.12" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.09" length="0.12"/></geometry>
     </collision>
   </link>
   <!-- origin = Tz(d1) Tx(a1) Rx(alpha1) = DH frame 1 in link 1; link 2 frame = DH frame 1 rotated by q2 -->
@@ -187,7 +187,7 @@
       <mass value="2.40016804"/>
       <inertia ixx="0.01491671985" ixy="-0.001506071082" ixz="-1.744504144e-05" iyy="0.00294463008" iyz="-2.111999128e-05" izz="0.01482921959"/>
     </inertial>
-    <!-- forearm, coaxial with J5 (x = a4 = -0.045, along -y), 0.07 m to 0.225 m from the elbow -->
+    <!-- forearm, coaxial with J5 (x = a4 = -0.045, along -y), 0.07 m to 0.225 m along the forearm -->
     <visual>
       <origin xyz="-0.045 -0.1475 0" rpy="1.5707963267948966 0 0"/>
       <geometry><cylinder radius="0.05" length="0.155"/></geometry>
@@ -213,15 +213,15 @@
       <mass value="0.12376019"/>
       <inertia ixx="5.03148815e-05" ixy="4.982067462e-08" ixz="1.997661416e-07" iyy="6.266463992e-05" iyz="-3.590386349e-06" izz="7.584828619e-05"/>
     </inertial>
-    <!-- wrist yaw ring just below the wrist centre (wrist centre at z = d5 = 0.3) -->
+    <!-- wrist yaw ring 0.045 m to 0.075 m below the wrist centre (wrist centre at z = d5 = 0.3) -->
     <visual>
-      <origin xyz="0 0 0.25" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.05" length="0.03"/></geometry>
+      <origin xyz="0 0 0.24" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.045" length="0.03"/></geometry>
       <material name="grey"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0.25" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.05" length="0.03"/></geometry>
+      <origin xyz="0 0 0.24" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.045" length="0.03"/></geometry>
     </collision>
   </link>
   <!-- origin = Tz(d5) Tx(a5) Rx(alpha5) = DH frame 5 in link 5; link 6 frame = DH frame 5 rotated by q6 -->
@@ -268,12 +268,12 @@
     <!-- palm-yaw drive and tool plate, 0.03 m to 0.055 m along J7 (flange at d7 = 0.06) -->
     <visual>
       <origin xyz="0 0 0.0425" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.04" length="0.025"/></geometry>
+      <geometry><cylinder radius="0.035" length="0.025"/></geometry>
       <material name="grey"/>
     </visual>
     <collision>
       <origin xyz="0 0 0.0425" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.04" length="0.025"/></geometry>
+      <geometry><cylinder radius="0.035" length="0.025"/></geometry>
     </collision>
   </link>
   <!-- Tz(d7) Tx(a7) Rx(alpha7) = Tz(0.06): the flange frame IS DH frame 7 (tool plate) -->
@@ -282,8 +282,13 @@
     <child link="right_wam_flange"/>
     <origin xyz="0 0 0.06" rpy="0 0 0"/>
   </joint>
-  <!-- DH frame 7, no geometry -->
+  <!-- DH frame 7, no geometry (negligible inertial) -->
   <link name="right_wam_flange">
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="0.001"/>
+      <inertia ixx="1e-07" ixy="0" ixz="0" iyy="1e-07" iyz="0" izz="1e-07"/>
+    </inertial>
   </link>
   <!-- Barrett-hand-like end effector (BH8-280 envelope), fingers fixed in a pinch pre-shape -->
   <!-- hand frame = flange frame (z out of the palm) -->
@@ -382,8 +387,13 @@
     <child link="right_hand_grasp"/>
     <origin xyz="0 0 0.135" rpy="0 0 0"/>
   </joint>
-  <!-- tool frame, no geometry -->
+  <!-- tool frame, no geometry (negligible inertial) -->
   <link name="right_hand_grasp">
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="0.001"/>
+      <inertia ixx="1e-07" ixy="0" ixz="0" iyy="1e-07" iyz="0" izz="1e-07"/>
+    </inertial>
   </link>
 
   <!-- ================= left_arm: Barrett WAM 7-DOF ================= -->
@@ -426,15 +436,15 @@
       <mass value="10.76768767"/>
       <inertia ixx="0.1348803304" ixy="0.0001248460354" ixz="-0.002130410362" iyy="0.09046329998" iyz="0.0006855502817" izz="0.1132836903"/>
     </inertial>
-    <!-- shoulder turret (rotates with J1), below the shoulder centre -->
+    <!-- shoulder turret (rotates with J1), 0.06 m to 0.18 m below the shoulder centre -->
     <visual>
-      <origin xyz="0 0 -0.1" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.09" length="0.16"/></geometry>
+      <origin xyz="0 0 -0.12" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.09" length="0.12"/></geometry>
       <material name="white"/>
     </visual>
     <collision>
-      <origin xyz="0 0 -0.1" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.09" length="0.16"/></geometry>
+      <origin xyz="0 0 -0.12" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.09" length="0.12"/></geometry>
     </collision>
   </link>
   <!-- origin = Tz(d1) Tx(a1) Rx(alpha1) = DH frame 1 in link 1; link 2 frame = DH frame 1 rotated by q2 -->
@@ -514,7 +524,7 @@
       <mass value="2.40016804"/>
       <inertia ixx="0.01491671985" ixy="-0.001506071082" ixz="-1.744504144e-05" iyy="0.00294463008" iyz="-2.111999128e-05" izz="0.01482921959"/>
     </inertial>
-    <!-- forearm, coaxial with J5 (x = a4 = -0.045, along -y), 0.07 m to 0.225 m from the elbow -->
+    <!-- forearm, coaxial with J5 (x = a4 = -0.045, along -y), 0.07 m to 0.225 m along the forearm -->
     <visual>
       <origin xyz="-0.045 -0.1475 0" rpy="1.5707963267948966 0 0"/>
       <geometry><cylinder radius="0.05" length="0.155"/></geometry>
@@ -540,15 +550,15 @@
       <mass value="0.12376019"/>
       <inertia ixx="5.03148815e-05" ixy="4.982067462e-08" ixz="1.997661416e-07" iyy="6.266463992e-05" iyz="-3.590386349e-06" izz="7.584828619e-05"/>
     </inertial>
-    <!-- wrist yaw ring just below the wrist centre (wrist centre at z = d5 = 0.3) -->
+    <!-- wrist yaw ring 0.045 m to 0.075 m below the wrist centre (wrist centre at z = d5 = 0.3) -->
     <visual>
-      <origin xyz="0 0 0.25" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.05" length="0.03"/></geometry>
+      <origin xyz="0 0 0.24" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.045" length="0.03"/></geometry>
       <material name="grey"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0.25" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.05" length="0.03"/></geometry>
+      <origin xyz="0 0 0.24" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.045" length="0.03"/></geometry>
     </collision>
   </link>
   <!-- origin = Tz(d5) Tx(a5) Rx(alpha5) = DH frame 5 in link 5; link 6 frame = DH frame 5 rotated by q6 -->
@@ -595,12 +605,12 @@
     <!-- palm-yaw drive and tool plate, 0.03 m to 0.055 m along J7 (flange at d7 = 0.06) -->
     <visual>
       <origin xyz="0 0 0.0425" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.04" length="0.025"/></geometry>
+      <geometry><cylinder radius="0.035" length="0.025"/></geometry>
       <material name="grey"/>
     </visual>
     <collision>
       <origin xyz="0 0 0.0425" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.04" length="0.025"/></geometry>
+      <geometry><cylinder radius="0.035" length="0.025"/></geometry>
     </collision>
   </link>
   <!-- Tz(d7) Tx(a7) Rx(alpha7) = Tz(0.06): the flange frame IS DH frame 7 (tool plate) -->
@@ -609,8 +619,13 @@
     <child link="left_wam_flange"/>
     <origin xyz="0 0 0.06" rpy="0 0 0"/>
   </joint>
-  <!-- DH frame 7, no geometry -->
+  <!-- DH frame 7, no geometry (negligible inertial) -->
   <link name="left_wam_flange">
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="0.001"/>
+      <inertia ixx="1e-07" ixy="0" ixz="0" iyy="1e-07" iyz="0" izz="1e-07"/>
+    </inertial>
   </link>
   <!-- Barrett-hand-like end effector (BH8-280 envelope), fingers fixed in a pinch pre-shape -->
   <!-- hand frame = flange frame (z out of the palm) -->
@@ -709,7 +724,12 @@
     <child link="left_hand_grasp"/>
     <origin xyz="0 0 0.135" rpy="0 0 0"/>
   </joint>
-  <!-- tool frame, no geometry -->
+  <!-- tool frame, no geometry (negligible inertial) -->
   <link name="left_hand_grasp">
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="0.001"/>
+      <inertia ixx="1e-07" ixy="0" ixz="0" iyy="1e-07" iyz="0" izz="1e-07"/>
+    </inertial>
   </link>
 </robot>

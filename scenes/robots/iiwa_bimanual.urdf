@@ -209,15 +209,15 @@
       <mass value="1.714"/>
       <inertia ixx="0.01046968333" ixy="0" ixz="0" iyy="0.01046968333" iyz="0" izz="0.0030852"/>
     </inertial>
-    <!-- forearm, along J5, 0.20 m to 0.33 m (J6 axis at z = d5 = 0.40) -->
+    <!-- forearm, along J5, 0.20 m to 0.31 m (J6 axis at z = d5 = 0.40) -->
     <visual>
-      <origin xyz="0 0 0.265" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.06" length="0.13"/></geometry>
+      <origin xyz="0 0 0.255" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.11"/></geometry>
       <material name="white"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0.265" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.06" length="0.13"/></geometry>
+      <origin xyz="0 0 0.255" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.11"/></geometry>
     </collision>
   </link>
   <!-- origin = Tz(d5) Tx(a5) Rx(alpha5) = DH frame 5 in link 5; link 6 frame = DH frame 5 rotated by q6; +-120 deg, 180 deg/s, 40 N m -->
@@ -264,12 +264,12 @@
     <!-- output link, 0.07 m to 0.123 m along J7 (flange face at d7 = 0.126) -->
     <visual>
       <origin xyz="0 0 0.0965" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.045" length="0.053"/></geometry>
+      <geometry><cylinder radius="0.04" length="0.053"/></geometry>
       <material name="white"/>
     </visual>
     <collision>
       <origin xyz="0 0 0.0965" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.045" length="0.053"/></geometry>
+      <geometry><cylinder radius="0.04" length="0.053"/></geometry>
     </collision>
   </link>
   <!-- Tz(d7) = Tz(0.126): the flange frame IS DH frame 7 (media-flange face) -->
@@ -278,8 +278,13 @@
     <child link="right_iiwa_flange"/>
     <origin xyz="0 0 0.126" rpy="0 0 0"/>
   </joint>
-  <!-- DH frame 7, no geometry -->
+  <!-- DH frame 7, no geometry (negligible inertial) -->
   <link name="right_iiwa_flange">
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="0.001"/>
+      <inertia ixx="1e-07" ixy="0" ixz="0" iyy="1e-07" iyz="0" izz="1e-07"/>
+    </inertial>
   </link>
   <!-- simple parallel-jaw gripper (boxes), jaws fixed 0.04 m apart -->
   <!-- hand frame = flange frame (z out of the palm) -->
@@ -356,8 +361,13 @@
     <child link="right_hand_grasp"/>
     <origin xyz="0 0 0.093" rpy="0 0 0"/>
   </joint>
-  <!-- tool frame, no geometry -->
+  <!-- tool frame, no geometry (negligible inertial) -->
   <link name="right_hand_grasp">
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="0.001"/>
+      <inertia ixx="1e-07" ixy="0" ixz="0" iyy="1e-07" iyz="0" izz="1e-07"/>
+    </inertial>
   </link>
 
   <!-- ================= left_arm: KUKA LBR iiwa 7 R800 ================= -->
@@ -524,15 +534,15 @@
       <mass value="1.714"/>
       <inertia ixx="0.01046968333" ixy="0" ixz="0" iyy="0.01046968333" iyz="0" izz="0.0030852"/>
     </inertial>
-    <!-- forearm, along J5, 0.20 m to 0.33 m (J6 axis at z = d5 = 0.40) -->
+    <!-- forearm, along J5, 0.20 m to 0.31 m (J6 axis at z = d5 = 0.40) -->
     <visual>
-      <origin xyz="0 0 0.265" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.06" length="0.13"/></geometry>
+      <origin xyz="0 0 0.255" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.11"/></geometry>
       <material name="white"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0.265" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.06" length="0.13"/></geometry>
+      <origin xyz="0 0 0.255" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.11"/></geometry>
     </collision>
   </link>
   <!-- origin = Tz(d5) Tx(a5) Rx(alpha5) = DH frame 5 in link 5; link 6 frame = DH frame 5 rotated by q6; +-120 deg, 180 deg/s, 40 N m -->
@@ -579,12 +589,12 @@
     <!-- output link, 0.07 m to 0.123 m along J7 (flange face at d7 = 0.126) -->
     <visual>
       <origin xyz="0 0 0.0965" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.045" length="0.053"/></geometry>
+      <geometry><cylinder radius="0.04" length="0.053"/></geometry>
       <material name="white"/>
     </visual>
     <collision>
       <origin xyz="0 0 0.0965" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.045" length="0.053"/></geometry>
+      <geometry><cylinder radius="0.04" length="0.053"/></geometry>
     </collision>
   </link>
   <!-- Tz(d7) = Tz(0.126): the flange frame IS DH frame 7 (media-flange face) -->
@@ -593,8 +603,13 @@
     <child link="left_iiwa_flange"/>
     <origin xyz="0 0 0.126" rpy="0 0 0"/>
   </joint>
-  <!-- DH frame 7, no geometry -->
+  <!-- DH frame 7, no geometry (negligible inertial) -->
   <link name="left_iiwa_flange">
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="0.001"/>
+      <inertia ixx="1e-07" ixy="0" ixz="0" iyy="1e-07" iyz="0" izz="1e-07"/>
+    </inertial>
   </link>
   <!-- simple parallel-jaw gripper (boxes), jaws fixed 0.04 m apart -->
   <!-- hand frame = flange frame (z out of the palm) -->
@@ -671,7 +686,12 @@
     <child link="left_hand_grasp"/>
     <origin xyz="0 0 0.093" rpy="0 0 0"/>
   </joint>
-  <!-- tool frame, no geometry -->
+  <!-- tool frame, no geometry (negligible inertial) -->
   <link name="left_hand_grasp">
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="0.001"/>
+      <inertia ixx="1e-07" ixy="0" ixz="0" iyy="1e-07" iyz="0" izz="1e-07"/>
+    </inertial>
   </link>
 </robot>
