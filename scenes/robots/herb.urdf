@@ -16,7 +16,7 @@
     100.2 / 192.3 / 569.0 rad/s for motors 1-4 / 5-6 / 7) and the AC-02 drive ratios
     (42.00, 28.25, 28.25, 18.00, 9.48, 9.48, 14.93): effort = continuous torque x ratio,
     velocity = no-load speed / ratio. See README.md.
-  * Collision primitives: hand-sized cylinders/boxes following the real link envelopes
+  * Collision primitives: cylinders and boxes sized to the real link envelopes
     (upper arm radius 0.06, forearm 0.05, shoulder about 0.09; compare the 16-sphere model of the
     WAM used with CHOMP on HERB: r 0.15 shoulder, 0.06 links, 0.04 fingers).
 
