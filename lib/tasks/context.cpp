@@ -1,0 +1,83 @@
+#include "tasks/context.h"
+
+#include "core/error.h"
+
+namespace pgb {
+
+void ContextOptions::validate() const {
+  spheres.validate();
+  sdf.validate();
+  ik.validate();
+  if (goal_attempts < 1)
+    throw InputError("context.goal_attempts: expected an integer >= 1, got " +
+                     std::to_string(goal_attempts));
+}
+
+TaskContext::TaskContext(Scene scene, const ContextOptions& options)
+    : scene_(std::move(scene)),
+      options_(options),
+      model_(RobotModel::fromUrdfFile(scene_.robot.urdf, scene_.robot.base_link,
+                                      scene_.robot.tip_link)) {
+  options_.validate();
+  model_.setBasePose(scene_.robot.base_pose);
+
+  // The carried object: a box in its own frame, attached to the tip at T_g; the hand
+  // (every link moving with the tip's frame) may touch it.
+  attached_.name = scene_.object.name;
+  attached_.link = model_.tipLink();
+  attached_.offset = scene_.object.grasp;
+  attached_.shapes = {Shape::box(scene_.object.size)};
+  const int tip_frame = model_.link(model_.tipLink()).frame;
+  for (int i = 0; i < static_cast<int>(model_.links().size()); ++i)
+    if (model_.link(i).frame == tip_frame) attached_.touch_links.insert(i);
+
+  robot_spheres_ = generateBodySpheres(model_, options_.spheres);
+  sdf_ = DistanceField::build(scene_.world, options_.sdf);
+  checker_ = std::make_unique<CollisionChecker>(model_, scene_.world, attached_,
+                                                scene_.allowed_collisions);
+
+  KinematicsData data(model_);
+  Rng rng(deriveSeed(options_.goal_seed, "goal/" + scene_.name));
+  const VecX seed = scene_.robot.home ? *scene_.robot.home : VecX::Zero(model_.dof());
+  if (scene_.goal.configuration) {
+    goal_.q = *scene_.goal.configuration;
+    const Iso3 o = objectPose(goal_.q, data);
+    const double err = (o.translation() - scene_.goal.object_pose.translation()).norm() +
+                       rotationLog(o.linear() * scene_.goal.object_pose.linear().transpose()).norm();
+    goal_.reachable = model_.withinLimits(goal_.q) && err < 1e-3;
+    goal_.collision_free = !checker_->check(goal_.q, data).collision;
+    if (!goal_.reachable) goal_.message = "goal.configuration does not hold the object at goal.object_pose";
+  } else {
+    goal_ = solveGrasp(scene_.goal.object_pose, seed, rng, data, options_.goal_attempts);
+  }
+  if (goal_.reachable && !goal_.collision_free && goal_.message.empty())
+    goal_.message = "the goal configuration is in collision";
+}
+
+Iso3 TaskContext::objectPose(const VecX& q, KinematicsData& data) const {
+  forwardKinematics(model_, data, q);
+  return linkPose(model_, data, model_.tipLink()) * scene_.object.grasp;
+}
+
+GoalSolution TaskContext::solveGrasp(const Iso3& object_pose, const VecX& q_seed, Rng& rng,
+                                     KinematicsData& data, int attempts) const {
+  // The tip pose that puts the object at object_pose: tip = o T_g^-1.
+  const Iso3 target = object_pose * scene_.object.grasp.inverse();
+  GoalSolution out;
+  for (int a = 0; a < attempts; ++a) {
+    const IkResult r = solveIk(model_, data, model_.tipLink(), Iso3::Identity(), target,
+                               a == 0 ? q_seed : VecX(), options_.ik, rng);
+    if (!r.success) continue;
+    out.reachable = true;
+    out.q = r.q;
+    if (!checker_->check(r.q, data).collision) {
+      out.collision_free = true;
+      return out;
+    }
+  }
+  out.message = out.reachable ? "every IK solution found for the object pose is in collision"
+                              : "no IK solution within the joint limits for the object pose";
+  return out;
+}
+
+}  // namespace pgb

@@ -1,0 +1,72 @@
+// TaskContext: what every algorithm needs from a scene, built once per scene and
+// shared read-only between threads: the robot model placed in the world, the
+// grasp, the carried object, the body spheres, the distance field, the exact
+// collision checker and the common goal configuration.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "robot/ik.h"
+#include "robot/spheres.h"
+#include "scene/scene.h"
+#include "world/collision_checker.h"
+#include "world/distance_field.h"
+
+namespace pgb {
+
+struct ContextOptions {
+  SphereOptions spheres;
+  SdfOptions sdf;
+  IkOptions ik;
+  /// Seed of the goal IK (the goal configuration is common to all seeds of a scene).
+  std::uint64_t goal_seed = 1;
+  /// IK solutions tried for a collision-free goal configuration.
+  int goal_attempts = 20;
+  void validate() const;
+};
+
+struct GoalSolution {
+  bool reachable = false;      ///< an IK solution within limits exists
+  bool collision_free = false; ///< ... and is free of collision (robot and object)
+  VecX q;
+  std::string message;
+};
+
+class TaskContext {
+ public:
+  /// Builds everything from the scene; throws InputError for a bad URDF chain.
+  TaskContext(Scene scene, const ContextOptions& options);
+
+  const Scene& scene() const { return scene_; }
+  const RobotModel& model() const { return model_; }
+  int tipLink() const { return model_.tipLink(); }
+  /// T_g: the object's pose in the tip frame (eq. 13: o = FK(q) T_g).
+  const Iso3& grasp() const { return scene_.object.grasp; }
+  const AttachedObject& attached() const { return attached_; }
+  const std::vector<BodySphere>& robotSpheres() const { return robot_spheres_; }
+  const DistanceField& sdf() const { return sdf_; }
+  const CollisionChecker& checker() const { return *checker_; }
+  const GoalSolution& goal() const { return goal_; }
+  const ContextOptions& options() const { return options_; }
+
+  /// Object pose in the world at configuration q (data is scratch space).
+  Iso3 objectPose(const VecX& q, KinematicsData& data) const;
+  /// Solves IK for the hand holding the object at `object_pose`, within limits and free
+  /// of collision: IK seeded with q_seed, then up to attempts-1 more from random
+  /// restarts drawn from rng, until a solution is collision-free.
+  GoalSolution solveGrasp(const Iso3& object_pose, const VecX& q_seed, Rng& rng,
+                          KinematicsData& data, int attempts) const;
+
+ private:
+  Scene scene_;
+  ContextOptions options_;
+  RobotModel model_;
+  AttachedObject attached_;
+  std::vector<BodySphere> robot_spheres_;
+  DistanceField sdf_;
+  std::unique_ptr<CollisionChecker> checker_;
+  GoalSolution goal_;
+};
+
+}  // namespace pgb

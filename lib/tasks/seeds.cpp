@@ -1,0 +1,135 @@
+#include "tasks/seeds.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <stdexcept>
+
+#include "core/error.h"
+#include "scene/yaml_reader.h"
+
+namespace pgb {
+
+SeedSet sampleSeeds(const TaskContext& ctx, int count, std::uint64_t rng_seed) {
+  if (!ctx.goal().collision_free)
+    throw std::runtime_error("scene " + ctx.scene().name + ": goal unreachable: " +
+                             ctx.goal().message);
+  SeedSet set;
+  set.scene = ctx.scene().name;
+  set.rng_seed = rng_seed;
+  set.goal = ctx.goal().q;
+  Rng rng(deriveSeed(rng_seed, "seeds/" + ctx.scene().name));
+  KinematicsData data(ctx.model());
+  const VecX home =
+      ctx.scene().robot.home ? *ctx.scene().robot.home : VecX::Zero(ctx.model().dof());
+  for (int draw = 0; draw < 50 * count && static_cast<int>(set.seeds.size()) < count; ++draw) {
+    const SurfacePoint p = sampleSurface(ctx.scene(), rng);
+    const Iso3 pose = surfacePose(ctx.scene(), p);
+    const GoalSolution g = ctx.solveGrasp(pose, home, rng, data, 4);
+    if (!g.collision_free) {
+      ++set.rejected;
+      continue;
+    }
+    Seed s;
+    s.id = static_cast<int>(set.seeds.size());
+    s.point = p;
+    s.object = planarOf(pose);
+    s.start = g.q;
+    set.seeds.push_back(s);
+  }
+  if (static_cast<int>(set.seeds.size()) < count)
+    throw std::runtime_error("scene " + ctx.scene().name + ": only " +
+                             std::to_string(set.seeds.size()) + " of " + std::to_string(count) +
+                             " collision-free starts found on the constraint surface");
+  return set;
+}
+
+MatX straightLine(const VecX& a, const VecX& b, int n) {
+  MatX xi(n, a.size());
+  for (int t = 0; t < n; ++t) {
+    const double s = static_cast<double>(t) / (n - 1);
+    xi.row(t) = ((1 - s) * a + s * b).transpose();
+  }
+  return xi;
+}
+
+namespace {
+YAML::Node vec(const VecX& v) {
+  YAML::Node n(YAML::NodeType::Sequence);
+  for (int i = 0; i < v.size(); ++i) n.push_back(v[i]);
+  n.SetStyle(YAML::EmitterStyle::Flow);
+  return n;
+}
+}  // namespace
+
+void writeSeeds(const SeedSet& set, const std::string& path) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  YAML::Node root;
+  root["scene"] = set.scene;
+  root["rng_seed"] = set.rng_seed;
+  root["rejected"] = set.rejected;
+  root["goal"] = vec(set.goal);
+  for (const Seed& s : set.seeds) {
+    YAML::Node n;
+    n["id"] = s.id;
+    n["surface"] = s.point.surface;
+    n["free"] = vec(s.point.free);
+    YAML::Node o(YAML::NodeType::Map);
+    o["x"] = s.object.x;
+    o["y"] = s.object.y;
+    o["theta"] = s.object.theta;
+    o.SetStyle(YAML::EmitterStyle::Flow);
+    n["object"] = o;
+    n["start"] = vec(s.start);
+    root["seeds"].push_back(n);
+  }
+  out << YAML::Comment("Seed trajectories of scene " + set.scene +
+                       ": straight lines from `start` to `goal` (rad). Written by "
+                       "`pregrasp-bench seeds`.")
+      << YAML::Newline << root;
+  std::ofstream f(path);
+  if (!f) throw InputError(SourceLocation{path, 0, 0, ""}, "cannot write the seed file");
+  f << out.c_str() << "\n";
+}
+
+SeedSet loadSeeds(const std::string& path, const TaskContext& ctx) {
+  const YamlNode root = YamlNode::load(path);
+  root.checkKeys({"scene", "rng_seed", "rejected", "goal", "seeds"});
+  SeedSet set;
+  const YamlNode scene = root.get("scene", "the scene name");
+  set.scene = scene.string();
+  if (set.scene != ctx.scene().name) scene.fail("'" + ctx.scene().name + "' (the scene's name)");
+  set.rng_seed = static_cast<std::uint64_t>(root.getInt("rng_seed", 0));
+  set.rejected = root.getInt("rejected", 0);
+  const auto dof = static_cast<size_t>(ctx.model().dof());
+  const auto config = [&](const YamlNode& n) {
+    const std::vector<double> v = n.numbers(dof);
+    VecX q = Eigen::Map<const VecX>(v.data(), static_cast<Eigen::Index>(dof));
+    if (!ctx.model().withinLimits(q, 1e-9)) n.fail("a configuration within the joint limits");
+    return q;
+  };
+  set.goal = config(root.get("goal", std::to_string(dof) + " joint values"));
+  const YamlNode seeds = root.get("seeds", "a list of seeds");
+  for (const YamlNode& n : seeds.items()) {
+    n.checkKeys({"id", "surface", "free", "object", "start"});
+    Seed s;
+    s.id = n.getInt("id");
+    const YamlNode surf = n.get("surface", "a constraint surface index");
+    s.point.surface = surf.integer();
+    if (s.point.surface < 0 || s.point.surface >= static_cast<int>(ctx.scene().constraint.size()))
+      surf.fail("an index of the scene's constraint surfaces (0.." +
+                std::to_string(ctx.scene().constraint.size() - 1) + ")");
+    const std::vector<double> fr = n.getNumbers("free", 3);
+    s.point.free = Vec3(fr[0], fr[1], fr[2]);
+    const YamlNode o = n.get("object", "{x, y, theta}");
+    o.checkKeys({"x", "y", "theta"});
+    s.object = Pose2{o.getNumber("x"), o.getNumber("y"), o.getNumber("theta")};
+    s.start = config(n.get("start", std::to_string(dof) + " joint values"));
+    set.seeds.push_back(s);
+  }
+  if (set.seeds.empty()) seeds.fail("at least one seed");
+  return set;
+}
+
+}  // namespace pgb

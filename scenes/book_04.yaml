@@ -1,0 +1,57 @@
+# Book scene 4: a mug and a box between the book and the right edge
+# HERB-like robot at the origin facing +x; a table in front (top at z = 0.74); a
+# bookshelf to the robot's right whose slot opens towards +y. The right arm slides
+# the book to the right or the near edge of the table, grasps its spine (the book's
+# +y face) overhanging the edge and inserts the book into the slot.
+name: book_04
+task: book
+robot:
+  urdf: robots/herb.urdf
+  base_link: herb_base
+  tip_link: right_hand_grasp
+  home: [0.0, 0.6, 0.0, 1.8, 0.0, 0.6, 0.0]
+world:
+  collision_objects:
+    - id: table
+      primitives: [{type: box, dimensions: [0.7, 0.9, 0.74]}]
+      primitive_poses: [{position: [0.85, 0.2, 0.37], orientation: [0, 0, 0, 1]}]
+    - id: shelf
+      primitives:
+        - {type: box, dimensions: [0.5, 0.3, 0.83]}    # cabinet below the slot row
+        - {type: box, dimensions: [0.5, 0.3, 0.03]}    # top board
+        - {type: box, dimensions: [0.5, 0.02, 0.32]}   # back panel
+        - {type: box, dimensions: [0.02, 0.3, 0.32]}   # left side
+        - {type: box, dimensions: [0.02, 0.3, 0.32]}   # right side
+        - {type: box, dimensions: [0.2, 0.26, 0.28]}   # books left of the slot
+        - {type: box, dimensions: [0.19, 0.26, 0.28]}  # books right of the slot
+      primitive_poses:
+        - {position: [0.6, -0.85, 0.415]}
+        - {position: [0.6, -0.85, 1.165]}
+        - {position: [0.6, -0.99, 0.99]}
+        - {position: [0.36, -0.85, 0.99]}
+        - {position: [0.84, -0.85, 0.99]}
+        - {position: [0.47, -0.85, 0.97]}
+        - {position: [0.735, -0.85, 0.97]}
+    - id: mug_0
+      primitives: [{type: cylinder, dimensions: [0.12, 0.045]}]
+      primitive_poses: [{position: [0.9, 0.0, 0.800], orientation: [0, 0, 0.0000000, 1.0000000]}]
+    - id: box_1
+      primitives: [{type: box, dimensions: [0.12, 0.16, 0.14]}]
+      primitive_poses: [{position: [0.62, -0.12, 0.810], orientation: [0, 0, 0.1494381, 0.9887711]}]
+support: table
+object:
+  name: book
+  size: [0.26, 0.22, 0.03]
+  mass: 0.8
+  start: {x: 0.95, y: 0.3, theta: 0.8}
+  # Tool frame 3 cm inside the spine, approaching along -y of the book, fingers
+  # closing across its thickness. T_g = the book's pose in the tool frame.
+  grasp: {position: [0, 0, 0.08], orientation: [-0.5, 0.5, -0.5, 0.5]}
+goal:
+  # Standing in the slot, spine out (+y), 8 cm proud of the shelf front.
+  object_pose: {position: [0.6, -0.73, 0.963], orientation: [0, -0.7071068, 0, 0.7071068]}
+constraint:
+  type: edge
+  edges:
+    - {from: [1.2, -0.25], to: [0.5, -0.25], overhang: 0.085}   # right edge, outward -y
+    - {from: [0.5, -0.25], to: [0.5, 0.65], overhang: 0.085}    # near edge, outward -x
