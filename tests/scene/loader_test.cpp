@@ -1,0 +1,174 @@
+#include "scene/loader.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "core/error.h"
+
+namespace pgb {
+namespace {
+
+const std::string kDir = std::string(PGB_SOURCE_DIR) + "/tests/scene/";
+
+void expectPose(const Iso3& T, const Vec3& p, const Mat3& R, double tol = 1e-9) {
+  EXPECT_NEAR((T.translation() - p).norm(), 0.0, tol) << T.translation().transpose();
+  EXPECT_NEAR((T.linear() - R).norm(), 0.0, 1e-6) << T.linear();
+}
+
+Mat3 rotZ(double a) { return Eigen::AngleAxisd(a, Vec3::UnitZ()).toRotationMatrix(); }
+
+TEST(LoadScene, GoodBookScene) {
+  const Scene s = loadScene(kDir + "good/book.yaml");
+  EXPECT_EQ(s.name, "book_test");
+  EXPECT_EQ(s.file, kDir + "good/book.yaml");
+  EXPECT_EQ(s.task, TaskType::Book);
+  EXPECT_STREQ(toString(s.task), "book");
+
+  // Robot: the URDF path is resolved against the scene's directory.
+  EXPECT_EQ(s.robot.urdf, kDir + "good/tiny_arm.urdf");
+  EXPECT_EQ(s.robot.base_link, "base");
+  EXPECT_EQ(s.robot.tip_link, "hand");
+  expectPose(s.robot.base_pose, Vec3(0, 0, 0.1), Mat3::Identity());
+  ASSERT_TRUE(s.robot.home.has_value());
+  ASSERT_EQ(s.robot.home->size(), 3);
+  EXPECT_DOUBLE_EQ((*s.robot.home)[0], 0.1);
+  EXPECT_DOUBLE_EQ((*s.robot.home)[1], -0.2);
+  EXPECT_DOUBLE_EQ((*s.robot.home)[2], 0.05);
+
+  // World: primitive poses composed with the object pose.
+  ASSERT_EQ(s.world.size(), 3u);
+  const CollisionObject& table = s.world[0];
+  EXPECT_EQ(table.id, "table");
+  ASSERT_EQ(table.shapes.size(), 1u);
+  EXPECT_EQ(table.shapes[0].type, Shape::Type::Box);
+  EXPECT_EQ(table.shapes[0].box_size, Vec3(1.2, 1.0, 0.7));
+  expectPose(table.shapes[0].pose, Vec3(0.8, 0, 0.35), rotZ(M_PI / 2));
+
+  const CollisionObject& shelf = s.world[1];
+  EXPECT_EQ(shelf.id, "shelf");
+  ASSERT_EQ(shelf.shapes.size(), 2u);
+  EXPECT_EQ(shelf.shapes[0].type, Shape::Type::Box);
+  EXPECT_EQ(shelf.shapes[0].box_size, Vec3(0.3, 0.8, 0.02));
+  expectPose(shelf.shapes[0].pose, Vec3(0, 0.9, 1.1), Mat3::Identity());
+  EXPECT_EQ(shelf.shapes[1].type, Shape::Type::Cylinder);
+  EXPECT_DOUBLE_EQ(shelf.shapes[1].height, 1.2);
+  EXPECT_DOUBLE_EQ(shelf.shapes[1].radius, 0.02);
+  expectPose(shelf.shapes[1].pose, Vec3(0, 0.9, 0.6), Mat3::Identity());
+
+  const CollisionObject& lamp = s.world[2];
+  ASSERT_EQ(lamp.shapes.size(), 1u);
+  EXPECT_EQ(lamp.shapes[0].type, Shape::Type::Sphere);
+  EXPECT_DOUBLE_EQ(lamp.shapes[0].radius, 0.1);
+  expectPose(lamp.shapes[0].pose, Vec3(1.0, -0.3, 0.9), Mat3::Identity());
+
+  // Support: the rotated table's top face.
+  EXPECT_EQ(s.support.id, "table");
+  EXPECT_NEAR(s.support.top_z, 0.7, 1e-12);
+  EXPECT_NEAR(s.support.min.x(), 0.3, 1e-6);
+  EXPECT_NEAR(s.support.max.x(), 1.3, 1e-6);
+  EXPECT_NEAR(s.support.min.y(), -0.6, 1e-6);
+  EXPECT_NEAR(s.support.max.y(), 0.6, 1e-6);
+
+  // Object.
+  EXPECT_EQ(s.object.name, "book");
+  EXPECT_EQ(s.object.size, Vec3(0.24, 0.18, 0.03));
+  EXPECT_DOUBLE_EQ(s.object.mass_kg, 0.6);
+  EXPECT_DOUBLE_EQ(s.object.start.x, 0.7);
+  EXPECT_DOUBLE_EQ(s.object.start.y, 0.1);
+  EXPECT_DOUBLE_EQ(s.object.start.theta, 0.3);
+  EXPECT_EQ(s.object.symmetry, 1);
+  expectPose(s.object.grasp, Vec3(0, 0, 0.05), Vec3(1, -1, -1).asDiagonal().toDenseMatrix());
+
+  // Goal.
+  expectPose(s.goal.object_pose, Vec3(0, 0.9, 1.2), Mat3::Identity());
+  ASSERT_TRUE(s.goal.configuration.has_value());
+  EXPECT_EQ(*s.goal.configuration, Eigen::Vector3d(1.5, 0.3, 0.1));
+
+  // Constraint: one surface per edge. Height = top 0.7 + book 0.015 + clearance 0.002.
+  ASSERT_EQ(s.constraint.size(), 2u);
+  const ConstraintSurface& e0 = s.constraint[0];
+  EXPECT_EQ(e0.name, "edge_0");
+  // Along +x on the side y = 0.6; the book's centre 0.09 - 0.04 = 0.05 inside.
+  expectPose(e0.frame, Vec3(0.4, 0.55, 0.717), Mat3::Identity(), 1e-6);
+  EXPECT_EQ(e0.select, (std::array<bool, 6>{false, true, true, true, true, true}));
+  EXPECT_NEAR((e0.free_min - Vec3(0.12, 0, 0)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((e0.free_max - Vec3(0.68, 0, 0)).norm(), 0.0, 1e-9);
+
+  const ConstraintSurface& e1 = s.constraint[1];
+  EXPECT_EQ(e1.name, "edge_1");
+  // Along -y on the side x = 1.3: frame x = -y_world, y = +x_world.
+  expectPose(e1.frame, Vec3(1.26, 0.5, 0.717), rotZ(-M_PI / 2), 1e-6);
+  EXPECT_NEAR((e1.free_max - Vec3(0.88, 0, 0)).norm(), 0.0, 1e-9);
+
+  ASSERT_EQ(s.allowed_collisions.size(), 2u);
+  EXPECT_EQ(s.allowed_collisions[1], std::make_pair(std::string("hand"), std::string("book")));
+}
+
+// A drill scene from text: plane constraint, defaults for everything optional.
+TEST(ParseScene, PlaneConstraintAndDefaults) {
+  const std::string yaml = R"(task: drill
+robot: {urdf: tiny_arm.urdf, base_link: mount, tip_link: link3}
+world:
+  collision_objects:
+    - id: bench
+      primitives: [{type: box, dimensions: [1.0, 2.0, 0.5]}]
+      primitive_poses: [{position: [1, 0, 0.25], orientation: [0, 0, 1, 0]}]
+support: bench
+object: {size: [0.2, 0.1, 0.3], mass: 1.5, start: {x: 1.2, y: -0.5}, grasp: {}}
+goal: {object_pose: {position: [0.5, 0, 1.0]}}
+constraint: {type: plane}
+)";
+  const Scene s = parseScene(yaml, "scenes/drill_7.yaml", kDir + "good");
+  EXPECT_EQ(s.name, "drill_7");
+  EXPECT_EQ(s.task, TaskType::Drill);
+  EXPECT_FALSE(s.robot.home.has_value());
+  EXPECT_FALSE(s.goal.configuration.has_value());
+  expectPose(s.robot.base_pose, Vec3::Zero(), Mat3::Identity());
+  EXPECT_EQ(s.object.name, "object");
+  EXPECT_EQ(s.object.symmetry, 1);
+  EXPECT_DOUBLE_EQ(s.object.start.theta, 0.0);
+  EXPECT_TRUE(s.allowed_collisions.empty());
+  // Rotated by pi about z: same footprint x in [0.5, 1.5], y in [-1, 1].
+  EXPECT_NEAR(s.support.min.x(), 0.5, 1e-9);
+  EXPECT_NEAR(s.support.max.y(), 1.0, 1e-9);
+  ASSERT_EQ(s.constraint.size(), 1u);
+  const ConstraintSurface& c = s.constraint[0];
+  EXPECT_EQ(c.name, "plane");
+  // Height = 0.5 + 0.15 + default clearance 0.001.
+  expectPose(c.frame, Vec3(1.0, 0.0, 0.651), Mat3::Identity(), 1e-9);
+  EXPECT_EQ(c.select, (std::array<bool, 6>{false, false, true, true, true, false}));
+  EXPECT_NEAR((c.free_min - Vec3(-0.5, -1.0, -M_PI)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((c.free_max - Vec3(0.5, 1.0, M_PI)).norm(), 0.0, 1e-9);
+}
+
+TEST(UrdfChain, CountsMovableJointsBetweenLinks) {
+  const std::string urdf = kDir + "good/tiny_arm.urdf";
+  EXPECT_EQ(urdfChainJointNames(urdf, "base", "hand"),
+            (std::vector<std::string>{"shoulder", "elbow", "slide"}));
+  EXPECT_EQ(urdfChainJointNames(urdf, "link1", "link3"),
+            (std::vector<std::string>{"elbow", "slide"}));
+  EXPECT_TRUE(urdfChainJointNames(urdf, "hand", "hand").empty());
+  const UrdfChain c = urdfChain(urdf, "link2", "camera");
+  EXPECT_EQ(c.status, UrdfChain::Status::TipNotBelowBase);
+  EXPECT_EQ(c.message, "\"camera\" is not below \"link2\"");
+  EXPECT_EQ(c.links.size(), 7u);
+  EXPECT_EQ(urdfChain(urdf, "nope", "hand").status, UrdfChain::Status::NoBaseLink);
+  EXPECT_EQ(urdfChain(urdf, "base", "nope").status, UrdfChain::Status::NoTipLink);
+  EXPECT_EQ(urdfChain(kDir + "good/missing.urdf", "a", "b").status,
+            UrdfChain::Status::Unreadable);
+  EXPECT_THROW(urdfChainJointNames(urdf, "base", "nope"), InputError);
+}
+
+TEST(LoadScene, MissingFile) {
+  try {
+    loadScene(kDir + "no_such_scene.yaml");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), (kDir + "no_such_scene.yaml: cannot open scene file for reading").c_str());
+  }
+}
+
+}  // namespace
+}  // namespace pgb
