@@ -43,8 +43,8 @@ ConstraintSurface readEdge(const YamlNode& e, const SupportSpec& sup, const Obje
   }
   // The four sides of the top face, each with its inward normal.
   const Eigen::Vector2d lo = sup.min, hi = sup.max;
-  const Eigen::Vector2d corners[4] = {{lo.x(), lo.y()}, {hi.x(), lo.y()}, {hi.x(), hi.y()},
-                                      {lo.x(), hi.y()}};
+  const Eigen::Vector2d corners[4] = {
+      {lo.x(), lo.y()}, {hi.x(), lo.y()}, {hi.x(), hi.y()}, {lo.x(), hi.y()}};
   const Eigen::Vector2d inward[4] = {{0, 1}, {-1, 0}, {0, -1}, {1, 0}};
   int side = -1;
   for (int k = 0; k < 4 && side < 0; ++k) {

@@ -81,7 +81,8 @@ std::vector<std::string> urdfChainJointNames(const std::string& urdf_path,
                                              const std::string& base_link,
                                              const std::string& tip_link) {
   UrdfChain c = urdfChain(urdf_path, base_link, tip_link);
-  if (c.status != UrdfChain::Status::Ok) throw InputError(SourceLocation{urdf_path, 0, 0, ""}, c.message);
+  if (c.status != UrdfChain::Status::Ok)
+    throw InputError(SourceLocation{urdf_path, 0, 0, ""}, c.message);
   return c.joints;
 }
 
@@ -181,9 +182,9 @@ void checkStartOnSupport(const YamlNode& start, const ObjectSpec& obj, const Sup
   const bool inside = obj.start.x >= sup.min.x() && obj.start.x <= sup.max.x() &&
                       obj.start.y >= sup.min.y() && obj.start.y <= sup.max.y();
   if (!inside) {
-    start.fail("a start on the top face of \"" + sup.id + "\" (x in [" +
-               formatNumber(sup.min.x()) + ", " + formatNumber(sup.max.x()) + "], y in [" +
-               formatNumber(sup.min.y()) + ", " + formatNumber(sup.max.y()) + "])");
+    start.fail("a start on the top face of \"" + sup.id + "\" (x in [" + formatNumber(sup.min.x()) +
+               ", " + formatNumber(sup.max.x()) + "], y in [" + formatNumber(sup.min.y()) + ", " +
+               formatNumber(sup.max.y()) + "])");
   }
 }
 
@@ -242,8 +243,7 @@ Scene parseScene(const std::string& yaml, const std::string& file_for_messages,
   s.object = readObject(object);
   checkStartOnSupport(object.get("start"), s.object, s.support);
   s.goal = readGoal(root.get("goal", "a map"), chain);
-  s.constraint =
-      scene_detail::readConstraint(root.get("constraint", "a map"), s.support, s.object);
+  s.constraint = scene_detail::readConstraint(root.get("constraint", "a map"), s.support, s.object);
   if (auto a = root.find("allowed_collisions")) {
     s.allowed_collisions = readAllowedCollisions(*a, s, chain);
   }

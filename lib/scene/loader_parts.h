@@ -20,8 +20,7 @@ SupportSpec readSupport(const YamlNode& support, const std::vector<CollisionObje
 /// constraint: {type: edge | plane, clearance, edges}; one surface per edge or one
 /// for the plane (conventions in scenes/README.md).
 std::vector<ConstraintSurface> readConstraint(const YamlNode& constraint,
-                                              const SupportSpec& support,
-                                              const ObjectSpec& object);
+                                              const SupportSpec& support, const ObjectSpec& object);
 
 }  // namespace scene_detail
 }  // namespace pgb

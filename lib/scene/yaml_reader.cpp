@@ -117,7 +117,10 @@ const std::regex& nonFiniteSyntax() {
 
 YamlNode::YamlNode(YAML::Node node, std::string path, std::shared_ptr<const Doc> doc, int line,
                    int column)
-    : node_(std::move(node)), path_(std::move(path)), doc_(std::move(doc)), line_(line),
+    : node_(std::move(node)),
+      path_(std::move(path)),
+      doc_(std::move(doc)),
+      line_(line),
       column_(column) {}
 
 YamlNode YamlNode::parse(const std::string& text, const std::string& file) {
@@ -303,8 +306,8 @@ void YamlNode::checkKeys(const std::vector<std::string>& allowed) const {
     bool known = false;
     for (const auto& a : allowed) known |= (a == k);
     if (!known) {
-      throw InputError(at, "expected one of the keys {" + joinKeys(allowed) + "}, got unknown key " +
-                               key.describe());
+      throw InputError(at, "expected one of the keys {" + joinKeys(allowed) +
+                               "}, got unknown key " + key.describe());
     }
     if (!seen.insert(k).second) throw InputError(at, "expected each key once, got it twice");
   }
@@ -342,9 +345,7 @@ std::string YamlNode::getString(const std::string& key, const std::string& fallb
   return v ? v->string() : fallback;
 }
 
-bool YamlNode::getBool(const std::string& key) const {
-  return get(key, "true or false").boolean();
-}
+bool YamlNode::getBool(const std::string& key) const { return get(key, "true or false").boolean(); }
 
 bool YamlNode::getBool(const std::string& key, bool fallback) const {
   auto v = find(key);
@@ -356,13 +357,12 @@ std::vector<double> YamlNode::getNumbers(const std::string& key) const {
 }
 
 std::vector<double> YamlNode::getNumbers(const std::string& key, std::size_t n) const {
-  return get(key, "a list of " + std::to_string(n) + (n == 1 ? " number" : " numbers"))
-      .numbers(n);
+  return get(key, "a list of " + std::to_string(n) + (n == 1 ? " number" : " numbers")).numbers(n);
 }
 
 std::string formatNumber(double v) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
+  std::snprintf(buf, sizeof buf, "%.6g", v + 0.0);  // + 0.0 prints -0 as 0
   return buf;
 }
 

@@ -156,8 +156,7 @@ TEST(UrdfChain, CountsMovableJointsBetweenLinks) {
   EXPECT_EQ(c.links.size(), 7u);
   EXPECT_EQ(urdfChain(urdf, "nope", "hand").status, UrdfChain::Status::NoBaseLink);
   EXPECT_EQ(urdfChain(urdf, "base", "nope").status, UrdfChain::Status::NoTipLink);
-  EXPECT_EQ(urdfChain(kDir + "good/missing.urdf", "a", "b").status,
-            UrdfChain::Status::Unreadable);
+  EXPECT_EQ(urdfChain(kDir + "good/missing.urdf", "a", "b").status, UrdfChain::Status::Unreadable);
   EXPECT_THROW(urdfChainJointNames(urdf, "base", "nope"), InputError);
 }
 
@@ -166,7 +165,8 @@ TEST(LoadScene, MissingFile) {
     loadScene(kDir + "no_such_scene.yaml");
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), (kDir + "no_such_scene.yaml: cannot open scene file for reading").c_str());
+    EXPECT_STREQ(e.what(),
+                 (kDir + "no_such_scene.yaml: cannot open scene file for reading").c_str());
   }
 }
 
