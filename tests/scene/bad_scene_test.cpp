@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <ostream>
 #include <set>
 #include <string>
 
@@ -138,6 +139,8 @@ const BadCase kCases[] = {
 };
 // clang-format on
 
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.file; }
+
 std::string expand(std::string s) {
   const std::string key = "{DIR}";
   for (std::size_t at = s.find(key); at != std::string::npos; at = s.find(key)) {
@@ -161,7 +164,9 @@ TEST_P(BadScene, FailsWithExactMessage) {
 
 std::string caseName(const ::testing::TestParamInfo<BadCase>& info) {
   std::string n = std::filesystem::path(info.param.file).stem().string();
-  std::replace_if(n.begin(), n.end(), [](char ch) { return !std::isalnum(static_cast<unsigned char>(ch)); }, '_');
+  std::replace_if(
+      n.begin(), n.end(), [](char ch) { return !std::isalnum(static_cast<unsigned char>(ch)); },
+      '_');
   return n;
 }
 
