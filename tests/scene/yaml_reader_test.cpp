@@ -57,8 +57,7 @@ TEST(YamlReader, StrictScalars) {
   EXPECT_EQ(errorOf([&] { n.getNumber("big"); }),
             "t.yaml:4:6: big: expected a finite number, got 1e999");
   EXPECT_EQ(errorOf([&] { n.getNumber("word"); }), "t.yaml:5:7: word: expected a number, got nan");
-  EXPECT_EQ(errorOf([&] { n.getInt("frac"); }),
-            "t.yaml:6:7: frac: expected an integer, got 2.5");
+  EXPECT_EQ(errorOf([&] { n.getInt("frac"); }), "t.yaml:6:7: frac: expected an integer, got 2.5");
   EXPECT_EQ(errorOf([&] { n.getBool("yes"); }), "t.yaml:7:6: yes: expected true or false, got yes");
   EXPECT_EQ(errorOf([&] { n.getInt("huge"); }),
             "t.yaml:8:7: huge: expected an integer within int range, got 99999999999");
@@ -69,7 +68,9 @@ TEST(YamlReader, StructureErrors) {
       "top:\n  list:\n    - 1\n    -   # empty\n    - [3, x]\n  empty:\n  map: {a: 1, a: 2}\n",
       "s.yaml");
   const YamlNode top = n.get("top");
-  EXPECT_EQ(errorOf([&] { top.checkKeys({"list", "map"}); }),
+  EXPECT_EQ(errorOf([&] {
+              top.checkKeys({"list", "map"});
+            }),
             "s.yaml:6:3: top.empty: expected one of the keys {list, map}, got unknown key empty");
   EXPECT_EQ(errorOf([&] { top.get("map").checkKeys({"a"}); }),
             "s.yaml:7:15: top.map.a: expected each key once, got it twice");
