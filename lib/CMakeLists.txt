@@ -19,7 +19,7 @@ pgb_library(core DEPS Eigen3::Eigen)
 target_compile_definitions(pgb_core PUBLIC
   PGB_VERSION="${PROJECT_VERSION}" PGB_GIT_SHA="${PGB_GIT_SHA}")
 pgb_library(robot DEPS pgb_core urdfdom::urdfdom_model)
-pgb_library(world DEPS pgb_robot fcl)
+pgb_library(world DEPS pgb_robot pgb_core fcl)
 pgb_library(scene DEPS pgb_world pgb_robot pgb_core yaml-cpp urdfdom::urdfdom_model)
 pgb_library(push DEPS pgb_scene pgb_robot pgb_core)
 pgb_library(chomp DEPS pgb_world pgb_robot pgb_core)

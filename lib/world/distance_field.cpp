@@ -1,0 +1,237 @@
+#include "world/distance_field.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace pgb {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Largest grid accepted (4 bytes per voxel: 256 MiB); beyond this a typo in the
+// bounds or the resolution is far more likely than a real need.
+constexpr long long kMaxVoxels = 1LL << 26;
+// Voxels per brick edge for the build's culling (see build()).
+constexpr int kBrick = 8;
+// Step of the central-difference gradient of the outside-grid fallback, m.
+constexpr double kFallbackStep = 1e-5;
+
+[[noreturn]] void fail(const std::string& field, double value, const std::string& rule) {
+  std::ostringstream os;
+  os << "SdfOptions." << field << ": " << rule << ", got " << value;
+  throw InputError(os.str());
+}
+
+// World-aligned box containing the shape (parent frame).
+Eigen::AlignedBox3d shapeBounds(const Shape& s) {
+  const Mat3 R = s.pose.linear();
+  Vec3 half = Vec3::Zero();
+  switch (s.type) {
+    case Shape::Type::Box:
+      half = R.cwiseAbs() * (0.5 * s.box_size);
+      break;
+    case Shape::Type::Sphere:
+      half = Vec3::Constant(s.radius);
+      break;
+    case Shape::Type::Cylinder: {
+      // Disc of radius r about axis a extends r*sqrt(1 - a_i^2) along axis i.
+      const Vec3 a = R.col(2);
+      for (int i = 0; i < 3; ++i)
+        half[i] = std::abs(a[i]) * 0.5 * s.height +
+                  s.radius * std::sqrt(std::max(0.0, 1.0 - a[i] * a[i]));
+      break;
+    }
+  }
+  const Vec3 c = s.pose.translation();
+  return Eigen::AlignedBox3d(c - half, c + half);
+}
+
+// A shape prepared for many queries: the inverse pose is computed once, and the
+// formulas are those of core's signedDistance(), inlined here so that the build's
+// inner loop does not invert the pose per voxel.
+struct Prepared {
+  Shape::Type type;
+  Mat3 R_inv;
+  Vec3 t_inv;
+  Vec3 half;  // box half extents; for a cylinder (radius, half height, -)
+  double radius;
+
+  explicit Prepared(const Shape& s)
+      : type(s.type),
+        R_inv(s.pose.linear().transpose()),
+        t_inv(-(R_inv * s.pose.translation())),
+        half(s.type == Shape::Type::Box ? Vec3(0.5 * s.box_size)
+                                        : Vec3(s.radius, 0.5 * s.height, 0.0)),
+        radius(s.radius) {}
+
+  double distance(const Vec3& p_parent) const {
+    const Vec3 p = R_inv * p_parent + t_inv;
+    switch (type) {
+      case Shape::Type::Box: {
+        const Vec3 q = p.cwiseAbs() - half;
+        return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
+      }
+      case Shape::Type::Sphere:
+        return p.norm() - radius;
+      case Shape::Type::Cylinder: {
+        const double dr = std::hypot(p.x(), p.y()) - half.x();
+        const double dz = std::abs(p.z()) - half.y();
+        return std::hypot(std::max(dr, 0.0), std::max(dz, 0.0)) + std::min(std::max(dr, dz), 0.0);
+      }
+    }
+    return 0.0;
+  }
+};
+
+}  // namespace
+
+void SdfOptions::validate() const {
+  if (!(resolution_m >= 0.005 && resolution_m <= 0.05))
+    fail("resolution_m", resolution_m, "expected a voxel edge in [0.005, 0.05] m");
+  if (!(padding_m >= 0.0 && std::isfinite(padding_m)))
+    fail("padding_m", padding_m, "expected a finite padding >= 0 m");
+  if (!bounds.isEmpty()) {
+    for (int i = 0; i < 3; ++i) {
+      if (!std::isfinite(bounds.min()[i]) || !std::isfinite(bounds.max()[i]))
+        fail("bounds", bounds.min()[i], "expected finite corners");
+    }
+  }
+}
+
+DistanceField DistanceField::build(const std::vector<CollisionObject>& objects,
+                                   const SdfOptions& options) {
+  options.validate();
+  DistanceField f;
+  f.res_ = options.resolution_m;
+  f.inv_res_ = 1.0 / options.resolution_m;
+  for (const auto& o : objects)
+    for (const auto& s : o.shapes) f.shapes_.push_back(s);
+
+  Eigen::AlignedBox3d box = options.bounds;
+  if (box.isEmpty()) {
+    for (const auto& s : f.shapes_) box.extend(shapeBounds(s));
+    if (box.isEmpty()) return f;  // nothing to sample: every query takes the exact path
+    box.min().array() -= options.padding_m;
+    box.max().array() += options.padding_m;
+  }
+  long long total = 1;
+  for (int i = 0; i < 3; ++i) {
+    const double cells = std::ceil(box.sizes()[i] * f.inv_res_ - 1e-9);
+    f.n_[i] = std::max(2, static_cast<int>(std::min(cells, 1e9)) + 1);
+    total *= f.n_[i];
+    if (total > kMaxVoxels)
+      fail("resolution_m", options.resolution_m,
+           "grid over the bounds would exceed " + std::to_string(kMaxVoxels) + " voxels");
+  }
+  f.bounds_ = Eigen::AlignedBox3d(
+      box.min(), box.min() + (f.n_ - Eigen::Vector3i::Ones()).cast<double>() * f.res_);
+  f.values_.assign(static_cast<size_t>(total), static_cast<float>(kInf));
+  if (f.shapes_.empty()) return f;
+
+  // Exact culling per brick of kBrick^3 voxels. Each shape's signed distance d_s is
+  // 1-Lipschitz, so within a brick of centre c and half diagonal h it lies in
+  // [d_s(c) - h, d_s(c) + h]. With U = min_s d_s(c) + h, a shape whose lower bound
+  // d_s(c) - h >= U can never be the minimum anywhere in the brick: skipping it
+  // leaves every voxel value exactly the min over all shapes.
+  std::vector<Prepared> prims;
+  for (const auto& s : f.shapes_) prims.emplace_back(s);
+  std::vector<const Prepared*> candidates;
+  std::vector<double> centre_dist(prims.size());
+  for (int bk = 0; bk < f.n_.z(); bk += kBrick) {
+    for (int bj = 0; bj < f.n_.y(); bj += kBrick) {
+      for (int bi = 0; bi < f.n_.x(); bi += kBrick) {
+        const Eigen::Vector3i lo(bi, bj, bk);
+        const Eigen::Vector3i hi = (lo + Eigen::Vector3i::Constant(kBrick)).cwiseMin(f.n_);
+        const Vec3 span = (hi - lo - Eigen::Vector3i::Ones()).cast<double>() * f.res_;
+        const Vec3 centre = f.bounds_.min() + lo.cast<double>() * f.res_ + 0.5 * span;
+        const double half_diag = 0.5 * span.norm();
+        double upper = kInf;
+        for (size_t s = 0; s < prims.size(); ++s) {
+          centre_dist[s] = prims[s].distance(centre);
+          upper = std::min(upper, centre_dist[s] + half_diag);
+        }
+        candidates.clear();
+        for (size_t s = 0; s < prims.size(); ++s)
+          if (centre_dist[s] - half_diag < upper) candidates.push_back(&prims[s]);
+
+        for (int k = lo.z(); k < hi.z(); ++k) {
+          for (int j = lo.y(); j < hi.y(); ++j) {
+            const size_t row = static_cast<size_t>(f.n_.x()) *
+                               (static_cast<size_t>(j) + static_cast<size_t>(f.n_.y()) * k);
+            for (int i = lo.x(); i < hi.x(); ++i) {
+              const Vec3 p = f.bounds_.min() + Vec3(i, j, k) * f.res_;
+              double d = kInf;
+              for (const Prepared* s : candidates) d = std::min(d, s->distance(p));
+              f.values_[row + static_cast<size_t>(i)] = static_cast<float>(d);
+            }
+          }
+        }
+      }
+    }
+  }
+  return f;
+}
+
+double DistanceField::voxel(int i, int j, int k) const {
+  return values_[static_cast<size_t>(i) +
+                 static_cast<size_t>(n_.x()) *
+                     (static_cast<size_t>(j) + static_cast<size_t>(n_.y()) * k)];
+}
+
+double DistanceField::exactDistance(const Vec3& p) const {
+  double d = kInf;
+  for (const auto& s : shapes_) d = std::min(d, signedDistance(s, p));
+  return d;
+}
+
+double DistanceField::distance(const Vec3& p, Vec3* gradient) const {
+  // Grid coordinates: voxel centre (i, j, k) sits at g = (i, j, k).
+  const Vec3 g = (p - bounds_.min()) * inv_res_;
+  const bool inside = n_.x() > 0 && g.x() >= 0.0 && g.y() >= 0.0 && g.z() >= 0.0 &&
+                      g.x() <= n_.x() - 1 && g.y() <= n_.y() - 1 && g.z() <= n_.z() - 1;
+  if (!inside) {
+    const double d = exactDistance(p);
+    if (gradient) {
+      if (!std::isfinite(d)) {
+        gradient->setZero();  // empty scene (or a NaN query): no direction to report
+      } else {
+        for (int a = 0; a < 3; ++a) {
+          Vec3 e = Vec3::Zero();
+          e[a] = kFallbackStep;
+          (*gradient)[a] = (exactDistance(p + e) - exactDistance(p - e)) / (2 * kFallbackStep);
+        }
+      }
+    }
+    return d;
+  }
+  // The cell's lower corner, clamped so that the far face of the grid still has a cell.
+  const int i = std::min(static_cast<int>(g.x()), n_.x() - 2);
+  const int j = std::min(static_cast<int>(g.y()), n_.y() - 2);
+  const int k = std::min(static_cast<int>(g.z()), n_.z() - 2);
+  const double tx = g.x() - i, ty = g.y() - j, tz = g.z() - k;
+
+  const size_t sx = 1, sy = static_cast<size_t>(n_.x());
+  const size_t sz = sy * static_cast<size_t>(n_.y());
+  const float* c = values_.data() + static_cast<size_t>(i) + sy * static_cast<size_t>(j) +
+                   sz * static_cast<size_t>(k);
+  const double c000 = c[0], c100 = c[sx], c010 = c[sy], c110 = c[sy + sx];
+  const double c001 = c[sz], c101 = c[sz + sx], c011 = c[sz + sy], c111 = c[sz + sy + sx];
+
+  // Interpolate along x, then y, then z; the gradient is the exact derivative of
+  // this interpolant (continuous in the value, piecewise across cell faces).
+  const double c00 = c000 + tx * (c100 - c000), c10 = c010 + tx * (c110 - c010);
+  const double c01 = c001 + tx * (c101 - c001), c11 = c011 + tx * (c111 - c011);
+  const double c0 = c00 + ty * (c10 - c00), c1 = c01 + ty * (c11 - c01);
+  if (gradient) {
+    const double dx0 = (c100 - c000) + ty * ((c110 - c010) - (c100 - c000));
+    const double dx1 = (c101 - c001) + ty * ((c111 - c011) - (c101 - c001));
+    const double dy0 = c10 - c00, dy1 = c11 - c01;
+    *gradient = Vec3(dx0 + tz * (dx1 - dx0), dy0 + tz * (dy1 - dy0), c1 - c0) * inv_res_;
+  }
+  return c0 + tz * (c1 - c0);
+}
+
+}  // namespace pgb

@@ -1,0 +1,63 @@
+// Distance field and collision checker timings on a book-like scene: a table
+// (1.0 x 1.6 x 0.74 m), a shelf of five boxes and four obstacles.
+#include <benchmark/benchmark.h>
+
+#include <vector>
+
+#include "core/rng.h"
+#include "world/distance_field.h"
+
+namespace {
+
+using pgb::CollisionObject;
+using pgb::makePose;
+using pgb::Shape;
+using pgb::Vec3;
+
+std::vector<CollisionObject> bookScene() {
+  std::vector<CollisionObject> w;
+  w.push_back({"table", {Shape::box(Vec3(1.0, 1.6, 0.74), makePose(0.9, 0, 0.37))}});
+  // Shelf beside the table: two sides, back, bottom and top boards.
+  CollisionObject shelf{"shelf", {}};
+  shelf.shapes.push_back(Shape::box(Vec3(0.3, 0.02, 0.4), makePose(0.6, 1.0, 1.0)));
+  shelf.shapes.push_back(Shape::box(Vec3(0.3, 0.02, 0.4), makePose(0.6, 1.5, 1.0)));
+  shelf.shapes.push_back(Shape::box(Vec3(0.02, 0.5, 0.4), makePose(0.75, 1.25, 1.0)));
+  shelf.shapes.push_back(Shape::box(Vec3(0.3, 0.5, 0.02), makePose(0.6, 1.25, 0.8)));
+  shelf.shapes.push_back(Shape::box(Vec3(0.3, 0.5, 0.02), makePose(0.6, 1.25, 1.2)));
+  w.push_back(shelf);
+  w.push_back({"obstacle_0", {Shape::box(Vec3(0.1, 0.1, 0.25), makePose(0.7, -0.3, 0.865))}});
+  w.push_back({"obstacle_1", {Shape::cylinder(0.04, 0.2, makePose(0.9, 0.2, 0.84))}});
+  w.push_back(
+      {"obstacle_2", {Shape::box(Vec3(0.15, 0.08, 0.2), makePose(1.1, -0.5, 0.84, 0, 0, 0.5))}});
+  w.push_back({"obstacle_3", {Shape::sphere(0.06, makePose(0.6, 0.4, 0.8))}});
+  return w;
+}
+
+void BM_SdfBuild(benchmark::State& state) {
+  const auto w = bookScene();
+  pgb::SdfOptions opt;
+  opt.resolution_m = 0.02;
+  for (auto _ : state) benchmark::DoNotOptimize(pgb::DistanceField::build(w, opt));
+  const auto f = pgb::DistanceField::build(w, opt);
+  state.counters["voxels"] = f.size().prod();
+}
+BENCHMARK(BM_SdfBuild)->Unit(benchmark::kMillisecond);
+
+void BM_SdfLookup(benchmark::State& state) {
+  const auto f = pgb::DistanceField::build(bookScene(), pgb::SdfOptions());
+  pgb::Rng rng(1);
+  std::vector<Vec3> points(4096);
+  const auto& b = f.bounds();
+  for (auto& p : points)
+    p = b.min() + Vec3(rng.uniform(), rng.uniform(), rng.uniform()).cwiseProduct(b.sizes());
+  size_t i = 0;
+  Vec3 g;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(f.distance(points[i], &g));
+    benchmark::DoNotOptimize(g);
+    i = (i + 1) & (points.size() - 1);
+  }
+}
+BENCHMARK(BM_SdfLookup);
+
+}  // namespace
