@@ -13,7 +13,8 @@ void IkOptions::validate() const {
   };
   if (max_iterations < 1) fail("max_iterations", "an integer >= 1", max_iterations);
   if (restarts < 0) fail("restarts", "an integer >= 0", restarts);
-  if (!(position_tolerance_m > 0)) fail("position_tolerance_m", "a number > 0", position_tolerance_m);
+  if (!(position_tolerance_m > 0))
+    fail("position_tolerance_m", "a number > 0", position_tolerance_m);
   if (!(orientation_tolerance_rad > 0))
     fail("orientation_tolerance_rad", "a number > 0", orientation_tolerance_rad);
   if (!(damping >= 0)) fail("damping", "a number >= 0", damping);

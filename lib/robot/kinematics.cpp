@@ -50,8 +50,8 @@ void pointJacobian(const RobotModel& model, const KinematicsData& data, int fram
 }
 
 Eigen::Matrix<double, 6, Eigen::Dynamic> frameJacobian(const RobotModel& model,
-                                                        const KinematicsData& data, int link,
-                                                        const Iso3& offset) {
+                                                       const KinematicsData& data, int link,
+                                                       const Iso3& offset) {
   const int n = model.dof();
   const int frame = model.link(link).frame;
   const Vec3 p = (linkPose(model, data, link) * offset).translation();

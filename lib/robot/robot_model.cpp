@@ -60,8 +60,7 @@ RobotModel RobotModel::fromUrdfFile(const std::string& path, const std::string& 
 }
 
 RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string& base_link,
-                                      const std::string& tip_link,
-                                      const std::string& source_name) {
+                                      const std::string& tip_link, const std::string& source_name) {
   const urdf::ModelInterfaceSharedPtr urdf_model = urdf::parseURDF(xml);
   if (!urdf_model) throw InputError(SourceLocation{source_name, 0, 0, ""}, "not a valid URDF");
   const auto base = urdf_model->getLink(base_link);
@@ -145,8 +144,8 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string&
     const auto& j = chain[k];
     JointInfo ji;
     ji.name = j->name;
-    ji.type = j->type == urdf::Joint::PRISMATIC ? JointInfo::Type::Prismatic
-                                                 : JointInfo::Type::Revolute;
+    ji.type =
+        j->type == urdf::Joint::PRISMATIC ? JointInfo::Type::Prismatic : JointInfo::Type::Revolute;
     // Parent link's pose in the previous frame, then the joint's own origin.
     const LinkInfo& parent = m.links_[static_cast<size_t>(index[j->parent_link_name])];
     ji.origin = parent.offset * toIso(j->parent_to_joint_origin_transform);

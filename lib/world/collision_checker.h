@@ -27,14 +27,18 @@ struct AttachedObject {
 
 struct CollisionReport {
   bool collision = false;
-  double min_clearance_m = 0.0;  ///< smallest distance between checked pairs (<= 0 when colliding)
-  std::string pair;              ///< the first colliding pair, or the closest pair, "a|b"
+  /// Smallest distance between checked pairs, m. Computed only with distance=true
+  /// (then minus the deepest penetration when colliding); otherwise 0 when colliding
+  /// and +infinity when free.
+  double min_clearance_m = 0.0;
+  std::string pair;  ///< the first colliding pair, or (distance=true) the closest pair, "a|b"
 };
 
 class CollisionChecker {
  public:
   /// world: obstacles; allowed: extra pairs of names (link names, object ids, the
-  /// attached object's name) that are never checked.
+  /// attached object's name) that are never checked. The model is copied, base pose
+  /// included. Throws InputError when attached->link is not a link index.
   CollisionChecker(const RobotModel& model, const std::vector<CollisionObject>& world,
                    std::optional<AttachedObject> attached = std::nullopt,
                    std::vector<std::pair<std::string, std::string>> allowed = {});
@@ -43,12 +47,15 @@ class CollisionChecker {
   CollisionChecker& operator=(CollisionChecker&&) noexcept;
 
   /// Robot (moving links and static links), attached object, world, and self
-  /// collision (adjacent links excluded) at q. With distance=true also the min clearance.
+  /// collision (adjacent links and pairs of static links excluded) at q (size dof,
+  /// else std::invalid_argument). With distance=true also the min clearance.
   CollisionReport check(const VecX& q, KinematicsData& data, bool distance = false) const;
 
   /// Checks a trajectory (rows = waypoints), interpolating so that consecutive
   /// checked configurations are at most max_step_rad apart in every joint.
-  /// Returns the first colliding report, with index of the waypoint segment in *segment.
+  /// Returns the first colliding report, with the index t of the segment t -> t+1 in
+  /// *segment (0 for a collision at waypoint 0; -1 when free). Throws InputError when
+  /// max_step_rad <= 0.
   CollisionReport checkTrajectory(const MatX& waypoints, KinematicsData& data,
                                   double max_step_rad = 0.04, int* segment = nullptr) const;
 

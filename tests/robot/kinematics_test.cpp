@@ -1,8 +1,9 @@
+#include "robot/kinematics.h"
+
 #include <gtest/gtest.h>
 
 #include "core/error.h"
 #include "core/rng.h"
-#include "robot/kinematics.h"
 #include "test_urdfs.h"
 
 namespace pgb {

@@ -42,8 +42,9 @@ TEST(BodySpheres, CoverEveryPointOfTheirPrimitive) {
       // Corners of boxes are the hardest points: check them explicitly.
       if (s.type == Shape::Type::Box) {
         for (int c = 0; c < 8; ++c) {
-          const Vec3 corner = s.pose * (0.5 * s.box_size.cwiseProduct(
-                                                  Vec3(c & 1 ? 1 : -1, c & 2 ? 1 : -1, c & 4 ? 1 : -1)));
+          const Vec3 corner =
+              s.pose *
+              (0.5 * s.box_size.cwiseProduct(Vec3(c & 1 ? 1 : -1, c & 2 ? 1 : -1, c & 4 ? 1 : -1)));
           bool inside = false;
           for (const auto& [cc, r] : spheres) inside |= (corner - cc).norm() <= r + 1e-12;
           EXPECT_TRUE(inside);
@@ -81,8 +82,8 @@ TEST(BodySpheres, StayWithinTolerance) {
 }
 
 TEST(BodySpheres, GeneratedForMovingLinksWithOverrides) {
-  const RobotModel m = RobotModel::fromUrdfString(testing::dhArmUrdf(testing::wamDh()), "mount",
-                                                  "flange");
+  const RobotModel m =
+      RobotModel::fromUrdfString(testing::dhArmUrdf(testing::wamDh()), "mount", "flange");
   SphereOptions opt;
   auto spheres = generateBodySpheres(m, opt);
   for (const auto& s : spheres) EXPECT_GT(s.frame, 0);  // the static mount is left out
@@ -103,8 +104,8 @@ TEST(BodySpheres, GeneratedForMovingLinksWithOverrides) {
 }
 
 TEST(Ik, RoundTripsFromRandomSeeds) {
-  const RobotModel m = RobotModel::fromUrdfString(testing::dhArmUrdf(testing::wamDh()), "mount",
-                                                  "flange");
+  const RobotModel m =
+      RobotModel::fromUrdfString(testing::dhArmUrdf(testing::wamDh()), "mount", "flange");
   KinematicsData d(m);
   Rng rng(7);
   IkOptions opt;
@@ -131,14 +132,14 @@ TEST(Ik, RoundTripsFromRandomSeeds) {
 }
 
 TEST(Ik, ReportsFailureForUnreachableTarget) {
-  const RobotModel m = RobotModel::fromUrdfString(testing::dhArmUrdf(testing::wamDh()), "mount",
-                                                  "flange");
+  const RobotModel m =
+      RobotModel::fromUrdfString(testing::dhArmUrdf(testing::wamDh()), "mount", "flange");
   KinematicsData d(m);
   Rng rng(8);
   IkOptions opt;
   opt.restarts = 3;
-  const IkResult r = solveIk(m, d, m.linkIndex("flange"), Iso3::Identity(),
-                             makePose(2.0, 0, 0), VecX::Zero(7), opt, rng);
+  const IkResult r = solveIk(m, d, m.linkIndex("flange"), Iso3::Identity(), makePose(2.0, 0, 0),
+                             VecX::Zero(7), opt, rng);
   EXPECT_FALSE(r.success);
   EXPECT_GT(r.position_error_m, 1.0);
   EXPECT_EQ(r.attempts, 4);

@@ -42,7 +42,8 @@ inline Iso3 dhForward(const std::array<DhRow, 7>& dh, const VecX& q) {
 /// A 7-DOF arm in URDF from DH rows: link i's frame is DH frame i-1 rotated by q_i,
 /// so joint i's origin is the rest of DH row i-1; a fixed "flange" link is DH frame 7.
 /// The arm hangs from a "mount" link that sits at `mount_xyz` below a root "world_link".
-inline std::string dhArmUrdf(const std::array<DhRow, 7>& dh, const std::string& mount_xyz = "0 0 0") {
+inline std::string dhArmUrdf(const std::array<DhRow, 7>& dh,
+                             const std::string& mount_xyz = "0 0 0") {
   std::ostringstream u;
   u.precision(17);
   u << "<robot name=\"dh_arm\">\n<link name=\"world_link\"/>\n"
@@ -70,8 +71,8 @@ inline std::string dhArmUrdf(const std::array<DhRow, 7>& dh, const std::string& 
   }
   const auto& r = dh[6];
   u << "<link name=\"flange\"/><joint name=\"flange_fixed\" type=\"fixed\"><parent link=\""
-    << parent << "\"/><child link=\"flange\"/><origin xyz=\"" << r.a << " 0 " << r.d
-    << "\" rpy=\"" << r.alpha << " 0 0\"/></joint>\n";
+    << parent << "\"/><child link=\"flange\"/><origin xyz=\"" << r.a << " 0 " << r.d << "\" rpy=\""
+    << r.alpha << " 0 0\"/></joint>\n";
   u << "<link name=\"finger\"><inertial><mass value=\"0.5\"/><inertia ixx=\"0.01\" ixy=\"0\" "
        "ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"/></inertial><collision><origin "
        "xyz=\"0 0 0.03\"/><geometry><box size=\"0.02 0.03 0.06\"/></geometry></collision>"

@@ -1,0 +1,205 @@
+#include "world/collision_checker.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <thread>
+
+#include "core/error.h"
+#include "core/rng.h"
+
+namespace pgb {
+namespace {
+
+// A planar 3-link arm (joints about z, 0.4 + 0.4 + 0.2 m) on the side of a static
+// torso, with a static "other_arm" block on the torso's other side. At q = 0 the
+// arm points along +x at height 0.8 m from the shoulder at (0, 0.4).
+const char* kArmUrdf = R"(<robot name="test_arm">
+  <link name="world_link"/>
+  <link name="torso"><collision><origin xyz="0 0 0.5"/>
+    <geometry><box size="0.2 0.3 1.0"/></geometry></collision></link>
+  <joint name="torso_fixed" type="fixed"><parent link="world_link"/><child link="torso"/></joint>
+  <link name="other_arm"><collision><origin xyz="0 -0.4 0.8"/>
+    <geometry><box size="0.1 0.1 0.1"/></geometry></collision></link>
+  <joint name="other_fixed" type="fixed"><parent link="torso"/><child link="other_arm"/></joint>
+  <link name="link1"><collision><origin xyz="0.2 0 0"/>
+    <geometry><box size="0.4 0.06 0.06"/></geometry></collision></link>
+  <joint name="j1" type="revolute"><parent link="torso"/><child link="link1"/>
+    <origin xyz="0 0.4 0.8"/><axis xyz="0 0 1"/>
+    <limit lower="-3" upper="3" effort="10" velocity="1"/></joint>
+  <link name="link2"><collision><origin xyz="0.2 0 0"/>
+    <geometry><box size="0.4 0.06 0.06"/></geometry></collision></link>
+  <joint name="j2" type="revolute"><parent link="link1"/><child link="link2"/>
+    <origin xyz="0.4 0 0"/><axis xyz="0 0 1"/>
+    <limit lower="-3" upper="3" effort="10" velocity="1"/></joint>
+  <link name="link3"><collision><origin xyz="0.1 0 0" rpy="0 1.5707963267948966 0"/>
+    <geometry><cylinder radius="0.03" length="0.2"/></geometry></collision></link>
+  <joint name="j3" type="revolute"><parent link="link2"/><child link="link3"/>
+    <origin xyz="0.4 0 0"/><axis xyz="0 0 1"/>
+    <limit lower="-3" upper="3" effort="10" velocity="1"/></joint>
+</robot>)";
+
+class CollisionCheckerTest : public ::testing::Test {
+ protected:
+  RobotModel model = RobotModel::fromUrdfString(kArmUrdf, "world_link", "link3", "test_arm");
+  KinematicsData data{model};
+
+  static VecX q(double a, double b, double c) { return Vec3(a, b, c); }
+  static CollisionObject box(const std::string& id, const Vec3& centre, double edge = 0.1) {
+    return {id, {Shape::box(Vec3::Constant(edge), makePose(centre.x(), centre.y(), centre.z()))}};
+  }
+  // A 0.1 m cube held 0.22 m along link3 (overlapping the link's last 3 cm).
+  AttachedObject heldCube(bool touch) const {
+    AttachedObject a;
+    a.name = "object";
+    a.link = model.linkIndex("link3");
+    a.offset = makePose(0.22, 0, 0);
+    a.shapes.push_back(Shape::box(Vec3::Constant(0.1)));
+    if (touch) a.touch_links.insert(model.linkIndex("link3"));
+    return a;
+  }
+};
+
+TEST_F(CollisionCheckerTest, ArmThroughBoxCollidesAndClearOfItIsFree) {
+  const CollisionChecker checker(model, {box("box", Vec3(0.6, 0.4, 0.8))});
+  const auto hit = checker.check(q(0, 0, 0), data);
+  EXPECT_TRUE(hit.collision);
+  EXPECT_EQ(hit.pair, "link2|box");
+  const auto hit_d = checker.check(q(0, 0, 0), data, true);
+  EXPECT_TRUE(hit_d.collision);
+  EXPECT_LT(hit_d.min_clearance_m, 0.0);  // penetration depth reported
+
+  const auto free = checker.check(q(1.2, 0, 0), data, true);
+  EXPECT_FALSE(free.collision) << free.pair;
+  EXPECT_GT(free.min_clearance_m, 0.1);
+}
+
+TEST_F(CollisionCheckerTest, ClearanceMatchesClosedFormDistance) {
+  // Ball 0.17 m beside link1's box face: clearance 0.17 - 0.05 = 0.12 m.
+  const CollisionChecker checker(model,
+                                 {{"ball", {Shape::sphere(0.05, makePose(0.2, 0.6, 0.8))}}});
+  const auto r = checker.check(q(0, 0, 0), data, true);
+  EXPECT_FALSE(r.collision);
+  EXPECT_EQ(r.pair, "link1|ball");
+  EXPECT_NEAR(r.min_clearance_m, 0.12, 1e-6);
+  // And at a random pose of the arm, against the exact distance to the nearest link.
+  Rng rng(2);
+  int compared = 0;
+  for (int n = 0; n < 50; ++n) {
+    const VecX qr = q(rng.uniform(-0.5, 0.5), rng.uniform(-1, 1), rng.uniform(-1, 1));
+    const auto rr = checker.check(qr, data, true);
+    forwardKinematics(model, data, qr);
+    double exact = std::numeric_limits<double>::infinity();
+    for (const char* l : {"link1", "link2", "link3"}) {
+      const int i = model.linkIndex(l);
+      Shape s = model.link(i).collision[0];
+      s.pose = linkPose(model, data, i) * s.pose;
+      exact = std::min(exact, signedDistance(s, Vec3(0.2, 0.6, 0.8)) - 0.05);
+    }
+    // Self-collision pairs may be closer than the ball.
+    if (rr.pair.find("ball") != std::string::npos && exact > 0) {
+      EXPECT_NEAR(rr.min_clearance_m, exact, 1e-5) << qr.transpose();
+      ++compared;
+    }
+    EXPECT_LE(rr.min_clearance_m, std::max(exact, 0.0) + 1e-6);
+  }
+  EXPECT_GT(compared, 10);
+}
+
+TEST_F(CollisionCheckerTest, ArmFoldedOntoTorsoIsSelfCollision) {
+  const CollisionChecker checker(model, {});
+  // link2 heads back towards the torso and link3 enters it.
+  const auto r = checker.check(q(0, -(M_PI / 2 + 0.6), 0), data);
+  EXPECT_TRUE(r.collision);
+  EXPECT_EQ(r.pair, "link3|torso");
+  EXPECT_FALSE(checker.check(q(0, 0, 0), data).collision);
+  // Adjacent links overlap at every joint by construction and are not reported.
+  EXPECT_FALSE(checker.check(q(0, 0, 2.5), data).collision);
+}
+
+TEST_F(CollisionCheckerTest, StaticLinksAreCheckedAgainstTheWorld) {
+  const CollisionChecker checker(model, {box("crate", Vec3(0.05, -0.45, 0.8))});
+  const auto r = checker.check(q(0, 0, 0), data);
+  EXPECT_TRUE(r.collision);
+  EXPECT_EQ(r.pair, "other_arm|crate");
+}
+
+TEST_F(CollisionCheckerTest, AttachedObjectTouchingWorldBox) {
+  // At q = 0 link3 ends at x = 1.0 and the cube spans x in [0.97, 1.07].
+  const std::vector<CollisionObject> world{box("target", Vec3(1.1, 0.4, 0.8))};
+  const CollisionChecker checker(model, world, heldCube(true));
+  const auto r = checker.check(q(0, 0, 0), data);
+  EXPECT_TRUE(r.collision);
+  EXPECT_EQ(r.pair, "object|target");
+  // Without the object the arm alone is clear of the box.
+  EXPECT_FALSE(CollisionChecker(model, world).check(q(0, 0, 0), data).collision);
+}
+
+TEST_F(CollisionCheckerTest, TouchLinksAreRespected) {
+  const CollisionChecker with_touch(model, {}, heldCube(true));
+  EXPECT_FALSE(with_touch.check(q(0.5, 0.3, 0.2), data).collision);
+  const CollisionChecker without(model, {}, heldCube(false));
+  const auto r = without.check(q(0.5, 0.3, 0.2), data);
+  EXPECT_TRUE(r.collision);
+  EXPECT_EQ(r.pair, "object|link3");
+}
+
+TEST_F(CollisionCheckerTest, AllowedPairsAreSkipped) {
+  const std::vector<CollisionObject> world{box("target", Vec3(1.1, 0.4, 0.8))};
+  const CollisionChecker allowed(model, world, heldCube(true), {{"target", "object"}});
+  EXPECT_FALSE(allowed.check(q(0, 0, 0), data).collision);
+  const CollisionChecker self_allowed(model, {}, std::nullopt, {{"link3", "torso"}});
+  EXPECT_FALSE(self_allowed.check(q(0, -(M_PI / 2 + 0.6), 0), data).collision);
+  // Allowing one pair leaves the others checked.
+  const CollisionChecker other(model, {}, std::nullopt, {{"link2", "torso"}});
+  EXPECT_TRUE(other.check(q(0, -(M_PI / 2 + 0.6), 0), data).collision);
+}
+
+TEST_F(CollisionCheckerTest, TrajectoryCollisionBetweenFreeWaypoints) {
+  const CollisionChecker checker(model, {box("box", Vec3(0.6, 0.4, 0.8))});
+  MatX path(3, 3);
+  path << 0.6, 0, 0,   //
+      0.6, 0.1, 0,     // segment 0 is free
+      -0.6, 0.1, 0;    // segment 1 sweeps link2 through the box
+  for (int r = 0; r < 3; ++r)
+    ASSERT_FALSE(checker.check(path.row(r).transpose(), data).collision) << r;
+  int segment = -7;
+  const auto rep = checker.checkTrajectory(path, data, 0.04, &segment);
+  EXPECT_TRUE(rep.collision);
+  EXPECT_EQ(segment, 1);
+  EXPECT_EQ(rep.pair, "link2|box");
+  // The waypoints alone miss it: a step larger than the motion checks only them.
+  EXPECT_FALSE(checker.checkTrajectory(path, data, 10.0, &segment).collision);
+  EXPECT_EQ(segment, -1);
+  EXPECT_THROW(checker.checkTrajectory(path, data, 0.0), InputError);
+}
+
+TEST_F(CollisionCheckerTest, RejectsBadInput) {
+  const CollisionChecker checker(model, {});
+  EXPECT_THROW(checker.check(VecX::Zero(2), data), std::invalid_argument);
+  AttachedObject bad = heldCube(true);
+  bad.link = 99;
+  EXPECT_THROW(CollisionChecker(model, {}, bad), InputError);
+}
+
+TEST_F(CollisionCheckerTest, ThreadsShareOneChecker) {
+  const CollisionChecker checker(model, {box("box", Vec3(0.6, 0.4, 0.8))}, heldCube(true));
+  std::vector<VecX> qs;
+  Rng rng(9);
+  for (int i = 0; i < 400; ++i)
+    qs.push_back(q(rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-3, 3)));
+  std::vector<double> serial(qs.size()), parallel(qs.size());
+  for (size_t i = 0; i < qs.size(); ++i) serial[i] = checker.check(qs[i], data, true).min_clearance_m;
+  auto work = [&](size_t start) {
+    KinematicsData local(model);
+    for (size_t i = start; i < qs.size(); i += 2)
+      parallel[i] = checker.check(qs[i], local, true).min_clearance_m;
+  };
+  std::thread a(work, 0), b(work, 1);
+  a.join();
+  b.join();
+  EXPECT_EQ(serial, parallel);
+}
+
+}  // namespace
+}  // namespace pgb
