@@ -34,17 +34,19 @@ int runRobot(const RobotArgs& a) {
   j["tip_link"] = a.tip;
   j["dof"] = model.dof();
   for (const JointInfo& ji : model.joints()) {
-    j["joints"].push_back({{"name", ji.name},
-                           {"type", ji.type == JointInfo::Type::Revolute ? "revolute" : "prismatic"},
-                           {"lower", ji.lower},
-                           {"upper", ji.upper},
-                           {"velocity", ji.velocity},
-                           {"effort", ji.effort}});
+    j["joints"].push_back(
+        {{"name", ji.name},
+         {"type", ji.type == JointInfo::Type::Revolute ? "revolute" : "prismatic"},
+         {"lower", ji.lower},
+         {"upper", ji.upper},
+         {"velocity", ji.velocity},
+         {"effort", ji.effort}});
   }
   j["q"] = std::vector<double>(q.data(), q.data() + q.size());
   j["within_limits"] = model.withinLimits(q);
-  j["tip_pose"] = {{"position", {tip.translation().x(), tip.translation().y(), tip.translation().z()}},
-                   {"orientation", {quat.x(), quat.y(), quat.z(), quat.w()}}};
+  j["tip_pose"] = {
+      {"position", {tip.translation().x(), tip.translation().y(), tip.translation().z()}},
+      {"orientation", {quat.x(), quat.y(), quat.z(), quat.w()}}};
   std::cout << j.dump(2) << "\n";
   return kExitOk;
 }

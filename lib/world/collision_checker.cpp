@@ -141,8 +141,7 @@ CollisionChecker::Impl::Impl(const RobotModel& m, const std::vector<CollisionObj
   }
 }
 
-void CollisionChecker::Impl::partPoses(const KinematicsData& data,
-                                       std::vector<Iso3>& poses) const {
+void CollisionChecker::Impl::partPoses(const KinematicsData& data, std::vector<Iso3>& poses) const {
   poses.resize(num_parts);
   for (const Body& b : bodies) {
     Iso3 T = Iso3::Identity();
@@ -183,8 +182,8 @@ CollisionReport CollisionChecker::check(const VecX& q, KinematicsData& data, boo
         const Iso3& Tb = poses[b.first_part + pb];
         // Bounding spheres give a lower bound on the distance: when it is positive the
         // pair cannot collide, and in distance mode it cannot lower the minimum.
-        const double bound = (Ta.translation() - Tb.translation()).norm() - a.parts[pa].radius -
-                             b.parts[pb].radius;
+        const double bound =
+            (Ta.translation() - Tb.translation()).norm() - a.parts[pa].radius - b.parts[pb].radius;
         if (bound > 0.0 && (!distance || bound >= report.min_clearance_m)) continue;
         const fcl::Transform3d Xa = toFcl(Ta), Xb = toFcl(Tb);
         fcl::CollisionResultd cres;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/rng.h"
+#include "world/collision_checker.h"
 #include "world/distance_field.h"
 
 namespace {
@@ -59,5 +60,26 @@ void BM_SdfLookup(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_SdfLookup);
+
+// HERB's right WAM (scenes/robots/herb.urdf; torso, base and left arm static) in
+// one collision-free configuration reaching over the book scene's table: the
+// collision-only check visits every pair, as validation does for free trajectories.
+void fclCheck(benchmark::State& state, bool distance) {
+  auto model = pgb::RobotModel::fromUrdfFile(PGB_SOURCE_DIR "/scenes/robots/herb.urdf",
+                                             "right_wam_base", "right_wam_flange");
+  model.setBasePose(makePose(0.15, -0.22, 1.08));  // herb_base at the world origin
+  const pgb::CollisionChecker checker(model, bookScene());
+  pgb::KinematicsData data(model);
+  pgb::VecX q(7);
+  q << 0.0, 0.9, 0.0, 1.3, 0.0, 0.6, 0.0;
+  const auto r = checker.check(q, data, true);
+  state.counters["collision"] = r.collision;
+  state.counters["clearance_m"] = r.min_clearance_m;
+  for (auto _ : state) benchmark::DoNotOptimize(checker.check(q, data, distance));
+}
+void BM_FclCheck(benchmark::State& state) { fclCheck(state, false); }
+void BM_FclCheckDistance(benchmark::State& state) { fclCheck(state, true); }
+BENCHMARK(BM_FclCheck)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FclCheckDistance)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

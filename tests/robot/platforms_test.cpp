@@ -65,15 +65,13 @@ TEST_P(PlatformTest, LimitsEffortsAndMasses) {
   EXPECT_FALSE(generateBodySpheres(m, SphereOptions{}).empty());
 }
 
-INSTANTIATE_TEST_SUITE_P(Bundled, PlatformTest,
-                         ::testing::Values(Platform{"herb.urdf", "right_wam_base",
-                                                    "right_wam_flange", testing::wamDh()},
-                                           Platform{"herb.urdf", "left_wam_base",
-                                                    "left_wam_flange", testing::wamDh()},
-                                           Platform{"iiwa_bimanual.urdf", "right_iiwa_base_link",
-                                                    "right_iiwa_flange", iiwa7Dh()},
-                                           Platform{"iiwa_bimanual.urdf", "left_iiwa_base_link",
-                                                    "left_iiwa_flange", iiwa7Dh()}));
+INSTANTIATE_TEST_SUITE_P(
+    Bundled, PlatformTest,
+    ::testing::Values(
+        Platform{"herb.urdf", "right_wam_base", "right_wam_flange", testing::wamDh()},
+        Platform{"herb.urdf", "left_wam_base", "left_wam_flange", testing::wamDh()},
+        Platform{"iiwa_bimanual.urdf", "right_iiwa_base_link", "right_iiwa_flange", iiwa7Dh()},
+        Platform{"iiwa_bimanual.urdf", "left_iiwa_base_link", "left_iiwa_flange", iiwa7Dh()}));
 
 }  // namespace
 }  // namespace pgb

@@ -76,8 +76,7 @@ TEST_F(CollisionCheckerTest, ArmThroughBoxCollidesAndClearOfItIsFree) {
 
 TEST_F(CollisionCheckerTest, ClearanceMatchesClosedFormDistance) {
   // Ball 0.17 m beside link1's box face: clearance 0.17 - 0.05 = 0.12 m.
-  const CollisionChecker checker(model,
-                                 {{"ball", {Shape::sphere(0.05, makePose(0.2, 0.6, 0.8))}}});
+  const CollisionChecker checker(model, {{"ball", {Shape::sphere(0.05, makePose(0.2, 0.6, 0.8))}}});
   const auto r = checker.check(q(0, 0, 0), data, true);
   EXPECT_FALSE(r.collision);
   EXPECT_EQ(r.pair, "link1|ball");
@@ -158,9 +157,9 @@ TEST_F(CollisionCheckerTest, AllowedPairsAreSkipped) {
 TEST_F(CollisionCheckerTest, TrajectoryCollisionBetweenFreeWaypoints) {
   const CollisionChecker checker(model, {box("box", Vec3(0.6, 0.4, 0.8))});
   MatX path(3, 3);
-  path << 0.6, 0, 0,   //
-      0.6, 0.1, 0,     // segment 0 is free
-      -0.6, 0.1, 0;    // segment 1 sweeps link2 through the box
+  path << 0.6, 0, 0,  //
+      0.6, 0.1, 0,    // segment 0 is free
+      -0.6, 0.1, 0;   // segment 1 sweeps link2 through the box
   for (int r = 0; r < 3; ++r)
     ASSERT_FALSE(checker.check(path.row(r).transpose(), data).collision) << r;
   int segment = -7;
@@ -189,7 +188,8 @@ TEST_F(CollisionCheckerTest, ThreadsShareOneChecker) {
   for (int i = 0; i < 400; ++i)
     qs.push_back(q(rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-3, 3)));
   std::vector<double> serial(qs.size()), parallel(qs.size());
-  for (size_t i = 0; i < qs.size(); ++i) serial[i] = checker.check(qs[i], data, true).min_clearance_m;
+  for (size_t i = 0; i < qs.size(); ++i)
+    serial[i] = checker.check(qs[i], data, true).min_clearance_m;
   auto work = [&](size_t start) {
     KinematicsData local(model);
     for (size_t i = start; i < qs.size(); i += 2)
