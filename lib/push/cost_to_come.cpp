@@ -1,0 +1,121 @@
+#include "push/cost_to_come.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace pgb {
+
+std::int64_t edgeKey(StateId s, int side, PrimitiveKind p) {
+  return static_cast<std::int64_t>(s) * (kNumPushSides * kNumPrimitives) + side * kNumPrimitives +
+         static_cast<int>(p);
+}
+
+const char* toString(CostToCome::Status s) {
+  return s == CostToCome::Status::Ok ? "ok" : "start_off_support";
+}
+
+std::size_t CostToCome::bytes() const {
+  return sizeof(*this) + cost.capacity() * sizeof(double) + parent.capacity() * 4 +
+         parent_edge.capacity();
+}
+
+CostToCome computeCostToCome(const PushProblem& pb, const BlockedEdges& blocked) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const int n = pb.numStates();
+  CostToCome r;
+  r.cost.assign(n, std::numeric_limits<double>::infinity());
+  r.parent.assign(n, -1);
+  r.parent_edge.assign(n, 0);
+  const std::vector<StateId> starts = pb.startStates();
+  if (starts.empty()) {
+    r.status = CostToCome::Status::StartOffSupport;
+    r.message = "the start pose is not over the support's top face (minus support_margin_m)";
+    return r;
+  }
+  // Bucket width below the shortest edge: a state popped from bucket b has its final cost.
+  const double w = pb.lattice().minLength() * (1.0 - 1e-9);
+  std::vector<std::vector<StateId>> buckets(1);
+  std::vector<std::uint8_t> closed(n, 0);
+  for (StateId s : starts) r.cost[s] = 0.0, buckets[0].push_back(s);
+  for (std::size_t b = 0; b < buckets.size(); ++b) {
+    std::vector<StateId> cur;
+    cur.swap(buckets[b]);
+    for (StateId u : cur) {
+      if (closed[u]) continue;
+      closed[u] = 1;
+      ++r.reachable;
+      r.max_cost = std::max(r.max_cost, r.cost[u]);
+      int ix, iy, k;
+      pb.coords(u, ix, iy, k);
+      for (int side = 0; side < kNumPushSides; ++side)
+        for (int p = 0; p < kNumPrimitives; ++p) {
+          const PrimitiveKind kind = static_cast<PrimitiveKind>(p);
+          StateId v;
+          if (!pb.edgeValid(u, side, kind, &v) || closed[v]) continue;
+          if (!blocked.empty() && blocked.count(edgeKey(u, side, kind))) continue;
+          const double c = r.cost[u] + pb.lattice().primitive(k, side, kind).length_m;
+          if (c >= r.cost[v]) continue;
+          r.cost[v] = c;
+          r.parent[v] = u;
+          r.parent_edge[v] = static_cast<std::uint8_t>(side * kNumPrimitives + p);
+          const std::size_t nb = std::max(b + 1, static_cast<std::size_t>(c / w));
+          if (nb >= buckets.size()) buckets.resize(nb + 1);
+          buckets[nb].push_back(v);
+        }
+    }
+  }
+  r.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+PushPath extractPath(const PushProblem& pb, const CostToCome& ctc, StateId goal) {
+  PushPath path;
+  if (!ctc.reached(goal)) return path;
+  for (StateId v = goal; ctc.parent[v] >= 0; v = ctc.parent[v]) {
+    PathSegment seg;
+    seg.from = ctc.parent[v], seg.to = v;
+    seg.side = static_cast<PushSide>(ctc.parent_edge[v] / kNumPrimitives);
+    seg.primitive = static_cast<PrimitiveKind>(ctc.parent_edge[v] % kNumPrimitives);
+    int ix, iy, k;
+    pb.coords(seg.from, ix, iy, k);
+    seg.length_m = pb.lattice().primitive(k, static_cast<int>(seg.side), seg.primitive).length_m;
+    path.segments.insert(path.segments.begin(), seg);
+  }
+  // Summed in path order, the same order the search accumulated u.
+  for (const auto& s : path.segments) path.length_m += s.length_m;
+  path.found = true;
+  return path;
+}
+
+std::vector<PathSample> samplePath(const PushProblem& pb, const PushPath& path) {
+  std::vector<PathSample> out;
+  double dist = 0.0;
+  for (std::size_t i = 0; i < path.segments.size(); ++i) {
+    const PathSegment& seg = path.segments[i];
+    int ix, iy, k;
+    pb.coords(seg.from, ix, iy, k);
+    const int side = static_cast<int>(seg.side);
+    const Primitive& prim = pb.lattice().primitive(k, side, seg.primitive);
+    const Pose2 p0 = pb.pose(seg.from);
+    const int n = static_cast<int>(prim.samples.size());
+    for (int j = 0; j < n; ++j) {
+      const Eigen::Vector3d& q = prim.samples[j];
+      PathSample s;
+      s.object = {p0.x + q.x(), p0.y + q.y(), wrapAngle(q.z() - 0.5 * M_PI * side)};
+      s.hand = handPose(s.object, pb.objectSize(), seg.side, pb.options().hand_depth_m);
+      s.side = seg.side;
+      s.distance_m = dist + seg.length_m * j / (n - 1);
+      s.segment = static_cast<int>(i);
+      out.push_back(s);
+    }
+    dist += seg.length_m;
+  }
+  return out;
+}
+
+void blockSegment(BlockedEdges& blocked, const PathSegment& seg) {
+  blocked.insert(edgeKey(seg.from, static_cast<int>(seg.side), seg.primitive));
+}
+
+}  // namespace pgb

@@ -1,0 +1,102 @@
+#include "push/swept_region.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "push/push_model.h"
+
+namespace pgb {
+namespace {
+
+struct Rect {
+  Eigen::Vector2d c;
+  double angle, hx, hy;  // half extents
+};
+
+// Marks cells whose centres lie inside the rectangle grown by tol on every side.
+void rasterize(const Rect& r, double tol, double h, int ox, int oy, int w, int ht,
+               std::vector<std::uint8_t>& mark) {
+  const double ca = std::cos(r.angle), sa = std::sin(r.angle);
+  const Eigen::Vector2d ex(ca, sa), ey(-sa, ca);
+  const double hx = r.hx + tol, hy = r.hy + tol;
+  const Eigen::Vector2d v[4] = {r.c + hx * ex + hy * ey, r.c - hx * ex + hy * ey,
+                                r.c - hx * ex - hy * ey, r.c + hx * ex - hy * ey};
+  double ymin = v[0].y(), ymax = v[0].y();
+  for (const auto& p : v) ymin = std::min(ymin, p.y()), ymax = std::max(ymax, p.y());
+  for (int j = static_cast<int>(std::ceil(ymin / h)); j <= std::floor(ymax / h); ++j) {
+    const double y = j * h;
+    double xmin = 1e9, xmax = -1e9;
+    for (int e = 0; e < 4; ++e) {
+      const Eigen::Vector2d& a = v[e];
+      const Eigen::Vector2d& b = v[(e + 1) % 4];
+      if ((a.y() - y) * (b.y() - y) > 0) continue;
+      if (a.y() == b.y()) {
+        xmin = std::min({xmin, a.x(), b.x()}), xmax = std::max({xmax, a.x(), b.x()});
+        continue;
+      }
+      const double x = a.x() + (y - a.y()) / (b.y() - a.y()) * (b.x() - a.x());
+      xmin = std::min(xmin, x), xmax = std::max(xmax, x);
+    }
+    for (int i = static_cast<int>(std::ceil(xmin / h)); i <= std::floor(xmax / h); ++i) {
+      const int li = i - ox, lj = j - oy;
+      if (li >= 0 && lj >= 0 && li < w && lj < ht) mark[lj * w + li] = 1;
+    }
+  }
+}
+
+}  // namespace
+
+int SweptRegion::numCells() const {
+  int n = 0;
+  for (const auto& r : rows) n += r.x1 - r.x0 + 1;
+  return n;
+}
+
+SweptRegion sweepPrimitive(const Primitive& prim, double R, int side, const Vec3& size,
+                           const Eigen::Vector2d& hand, double h) {
+  const PushSide s = static_cast<PushSide>(side);
+  const bool with_hand = hand.x() > 0 && hand.y() > 0;
+  const double depth = 0.5 * ((side % 2 == 0) ? size.x() : size.y());
+  const double reach_body =
+      std::hypot(0.5 * size.x(), 0.5 * size.y()) + (with_hand ? depth + hand.norm() : 0.0);
+  const int n = static_cast<int>(prim.samples.size());
+  const double ds = prim.length_m / (n - 1);
+  // Between samples the centre moves <= ds and the heading turns <= ds / R.
+  const double tol = h * std::sqrt(0.5) + 0.5 * ds * (1.0 + reach_body / R) + 1e-9;
+  SweptRegion out;
+  out.com_min_x = out.com_min_y = 1e9, out.com_max_x = out.com_max_y = -1e9;
+  for (const auto& p : prim.samples) {
+    out.com_min_x = std::min(out.com_min_x, p.x()), out.com_max_x = std::max(out.com_max_x, p.x());
+    out.com_min_y = std::min(out.com_min_y, p.y()), out.com_max_y = std::max(out.com_max_y, p.y());
+  }
+  const double pad = reach_body + tol + h;
+  const int ox = static_cast<int>(std::floor((out.com_min_x - pad) / h));
+  const int oy = static_cast<int>(std::floor((out.com_min_y - pad) / h));
+  const int w = static_cast<int>(std::ceil((out.com_max_x + pad) / h)) - ox + 1;
+  const int ht = static_cast<int>(std::ceil((out.com_max_y + pad) / h)) - oy + 1;
+  std::vector<std::uint8_t> mark(static_cast<std::size_t>(w) * ht, 0);
+  for (const auto& p : prim.samples) {
+    const double obj_angle = p.z() - 0.5 * M_PI * side;
+    rasterize({p.head<2>(), obj_angle, 0.5 * size.x(), 0.5 * size.y()}, tol, h, ox, oy, w, ht,
+              mark);
+    if (with_hand) {
+      const Pose2 hp = handPose({p.x(), p.y(), obj_angle}, size, s, hand.x());
+      rasterize({{hp.x, hp.y}, hp.theta, 0.5 * hand.x(), 0.5 * hand.y()}, tol, h, ox, oy, w, ht,
+                mark);
+    }
+  }
+  for (int lj = 0; lj < ht; ++lj)
+    for (int li = 0; li < w; ++li) {
+      if (!mark[lj * w + li]) continue;
+      int e = li;
+      while (e + 1 < w && mark[lj * w + e + 1]) ++e;
+      out.rows.push_back({static_cast<std::int16_t>(lj + oy), static_cast<std::int16_t>(li + ox),
+                          static_cast<std::int16_t>(e + ox)});
+      for (int i : {li + ox, e + ox})
+        out.reach_m = std::max(out.reach_m, h * std::hypot(i, lj + oy));
+      li = e;
+    }
+  return out;
+}
+
+}  // namespace pgb

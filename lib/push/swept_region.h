@@ -1,0 +1,41 @@
+// Cells swept by the object (and the hand) along one primitive, precomputed per
+// (object heading, side, primitive) as offsets from the start cell, SBPL-style.
+//
+// Conservative: a cell is swept when its centre lies within tol of the object's (or
+// hand's) rectangle at some path sample, tol = half the cell diagonal plus the largest
+// displacement of any rectangle point between two samples. Any point the bodies cover
+// then lies in a swept cell, and occupied cells (occupancy.h) cover every obstacle point,
+// so "no swept cell occupied" implies no contact.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/geometry.h"
+#include "push/lattice.h"
+
+namespace pgb {
+
+/// Cells [x0, x1] of row dy, relative to the start cell.
+struct RowInterval {
+  std::int16_t dy, x0, x1;
+};
+
+struct SweptRegion {
+  std::vector<RowInterval> rows;
+  /// Largest distance from the start cell centre to a swept cell centre, m: a start cell
+  /// with more clearance than this cannot collide (fast accept).
+  double reach_m = 0.0;
+  /// Bounding box of the centre-of-mass path relative to the start cell centre, m.
+  double com_min_x = 0, com_max_x = 0, com_min_y = 0, com_max_y = 0;
+  int numCells() const;
+};
+
+/// Bodies swept along a primitive: the object box (full extents object_size.xy) at
+/// heading motion - side pi/2 and, when hand_size has positive entries, the hand box
+/// behind the pushed face (hand_size = depth along the push, width across).
+SweptRegion sweepPrimitive(const Primitive& prim, double turning_radius_m, int side,
+                           const Vec3& object_size, const Eigen::Vector2d& hand_size,
+                           double resolution_m);
+
+}  // namespace pgb
