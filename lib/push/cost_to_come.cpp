@@ -51,11 +51,13 @@ CostToCome computeCostToCome(const PushProblem& pb, const BlockedEdges& blocked)
       for (int side = 0; side < kNumPushSides; ++side)
         for (int p = 0; p < kNumPrimitives; ++p) {
           const PrimitiveKind kind = static_cast<PrimitiveKind>(p);
-          StateId v;
-          if (!pb.edgeValid(u, side, kind, &v) || closed[v]) continue;
-          if (!blocked.empty() && blocked.count(edgeKey(u, side, kind))) continue;
+          // Cheap tests first: the swept-cell test only runs for an improving edge.
+          const StateId v = pb.edgeTarget(ix, iy, k, side, kind);
+          if (v < 0 || closed[v]) continue;
           const double c = r.cost[u] + pb.lattice().primitive(k, side, kind).length_m;
           if (c >= r.cost[v]) continue;
+          if (!blocked.empty() && blocked.count(edgeKey(u, side, kind))) continue;
+          if (!pb.edgeClear(ix, iy, k, side, kind)) continue;
           r.cost[v] = c;
           r.parent[v] = u;
           r.parent_edge[v] = static_cast<std::uint8_t>(side * kNumPrimitives + p);

@@ -1,5 +1,7 @@
 #include "push/lattice.h"
 
+#include <Eigen/LU>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>

@@ -115,12 +115,23 @@ std::vector<StateId> PushProblem::startStates() const {
 }
 
 bool PushProblem::edgeValid(StateId s, int side, PrimitiveKind p, StateId* to) const {
-  if (!options_.sides[side]) return false;
   int ix, iy, k;
   coords(s, ix, iy, k);
+  const StateId t = edgeTarget(ix, iy, k, side, p);
+  if (t < 0 || !edgeClear(ix, iy, k, side, p)) return false;
+  if (to) *to = t;
+  return true;
+}
+
+StateId PushProblem::edgeTarget(int ix, int iy, int k, int side, PrimitiveKind p) const {
+  if (!options_.sides[side]) return -1;
   const Primitive& prim = lattice_.primitive(k, side, p);
   const int jx = ix + prim.di, jy = iy + prim.dj;
-  if (!states_.contains(jx, jy)) return false;
+  if (!states_.contains(jx, jy)) return -1;
+  return state(jx, jy, k + prim.dk);
+}
+
+bool PushProblem::edgeClear(int ix, int iy, int k, int side, PrimitiveKind p) const {
   const SweptRegion& r = swept(k, side, p);
   // Centre of mass inside the top face shrunk by the margin along the whole path.
   const double h = states_.resolution_m, m = options_.support_margin_m;
@@ -132,12 +143,14 @@ bool PushProblem::edgeValid(StateId s, int side, PrimitiveKind p, StateId* to) c
     return false;
   const GridFrame& g = obstacles_.frame;
   const int ox = ix + border_, oy = iy + border_;
-  if (obstacles_.clearance_m[g.index(ox, oy)] <= r.reach_m + 1e-6) {
-    for (const RowInterval& row : r.rows)
-      if (obstacles_.free_run[g.index(ox + row.x0, oy + row.dy)] < row.x1 - row.x0 + 1)
-        return false;
-  }
-  if (to) *to = state(jx, jy, k + prim.dk);
+  if (obstacles_.clearance_m[g.index(ox, oy)] > r.reach_m + 1e-6) return true;
+  bool clear = true;
+  for (const SweptRegion::Disc& d : r.discs)
+    clear = clear && obstacles_.clearance_m[g.index(ox + d.dx, oy + d.dy)] > d.radius_m + 1e-6;
+  if (clear) return true;
+  const std::uint16_t* run = obstacles_.free_run.data() + g.index(ox, oy);
+  for (const RowInterval& row : r.rows)
+    if (run[row.dy * g.nx + row.x0] < row.x1 - row.x0 + 1) return false;
   return true;
 }
 

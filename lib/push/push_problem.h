@@ -53,6 +53,10 @@ class PushProblem {
   /// True when pushing on `side` with primitive p from s is allowed (side enabled, centre
   /// of mass supported along the path, no swept cell occupied); *to receives the end.
   bool edgeValid(StateId s, int side, PrimitiveKind p, StateId* to) const;
+  /// The two halves of edgeValid, for the search: the cheap end-state lookup (-1 when the
+  /// side is disabled or the end is off the grid) and the swept-cell and support test.
+  StateId edgeTarget(int ix, int iy, int k, int side, PrimitiveKind p) const;
+  bool edgeClear(int ix, int iy, int k, int side, PrimitiveKind p) const;
   const SweptRegion& swept(int k, int side, PrimitiveKind p) const {
     return swept_[(lattice_.wrap(k) * kNumPushSides + side) * kNumPrimitives + static_cast<int>(p)];
   }

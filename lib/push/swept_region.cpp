@@ -96,6 +96,22 @@ SweptRegion sweepPrimitive(const Primitive& prim, double R, int side, const Vec3
         out.reach_m = std::max(out.reach_m, h * std::hypot(i, lj + oy));
       li = e;
     }
+  // Cover by discs about three cells of the centre's path; each cell joins the nearest.
+  for (int j : {0, n / 2, n - 1}) {
+    const int dx = static_cast<int>(std::lround(prim.samples[j].x() / h));
+    const int dy = static_cast<int>(std::lround(prim.samples[j].y() / h));
+    out.discs.push_back({dx, dy, 0.0});
+  }
+  for (const auto& row : out.rows)
+    for (int i = row.x0; i <= row.x1; ++i) {
+      SweptRegion::Disc* best = nullptr;
+      double bd = 1e9;
+      for (auto& d : out.discs) {
+        const double dist = h * std::hypot(i - d.dx, row.dy - d.dy);
+        if (dist < bd) bd = dist, best = &d;
+      }
+      best->radius_m = std::max(best->radius_m, bd);
+    }
   return out;
 }
 

@@ -26,6 +26,13 @@ struct SweptRegion {
   /// Largest distance from the start cell centre to a swept cell centre, m: a start cell
   /// with more clearance than this cannot collide (fast accept).
   double reach_m = 0.0;
+  /// A tighter fast accept: every swept cell lies within radius_m of one of these cell
+  /// offsets (start, middle and end of the centre's path).
+  struct Disc {
+    int dx, dy;
+    double radius_m;
+  };
+  std::vector<Disc> discs;
   /// Bounding box of the centre-of-mass path relative to the start cell centre, m.
   double com_min_x = 0, com_max_x = 0, com_min_y = 0, com_max_y = 0;
   int numCells() const;
