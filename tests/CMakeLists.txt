@@ -14,7 +14,7 @@ foreach(dir ${_dirs})
       # Independent references for the lattice: OMPL's Dubins / Reeds-Shepp lengths and
       # FCL's exact collision test.
       find_package(ompl REQUIRED PATHS /usr/share/ompl/cmake)
-      target_include_directories(test_${name} PRIVATE ${OMPL_INCLUDE_DIRS})
+      target_include_directories(test_${name} SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
       # Debian's config also lists Boost development libraries that need not be installed;
       # libompl.so records its own runtime dependencies, so link what exists.
       set(_ompl_libs "")
