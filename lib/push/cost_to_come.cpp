@@ -54,7 +54,7 @@ CostToCome computeCostToCome(const PushProblem& pb, const BlockedEdges& blocked)
           // Cheap tests first: the swept-cell test only runs for an improving edge.
           const StateId v = pb.edgeTarget(ix, iy, k, side, kind);
           if (v < 0 || closed[v]) continue;
-          const double c = r.cost[u] + pb.lattice().primitive(k, side, kind).length_m;
+          const double c = r.cost[u] + pb.edgeInfo(k, side, kind).length_m;
           if (c >= r.cost[v]) continue;
           if (!blocked.empty() && blocked.count(edgeKey(u, side, kind))) continue;
           if (!pb.edgeClear(ix, iy, k, side, kind)) continue;

@@ -25,14 +25,15 @@ struct CostToCome {
   enum class Status { Ok, StartOffSupport };
   Status status = Status::Ok;
   std::string message;
-  std::vector<double> cost;          ///< m; +inf where unreachable
-  std::vector<std::int32_t> parent;  ///< predecessor state, -1 at starts and unreachable
+  std::vector<double> cost;               ///< m; +inf where unreachable
+  std::vector<std::int32_t> parent;       ///< predecessor state, -1 at starts and unreachable
   std::vector<std::uint8_t> parent_edge;  ///< side * 3 + primitive of the edge from parent
   std::size_t reachable = 0;
   double max_cost = 0.0;  ///< largest finite cost, m
   double time_s = 0.0;
-  bool reached(StateId s) const { return s >= 0 && parent.size() > std::size_t(s) &&
-                                         cost[s] < 1e300; }
+  bool reached(StateId s) const {
+    return s >= 0 && parent.size() > std::size_t(s) && cost[s] < 1e300;
+  }
   std::size_t bytes() const;
 };
 const char* toString(CostToCome::Status s);

@@ -1,7 +1,6 @@
 #include "push/lattice.h"
 
 #include <Eigen/LU>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -34,8 +33,8 @@ Eigen::Vector3d leftTurnPose(double t, double L1, double R, double a0, double a1
     return {p1.x() + R * (std::sin(a) - std::sin(a0)), p1.y() + R * (std::cos(a0) - std::cos(a)),
             a};
   }
-  const Eigen::Vector2d p2 = p1 + R * Eigen::Vector2d(std::sin(a1) - std::sin(a0),
-                                                      std::cos(a0) - std::cos(a1));
+  const Eigen::Vector2d p2 =
+      p1 + R * Eigen::Vector2d(std::sin(a1) - std::sin(a0), std::cos(a0) - std::cos(a1));
   const double s = t - L1 - arc;
   return {p2.x() + s * std::cos(a1), p2.y() + s * std::sin(a1), a1};
 }
@@ -109,8 +108,8 @@ Lattice::Lattice(double h, int K, std::array<double, 2> radius_m, double spacing
     for (int m = 0; m < q; ++m) {
       const double a0 = angle_[m], a1 = (m + 1 == q) ? 0.5 * M_PI : angle_[m + 1];
       const Eigen::Vector2d u0(std::cos(a0), std::sin(a0)), u1(std::cos(a1), std::sin(a1));
-      const Eigen::Vector2d A = R * Eigen::Vector2d(std::sin(a1) - std::sin(a0),
-                                                    std::cos(a0) - std::cos(a1));
+      const Eigen::Vector2d A =
+          R * Eigen::Vector2d(std::sin(a1) - std::sin(a0), std::cos(a0) - std::cos(a1));
       Eigen::Matrix2d U;
       U << u0, u1;
       const Eigen::Matrix2d Ui = U.inverse();

@@ -25,16 +25,16 @@ void PushOptions::validate() const {
           num_headings, "a multiple of 8 in [16, 64]");
   require(finite(pusher_friction) && pusher_friction > 0.0, "pusher_friction", pusher_friction,
           "a positive number");
-  require(finite(turning_radius_m) && turning_radius_m >= 0.0, "turning_radius_m",
-          turning_radius_m, "0 (derive) or a positive radius");
+  require(finite(turning_radius_m) && turning_radius_m >= 0.0, "turning_radius_m", turning_radius_m,
+          "0 (derive) or a positive radius");
   require(turning_radius_m == 0.0 || turning_radius_m >= 2.0 * resolution_m, "turning_radius_m",
           turning_radius_m, "at least two lattice cells");
   require(finite(hand_depth_m) && hand_depth_m >= 0.0, "hand_depth_m", hand_depth_m,
           "a non-negative number");
   require(finite(hand_width_m) && hand_width_m >= 0.0, "hand_width_m", hand_width_m,
           "a non-negative number");
-  require(finite(support_margin_m) && support_margin_m >= 0.0, "support_margin_m",
-          support_margin_m, "a non-negative number");
+  require(finite(support_margin_m) && support_margin_m >= 0.0, "support_margin_m", support_margin_m,
+          "a non-negative number");
   require(finite(layer_margin_m) && layer_margin_m >= 0.0, "layer_margin_m", layer_margin_m,
           "a non-negative number");
   require(finite(sample_spacing_m) && sample_spacing_m > 0.0 && sample_spacing_m <= resolution_m,

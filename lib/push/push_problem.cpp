@@ -56,12 +56,15 @@ PushProblem::PushProblem(const PushOptions& options, const Vec3& size, int symme
                                    : Eigen::Vector2d::Zero();
   const int K = lattice_.numHeadings();
   swept_.resize(static_cast<std::size_t>(K) * kNumPushSides * kNumPrimitives);
+  edges_.reserve(swept_.size());
   for (int k = 0; k < K; ++k)
     for (int s = 0; s < kNumPushSides; ++s)
       for (int p = 0; p < kNumPrimitives; ++p) {
         SweptRegion& r = swept_[(k * kNumPushSides + s) * kNumPrimitives + p];
-        r = sweepPrimitive(lattice_.primitive(k, s, static_cast<PrimitiveKind>(p)),
-                           lattice_.radius(s), s, size, hand, h);
+        const Primitive& prim = lattice_.primitive(k, s, static_cast<PrimitiveKind>(p));
+        r = sweepPrimitive(prim, lattice_.radius(s), s, size, hand, h);
+        edges_.push_back({prim.di, prim.dj, lattice_.wrap(k + prim.dk),
+                          options_.sides[s] ? prim.length_m : -1.0});
         for (const auto& row : r.rows)
           border_ = std::max({border_, std::abs(row.dy), std::abs(row.x0), std::abs(row.x1)});
       }
@@ -108,9 +111,9 @@ std::vector<StateId> PushProblem::startStates() const {
   const StateId s0 = nearestState(start_);
   if (s0 < 0) return {};
   std::vector<StateId> out;
-  for (int j = 0; j < symmetry_; ++j) out.push_back(s0 - s0 % numHeadings() +
-                                                    lattice_.wrap(s0 % numHeadings() +
-                                                                  j * numHeadings() / symmetry_));
+  for (int j = 0; j < symmetry_; ++j)
+    out.push_back(s0 - s0 % numHeadings() +
+                  lattice_.wrap(s0 % numHeadings() + j * numHeadings() / symmetry_));
   return out;
 }
 
@@ -124,11 +127,11 @@ bool PushProblem::edgeValid(StateId s, int side, PrimitiveKind p, StateId* to) c
 }
 
 StateId PushProblem::edgeTarget(int ix, int iy, int k, int side, PrimitiveKind p) const {
-  if (!options_.sides[side]) return -1;
-  const Primitive& prim = lattice_.primitive(k, side, p);
-  const int jx = ix + prim.di, jy = iy + prim.dj;
+  const EdgeInfo& e = edgeInfo(k, side, p);
+  if (e.length_m < 0) return -1;
+  const int jx = ix + e.di, jy = iy + e.dj;
   if (!states_.contains(jx, jy)) return -1;
-  return state(jx, jy, k + prim.dk);
+  return (jy * states_.nx + jx) * numHeadings() + e.k_to;
 }
 
 bool PushProblem::edgeClear(int ix, int iy, int k, int side, PrimitiveKind p) const {

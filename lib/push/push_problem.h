@@ -23,9 +23,8 @@ class PushProblem {
  public:
   /// Builds everything from plain data; validates the options (throws InputError) and
   /// the object and support sizes.
-  PushProblem(const PushOptions& options, const Vec3& object_size, int symmetry,
-              const Pose2& start, const SupportSpec& support,
-              const std::vector<CollisionObject>& world);
+  PushProblem(const PushOptions& options, const Vec3& object_size, int symmetry, const Pose2& start,
+              const SupportSpec& support, const std::vector<CollisionObject>& world);
 
   const PushOptions& options() const { return options_; }
   const Lattice& lattice() const { return lattice_; }
@@ -57,6 +56,15 @@ class PushProblem {
   /// side is disabled or the end is off the grid) and the swept-cell and support test.
   StateId edgeTarget(int ix, int iy, int k, int side, PrimitiveKind p) const;
   bool edgeClear(int ix, int iy, int k, int side, PrimitiveKind p) const;
+  /// Per (object heading, side, primitive): what the search needs without recomputing
+  /// headings (end cell offset, end heading, length); side disabled = length < 0.
+  struct EdgeInfo {
+    int di, dj, k_to;
+    double length_m;
+  };
+  const EdgeInfo& edgeInfo(int k, int side, PrimitiveKind p) const {
+    return edges_[(k * kNumPushSides + side) * kNumPrimitives + static_cast<int>(p)];
+  }
   const SweptRegion& swept(int k, int side, PrimitiveKind p) const {
     return swept_[(lattice_.wrap(k) * kNumPushSides + side) * kNumPrimitives + static_cast<int>(p)];
   }
@@ -74,6 +82,7 @@ class PushProblem {
   OccupancyGrid obstacles_;
   int border_ = 0;  ///< occupancy cell (ix + border, iy + border) is state cell (ix, iy)
   std::vector<SweptRegion> swept_;
+  std::vector<EdgeInfo> edges_;
 };
 
 /// The problem of a scene: object size, symmetry and start pose, the support's top face,

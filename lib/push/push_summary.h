@@ -21,7 +21,7 @@ struct PushSummary {
   std::size_t states = 0;     ///< lattice size
   std::size_t reachable = 0;  ///< states reached from o_s
   double max_cost_m = 0.0;
-  double time_s = 0.0;  ///< search time
+  double time_s = 0.0;                       ///< search time
   std::array<double, 4> turning_radius_m{};  ///< per PushSide
   bool path_found = false;
   double path_length_m = 0.0;

@@ -36,8 +36,7 @@ StartCostMap::StartCostMap(const PushProblem& pb, const CostToCome& ctc)
   for (int k = 0; k < K_; ++k) {
     bool has = false;
     for (int c = 0; c < nc; ++c) has |= (mask[c] = std::isfinite(u[c * K_ + k])) != 0;
-    const std::vector<double> d2 = has ? squaredDistanceTransform(mask, grid_.nx, grid_.ny)
-                                       : d_any;
+    const std::vector<double> d2 = has ? squaredDistanceTransform(mask, grid_.nx, grid_.ny) : d_any;
     for (int c = 0; c < nc; ++c) {
       const std::size_t i = static_cast<std::size_t>(c) * K_ + k;
       reach_[i] = mask[c];
@@ -79,8 +78,7 @@ double StartCostMap::value(const Pose2& p, Eigen::Vector3d* grad) const {
   const double val = lerp(e0, e1, ty) + penalty_ * outside;
   if (grad) {
     double gx = 0, gy = 0, gt = 0;
-    if (out_x == 0.0 && grid_.nx > 1)
-      gx = lerp(e[0][1] - e[0][0], e[1][1] - e[1][0], ty) / h;
+    if (out_x == 0.0 && grid_.nx > 1) gx = lerp(e[0][1] - e[0][0], e[1][1] - e[1][0], ty) / h;
     if (out_y == 0.0 && grid_.ny > 1) gy = (e1 - e0) / h;
     for (int dj = 0; dj < 2; ++dj)
       for (int di = 0; di < 2; ++di) {

@@ -1,9 +1,9 @@
 #include <gtest/gtest.h>
-
-#include <cmath>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/DubinsStateSpace.h>
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
+
+#include <cmath>
 
 #include "fixtures.h"
 #include "search_helpers.h"
@@ -68,7 +68,7 @@ TEST(CostToCome, FreeSpaceCostAtLeastEuclidean) {
 TEST(CostToCome, OneSideIsADubinsCar) {
   PushOptions o;
   o.sides = {true, false, false, false};  // +x only: the car moves along the heading
-  o.turning_radius_m = 0.25;               // smaller than derived: more of the table reached
+  o.turning_radius_m = 0.25;              // smaller than derived: more of the table reached
   const PushProblem pb = fromScene(tableScene(), o);
   const CostToCome ctc = computeCostToCome(pb);
   const auto [worst, mean] =

@@ -1,7 +1,7 @@
 // Paths checked against FCL, independently of the lattice's own cell tests.
+#include <fcl/narrowphase/collision.h>
 #include <gtest/gtest.h>
 
-#include <fcl/narrowphase/collision.h>
 #include <memory>
 
 #include "fixtures.h"
@@ -79,8 +79,8 @@ TEST(FclCheck, HandFitsWhereverAnEdgeStarts) {
     for (int side = 0; side < kNumPushSides; ++side)
       for (int p = 0; p < kNumPrimitives; ++p) {
         if (!pb.edgeValid(u, side, static_cast<PrimitiveKind>(p), nullptr)) continue;
-        const Pose2 hp = handPose(pb.pose(u), s.object.size, static_cast<PushSide>(side),
-                                  o.hand_depth_m);
+        const Pose2 hp =
+            handPose(pb.pose(u), s.object.size, static_cast<PushSide>(side), o.hand_depth_m);
         ASSERT_FALSE(world.collides(*boxObject(hand_size, planarPose(hp, z))));
         ++checked;
       }

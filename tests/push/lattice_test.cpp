@@ -1,8 +1,8 @@
+#include "push/lattice.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "push/lattice.h"
 
 namespace pgb {
 namespace {

@@ -1,7 +1,8 @@
+#include "push/push_model.h"
+
 #include <gtest/gtest.h>
 
 #include "core/error.h"
-#include "push/push_model.h"
 
 namespace pgb {
 namespace {

@@ -1,3 +1,5 @@
+#include "push/start_cost_map.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -5,7 +7,6 @@
 #include "core/rng.h"
 #include "fixtures.h"
 #include "push/push_summary.h"
-#include "push/start_cost_map.h"
 
 namespace pgb {
 namespace {
@@ -40,7 +41,8 @@ TEST(StartCostMap, GradientMatchesCentralDifferences) {
     p.x = g.origin_x + (std::floor(rng.uniform(-5, g.nx + 4)) + rng.uniform(0.05, 0.95)) * h;
     p.y = g.origin_y + (std::floor(rng.uniform(-5, g.ny + 4)) + rng.uniform(0.05, 0.95)) * h;
     const int k = static_cast<int>(rng.below(16));
-    const double a0 = b.pb.lattice().angle(k), a1 = k == 15 ? 2 * M_PI : b.pb.lattice().angle(k + 1);
+    const double a0 = b.pb.lattice().angle(k),
+                 a1 = k == 15 ? 2 * M_PI : b.pb.lattice().angle(k + 1);
     p.theta = a0 + rng.uniform(0.05, 0.95) * (a1 - a0);
     Eigen::Vector3d grad;
     b.map.value(p, &grad);
@@ -50,8 +52,8 @@ TEST(StartCostMap, GradientMatchesCentralDifferences) {
     const Eigen::Vector3d fd((at(e, 0, 0) - at(-e, 0, 0)) / (2 * e),
                              (at(0, e, 0) - at(0, -e, 0)) / (2 * e),
                              (at(0, 0, e) - at(0, 0, -e)) / (2 * e));
-    ASSERT_LT((grad - fd).norm(), 1e-5 * std::max(1.0, fd.norm())) << grad.transpose() << " vs "
-                                                                   << fd.transpose();
+    ASSERT_LT((grad - fd).norm(), 1e-5 * std::max(1.0, fd.norm()))
+        << grad.transpose() << " vs " << fd.transpose();
     ++tested;
   }
   EXPECT_EQ(tested, 2000);
