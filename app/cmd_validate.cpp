@@ -19,9 +19,8 @@ int runValidate(const std::vector<std::string>& files) {
       const Scene& s = ctx.scene();
       const GoalSolution& g = ctx.goal();
       std::cout << file << ": " << toString(s.task) << " scene '" << s.name << "', robot "
-                << ctx.model().name() << " (" << ctx.model().dof() << " DOF), "
-                << s.world.size() << " collision objects, " << s.constraint.size()
-                << " constraint surface(s); goal "
+                << ctx.model().name() << " (" << ctx.model().dof() << " DOF), " << s.world.size()
+                << " collision objects, " << s.constraint.size() << " constraint surface(s); goal "
                 << (g.collision_free ? "reachable by IK, collision-free"
                                      : "NOT reachable: " + g.message)
                 << "\n";

@@ -42,11 +42,13 @@ TaskContext::TaskContext(Scene scene, const ContextOptions& options)
   if (scene_.goal.configuration) {
     goal_.q = *scene_.goal.configuration;
     const Iso3 o = objectPose(goal_.q, data);
-    const double err = (o.translation() - scene_.goal.object_pose.translation()).norm() +
-                       rotationLog(o.linear() * scene_.goal.object_pose.linear().transpose()).norm();
+    const double err =
+        (o.translation() - scene_.goal.object_pose.translation()).norm() +
+        rotationLog(o.linear() * scene_.goal.object_pose.linear().transpose()).norm();
     goal_.reachable = model_.withinLimits(goal_.q) && err < 1e-3;
     goal_.collision_free = !checker_->check(goal_.q, data).collision;
-    if (!goal_.reachable) goal_.message = "goal.configuration does not hold the object at goal.object_pose";
+    if (!goal_.reachable)
+      goal_.message = "goal.configuration does not hold the object at goal.object_pose";
   } else {
     goal_ = solveGrasp(scene_.goal.object_pose, seed, rng, data, options_.goal_attempts);
   }

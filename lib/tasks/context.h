@@ -27,8 +27,8 @@ struct ContextOptions {
 };
 
 struct GoalSolution {
-  bool reachable = false;      ///< an IK solution within limits exists
-  bool collision_free = false; ///< ... and is free of collision (robot and object)
+  bool reachable = false;       ///< an IK solution within limits exists
+  bool collision_free = false;  ///< ... and is free of collision (robot and object)
   VecX q;
   std::string message;
 };

@@ -12,8 +12,8 @@ namespace pgb {
 
 SeedSet sampleSeeds(const TaskContext& ctx, int count, std::uint64_t rng_seed) {
   if (!ctx.goal().collision_free)
-    throw std::runtime_error("scene " + ctx.scene().name + ": goal unreachable: " +
-                             ctx.goal().message);
+    throw std::runtime_error("scene " + ctx.scene().name +
+                             ": goal unreachable: " + ctx.goal().message);
   SeedSet set;
   set.scene = ctx.scene().name;
   set.rng_seed = rng_seed;

@@ -23,9 +23,9 @@ struct Seed {
 struct SeedSet {
   std::string scene;
   std::uint64_t rng_seed = 0;
-  VecX goal;                 ///< common goal configuration, rad
-  std::vector<Seed> seeds;   ///< uniformly sampled starts
-  int rejected = 0;          ///< samples without a collision-free IK solution
+  VecX goal;                ///< common goal configuration, rad
+  std::vector<Seed> seeds;  ///< uniformly sampled starts
+  int rejected = 0;         ///< samples without a collision-free IK solution
 };
 
 /// Samples `count` seeds; throws std::runtime_error when the goal is unreachable or
