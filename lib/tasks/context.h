@@ -46,7 +46,11 @@ class TaskContext {
   const AttachedObject& attached() const { return attached_; }
   const std::vector<BodySphere>& robotSpheres() const { return robot_spheres_; }
   const DistanceField& sdf() const { return sdf_; }
+  /// Exact checker of the transport: robot, world and the object held by the hand.
   const CollisionChecker& checker() const { return *checker_; }
+  /// Exact checker while pushing: robot and world, no held object; the hand may touch
+  /// the support it pushes on.
+  const CollisionChecker& pushChecker() const { return *push_checker_; }
   const GoalSolution& goal() const { return goal_; }
   const ContextOptions& options() const { return options_; }
 
@@ -66,6 +70,7 @@ class TaskContext {
   std::vector<BodySphere> robot_spheres_;
   DistanceField sdf_;
   std::unique_ptr<CollisionChecker> checker_;
+  std::unique_ptr<CollisionChecker> push_checker_;
   GoalSolution goal_;
 };
 

@@ -1,0 +1,97 @@
+// `pregrasp-bench push SCENE [--to x,y,theta] [--out FILE.json]`: builds the scene's
+// pushing cost map, extracts the push to a pose (default: the least-cost graspable pose
+// on the constraint surface), checks that the arm can follow it, writes JSON.
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "app/command.h"
+#include "core/error.h"
+#include "push/push_model.h"
+#include "push/push_summary.h"
+#include "scene/loader.h"
+#include "tasks/push_arm.h"
+#include "tasks/reconfiguration.h"
+
+namespace pgb::app {
+namespace {
+
+struct PushArgs {
+  std::string scene;
+  std::vector<double> to;
+  std::string out;
+  std::uint64_t rng_seed = 1;
+};
+
+int runPush(const PushArgs& a) {
+  const TaskContext ctx(loadScene(a.scene), ContextOptions{});
+  const Reconfiguration rec(ctx, PushOptions{});
+  Rng rng(deriveSeed(a.rng_seed, "push/" + ctx.scene().name));
+  nlohmann::json j;
+  j["scene"] = ctx.scene().name;
+  Pose2 target;
+  if (!a.to.empty()) {
+    if (a.to.size() != 3) throw InputError("--to: expected x,y,theta, got " + std::to_string(a.to.size()) + " values");
+    target = Pose2{a.to[0], a.to[1], a.to[2]};
+    j["target_source"] = "--to";
+  } else {
+    const auto best = rec.argminOnSurface(ctx, rng);
+    if (!best) {
+      std::cerr << "error: no graspable pose on the constraint surface is reachable by pushing\n";
+      return kExitCheckFailed;
+    }
+    target = planarOf(best->pose);
+    j["target_source"] = "argmin of u_R* on the constraint surface";
+    j["grasp_configuration"] = std::vector<double>(best->q.data(), best->q.data() + best->q.size());
+  }
+  const PushProblem& pb = rec.problem();
+  const StateId goal = pb.nearestState(target);
+  const PushSummary sum = summarize(pb, rec.costToCome(), goal);
+  j["target"] = {{"x", target.x}, {"y", target.y}, {"theta", target.theta}};
+  j["cost_map"] = {{"status", sum.status},        {"states", sum.states},
+                   {"reachable", sum.reachable},  {"max_cost_m", sum.max_cost_m},
+                   {"search_time_s", sum.time_s}, {"build_time_s", rec.buildTime()},
+                   {"turning_radius_m", sum.turning_radius_m}};
+  j["cost_m"] = rec.costMap().value(target);
+  j["reachable"] = sum.path_found;
+  j["path_length_m"] = sum.path_length_m;
+  for (const PushWaypoint& w : sum.path) j["push_path"].push_back({w.x, w.y, w.theta, w.side});
+  if (sum.path_found) {
+    const PushArmResult arm = planPushArm(ctx, pb, rec.costToCome(), goal, PushArmOptions{}, rng);
+    j["push_arm"] = {{"feasible", arm.feasible}, {"message", arm.message}, {"replans", arm.replans},
+                     {"time_s", arm.time_s}};
+    for (const VecX& q : arm.arm) j["push_arm"]["trajectory"].push_back(std::vector<double>(q.data(), q.data() + q.size()));
+    if (arm.replans > 0) {
+      j["push_arm"]["path"] = nlohmann::json::array();
+      for (const PathSample& s : arm.samples)
+        j["push_arm"]["path"].push_back({s.object.x, s.object.y, s.object.theta, toString(s.side)});
+    }
+  }
+  const std::string text = j.dump(2);
+  if (a.out.empty()) {
+    std::cout << text << "\n";
+  } else {
+    std::ofstream f(a.out);
+    if (!f) throw InputError(SourceLocation{a.out, 0, 0, ""}, "cannot write the output file");
+    f << text << "\n";
+    std::cerr << a.out << ": " << sum.reachable << " reachable states in " << rec.buildTime()
+              << " s; path " << (sum.path_found ? "found" : "not found") << "\n";
+  }
+  return sum.path_found ? kExitOk : kExitCheckFailed;
+}
+
+const CommandRegistrar kRegistrar(
+    "push", "Pushing cost map of a scene and the push path to a pose (JSON)",
+    [](CLI::App& sub) -> std::function<int()> {
+      auto a = std::make_shared<PushArgs>();
+      sub.add_option("scene", a->scene, "scene YAML file")->required();
+      sub.add_option("--to", a->to, "target object pose x,y,theta (m, m, rad); default: the "
+                                    "least-cost graspable pose on the constraint surface")
+          ->delimiter(',');
+      sub.add_option("--out", a->out, "write the JSON here instead of stdout");
+      sub.add_option("--rng-seed", a->rng_seed, "seed of the IK restarts");
+      return [a] { return runPush(*a); };
+    });
+
+}  // namespace
+}  // namespace pgb::app

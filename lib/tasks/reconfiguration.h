@@ -1,0 +1,47 @@
+// The reconfiguration side of a scene: the pushing lattice, the cost-to-come from o_s
+// and the start-cost map u_R*(x, y, theta) (eq. 4), built once per scene and shared
+// read-only; plus the minimum of u_R* over the constraint surface (Pre-Grasp CHOMP).
+#pragma once
+
+#include <memory>
+#include <optional>
+
+#include "push/push_options.h"
+#include "push/start_cost_map.h"
+#include "tasks/context.h"
+#include "tasks/surface.h"
+
+namespace pgb {
+
+class Reconfiguration {
+ public:
+  Reconfiguration(const TaskContext& ctx, const PushOptions& options);
+
+  const PushProblem& problem() const { return *problem_; }
+  const CostToCome& costToCome() const { return ctc_; }
+  const StartCostMap& costMap() const { return *map_; }
+  /// Time to build the lattice, search it and build the map, s.
+  double buildTime() const { return build_time_s_; }
+
+  /// u_R* of an object pose (its planar projection), m.
+  double cost(const Iso3& object_pose) const;
+  bool reachable(const Iso3& object_pose) const;
+
+  struct Best {
+    SurfacePoint point;
+    Iso3 pose = Iso3::Identity();
+    double cost = 0.0;
+    VecX q;  ///< a collision-free grasp configuration there
+  };
+  /// The surface point of least u_R* (scanned every `step_m` along the free coordinates,
+  /// reachable by pushing) that the arm can grasp without collision; nullopt if none.
+  std::optional<Best> argminOnSurface(const TaskContext& ctx, Rng& rng, double step_m = 0.01) const;
+
+ private:
+  std::unique_ptr<PushProblem> problem_;
+  CostToCome ctc_;
+  std::unique_ptr<StartCostMap> map_;
+  double build_time_s_ = 0.0;
+};
+
+}  // namespace pgb
