@@ -1,0 +1,35 @@
+// The CHOMP transport optimizer with a constrained free start point and a start cost
+// (paper section IV). Each iteration:
+//   1. covariant step (eq. 7)          D = -(1/lambda) A^-1 grad U
+//   2. projection (eq. 11b)            D loses the part that changes the linearised h
+//   3. optional joint cap              D scaled so no joint moves more than the cap
+//   4. offset correction (eq. 11c)     Newton steps until |h| <= tol
+//   5. joint limits                    smooth A^-1-shaped corrections, re-projection, clamp
+// Plain single-goal CHOMP is the same loop with the start fixed (no constraint, no start
+// cost). Every collision_check_every iterations the exact checker (if any) is run; the loop
+// stops once converged and collision-free.
+#pragma once
+
+#include "chomp/chomp_workspace.h"
+
+namespace pgb {
+
+/// Optimises from seed (N x dof; the last row is replaced by problem.goal; for plain CHOMP
+/// row 0 is the fixed start). Throws InputError for invalid options or a malformed problem;
+/// every other failure (NaN/inf, timeout, collision, constraint) is a status in the result.
+ChompResult optimizeTrajectory(const ChompProblem& problem, const ChompOptions& options,
+                               const MatX& seed);
+
+/// Same with a caller-owned workspace (built from the same problem and options), reusable
+/// across runs of one thread.
+ChompResult optimizeTrajectory(ChompWorkspace& ws, const MatX& seed);
+
+/// One iteration (steps 1-5) on xi, whose gradient is in ws.grad; then re-evaluates the
+/// costs and gradient at the new xi. Exposed for the benchmarks.
+ChompCosts chompIteration(ChompWorkspace& ws, MatX& xi);
+
+/// Steps 4-5 alone: projects xi onto the start constraint and into the joint limits.
+/// Returns the constraint residual (0 without a constraint).
+double enforceConstraints(ChompWorkspace& ws, MatX& xi);
+
+}  // namespace pgb

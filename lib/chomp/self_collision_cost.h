@@ -1,0 +1,39 @@
+// Self-collision cost between spheres of links that can collide:
+//   f_self = sum_{t charged} sum_{(i,j)} c(|x_i - x_j| - r_i - r_j) dt
+// with CHOMP's hinge c (margin self_epsilon). Pairs are fixed at construction: different,
+// non-adjacent links on different frames; the carried object's spheres skip the links that
+// hold it. The gradient is exact.
+#pragma once
+
+#include <utility>
+#include <vector>
+
+#include "chomp/trajectory.h"
+
+namespace pgb {
+
+/// Sphere pairs that can collide. is_object[u] marks the carried object's spheres;
+/// object_touch_links are the links allowed to touch it.
+std::vector<std::pair<int, int>> selfCollisionPairs(const RobotModel& model,
+                                                    const std::vector<BodySphere>& spheres,
+                                                    const std::vector<char>& is_object,
+                                                    const std::vector<int>& object_touch_links);
+
+/// Per-thread evaluator.
+class SelfCollisionCost {
+ public:
+  SelfCollisionCost(const RobotModel& model, const std::vector<BodySphere>& spheres,
+                    std::vector<std::pair<int, int>> pairs, double epsilon_m, double weight);
+  /// Value over waypoints [first_free, N-2]; adds the gradient into grad when non-null.
+  double evaluate(const TrajectoryKinematics& kin, int first_free, MatX* grad);
+  size_t pairCount() const { return pairs_.size(); }
+
+ private:
+  const RobotModel& model_;
+  const std::vector<BodySphere>& spheres_;
+  std::vector<std::pair<int, int>> pairs_;
+  double eps_, weight_;
+  Eigen::Matrix3Xd J_;
+};
+
+}  // namespace pgb
