@@ -1,0 +1,167 @@
+// Every cost term's gradient against central differences of its value.
+#include <gtest/gtest.h>
+
+#include "chomp_fixture.h"
+#include "core/rng.h"
+
+namespace pgb {
+namespace {
+
+using testing::chompArm;
+
+VecX q(std::initializer_list<double> v) {
+  VecX r(static_cast<Eigen::Index>(v.size()));
+  int i = 0;
+  for (double x : v) r[i++] = x;
+  return r;
+}
+
+struct ObstacleSetup {
+  RobotModel model = chompArm();
+  std::vector<BodySphere> spheres = testing::armSpheres(model);
+  DistanceField sdf = testing::fieldOf({testing::boxObject("box", Vec3(0.3, 0.3, 0.3),
+                                                           Vec3(0.45, 0.0, 0.75))});
+  MatX trajectory(int n) const {
+    return testing::curvedTrajectory(q({0.0, -0.2, 0.0, 0.3, 0.0, 0.2, 0.0}),
+                                     q({0.0, 0.9, 0.3, 0.9, 0.2, 0.6, 0.1}), n, 0.15);
+  }
+  double value(ObstacleCost& c, TrajectoryKinematics& kin, const MatX& xi, int f0, MatX* g) {
+    updateKinematics(model, xi, spheres, kin);
+    return c.evaluate(kin, f0, g);
+  }
+};
+
+ObstacleTermConfig config(const DistanceField& sdf, ObstacleGradient form) {
+  ObstacleTermConfig c;
+  c.sdf = &sdf;
+  c.epsilon_m = 0.1;
+  c.weight = 2.0;
+  c.gradient = form;
+  return c;
+}
+
+TEST(ObstacleCost, DiscreteGradientMatchesCentralDifferences) {
+  ObstacleSetup s;
+  for (int f0 : {0, 1}) {  // free start (forward difference at 0) and fixed start
+    const int n = 31;
+    TrajectoryKinematics kin(s.model, n, static_cast<int>(s.spheres.size()));
+    ObstacleCost cost(s.model, s.spheres, config(s.sdf, ObstacleGradient::Discrete), n);
+    const MatX xi = s.trajectory(n);
+    MatX g = MatX::Zero(n, 7);
+    const double f = s.value(cost, kin, xi, f0, &g);
+    ASSERT_GT(f, 0.1) << "the trajectory must pass near the box";
+    const MatX num = testing::numericGradient(
+        [&](const MatX& x) { return s.value(cost, kin, x, f0, nullptr); }, xi, f0);
+    EXPECT_LT((g - num).cwiseAbs().maxCoeff(), 1e-5 * g.cwiseAbs().maxCoeff()) << "f0 " << f0;
+  }
+}
+
+// The CHOMP form dt * J^T |v| [(I - vv^T) grad c - c kappa] is the Euler-Lagrange expression of
+// the continuous f_obs = int c |xdot| dt (mapped by J^T, which is exact for E-L expressions);
+// the Euclidean gradient of the discretised f_obs is its finite-difference counterpart.
+// They differ by discretisation terms that vanish with dt: the relative gap must shrink as N grows.
+TEST(ObstacleCost, FunctionalGradientConvergesToTheDiscreteOne) {
+  ObstacleSetup s;
+  // A ball obstacle: its distance is smooth, so the comparison is not dominated by box edges.
+  CollisionObject ball;
+  ball.id = "ball";
+  ball.shapes.push_back(Shape::sphere(0.15, makePose(0.45, 0.0, 0.75)));
+  s.sdf = testing::fieldOf({ball});
+  double gap[2];
+  const int sizes[2] = {41, 161};
+  for (int k = 0; k < 2; ++k) {
+    const int n = sizes[k];
+    TrajectoryKinematics kin(s.model, n, static_cast<int>(s.spheres.size()));
+    ObstacleCost fun(s.model, s.spheres, config(s.sdf, ObstacleGradient::Functional), n);
+    ObstacleCost dis(s.model, s.spheres, config(s.sdf, ObstacleGradient::Discrete), n);
+    const MatX xi = s.trajectory(n);
+    MatX gf = MatX::Zero(n, 7), gd = MatX::Zero(n, 7);
+    const double vf = s.value(fun, kin, xi, 1, &gf), vd = s.value(dis, kin, xi, 1, &gd);
+    EXPECT_DOUBLE_EQ(vf, vd);  // one value, two gradients
+    gap[k] = (gf - gd).norm() / gd.norm();
+  }
+  EXPECT_LT(gap[1], 0.6 * gap[0]) << gap[0] << " " << gap[1];
+  EXPECT_LT(gap[1], 0.1) << gap[0] << " " << gap[1];
+}
+
+TEST(SelfCollisionCost, GradientMatchesCentralDifferences) {
+  const RobotModel model = chompArm();
+  const auto spheres = testing::armSpheres(model);
+  const auto pairs = selfCollisionPairs(model, spheres, {}, {});
+  ASSERT_FALSE(pairs.empty());
+  for (const auto& [i, j] : pairs) {
+    EXPECT_NE(spheres[static_cast<size_t>(i)].frame, spheres[static_cast<size_t>(j)].frame);
+    EXPECT_FALSE(model.adjacent(spheres[static_cast<size_t>(i)].link,
+                                spheres[static_cast<size_t>(j)].link));
+  }
+  SelfCollisionCost cost(model, spheres, pairs, 0.04, 3.0);
+  const int n = 21;
+  TrajectoryKinematics kin(model, n, static_cast<int>(spheres.size()));
+  // Elbow folded hard: forearm and wrist come close to the upper arm.
+  const MatX xi = testing::curvedTrajectory(q({0, 0.3, 0, 2.2, 0, 1.9, 0}),
+                                            q({0.2, 0.2, 0.3, 2.45, 0.4, 2.2, 0}), n, 0.05);
+  auto value = [&](const MatX& x, MatX* g) {
+    updateKinematics(model, x, spheres, kin);
+    return cost.evaluate(kin, 0, g);
+  };
+  MatX g = MatX::Zero(n, 7);
+  ASSERT_GT(value(xi, &g), 0.0) << "the folded arm must come within the self margin";
+  const MatX num = testing::numericGradient([&](const MatX& x) { return value(x, nullptr); }, xi, 0);
+  EXPECT_LT((g - num).cwiseAbs().maxCoeff(), 1e-5 * (1e-9 + g.cwiseAbs().maxCoeff()));
+}
+
+TEST(StartConstraint, JacobianMatchesCentralDifferences) {
+  const RobotModel model = chompArm();
+  KinematicsData data(model);
+  StartConstraint c;
+  c.frame = makePose(0.3, -0.2, 0.4, 0.1, -0.2, 0.5);
+  c.grasp = makePose(0.02, 0.0, 0.1, 0.0, M_PI / 2, 0.3);
+  Rng rng(7);
+  for (int trial = 0; trial < 5; ++trial) {
+    VecX q0(7);
+    for (int j = 0; j < 7; ++j) q0[j] = rng.uniform(-1.5, 1.5);
+    forwardKinematics(model, data, q0);
+    Mat6X J;
+    const Vec6 p = constraintPose(model, data, c, &J);
+    if (std::abs(p[4]) > 1.3 || std::abs(p[5]) > 3.0) continue;  // away from the chart's edges
+    Mat6X num(6, 7);
+    for (int j = 0; j < 7; ++j) {
+      VecX a = q0, b = q0;
+      a[j] += 1e-6;
+      b[j] -= 1e-6;
+      forwardKinematics(model, data, a);
+      const Vec6 pa = constraintPose(model, data, c, nullptr);
+      forwardKinematics(model, data, b);
+      num.col(j) = (pa - constraintPose(model, data, c, nullptr)) / 2e-6;
+    }
+    EXPECT_LT((J - num).cwiseAbs().maxCoeff(), 1e-6) << "trial " << trial;
+  }
+}
+
+TEST(StartCost, LiftedGradientMatchesCentralDifferencesThroughFk) {
+  const RobotModel model = chompArm();
+  KinematicsData data(model);
+  const Iso3 grasp = makePose(0.0, 0.05, 0.12, 0.2, 0.1, -0.4);
+  const QuadraticStartCost cost({0.3, -0.1, 0.7}, 4.0, 0.5);
+  Rng rng(11);
+  for (int trial = 0; trial < 5; ++trial) {
+    VecX q0(7);
+    for (int j = 0; j < 7; ++j) q0[j] = rng.uniform(-1.2, 1.2);
+    forwardKinematics(model, data, q0);
+    VecX g;
+    liftedStartCost(model, data, -1, grasp, cost, &g);
+    for (int j = 0; j < 7; ++j) {
+      VecX a = q0, b = q0;
+      a[j] += 1e-6;
+      b[j] -= 1e-6;
+      forwardKinematics(model, data, a);
+      const double ua = liftedStartCost(model, data, -1, grasp, cost, nullptr);
+      forwardKinematics(model, data, b);
+      const double ub = liftedStartCost(model, data, -1, grasp, cost, nullptr);
+      EXPECT_NEAR(g[j], (ua - ub) / 2e-6, 1e-6) << "trial " << trial << " joint " << j;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace pgb
