@@ -31,6 +31,23 @@ double minSphereClearance(const RobotModel& model, const std::vector<BodySphere>
   return m;
 }
 
+// The test arm's link cylinders overlap at the shoulder and wrist by construction (several DH
+// frames share an origin): such link pairs, in contact at both ends already, are allowed.
+std::vector<std::pair<std::string, std::string>> builtInContacts(const RobotModel& model,
+                                                                 const VecX& a, const VecX& b) {
+  std::vector<std::pair<std::string, std::string>> allowed;
+  KinematicsData d(model);
+  for (int k = 0; k < 20; ++k) {
+    const CollisionChecker c(model, {}, std::nullopt, allowed);
+    CollisionReport r = c.check(a, d);
+    if (!r.collision) r = c.check(b, d);
+    if (!r.collision) break;
+    const size_t bar = r.pair.find('|');
+    allowed.emplace_back(r.pair.substr(0, bar), r.pair.substr(bar + 1));
+  }
+  return allowed;
+}
+
 TEST(Chomp, SeedThroughABoxEndsCollisionFree) {
   const RobotModel model = chompArm();
   const auto spheres = testing::armSpheres(model);
@@ -42,9 +59,11 @@ TEST(Chomp, SeedThroughABoxEndsCollisionFree) {
   const std::vector<CollisionObject> world = {
       testing::boxObject("box", Vec3(0.12, 0.12, 0.12), elbow)};
   const DistanceField sdf = testing::fieldOf(world);
-  const CollisionChecker checker(model, world);
+  const CollisionChecker checker(model, world, std::nullopt, builtInContacts(model, a, b));
   const MatX seed = straightLineTrajectory(a, b, 101);
   ASSERT_LT(minSphereClearance(model, spheres, sdf, seed), -0.02) << "the seed must collide";
+  KinematicsData kd(model);
+  ASSERT_TRUE(checker.checkTrajectory(seed, kd, 0.02).collision);
   ChompProblem p;
   p.model = &model;
   p.spheres = &spheres;
@@ -56,8 +75,9 @@ TEST(Chomp, SeedThroughABoxEndsCollisionFree) {
   const ChompResult r = optimizeTrajectory(p, o, seed);
   EXPECT_EQ(r.status, ChompStatus::Converged) << r.message;
   EXPECT_GT(minSphereClearance(model, spheres, sdf, r.trajectory), 0.0);
-  KinematicsData kd(model);
-  EXPECT_FALSE(checker.checkTrajectory(r.trajectory, kd, 0.02).collision);
+  int seg = -1;
+  const CollisionReport rep = checker.checkTrajectory(r.trajectory, kd, 0.02, &seg);
+  EXPECT_FALSE(rep.collision) << rep.pair << " at segment " << seg;
   EXPECT_LT(r.cost_history.back(), r.cost_history.front());
 }
 
