@@ -32,8 +32,8 @@ void ChompOptions::validate() const {
           relative_tolerance, ">= 0");
   require(time_limit_s > 0, "time_limit_s", time_limit_s, "> 0");
   require(collision_check_every >= 1, "collision_check_every", collision_check_every, ">= 1");
-  require(std::isfinite(constraint_tolerance) && constraint_tolerance > 0,
-          "constraint_tolerance", constraint_tolerance, "> 0");
+  require(std::isfinite(constraint_tolerance) && constraint_tolerance > 0, "constraint_tolerance",
+          constraint_tolerance, "> 0");
   require(max_newton_steps >= 1, "max_newton_steps", max_newton_steps, ">= 1");
   require(support_release_waypoints >= 0 && support_release_waypoints < n_points,
           "support_release_waypoints", support_release_waypoints, "in [0, n_points)");
@@ -43,19 +43,25 @@ void ChompOptions::validate() const {
 }
 
 namespace {
-constexpr ChompStatus kAll[] = {ChompStatus::Converged, ChompStatus::MaxIterations,
-                                ChompStatus::Timeout,   ChompStatus::Collision,
-                                ChompStatus::ConstraintViolated, ChompStatus::Numerical};
+constexpr ChompStatus kAll[] = {
+    ChompStatus::Converged, ChompStatus::MaxIterations,      ChompStatus::Timeout,
+    ChompStatus::Collision, ChompStatus::ConstraintViolated, ChompStatus::Numerical};
 }  // namespace
 
 const char* toString(ChompStatus s) {
   switch (s) {
-    case ChompStatus::Converged: return "converged";
-    case ChompStatus::MaxIterations: return "max_iterations";
-    case ChompStatus::Timeout: return "timeout";
-    case ChompStatus::Collision: return "collision";
-    case ChompStatus::ConstraintViolated: return "constraint_violated";
-    case ChompStatus::Numerical: return "numerical";
+    case ChompStatus::Converged:
+      return "converged";
+    case ChompStatus::MaxIterations:
+      return "max_iterations";
+    case ChompStatus::Timeout:
+      return "timeout";
+    case ChompStatus::Collision:
+      return "collision";
+    case ChompStatus::ConstraintViolated:
+      return "constraint_violated";
+    case ChompStatus::Numerical:
+      return "numerical";
   }
   return "unknown";
 }

@@ -11,20 +11,20 @@
 namespace pgb {
 
 struct ChompOptions {
-  int n_points = 101;          ///< waypoints N including both ends; dt = 1/(N-1)
+  int n_points = 101;  ///< waypoints N including both ends; dt = 1/(N-1)
   SmoothnessType smoothness = SmoothnessType::Velocity;
-  double lambda = 100.0;       ///< step regulariser of eq. 6-7 (larger = smaller steps)
-  double epsilon_m = 0.10;     ///< obstacle cost margin epsilon, m
+  double lambda = 100.0;           ///< step regulariser of eq. 6-7 (larger = smaller steps)
+  double epsilon_m = 0.10;         ///< obstacle cost margin epsilon, m
   double obstacle_weight = 200.0;  ///< factor on f_obs
   double self_epsilon_m = 0.04;    ///< self-collision margin, m
   double self_weight = 200.0;      ///< factor on the self-collision cost; 0 disables it
   double start_cost_weight = 1.0;  ///< factor on the lifted start cost u (eq. 12)
   /// Largest joint motion allowed per iteration, rad; the step is scaled down to it. 0 = no cap.
   double max_joint_step_rad = 0.0;
-  int max_iterations = 200;        ///< iterations of eq. 7/11
-  double relative_tolerance = 1e-5;  ///< converged when |U_prev - U| <= tol * |U|
-  double time_limit_s = 60.0;        ///< wall-clock cap, s
-  int collision_check_every = 10;    ///< exact checker period, iterations (if a checker is given)
+  int max_iterations = 200;            ///< iterations of eq. 7/11
+  double relative_tolerance = 1e-5;    ///< converged when |U_prev - U| <= tol * |U|
+  double time_limit_s = 60.0;          ///< wall-clock cap, s
+  int collision_check_every = 10;      ///< exact checker period, iterations (if a checker is given)
   double constraint_tolerance = 1e-8;  ///< target |h| of the Newton offset correction (eq. 11c)
   int max_newton_steps = 5;            ///< Newton steps of the offset correction per iteration
   /// Object spheres at waypoints [0, k) use the support-free distance field (or are not

@@ -58,9 +58,9 @@ ChompWorkspace::ChompWorkspace(const ChompProblem& p, const ChompOptions& o)
     obstacle = std::make_unique<ObstacleCost>(model, spheres, cfg, o.n_points);
   }
   if (o.self_weight > 0.0)
-    self = std::make_unique<SelfCollisionCost>(
-        model, spheres, selfCollisionPairs(model, spheres, is_object, touch), o.self_epsilon_m,
-        o.self_weight);
+    self = std::make_unique<SelfCollisionCost>(model, spheres,
+                                               selfCollisionPairs(model, spheres, is_object, touch),
+                                               o.self_epsilon_m, o.self_weight);
   if (metric.startFree()) g0 = metric.inverseColumn(0);
   const int N = o.n_points, n = model.dof();
   grad.setZero(N, n);
@@ -82,9 +82,9 @@ ChompCosts ChompWorkspace::evaluate(const MatX& xi, MatX* g) {
   if (obstacle) c.obstacle = obstacle->evaluate(kin, f0, g);
   if (self) c.self = self->evaluate(kin, f0, g);
   if (problem.start_cost && options.start_cost_weight > 0.0) {
-    c.start = options.start_cost_weight *
-              liftedStartCost(model, kin.data[0], start_link, start_grasp, *problem.start_cost,
-                              g ? &start_grad : nullptr);
+    c.start =
+        options.start_cost_weight * liftedStartCost(model, kin.data[0], start_link, start_grasp,
+                                                    *problem.start_cost, g ? &start_grad : nullptr);
     if (g) g->row(0).noalias() += options.start_cost_weight * start_grad.transpose();
   }
   if (g) g->row(xi.rows() - 1).setZero();

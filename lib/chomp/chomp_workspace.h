@@ -29,13 +29,13 @@ class ChompWorkspace {
   std::vector<BodySphere> spheres;  ///< body spheres, then the object's
   std::vector<char> is_object;
   TrajectoryKinematics kin;
-  std::unique_ptr<ObstacleCost> obstacle;        ///< null without an SDF
-  std::unique_ptr<SelfCollisionCost> self;       ///< null when self_weight is 0
-  VecX g0;                                       ///< A_s^-1 e_0 (start free only)
-  MatX grad, step, smooth_grad, column;          ///< scratch
+  std::unique_ptr<ObstacleCost> obstacle;   ///< null without an SDF
+  std::unique_ptr<SelfCollisionCost> self;  ///< null when self_weight is 0
+  VecX g0;                                  ///< A_s^-1 e_0 (start free only)
+  MatX grad, step, smooth_grad, column;     ///< scratch
   VecX start_grad;
   KinematicsData scratch;
-  int start_link = -1;   ///< link and grasp used by the start cost
+  int start_link = -1;  ///< link and grasp used by the start cost
   Iso3 start_grasp = Iso3::Identity();
 };
 

@@ -69,8 +69,8 @@ double ObstacleCost::evaluate(const TrajectoryKinematics& kin, int first_free, M
         const double vn = vel_[k].norm();
         if (vn < 1e-9) continue;  // |v| = 0: the cost and its gradient vanish with |v|
         const Vec3 vh = vel_[k] / vn;
-        const Vec3 acc = (kin.center(t + 1, u) - 2.0 * kin.center(t, u) + kin.center(t - 1, u)) /
-                         (dt * dt);
+        const Vec3 acc =
+            (kin.center(t + 1, u) - 2.0 * kin.center(t, u) + kin.center(t - 1, u)) / (dt * dt);
         const Vec3 gperp = dir_[k] - vh * vh.dot(dir_[k]);
         const Vec3 kappa = (acc - vh * vh.dot(acc)) / (vn * vn);
         gx = dt * vn * (gperp - cost_[k] * kappa);

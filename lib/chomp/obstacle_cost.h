@@ -21,7 +21,7 @@ enum class ObstacleGradient {
 };
 
 struct ObstacleTermConfig {
-  const DistanceField* sdf = nullptr;              ///< obstacles (required)
+  const DistanceField* sdf = nullptr;                  ///< obstacles (required)
   const DistanceField* sdf_without_support = nullptr;  ///< for object spheres near the start
   /// is_object[u]: sphere u belongs to the carried object.
   std::vector<char> is_object;

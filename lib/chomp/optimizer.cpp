@@ -110,8 +110,8 @@ ChompResult optimizeTrajectory(ChompWorkspace& ws, const MatX& seed) {
     const double now = r.costs.total();
     r.cost_history.push_back(now);
     if (!std::isfinite(now) || !allFinite(xi) || !ws.grad.allFinite())
-      return finish(ChompStatus::Numerical, "non-finite cost or trajectory at iteration " +
-                                                std::to_string(it));
+      return finish(ChompStatus::Numerical,
+                    "non-finite cost or trajectory at iteration " + std::to_string(it));
     converged = std::abs(before - now) <= o.relative_tolerance * std::abs(now);
     if (p.checker && it % o.collision_check_every == 0)
       collision_free = !p.checker->checkTrajectory(xi, ws.scratch).collision;

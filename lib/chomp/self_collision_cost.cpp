@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "chomp/penalty.h"
 
@@ -41,9 +42,48 @@ SelfCollisionCost::SelfCollisionCost(const RobotModel& model,
                                      const std::vector<BodySphere>& spheres,
                                      std::vector<std::pair<int, int>> pairs, double epsilon_m,
                                      double weight)
-    : model_(model), spheres_(spheres), pairs_(std::move(pairs)), eps_(epsilon_m),
-      weight_(weight) {
+    : model_(model), spheres_(spheres), pairs_(std::move(pairs)), eps_(epsilon_m), weight_(weight) {
   J_.resize(3, model.dof());
+  // Groups: spheres of one link. The object's spheres sit on the holding link and join its
+  // group; the bounding sphere is then looser but still conservative.
+  std::map<std::pair<int, int>, int> key_to_group;
+  std::vector<int> group_of(spheres.size());
+  std::vector<std::vector<int>> members;
+  for (size_t u = 0; u < spheres.size(); ++u) {
+    const std::pair<int, int> key{spheres[u].link, spheres[u].frame};
+    auto it = key_to_group.find(key);
+    if (it == key_to_group.end()) {
+      it = key_to_group.emplace(key, static_cast<int>(members.size())).first;
+      members.emplace_back();
+    }
+    group_of[u] = it->second;
+    members[static_cast<size_t>(it->second)].push_back(static_cast<int>(u));
+  }
+  for (const auto& m : members) {
+    Vec3 c = Vec3::Zero();
+    for (int u : m) c += spheres[static_cast<size_t>(u)].center;
+    c /= static_cast<double>(m.size());
+    double r = 0.0;
+    for (int u : m) {
+      const BodySphere& s = spheres[static_cast<size_t>(u)];
+      r = std::max(r, (s.center - c).norm() + s.radius);
+    }
+    groups_.push_back({spheres[static_cast<size_t>(m.front())].frame, c, r});
+  }
+  auto key = [&](const std::pair<int, int>& p) {
+    const int a = group_of[static_cast<size_t>(p.first)],
+              b = group_of[static_cast<size_t>(p.second)];
+    return std::make_pair(std::min(a, b), std::max(a, b));
+  };
+  std::stable_sort(pairs_.begin(), pairs_.end(),
+                   [&](const auto& x, const auto& y) { return key(x) < key(y); });
+  for (size_t k = 0; k < pairs_.size(); ++k) {
+    const auto g = key(pairs_[k]);
+    if (blocks_.empty() || blocks_.back().ga != g.first || blocks_.back().gb != g.second)
+      blocks_.push_back({g.first, g.second, static_cast<int>(k), static_cast<int>(k)});
+    blocks_.back().end = static_cast<int>(k) + 1;
+  }
+  group_world_.assign(groups_.size(), Vec3::Zero());
 }
 
 double SelfCollisionCost::evaluate(const TrajectoryKinematics& kin, int first_free, MatX* grad) {
@@ -52,22 +92,33 @@ double SelfCollisionCost::evaluate(const TrajectoryKinematics& kin, int first_fr
   double f = 0.0;
   for (int t = first_free; t <= last; ++t) {
     const KinematicsData& data = kin.data[static_cast<size_t>(t)];
-    for (const auto& [i, j] : pairs_) {
-      const BodySphere &a = spheres_[static_cast<size_t>(i)], &b = spheres_[static_cast<size_t>(j)];
-      const Vec3 diff = kin.center(t, i) - kin.center(t, j);
-      const double reach = a.radius + b.radius + eps_;
-      const double sq = diff.squaredNorm();
-      if (sq >= reach * reach) continue;  // cheap rejection: most pairs are far apart
-      const double dist = std::sqrt(sq);
-      double slope = 0.0;
-      f += chompPenalty(dist - a.radius - b.radius, eps_, &slope) * dt;
-      if (!grad || dist < 1e-12) continue;
-      // d(dist)/dx_i = n, d(dist)/dx_j = -n.
-      const Vec3 g = (weight_ * slope * dt / dist) * diff;
-      pointJacobian(model_, data, a.frame, kin.center(t, i), J_);
-      grad->row(t).noalias() += (J_.transpose() * g).transpose();
-      pointJacobian(model_, data, b.frame, kin.center(t, j), J_);
-      grad->row(t).noalias() -= (J_.transpose() * g).transpose();
+    for (size_t g = 0; g < groups_.size(); ++g)
+      group_world_[g] = data.frames[static_cast<size_t>(groups_[g].frame)] * groups_[g].center;
+    for (const Block& blk : blocks_) {
+      const double reach_g = groups_[static_cast<size_t>(blk.ga)].radius +
+                             groups_[static_cast<size_t>(blk.gb)].radius + eps_;
+      if ((group_world_[static_cast<size_t>(blk.ga)] - group_world_[static_cast<size_t>(blk.gb)])
+              .squaredNorm() >= reach_g * reach_g)
+        continue;
+      for (int k = blk.begin; k < blk.end; ++k) {
+        const auto [i, j] = pairs_[static_cast<size_t>(k)];
+        const BodySphere &a = spheres_[static_cast<size_t>(i)],
+                         &b = spheres_[static_cast<size_t>(j)];
+        const Vec3 diff = kin.center(t, i) - kin.center(t, j);
+        const double reach = a.radius + b.radius + eps_;
+        const double sq = diff.squaredNorm();
+        if (sq >= reach * reach) continue;  // cheap rejection: most pairs are far apart
+        const double dist = std::sqrt(sq);
+        double slope = 0.0;
+        f += chompPenalty(dist - a.radius - b.radius, eps_, &slope) * dt;
+        if (!grad || dist < 1e-12) continue;
+        // d(dist)/dx_i = n, d(dist)/dx_j = -n.
+        const Vec3 g = (weight_ * slope * dt / dist) * diff;
+        pointJacobian(model_, data, a.frame, kin.center(t, i), J_);
+        grad->row(t).noalias() += (J_.transpose() * g).transpose();
+        pointJacobian(model_, data, b.frame, kin.center(t, j), J_);
+        grad->row(t).noalias() -= (J_.transpose() * g).transpose();
+      }
     }
   }
   return weight_ * f;

@@ -31,7 +31,20 @@ class SelfCollisionCost {
  private:
   const RobotModel& model_;
   const std::vector<BodySphere>& spheres_;
+  // Broad phase: spheres grouped by (link, object?); a group's bounding sphere (in its frame)
+  // rejects whole blocks of pairs at once. pairs_ is sorted by block.
+  struct Group {
+    int frame;
+    Vec3 center;
+    double radius;
+  };
+  struct Block {
+    int ga, gb, begin, end;
+  };
   std::vector<std::pair<int, int>> pairs_;
+  std::vector<Group> groups_;
+  std::vector<Block> blocks_;
+  std::vector<Vec3> group_world_;  ///< scratch: world centres of the groups
   double eps_, weight_;
   Eigen::Matrix3Xd J_;
 };

@@ -16,8 +16,8 @@ Mat3 angleRateMap(const Vec3& rpy) {
   const double cp = std::cos(rpy[1]), sp = std::sin(rpy[1]);
   const double cy = std::cos(rpy[2]), sy = std::sin(rpy[2]);
   Mat3 Einv;
-  Einv << cy / cp, sy / cp, 0.0,      //
-      -sy, cy, 0.0,                   //
+  Einv << cy / cp, sy / cp, 0.0,  //
+      -sy, cy, 0.0,               //
       cy * sp / cp, sy * sp / cp, 1.0;
   return Einv;
 }

@@ -27,7 +27,8 @@ void updateKinematics(const RobotModel& model, const MatX& xi,
     forwardKinematics(model, d, d.q);
     for (int u = 0; u < S; ++u) {
       const BodySphere& s = spheres[static_cast<size_t>(u)];
-      kin.centers[static_cast<size_t>(t * S + u)] = d.frames[static_cast<size_t>(s.frame)] * s.center;
+      kin.centers[static_cast<size_t>(t * S + u)] =
+          d.frames[static_cast<size_t>(s.frame)] * s.center;
     }
   }
 }

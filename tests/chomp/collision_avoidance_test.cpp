@@ -100,7 +100,8 @@ struct SupportSetup {
     grasp = tip.inverse() * level;
     table_top = level.translation().z() - size.z() / 2;
     const Vec3 c = level.translation();
-    table = {testing::boxObject("table", Vec3(1.0, 1.0, 0.1), Vec3(c.x(), c.y(), table_top - 0.05))};
+    table = {
+        testing::boxObject("table", Vec3(1.0, 1.0, 0.1), Vec3(c.x(), c.y(), table_top - 0.05))};
     // A box on the table next to the object, 4 cm from its edge.
     shelf = {testing::boxObject("block", Vec3(0.1, 0.1, 0.1),
                                 Vec3(c.x() + size.x() / 2 + 0.09, c.y(), table_top + 0.05))};

@@ -19,8 +19,8 @@ VecX q(std::initializer_list<double> v) {
 struct ObstacleSetup {
   RobotModel model = chompArm();
   std::vector<BodySphere> spheres = testing::armSpheres(model);
-  DistanceField sdf = testing::fieldOf({testing::boxObject("box", Vec3(0.3, 0.3, 0.3),
-                                                           Vec3(0.45, 0.0, 0.75))});
+  DistanceField sdf =
+      testing::fieldOf({testing::boxObject("box", Vec3(0.3, 0.3, 0.3), Vec3(0.45, 0.0, 0.75))});
   MatX trajectory(int n) const {
     return testing::curvedTrajectory(q({0.0, -0.2, 0.0, 0.3, 0.0, 0.2, 0.0}),
                                      q({0.0, 0.9, 0.3, 0.9, 0.2, 0.6, 0.1}), n, 0.15);
@@ -91,8 +91,8 @@ TEST(SelfCollisionCost, GradientMatchesCentralDifferences) {
   ASSERT_FALSE(pairs.empty());
   for (const auto& [i, j] : pairs) {
     EXPECT_NE(spheres[static_cast<size_t>(i)].frame, spheres[static_cast<size_t>(j)].frame);
-    EXPECT_FALSE(model.adjacent(spheres[static_cast<size_t>(i)].link,
-                                spheres[static_cast<size_t>(j)].link));
+    EXPECT_FALSE(
+        model.adjacent(spheres[static_cast<size_t>(i)].link, spheres[static_cast<size_t>(j)].link));
   }
   SelfCollisionCost cost(model, spheres, pairs, 0.04, 3.0);
   const int n = 21;
@@ -106,7 +106,8 @@ TEST(SelfCollisionCost, GradientMatchesCentralDifferences) {
   };
   MatX g = MatX::Zero(n, 7);
   ASSERT_GT(value(xi, &g), 0.0) << "the folded arm must come within the self margin";
-  const MatX num = testing::numericGradient([&](const MatX& x) { return value(x, nullptr); }, xi, 0);
+  const MatX num =
+      testing::numericGradient([&](const MatX& x) { return value(x, nullptr); }, xi, 0);
   EXPECT_LT((g - num).cwiseAbs().maxCoeff(), 1e-5 * (1e-9 + g.cwiseAbs().maxCoeff()));
 }
 

@@ -1,6 +1,7 @@
+#include "chomp/smoothness.h"
+
 #include <gtest/gtest.h>
 
-#include "chomp/smoothness.h"
 #include "chomp_fixture.h"
 #include "core/error.h"
 #include "core/rng.h"
@@ -47,8 +48,8 @@ TEST_P(Smoothness, GradientMatchesCentralDifferences) {
   const MatX xi = randomTrajectory(17, 2, 2);
   MatX g;
   m.gradient(xi, g);
-  const MatX num = testing::numericGradient([&](const MatX& x) { return m.value(x); }, xi,
-                                            m.firstFree(), 1e-5);
+  const MatX num =
+      testing::numericGradient([&](const MatX& x) { return m.value(x); }, xi, m.firstFree(), 1e-5);
   EXPECT_LT((g - num).cwiseAbs().maxCoeff(), 1e-4 * (1 + g.cwiseAbs().maxCoeff()));
 }
 

@@ -1,0 +1,112 @@
+// One CHOMP iteration on a book-like scene: HERB's right WAM (scenes/robots/herb.urdf, chain
+// herb_base -> right_hand_grasp, 7 DOF), all its moving body spheres, the book carried,
+// 101 waypoints, distance field at 2 cm. "plain" is single-goal CHOMP (fixed start);
+// "start_constrained" adds the free start on a table edge (eqs. 11b-c) and a start cost.
+#include <benchmark/benchmark.h>
+
+#include <vector>
+
+#include "chomp/optimizer.h"
+#include "world/distance_field.h"
+
+namespace {
+
+using pgb::makePose;
+using pgb::Shape;
+using pgb::Vec3;
+
+std::vector<pgb::CollisionObject> chompBookScene() {
+  std::vector<pgb::CollisionObject> w;
+  w.push_back({"table", {Shape::box(Vec3(1.0, 1.6, 0.74), makePose(0.9, 0, 0.37))}});
+  w.push_back({"obstacle_0", {Shape::box(Vec3(0.1, 0.1, 0.25), makePose(0.7, -0.3, 0.865))}});
+  w.push_back({"obstacle_1", {Shape::box(Vec3(0.12, 0.12, 0.2), makePose(0.9, 0.2, 0.84))}});
+  w.push_back({"obstacle_2", {Shape::box(Vec3(0.3, 0.5, 0.02), makePose(0.6, 1.25, 1.2))}});
+  return w;
+}
+
+struct BookCase {
+  pgb::RobotModel model = pgb::RobotModel::fromUrdfFile(
+      PGB_SOURCE_DIR "/scenes/robots/herb.urdf", "herb_base", "right_hand_grasp");
+  std::vector<pgb::BodySphere> spheres = pgb::generateBodySpheres(model, pgb::SphereOptions());
+  pgb::DistanceField sdf;
+  pgb::VecX start = pgb::VecX(7), goal = pgb::VecX(7);
+  pgb::QuadraticStartCost cost{{0.5, -0.3, 0.0}, 1.0, 0.1};
+  pgb::ChompProblem problem;
+  BookCase(bool constrained) {
+    pgb::SdfOptions so;
+    so.resolution_m = 0.02;
+    // Cover the arm's whole reach so that no sphere falls back to the exact distance.
+    so.bounds = Eigen::AlignedBox3d(Vec3(-0.6, -1.3, 0.0), Vec3(1.6, 1.6, 2.0));
+    sdf = pgb::DistanceField::build(chompBookScene(), so);
+    start << 0.0, 0.9, 0.0, 1.3, 0.0, 0.6, 0.0;
+    goal << 0.8, 0.4, 0.3, 1.6, -0.2, 0.3, 0.5;
+    problem.model = &model;
+    problem.spheres = &spheres;
+    problem.sdf = &sdf;
+    problem.goal = goal;
+    // The book (0.24 x 0.18 x 0.04 m) held by its spine between the pads.
+    const pgb::Iso3 grasp = makePose(0.0, 0.0, 0.09);
+    problem.object = pgb::CarriedObject{Vec3(0.24, 0.18, 0.04), grasp, -1, {}};
+    if (!constrained) return;
+    // A table-edge surface through the start's object pose: y, z, roll, pitch, yaw fixed.
+    pgb::KinematicsData d(model);
+    pgb::forwardKinematics(model, d, start);
+    pgb::StartConstraint c;
+    c.frame = pgb::linkPose(model, d, model.tipLink()) * grasp;
+    c.select = {false, true, true, true, true, true};
+    c.grasp = grasp;
+    c.free_min = Vec3(-0.3, 0, 0);
+    c.free_max = Vec3(0.3, 0, 0);
+    problem.constraint = c;
+    problem.start_cost = &cost;
+  }
+};
+
+void chompIterationBench(benchmark::State& state, bool constrained) {
+  BookCase bc(constrained);
+  pgb::ChompOptions o;
+  pgb::ChompWorkspace ws(bc.problem, o);
+  pgb::MatX xi = pgb::straightLineTrajectory(bc.start, bc.goal, o.n_points);
+  pgb::enforceConstraints(ws, xi);
+  ws.evaluate(xi, &ws.grad);
+  // Every timed iteration starts from the same seed, so both variants see the same contacts.
+  const pgb::MatX xi0 = xi, grad0 = ws.grad;
+  for (auto _ : state) {
+    state.PauseTiming();
+    xi = xi0;
+    ws.grad = grad0;
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(pgb::chompIteration(ws, xi).total());
+  }
+  state.counters["spheres"] = static_cast<double>(ws.spheres.size());
+  state.counters["self_pairs"] = ws.self ? static_cast<double>(ws.self->pairCount()) : 0.0;
+}
+
+void BM_ChompIteration_plain(benchmark::State& s) { chompIterationBench(s, false); }
+void BM_ChompIteration_start_constrained(benchmark::State& s) { chompIterationBench(s, true); }
+
+}  // namespace
+
+BENCHMARK(BM_ChompIteration_plain)->Name("BM_ChompIteration/plain")->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ChompIteration_start_constrained)
+    ->Name("BM_ChompIteration/start_constrained")
+    ->Unit(benchmark::kMicrosecond);
+
+namespace {
+// The cost and gradient evaluation alone, at the seed: the part both variants share.
+void chompEvaluateBench(benchmark::State& state, bool constrained) {
+  BookCase bc(constrained);
+  pgb::ChompOptions o;
+  pgb::ChompWorkspace ws(bc.problem, o);
+  pgb::MatX xi = pgb::straightLineTrajectory(bc.start, bc.goal, o.n_points);
+  pgb::enforceConstraints(ws, xi);
+  for (auto _ : state) benchmark::DoNotOptimize(ws.evaluate(xi, &ws.grad).total());
+}
+void BM_ChompEvaluate_plain(benchmark::State& s) { chompEvaluateBench(s, false); }
+void BM_ChompEvaluate_start_constrained(benchmark::State& s) { chompEvaluateBench(s, true); }
+}  // namespace
+
+BENCHMARK(BM_ChompEvaluate_plain)->Name("BM_ChompEvaluate/plain")->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ChompEvaluate_start_constrained)
+    ->Name("BM_ChompEvaluate/start_constrained")
+    ->Unit(benchmark::kMicrosecond);
