@@ -89,7 +89,7 @@ double ObstacleCost::evaluate(const TrajectoryKinematics& kin, int first_free, M
         if (gx.isZero()) continue;
       }
       pointJacobian(model_, data, sp.frame, kin.center(t, u), J_);
-      grad->row(t).noalias() += cfg_.weight * (J_.transpose() * gx).transpose();
+      addJacobianTranspose(J_, cfg_.weight * gx, *grad, t);
     }
   }
   return cfg_.weight * f;

@@ -8,6 +8,26 @@
 // Plain single-goal CHOMP is the same loop with the start fixed (no constraint, no start
 // cost). Every collision_check_every iterations the exact checker (if any) is run; the loop
 // stops once converged and collision-free.
+//
+// Choices, and why:
+// * |xdot| power: the obstacle gradient carries |xdot| once, as in the paper; it is then the
+//   exact Euler-Lagrange expression of f_obs = int c |xdot| dt, the cost we report and check
+//   (libcd's second factor of |xdot| is a different, unreported functional). All gradients
+//   are Euclidean gradients of the discretised costs (functional ones times dt), the scale
+//   of A xi + b, so one lambda serves all terms.
+// * Support contact: the object rests on its support at waypoint 0, where its covering
+//   spheres reach into the table. Its spheres on waypoints [0, support_release_waypoints)
+//   see sdf_without_support (so other obstacles next to it still count) or, without one,
+//   are not charged there. The robot's own spheres are charged everywhere.
+// * Rotation chart of the constraint: roll, pitch, yaw of R = Rz Ry Rx in T_c; exactly zero
+//   on a level surface and smooth there (singular only at pitch = +-pi/2).
+// * Free-coordinate bounds: a crossed bound of (x, y, yaw) joins h as an equality row at the
+//   bound for the Newton correction of that iteration (an active set), so the start slides
+//   back onto the bound along the surface.
+// * Joint limits: libcd's smooth A^-1-shaped corrections (1.01x the violation), then
+//   re-projection with start joints resting on a limit held; after three rounds a hard clamp,
+//   re-projection with the clamped joints held, and a final clamp. The limits always win;
+//   a residual left by that is reported (status ConstraintViolated above 1e-6).
 #pragma once
 
 #include "chomp/chomp_workspace.h"

@@ -115,9 +115,9 @@ double SelfCollisionCost::evaluate(const TrajectoryKinematics& kin, int first_fr
         // d(dist)/dx_i = n, d(dist)/dx_j = -n.
         const Vec3 g = (weight_ * slope * dt / dist) * diff;
         pointJacobian(model_, data, a.frame, kin.center(t, i), J_);
-        grad->row(t).noalias() += (J_.transpose() * g).transpose();
+        addJacobianTranspose(J_, g, *grad, t);
         pointJacobian(model_, data, b.frame, kin.center(t, j), J_);
-        grad->row(t).noalias() -= (J_.transpose() * g).transpose();
+        addJacobianTranspose(J_, -g, *grad, t);
       }
     }
   }

@@ -13,6 +13,11 @@ namespace pgb {
 /// N waypoints evenly spaced on the straight joint-space line from start to goal.
 MatX straightLineTrajectory(const VecX& start, const VecX& goal, int n_points);
 
+/// grad.row(t) += (J^T f)^T column by column: no temporary for the strided row.
+inline void addJacobianTranspose(const Eigen::Matrix3Xd& J, const Vec3& f, MatX& grad, int t) {
+  for (int k = 0; k < J.cols(); ++k) grad(t, k) += J.col(k).dot(f);
+}
+
 /// True when every entry is finite.
 bool allFinite(const MatX& m);
 

@@ -25,8 +25,8 @@ std::vector<pgb::CollisionObject> chompBookScene() {
 }
 
 struct BookCase {
-  pgb::RobotModel model = pgb::RobotModel::fromUrdfFile(
-      PGB_SOURCE_DIR "/scenes/robots/herb.urdf", "herb_base", "right_hand_grasp");
+  pgb::RobotModel model = pgb::RobotModel::fromUrdfFile(PGB_SOURCE_DIR "/scenes/robots/herb.urdf",
+                                                        "herb_base", "right_hand_grasp");
   std::vector<pgb::BodySphere> spheres = pgb::generateBodySpheres(model, pgb::SphereOptions());
   pgb::DistanceField sdf;
   pgb::VecX start = pgb::VecX(7), goal = pgb::VecX(7);
