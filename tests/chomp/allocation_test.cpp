@@ -26,8 +26,8 @@ namespace {
 TEST(ChompWorkspace, CostAndGradientEvaluationDoesNotAllocate) {
   const RobotModel model = testing::chompArm();
   const auto spheres = testing::armSpheres(model);
-  const DistanceField sdf = testing::fieldOf(
-      {testing::boxObject("box", Vec3(0.3, 0.3, 0.3), Vec3(0.45, 0.0, 0.75))});
+  const DistanceField sdf =
+      testing::fieldOf({testing::boxObject("box", Vec3(0.3, 0.3, 0.3), Vec3(0.45, 0.0, 0.75))});
   ChompProblem p;
   p.model = &model;
   p.spheres = &spheres;

@@ -166,6 +166,31 @@ TEST(Chomp, QuadraticStartCostMovesTheStartToItsMinimumOnTheSurface) {
   EXPECT_LE(r.constraint_residual, 1e-6);
 }
 
+TEST(Chomp, BoundedFreeCoordinateStopsAtItsBound) {
+  SurfaceSetup s;
+  // Book-like: only x is free along the edge, bounded to [-2, 2] cm; the cost pulls to +6 cm.
+  s.constraint.select = {false, true, true, true, true, true};
+  s.constraint.frame =
+      makePose(s.level.translation().x(), s.level.translation().y(), s.level.translation().z());
+  s.constraint.free_min = Vec3(-0.02, 0, 0);
+  s.constraint.free_max = Vec3(0.02, 0, 0);
+  const QuadraticStartCost cost({s.level.translation().x() + 0.06, s.level.translation().y(), 0},
+                                1.0, 0.0);
+  ChompProblem p = s.problem();
+  p.start_cost = &cost;
+  ChompOptions o = quiet();
+  o.start_cost_weight = 1e4;
+  o.lambda = 1e4;
+  o.max_iterations = 200;
+  const ChompResult r = optimizeTrajectory(p, o, straightLineTrajectory(s.qs, s.goal, 101));
+  KinematicsData d(s.model);
+  forwardKinematics(s.model, d, r.trajectory.row(0).transpose());
+  const Vec6 p6 = constraintPose(s.model, d, s.constraint, nullptr);
+  EXPECT_NEAR(p6[0], 0.02, 1e-4);  // at the bound, not at the cost minimum (0.06)
+  EXPECT_LE(p6[0], 0.02 + 1e-8);
+  EXPECT_LE(r.constraint_residual, 1e-6);
+}
+
 TEST(Chomp, JointLimitsHoldAtEveryIteration) {
   SurfaceSetup s;
   // A minimum far off pulls the arm into its limits; large steps make it overshoot them.
