@@ -1,4 +1,4 @@
-# Book scene 2: the book near the far right corner, no obstacles
+# Book scene 2: the book near the right edge but facing away, no obstacles
 # HERB-like robot at the origin facing +x; a table in front (top at z = 0.74); a
 # bookshelf to the robot's right whose slot opens towards +y. The right arm slides
 # the book to the right or the near edge of the table, grasps its spine (the book's
@@ -37,7 +37,7 @@ object:
   name: book
   size: [0.26, 0.22, 0.03]
   mass: 0.8
-  start: {x: 1.05, y: -0.05, theta: -0.3}
+  start: {x: 0.85, y: 0.0, theta: 0.6}
   # Tool frame 3 cm inside the spine, approaching along -y of the book, fingers
   # closing across its thickness. T_g = the book's pose in the tool frame.
   grasp: {position: [0, 0, 0.08], orientation: [-0.5, 0.5, -0.5, 0.5]}

@@ -34,7 +34,7 @@ world:
         - {position: [0.735, -0.85, 0.97]}
     - id: mug_0
       primitives: [{type: cylinder, dimensions: [0.12, 0.045]}]
-      primitive_poses: [{position: [0.9, 0.0, 0.800], orientation: [0, 0, 0.0000000, 1.0000000]}]
+      primitive_poses: [{position: [0.88, 0.0, 0.800], orientation: [0, 0, 0.0000000, 1.0000000]}]
     - id: box_1
       primitives: [{type: box, dimensions: [0.12, 0.16, 0.14]}]
       primitive_poses: [{position: [0.62, -0.12, 0.810], orientation: [0, 0, 0.1494381, 0.9887711]}]
@@ -43,7 +43,7 @@ object:
   name: book
   size: [0.26, 0.22, 0.03]
   mass: 0.8
-  start: {x: 0.95, y: 0.3, theta: 0.8}
+  start: {x: 0.8, y: 0.3, theta: 2.6}
   # Tool frame 3 cm inside the spine, approaching along -y of the book, fingers
   # closing across its thickness. T_g = the book's pose in the tool frame.
   grasp: {position: [0, 0, 0.08], orientation: [-0.5, 0.5, -0.5, 0.5]}

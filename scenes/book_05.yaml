@@ -34,13 +34,13 @@ world:
         - {position: [0.735, -0.85, 0.97]}
     - id: long_0
       primitives: [{type: box, dimensions: [0.06, 0.34, 0.1]}]
-      primitive_poses: [{position: [0.62, 0.32, 0.790], orientation: [0, 0, 0.0000000, 1.0000000]}]
+      primitive_poses: [{position: [0.6, 0.3, 0.790], orientation: [0, 0, 0.0000000, 1.0000000]}]
 support: table
 object:
   name: book
   size: [0.26, 0.22, 0.03]
   mass: 0.8
-  start: {x: 0.85, y: 0.3, theta: 1.2}
+  start: {x: 0.8, y: 0.3, theta: 1.9}
   # Tool frame 3 cm inside the spine, approaching along -y of the book, fingers
   # closing across its thickness. T_g = the book's pose in the tool frame.
   grasp: {position: [0, 0, 0.08], orientation: [-0.5, 0.5, -0.5, 0.5]}

@@ -34,19 +34,19 @@ world:
         - {position: [0.735, -0.85, 0.97]}
     - id: mug_0
       primitives: [{type: cylinder, dimensions: [0.12, 0.045]}]
-      primitive_poses: [{position: [0.75, 0.15, 0.800], orientation: [0, 0, 0.0000000, 1.0000000]}]
+      primitive_poses: [{position: [0.68, 0.06, 0.800], orientation: [0, 0, 0.0000000, 1.0000000]}]
     - id: bottle_1
       primitives: [{type: cylinder, dimensions: [0.26, 0.035]}]
-      primitive_poses: [{position: [1.05, 0.15, 0.870], orientation: [0, 0, 0.0000000, 1.0000000]}]
+      primitive_poses: [{position: [1.02, 0.15, 0.870], orientation: [0, 0, 0.0000000, 1.0000000]}]
     - id: box_2
       primitives: [{type: box, dimensions: [0.12, 0.16, 0.14]}]
-      primitive_poses: [{position: [0.7, 0.48, 0.810], orientation: [0, 0, 0.0000000, 1.0000000]}]
+      primitive_poses: [{position: [0.72, 0.45, 0.810], orientation: [0, 0, 0.0000000, 1.0000000]}]
 support: table
 object:
   name: book
   size: [0.26, 0.22, 0.03]
   mass: 0.8
-  start: {x: 0.9, y: 0.3, theta: -0.5}
+  start: {x: 0.82, y: 0.22, theta: 2.4}
   # Tool frame 3 cm inside the spine, approaching along -y of the book, fingers
   # closing across its thickness. T_g = the book's pose in the tool frame.
   grasp: {position: [0, 0, 0.08], orientation: [-0.5, 0.5, -0.5, 0.5]}

@@ -37,13 +37,13 @@ world:
       primitive_poses: [{position: [0.72, -0.15, 0.890], orientation: [0, 0, 0.0000000, 1.0000000]}]
     - id: mug_1
       primitives: [{type: cylinder, dimensions: [0.12, 0.045]}]
-      primitive_poses: [{position: [0.62, 0.35, 0.800], orientation: [0, 0, 0.0000000, 1.0000000]}]
+      primitive_poses: [{position: [0.6, 0.26, 0.800], orientation: [0, 0, 0.0000000, 1.0000000]}]
 support: table
 object:
   name: book
   size: [0.26, 0.22, 0.03]
   mass: 0.8
-  start: {x: 1.0, y: 0.5, theta: 2.0}
+  start: {x: 0.78, y: 0.42, theta: 2.0}
   # Tool frame 3 cm inside the spine, approaching along -y of the book, fingers
   # closing across its thickness. T_g = the book's pose in the tool frame.
   grasp: {position: [0, 0, 0.08], orientation: [-0.5, 0.5, -0.5, 0.5]}

@@ -34,13 +34,13 @@ world:
         - {position: [0.735, -0.85, 0.97]}
     - id: box_0
       primitives: [{type: box, dimensions: [0.12, 0.16, 0.14]}]
-      primitive_poses: [{position: [0.78, 0.12, 0.810], orientation: [0, 0, 0.1986693, 0.9800666]}]
+      primitive_poses: [{position: [0.72, 0.08, 0.810], orientation: [0, 0, 0.1986693, 0.9800666]}]
     - id: mug_1
       primitives: [{type: cylinder, dimensions: [0.12, 0.045]}]
       primitive_poses: [{position: [1.0, 0.05, 0.800], orientation: [0, 0, 0.0000000, 1.0000000]}]
     - id: bottle_2
       primitives: [{type: cylinder, dimensions: [0.26, 0.035]}]
-      primitive_poses: [{position: [0.62, 0.45, 0.870], orientation: [0, 0, 0.0000000, 1.0000000]}]
+      primitive_poses: [{position: [0.6, 0.45, 0.870], orientation: [0, 0, 0.0000000, 1.0000000]}]
     - id: tall_3
       primitives: [{type: box, dimensions: [0.1, 0.1, 0.3]}]
       primitive_poses: [{position: [0.58, -0.13, 0.890], orientation: [0, 0, 0.0000000, 1.0000000]}]
@@ -49,7 +49,7 @@ object:
   name: book
   size: [0.26, 0.22, 0.03]
   mass: 0.8
-  start: {x: 0.95, y: 0.35, theta: 0.2}
+  start: {x: 0.85, y: 0.3, theta: 2.5}
   # Tool frame 3 cm inside the spine, approaching along -y of the book, fingers
   # closing across its thickness. T_g = the book's pose in the tool frame.
   grasp: {position: [0, 0, 0.08], orientation: [-0.5, 0.5, -0.5, 0.5]}

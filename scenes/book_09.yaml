@@ -37,16 +37,16 @@ world:
       primitive_poses: [{position: [0.7, -0.12, 0.810], orientation: [0, 0, 0.0000000, 1.0000000]}]
     - id: long_1
       primitives: [{type: box, dimensions: [0.06, 0.34, 0.1]}]
-      primitive_poses: [{position: [0.95, 0.05, 0.790], orientation: [0, 0, 0.7068252, 0.7073883]}]
+      primitive_poses: [{position: [0.95, 0.1, 0.790], orientation: [0, 0, 0.7068252, 0.7073883]}]
     - id: mug_2
       primitives: [{type: cylinder, dimensions: [0.12, 0.045]}]
-      primitive_poses: [{position: [0.6, 0.1, 0.800], orientation: [0, 0, 0.0000000, 1.0000000]}]
+      primitive_poses: [{position: [0.6, 0.0, 0.800], orientation: [0, 0, 0.0000000, 1.0000000]}]
 support: table
 object:
   name: book
   size: [0.26, 0.22, 0.03]
   mass: 0.8
-  start: {x: 0.7, y: 0.35, theta: -1.0}
+  start: {x: 0.68, y: 0.25, theta: 1.6}
   # Tool frame 3 cm inside the spine, approaching along -y of the book, fingers
   # closing across its thickness. T_g = the book's pose in the tool frame.
   grasp: {position: [0, 0, 0.08], orientation: [-0.5, 0.5, -0.5, 0.5]}

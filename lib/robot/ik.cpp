@@ -28,10 +28,12 @@ struct PoseError {
   double pos = 0, rot = 0;
 };
 
-PoseError poseError(const Iso3& current, const Iso3& target) {
+// With a free axis a (world), rotation about a is projected out of the error.
+PoseError poseError(const Iso3& current, const Iso3& target, const Vec3& a) {
   PoseError pe;
   pe.e.head<3>() = target.translation() - current.translation();
   pe.e.tail<3>() = rotationLog(target.linear() * current.linear().transpose());
+  pe.e.tail<3>() -= a.dot(pe.e.tail<3>()) * a;
   pe.pos = pe.e.head<3>().norm();
   pe.rot = pe.e.tail<3>().norm();
   return pe;
@@ -41,12 +43,16 @@ PoseError poseError(const Iso3& current, const Iso3& target) {
 PoseError descend(const RobotModel& model, KinematicsData& data, int link, const Iso3& offset,
                   const Iso3& target, VecX& q, const IkOptions& opt, const VecX& lo,
                   const VecX& hi) {
+  const Vec3 a = opt.free_axis.norm() > 0 ? Vec3(target.linear() * opt.free_axis.normalized())
+                                           : Vec3::Zero();
+  const Mat3 P = Mat3::Identity() - a * a.transpose();
   forwardKinematics(model, data, q);
-  PoseError err = poseError(linkPose(model, data, link) * offset, target);
+  PoseError err = poseError(linkPose(model, data, link) * offset, target, a);
   const double lambda2 = opt.damping * opt.damping;
   for (int it = 0; it < opt.max_iterations; ++it) {
     if (err.pos <= opt.position_tolerance_m && err.rot <= opt.orientation_tolerance_rad) break;
-    const auto J = frameJacobian(model, data, link, offset);
+    auto J = frameJacobian(model, data, link, offset);
+    J.bottomRows<3>() = P * J.bottomRows<3>();
     const Eigen::Matrix<double, 6, 6> JJt =
         J * J.transpose() + lambda2 * Eigen::Matrix<double, 6, 6>::Identity();
     VecX dq = J.transpose() * JJt.ldlt().solve(err.e);
@@ -54,7 +60,7 @@ PoseError descend(const RobotModel& model, KinematicsData& data, int link, const
     if (step > opt.max_step_rad) dq *= opt.max_step_rad / step;
     q = (q + dq).cwiseMax(lo).cwiseMin(hi);
     forwardKinematics(model, data, q);
-    err = poseError(linkPose(model, data, link) * offset, target);
+    err = poseError(linkPose(model, data, link) * offset, target, a);
   }
   return err;
 }

@@ -15,6 +15,10 @@ struct IkOptions {
   double orientation_tolerance_rad = 1e-3;  ///< success threshold on the rotation error
   double damping = 1e-2;                    ///< DLS damping lambda (dimensionless, squared in use)
   double max_step_rad = 0.3;                ///< cap on a joint step per iteration
+  /// Axis of the target frame (in that frame) about which rotation is left free, e.g.
+  /// (0, 0, 1) for a tool whose roll about its approach axis does not matter (a 5-D
+  /// target). Zero: the full 6-D pose is matched.
+  Vec3 free_axis = Vec3::Zero();
   void validate() const;
 };
 

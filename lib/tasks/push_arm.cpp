@@ -64,6 +64,7 @@ PushArmResult planPushArm(const TaskContext& ctx, const PushProblem& pb, const C
   const VecX home = ctx.scene().robot.home ? *ctx.scene().robot.home : VecX::Zero(ctx.model().dof());
   IkOptions step_ik = ctx.options().ik;
   step_ik.restarts = 0;
+  step_ik.free_axis = Vec3::UnitZ();  // the fingertips push; roll about the approach is free
   for (;;) {
     res.path = extractPath(pb, res.cost_to_come, goal);
     if (!res.path.found) {
@@ -74,25 +75,39 @@ PushArmResult planPushArm(const TaskContext& ctx, const PushProblem& pb, const C
     res.samples = thin(samplePath(pb, res.path), options.sample_spacing_m);
     res.arm.clear();
     int failed_segment = -1;
+    bool failed_at_start = false;
     std::string why;
     VecX q = home;
     for (size_t i = 0; i < res.samples.size(); ++i) {
       const Iso3 target = pushToolPose(pb, res.samples[i], options);
       bool ok = false;
+      int n_ik = 0, n_jump = 0, n_coll = 0;
       const int attempts = i == 0 ? options.first_attempts : 2;
       for (int a = 0; a < attempts && !ok; ++a) {
         const IkResult r = solveIk(ctx.model(), data, ctx.tipLink(), Iso3::Identity(), target,
                                    a == 0 ? q : VecX(), step_ik, rng);
-        if (!r.success) continue;
-        if (i > 0 && (r.q - q).cwiseAbs().maxCoeff() > options.max_joint_step_rad) continue;
-        if (ctx.pushChecker().check(r.q, data).collision) continue;
+        if (!r.success) {
+          ++n_ik;
+          continue;
+        }
+        if (i > 0 && (r.q - q).cwiseAbs().maxCoeff() > options.max_joint_step_rad) {
+          ++n_jump;
+          continue;
+        }
+        if (ctx.pushChecker().check(r.q, data).collision) {
+          ++n_coll;
+          continue;
+        }
         q = r.q;
         ok = true;
       }
       if (!ok) {
         failed_segment = res.samples[i].segment;
+        failed_at_start = i == 0 || res.samples[i - 1].segment != failed_segment;
         why = "the arm cannot follow the push at (" + std::to_string(res.samples[i].object.x) + ", " +
-              std::to_string(res.samples[i].object.y) + ")";
+              std::to_string(res.samples[i].object.y) + ", " + std::to_string(res.samples[i].object.theta) +
+              ") pushing " + toString(res.samples[i].side) + " (IK failed " + std::to_string(n_ik) +
+              ", joint jump " + std::to_string(n_jump) + ", collision " + std::to_string(n_coll) + ")";
         break;
       }
       res.arm.push_back(q);
@@ -105,8 +120,17 @@ PushArmResult planPushArm(const TaskContext& ctx, const PushProblem& pb, const C
       res.message = why + "; gave up after " + std::to_string(res.replans) + " re-plans";
       break;
     }
-    blockSegment(blocked, res.path.segments[static_cast<size_t>(
-                              std::min<int>(failed_segment, static_cast<int>(res.path.segments.size()) - 1))]);
+    // The hand pose at the start of an edge depends only on the state and the side: when
+    // the arm fails there, every primitive of that side from that state goes; a failure
+    // further along removes just the edge being followed.
+    const PathSegment& seg = res.path.segments[static_cast<size_t>(
+        std::min<int>(failed_segment, static_cast<int>(res.path.segments.size()) - 1))];
+    if (failed_at_start) {
+      for (int p = 0; p < kNumPrimitives; ++p)
+        blocked.insert(edgeKey(seg.from, static_cast<int>(seg.side), static_cast<PrimitiveKind>(p)));
+    } else {
+      blockSegment(blocked, seg);
+    }
     res.cost_to_come = computeCostToCome(pb, blocked);
     ++res.replans;
   }

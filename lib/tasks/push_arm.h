@@ -20,9 +20,9 @@ struct PushArmOptions {
   /// Consecutive arm configurations may differ by at most this in any joint, rad.
   double max_joint_step_rad = 0.5;
   /// Re-plans after removing an edge before giving up.
-  int max_replans = 8;
+  int max_replans = 40;
   /// IK attempts (restarts) for the first sample of a path.
-  int first_attempts = 12;
+  int first_attempts = 40;
   void validate() const;
 };
 

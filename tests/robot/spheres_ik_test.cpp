@@ -148,3 +148,38 @@ TEST(Ik, ReportsFailureForUnreachableTarget) {
 
 }  // namespace
 }  // namespace pgb
+
+namespace pgb {
+namespace {
+
+// A 5-D target: position and the tool's z axis; rotation about z is free.
+TEST(Ik, FreeAxisMatchesPositionAndAxisOnly) {
+  const RobotModel m = RobotModel::fromUrdfString(testing::dhArmUrdf(testing::wamDh()), "mount",
+                                                  "flange");
+  KinematicsData d(m);
+  Rng rng(9);
+  IkOptions opt;
+  opt.free_axis = Vec3::UnitZ();
+  const int tip = m.linkIndex("flange");
+  int solved = 0;
+  for (int t = 0; t < 20; ++t) {
+    VecX q(m.dof());
+    for (int i = 0; i < m.dof(); ++i)
+      q[i] = rng.uniform(m.lowerLimits()[i] * 0.8, m.upperLimits()[i] * 0.8);
+    forwardKinematics(m, d, q);
+    // Reachable position and axis, but the roll about the axis turned by 1 rad.
+    const Iso3 target = linkPose(m, d, tip) * Eigen::AngleAxisd(1.0, Vec3::UnitZ());
+    const IkResult r = solveIk(m, d, tip, Iso3::Identity(), target, VecX::Zero(7), opt, rng);
+    if (!r.success) continue;
+    ++solved;
+    forwardKinematics(m, d, r.q);
+    const Iso3 got = linkPose(m, d, tip);
+    EXPECT_LE((got.translation() - target.translation()).norm(), opt.position_tolerance_m);
+    EXPECT_LE(std::acos(std::min(1.0, got.linear().col(2).dot(target.linear().col(2)))),
+              2 * opt.orientation_tolerance_rad);
+  }
+  EXPECT_GE(solved, 18);
+}
+
+}  // namespace
+}  // namespace pgb
