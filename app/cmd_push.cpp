@@ -25,7 +25,8 @@ struct PushArgs {
 
 int runPush(const PushArgs& a) {
   const TaskContext ctx(loadScene(a.scene), ContextOptions{});
-  const Reconfiguration rec(ctx, PushOptions{});
+  const PushArmOptions arm_options;
+  const Reconfiguration rec(ctx, PushOptions{}, &arm_options);
   Rng rng(deriveSeed(a.rng_seed, "push/" + ctx.scene().name));
   nlohmann::json j;
   j["scene"] = ctx.scene().name;
@@ -57,7 +58,7 @@ int runPush(const PushArgs& a) {
   j["path_length_m"] = sum.path_length_m;
   for (const PushWaypoint& w : sum.path) j["push_path"].push_back({w.x, w.y, w.theta, w.side});
   if (sum.path_found) {
-    const PushArmResult arm = planPushArm(ctx, pb, rec.costToCome(), goal, PushArmOptions{}, rng);
+    const PushArmResult arm = planPushArm(ctx, pb, rec.costToCome(), goal, arm_options, rng);
     j["push_arm"] = {{"feasible", arm.feasible}, {"message", arm.message}, {"replans", arm.replans},
                      {"time_s", arm.time_s}};
     for (const VecX& q : arm.arm) j["push_arm"]["trajectory"].push_back(std::vector<double>(q.data(), q.data() + q.size()));

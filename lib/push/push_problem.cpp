@@ -1,5 +1,7 @@
 #include "push/push_problem.h"
 
+#include <stdexcept>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -134,7 +136,14 @@ StateId PushProblem::edgeTarget(int ix, int iy, int k, int side, PrimitiveKind p
   return (jy * states_.nx + jx) * numHeadings() + e.k_to;
 }
 
+void PushProblem::setSideMask(std::vector<std::uint8_t> mask) {
+  if (!mask.empty() && mask.size() != static_cast<std::size_t>(numStates()))
+    throw std::invalid_argument("PushProblem::setSideMask: expected one entry per state");
+  side_mask_ = std::move(mask);
+}
+
 bool PushProblem::edgeClear(int ix, int iy, int k, int side, PrimitiveKind p) const {
+  if (!sideAllowed(state(ix, iy, k), side)) return false;
   const SweptRegion& r = swept(k, side, p);
   // Centre of mass inside the top face shrunk by the margin along the whole path.
   const double h = states_.resolution_m, m = options_.support_margin_m;

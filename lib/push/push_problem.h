@@ -68,6 +68,12 @@ class PushProblem {
   const SweptRegion& swept(int k, int side, PrimitiveKind p) const {
     return swept_[(lattice_.wrap(k) * kNumPushSides + side) * kNumPrimitives + static_cast<int>(p)];
   }
+  /// Restricts the pushed sides per state: bit s of mask[state] allows side s (e.g. where
+  /// the arm can reach the hand pose). Empty: every side allowed. Size numStates().
+  void setSideMask(std::vector<std::uint8_t> mask);
+  bool sideAllowed(StateId s, int side) const {
+    return side_mask_.empty() || ((side_mask_[static_cast<std::size_t>(s)] >> side) & 1);
+  }
   /// Bytes held by this problem's arrays (for memory reports).
   std::size_t bytes() const;
 
@@ -83,6 +89,7 @@ class PushProblem {
   int border_ = 0;  ///< occupancy cell (ix + border, iy + border) is state cell (ix, iy)
   std::vector<SweptRegion> swept_;
   std::vector<EdgeInfo> edges_;
+  std::vector<std::uint8_t> side_mask_;
 };
 
 /// The problem of a scene: object size, symmetry and start pose, the support's top face,

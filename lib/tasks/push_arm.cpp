@@ -2,6 +2,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <map>
+#include <mutex>
+#include <sstream>
 
 #include "core/error.h"
 #include "push/push_model.h"
@@ -18,17 +21,11 @@ void PushArmOptions::validate() const {
   if (!(max_joint_step_rad > 0)) fail("max_joint_step_rad", "a number > 0", max_joint_step_rad);
   if (max_replans < 0) fail("max_replans", "an integer >= 0", max_replans);
   if (first_attempts < 1) fail("first_attempts", "an integer >= 1", first_attempts);
+  if (block_radius_cells < 0) fail("block_radius_cells", "an integer >= 0", block_radius_cells);
 }
 
-Iso3 pushToolPose(const PushProblem& pb, const PathSample& s, const PushArmOptions& o) {
-  const Vec3& size = pb.objectSize();
-  const Eigen::Vector2d local = pushDirection(s.side);
-  const double c = std::cos(s.object.theta), sn = std::sin(s.object.theta);
-  const Vec3 d(c * local.x() - sn * local.y(), sn * local.x() + c * local.y(), 0.0);
-  // The pushed face is the one opposite to the motion; its centre at mid height.
-  const double depth = 0.5 * std::abs(local.x() * size.x() + local.y() * size.y());
+Iso3 pushToolPoseAt(const Vec3& contact, const Vec3& d, const PushArmOptions& o) {
   const Vec3 up = Vec3::UnitZ();
-  const Vec3 contact = Vec3(s.object.x, s.object.y, pb.support().top_z + 0.5 * size.z()) - depth * d;
   const Vec3 approach = std::cos(o.tilt_rad) * d - std::sin(o.tilt_rad) * up;
   const Vec3 across = up.cross(d).normalized();
   Iso3 T = Iso3::Identity();
@@ -37,6 +34,24 @@ Iso3 pushToolPose(const PushProblem& pb, const PathSample& s, const PushArmOptio
   T.linear().col(2) = approach;
   T.translation() = contact - o.tool_offset_m * approach;
   return T;
+}
+
+namespace {
+// World push direction and fingertip contact point for an object pose and side.
+void pushGeometry(const PushProblem& pb, const Pose2& object, PushSide side, Vec3& d, Vec3& contact) {
+  const Vec3& size = pb.objectSize();
+  const Eigen::Vector2d local = pushDirection(side);
+  const double c = std::cos(object.theta), sn = std::sin(object.theta);
+  d = Vec3(c * local.x() - sn * local.y(), sn * local.x() + c * local.y(), 0.0);
+  const double depth = 0.5 * std::abs(local.x() * size.x() + local.y() * size.y());
+  contact = Vec3(object.x, object.y, pb.support().top_z + 0.5 * size.z()) - depth * d;
+}
+}  // namespace
+
+Iso3 pushToolPose(const PushProblem& pb, const PathSample& s, const PushArmOptions& o) {
+  Vec3 d, contact;
+  pushGeometry(pb, s.object, s.side, d, contact);
+  return pushToolPoseAt(contact, d, o);
 }
 
 namespace {
@@ -60,6 +75,7 @@ PushArmResult planPushArm(const TaskContext& ctx, const PushProblem& pb, const C
   PushArmResult res;
   res.cost_to_come = ctc;
   BlockedEdges blocked;
+  std::string last_failure;
   KinematicsData data(ctx.model());
   const VecX home = ctx.scene().robot.home ? *ctx.scene().robot.home : VecX::Zero(ctx.model().dof());
   IkOptions step_ik = ctx.options().ik;
@@ -69,7 +85,7 @@ PushArmResult planPushArm(const TaskContext& ctx, const PushProblem& pb, const C
     res.path = extractPath(pb, res.cost_to_come, goal);
     if (!res.path.found) {
       res.message = res.replans == 0 ? "the grasp pose is not reachable by pushing"
-                                     : "no push path left that the arm can follow";
+                                     : "no push path left that the arm can follow; last: " + last_failure;
       break;
     }
     res.samples = thin(samplePath(pb, res.path), options.sample_spacing_m);
@@ -82,7 +98,7 @@ PushArmResult planPushArm(const TaskContext& ctx, const PushProblem& pb, const C
       const Iso3 target = pushToolPose(pb, res.samples[i], options);
       bool ok = false;
       int n_ik = 0, n_jump = 0, n_coll = 0;
-      const int attempts = i == 0 ? options.first_attempts : 2;
+      const int attempts = i == 0 ? options.first_attempts : 4;
       for (int a = 0; a < attempts && !ok; ++a) {
         const IkResult r = solveIk(ctx.model(), data, ctx.tipLink(), Iso3::Identity(), target,
                                    a == 0 ? q : VecX(), step_ik, rng);
@@ -116,6 +132,7 @@ PushArmResult planPushArm(const TaskContext& ctx, const PushProblem& pb, const C
       res.feasible = true;
       break;
     }
+    last_failure = why;
     if (res.replans >= options.max_replans || res.path.segments.empty()) {
       res.message = why + "; gave up after " + std::to_string(res.replans) + " re-plans";
       break;
@@ -126,8 +143,17 @@ PushArmResult planPushArm(const TaskContext& ctx, const PushProblem& pb, const C
     const PathSegment& seg = res.path.segments[static_cast<size_t>(
         std::min<int>(failed_segment, static_cast<int>(res.path.segments.size()) - 1))];
     if (failed_at_start) {
-      for (int p = 0; p < kNumPrimitives; ++p)
-        blocked.insert(edgeKey(seg.from, static_cast<int>(seg.side), static_cast<PrimitiveKind>(p)));
+      int ix, iy, k;
+      pb.coords(seg.from, ix, iy, k);
+      const int r = options.block_radius_cells;
+      for (int dy = -r; dy <= r; ++dy)
+        for (int dx = -r; dx <= r; ++dx) {
+          if (ix + dx < 0 || iy + dy < 0 || ix + dx >= pb.states().nx || iy + dy >= pb.states().ny)
+            continue;
+          const StateId near = pb.state(ix + dx, iy + dy, k);
+          for (int p = 0; p < kNumPrimitives; ++p)
+            blocked.insert(edgeKey(near, static_cast<int>(seg.side), static_cast<PrimitiveKind>(p)));
+        }
     } else {
       blockSegment(blocked, seg);
     }
@@ -136,6 +162,109 @@ PushArmResult planPushArm(const TaskContext& ctx, const PushProblem& pb, const C
   }
   res.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;
+}
+
+namespace {
+
+// Tool reach over contact cells x push directions: bit k of cell c = reachable.
+struct ReachMap {
+  double x0 = 0, y0 = 0, res = 0.05;
+  int nx = 0, ny = 0;
+  std::vector<double> angles;       // push direction angles, rad
+  std::vector<std::uint32_t> bits;  // per cell
+};
+
+ReachMap buildReachMap(const TaskContext& ctx, const PushProblem& pb, const PushArmOptions& o,
+                       double res) {
+  ReachMap m;
+  const SupportSpec& sup = pb.support();
+  const double pad = 0.5 * pb.objectSize().head<2>().norm();
+  m.res = res;
+  m.x0 = sup.min.x() - pad;
+  m.y0 = sup.min.y() - pad;
+  m.nx = static_cast<int>(std::ceil((sup.max.x() - sup.min.x() + 2 * pad) / res)) + 1;
+  m.ny = static_cast<int>(std::ceil((sup.max.y() - sup.min.y() + 2 * pad) / res)) + 1;
+  const int K = pb.numHeadings();
+  for (int k = 0; k < K; ++k) m.angles.push_back(pb.lattice().angle(k));
+  m.bits.assign(static_cast<size_t>(m.nx * m.ny), 0u);
+  KinematicsData data(ctx.model());
+  IkOptions ik = ctx.options().ik;
+  ik.free_axis = Vec3::UnitZ();
+  ik.restarts = 4;
+  Rng rng(deriveSeed(1, "reach/" + ctx.scene().name));
+  const VecX home = ctx.scene().robot.home ? *ctx.scene().robot.home : VecX::Zero(ctx.model().dof());
+  const double z = sup.top_z + 0.5 * pb.objectSize().z();
+  for (int k = 0; k < K; ++k) {
+    const Vec3 d(std::cos(m.angles[static_cast<size_t>(k)]), std::sin(m.angles[static_cast<size_t>(k)]), 0.0);
+    VecX q = home;
+    for (int iy = 0; iy < m.ny; ++iy)
+      for (int j = 0; j < m.nx; ++j) {
+        const int ix = iy % 2 ? m.nx - 1 - j : j;  // serpentine: each seed is a neighbour
+        const Iso3 T = pushToolPoseAt(Vec3(m.x0 + ix * res, m.y0 + iy * res, z), d, o);
+        const IkResult r = solveIk(ctx.model(), data, ctx.tipLink(), Iso3::Identity(), T, q, ik, rng);
+        if (!r.success) continue;
+        q = r.q;
+        m.bits[static_cast<size_t>(iy * m.nx + ix)] |= 1u << k;
+      }
+  }
+  // Erode by one cell: a contact position is trusted only when its four neighbours are
+  // reachable too, since lookups round to the nearest cell and reach changes sharply at
+  // the workspace boundary.
+  std::vector<std::uint32_t> eroded(m.bits.size(), 0u);
+  for (int iy = 1; iy + 1 < m.ny; ++iy)
+    for (int ix = 1; ix + 1 < m.nx; ++ix) {
+      const auto at = [&](int x, int y) { return m.bits[static_cast<size_t>(y * m.nx + x)]; };
+      eroded[static_cast<size_t>(iy * m.nx + ix)] =
+          at(ix, iy) & at(ix - 1, iy) & at(ix + 1, iy) & at(ix, iy - 1) & at(ix, iy + 1);
+    }
+  m.bits = std::move(eroded);
+  return m;
+}
+
+}  // namespace
+
+void restrictToArmReach(const TaskContext& ctx, PushProblem& pb, const PushArmOptions& options,
+                        double resolution_m) {
+  // The map depends on the robot, its base, the support height, the object and the
+  // options, not on the obstacles: cache it for every scene that shares them.
+  static std::mutex mutex;
+  static std::map<std::string, std::shared_ptr<const ReachMap>> cache;
+  std::ostringstream key;
+  key.precision(17);
+  key << ctx.scene().robot.urdf << '|' << ctx.scene().robot.tip_link << '|'
+      << ctx.model().basePose().matrix() << '|' << pb.support().top_z << '|' << pb.support().min.transpose()
+      << pb.support().max.transpose() << '|' << pb.objectSize().transpose() << '|' << pb.numHeadings() << '|'
+      << options.tilt_rad << '|' << options.tool_offset_m << '|' << resolution_m;
+  std::shared_ptr<const ReachMap> map;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    auto it = cache.find(key.str());
+    if (it == cache.end())
+      it = cache.emplace(key.str(), std::make_shared<const ReachMap>(buildReachMap(ctx, pb, options, resolution_m))).first;
+    map = it->second;
+  }
+  const int K = pb.numHeadings();
+  std::vector<std::uint8_t> mask(static_cast<size_t>(pb.numStates()), 0);
+  for (int iy = 0; iy < pb.states().ny; ++iy)
+    for (int ix = 0; ix < pb.states().nx; ++ix)
+      for (int k = 0; k < K; ++k) {
+        const StateId s = pb.state(ix, iy, k);
+        const Pose2 o = pb.pose(s);
+        std::uint8_t bits = 0;
+        for (int side = 0; side < kNumPushSides; ++side) {
+          Vec3 d, c;
+          pushGeometry(pb, o, static_cast<PushSide>(side), d, c);
+          // The lattice headings are symmetric under quarter turns (lattice.h), so side s
+          // at heading k pushes along heading k + s K/4.
+          const int best = (k + side * K / 4) % K;
+          const int cx = static_cast<int>(std::lround((c.x() - map->x0) / map->res));
+          const int cy = static_cast<int>(std::lround((c.y() - map->y0) / map->res));
+          if (cx < 0 || cy < 0 || cx >= map->nx || cy >= map->ny) continue;
+          if ((map->bits[static_cast<size_t>(cy * map->nx + cx)] >> best) & 1) bits |= std::uint8_t(1u << side);
+        }
+        mask[static_cast<size_t>(s)] = bits;
+      }
+  pb.setSideMask(std::move(mask));
 }
 
 }  // namespace pgb

@@ -14,13 +14,17 @@ struct PushArmOptions {
   /// Tool frame (between the finger pads) behind the fingertips along the approach, m.
   double tool_offset_m = 0.05;
   /// Approach pitched down from the horizontal push direction, rad (0 = level).
-  double tilt_rad = 0.6;
+  double tilt_rad = 1.1;
   /// Arc length between IK samples along the object's path, m.
   double sample_spacing_m = 0.03;
   /// Consecutive arm configurations may differ by at most this in any joint, rad.
   double max_joint_step_rad = 0.5;
   /// Re-plans after removing an edge before giving up.
   int max_replans = 40;
+  /// When the arm cannot reach the hand pose at the start of an edge, that side is also
+  /// removed at the states within this many cells (same heading): the arm's reach varies
+  /// slowly, and removing single edges would take a re-plan per cell.
+  int block_radius_cells = 2;
   /// IK attempts (restarts) for the first sample of a path.
   int first_attempts = 40;
   void validate() const;
@@ -37,8 +41,20 @@ struct PushArmResult {
   double time_s = 0.0;
 };
 
-/// Hand tool pose (world) that pushes `sample`'s object on its side.
+/// Hand tool pose (world) with the fingertips at `contact` (world), pushing along the
+/// horizontal unit direction d.
+Iso3 pushToolPoseAt(const Vec3& contact, const Vec3& d, const PushArmOptions& options);
+/// Hand tool pose (world) that pushes `sample`'s object on its side: the fingertips on
+/// the middle of the face opposite to the motion, at mid height.
 Iso3 pushToolPose(const PushProblem& pb, const PathSample& sample, const PushArmOptions& options);
+
+/// Restricts the lattice to the sides the arm can push (PushProblem::setSideMask): the
+/// hand pose of every (state, side) is looked up in a reach map of the tool over contact
+/// positions (cells of `resolution_m`) and the lattice's push directions, built by IK
+/// once and cached for the same robot, support height and options. Kinematic reach only:
+/// collisions are checked while following the path.
+void restrictToArmReach(const TaskContext& ctx, PushProblem& pb, const PushArmOptions& options,
+                        double resolution_m = 0.05);
 
 /// Follows the lattice path to `goal` with the arm, re-planning around edges the arm
 /// cannot follow. `ctc` is the unblocked search from o_s (reused when nothing fails).

@@ -6,9 +6,11 @@
 
 namespace pgb {
 
-Reconfiguration::Reconfiguration(const TaskContext& ctx, const PushOptions& options) {
+Reconfiguration::Reconfiguration(const TaskContext& ctx, const PushOptions& options,
+                                 const PushArmOptions* push_arm) {
   const auto t0 = std::chrono::steady_clock::now();
   problem_ = std::make_unique<PushProblem>(fromScene(ctx.scene(), options));
+  if (push_arm) restrictToArmReach(ctx, *problem_, *push_arm);
   ctc_ = computeCostToCome(*problem_);
   map_ = std::make_unique<StartCostMap>(*problem_, ctc_);
   build_time_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -9,13 +9,17 @@
 #include "push/push_options.h"
 #include "push/start_cost_map.h"
 #include "tasks/context.h"
+#include "tasks/push_arm.h"
 #include "tasks/surface.h"
 
 namespace pgb {
 
 class Reconfiguration {
  public:
-  Reconfiguration(const TaskContext& ctx, const PushOptions& options);
+  /// With push_arm set, the lattice only uses sides the arm can push
+  /// (restrictToArmReach); without, every side the hand fits at.
+  Reconfiguration(const TaskContext& ctx, const PushOptions& options,
+                  const PushArmOptions* push_arm = nullptr);
 
   const PushProblem& problem() const { return *problem_; }
   const CostToCome& costToCome() const { return ctc_; }
