@@ -46,6 +46,8 @@ class TaskContext {
   const AttachedObject& attached() const { return attached_; }
   const std::vector<BodySphere>& robotSpheres() const { return robot_spheres_; }
   const DistanceField& sdf() const { return sdf_; }
+  /// The same field without the support: what the object's spheres see while it rests on it.
+  const DistanceField& sdfWithoutSupport() const { return sdf_no_support_; }
   /// Exact checker of the transport: robot, world and the object held by the hand.
   const CollisionChecker& checker() const { return *checker_; }
   /// Exact checker while pushing: robot and world, no held object; the hand may touch
@@ -69,6 +71,7 @@ class TaskContext {
   AttachedObject attached_;
   std::vector<BodySphere> robot_spheres_;
   DistanceField sdf_;
+  DistanceField sdf_no_support_;
   std::unique_ptr<CollisionChecker> checker_;
   std::unique_ptr<CollisionChecker> push_checker_;
   GoalSolution goal_;

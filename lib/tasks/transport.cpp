@@ -1,0 +1,37 @@
+#include "tasks/transport.h"
+
+namespace pgb {
+
+StartConstraint startConstraint(const TaskContext& ctx, int surface) {
+  const ConstraintSurface& c = ctx.scene().constraint.at(static_cast<size_t>(surface));
+  StartConstraint sc;
+  sc.frame = c.frame;
+  sc.select = c.select;
+  sc.grasp = ctx.grasp();
+  sc.tip_link = ctx.tipLink();
+  sc.free_min = c.free_min;
+  sc.free_max = c.free_max;
+  return sc;
+}
+
+ChompProblem transportProblem(const TaskContext& ctx, int surface, const StartCost* start_cost) {
+  ChompProblem p;
+  p.model = &ctx.model();
+  p.spheres = &ctx.robotSpheres();
+  p.sdf = &ctx.sdf();
+  p.sdf_without_support = &ctx.sdfWithoutSupport();
+  p.goal = ctx.goal().q;
+  p.checker = &ctx.checker();
+  CarriedObject obj;
+  obj.size = ctx.scene().object.size;
+  obj.grasp = ctx.grasp();
+  obj.link = ctx.tipLink();
+  p.object = obj;
+  if (surface >= 0) {
+    p.constraint = startConstraint(ctx, surface);
+    p.start_cost = start_cost;
+  }
+  return p;
+}
+
+}  // namespace pgb
