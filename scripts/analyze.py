@@ -1,0 +1,423 @@
+#!/usr/bin/env python3
+"""Tables and statistics from a pregrasp-bench run directory.
+
+    python3 scripts/analyze.py DIR [--out OUTDIR] [--baseline-algorithm startset_chomp]
+
+Reads DIR/runs.jsonl (and DIR/manifest.json when present) and writes, for each
+task, protocol and (for alpha_sweep) alpha, Markdown and CSV tables to OUTDIR
+(default DIR/tables), plus OUTDIR/summary.md. See scripts/README.md.
+
+Exit codes: 0 success, 2 bad input or usage, 1 an output file cannot be written.
+"""
+
+import argparse
+import csv
+import math
+import os
+import sys
+from typing import List, Optional, Sequence
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import pgb_runs as pr  # noqa: E402
+
+PAPER = {
+    "success": "+29%",
+    "cost": "12% lower",
+    "cost_t": "t(50) = 16.58, p < 0.001",
+    "time_t": "t(50) = 36.03, p < 0.001",
+}
+
+
+# --------------------------------------------------------------------------- formatting
+
+def fnum(x, digits: int = 4) -> str:
+    """A number for Markdown: 4 significant digits, 'n/a' for missing/nan."""
+    if x is None:
+        return "n/a"
+    if isinstance(x, float) and not math.isfinite(x):
+        return "n/a"
+    if isinstance(x, int):
+        return str(x)
+    return f"{x:.{digits}g}"
+
+
+def fpct(x, digits: int = 1) -> str:
+    if x is None or not math.isfinite(x):
+        return "n/a"
+    return f"{x:.{digits}f}%"
+
+
+def csv_value(x):
+    if x is None:
+        return ""
+    if isinstance(x, float):
+        return "" if not math.isfinite(x) else repr(x)
+    return x
+
+
+class Table:
+    """A table written both as CSV (raw values) and Markdown (formatted)."""
+
+    def __init__(self, name: str, title: str, columns: Sequence[str]):
+        self.name, self.title, self.columns = name, title, list(columns)
+        self.rows: List[list] = []       # raw values for CSV
+        self.md_rows: List[list] = []    # strings for Markdown
+        self.notes: List[str] = []
+        self.md_columns: Optional[List[str]] = None  # Markdown's own columns when they differ
+
+    def add(self, raw: Sequence, md: Optional[Sequence[str]] = None) -> None:
+        self.rows.append(list(raw))
+        self.md_rows.append(list(md) if md is not None else [fnum(v) if not isinstance(v, str) else v
+                                                             for v in raw])
+
+    def markdown(self, level: int = 2) -> str:
+        out = [f"{'#' * level} {self.title}", ""]
+        if not self.rows:
+            out.append("(no data)")
+        else:
+            cols = self.md_columns or self.columns
+            out.append("| " + " | ".join(cols) + " |")
+            out.append("|" + "|".join("---" for _ in cols) + "|")
+            for r in self.md_rows:
+                out.append("| " + " | ".join(r) + " |")
+        for n in self.notes:
+            out += ["", n]
+        return "\n".join(out) + "\n"
+
+    def write(self, outdir: str, prefix: str) -> None:
+        base = os.path.join(outdir, f"{prefix}_{self.name}")
+        with open(base + ".csv", "w", newline="", encoding="utf-8") as f:
+            w = csv.writer(f)
+            w.writerow(self.columns)
+            for r in self.rows:
+                w.writerow([csv_value(v) for v in r])
+        with open(base + ".md", "w", encoding="utf-8") as f:
+            f.write(self.markdown(level=1))
+
+
+# --------------------------------------------------------------------------- tables
+
+def success_table(best, algorithms) -> Table:
+    t = Table("success", "Success rate (Wilson 95% interval)",
+              ["algorithm", "n", "successes", "rate", "wilson_lo", "wilson_hi"])
+    for a in algorithms:
+        runs = list(best.get(a, {}).values())
+        n = len(runs)
+        k = sum(r.success for r in runs)
+        lo, hi = pr.wilson_interval(k, n)
+        rate = k / n if n else math.nan
+        t.add([a, n, k, rate, lo, hi],
+              [a, str(n), str(k), fpct(100 * rate), fpct(100 * lo), fpct(100 * hi)])
+    t.notes.append("n = cases (scene, seed) with a run; the best run per case counts.")
+    return t
+
+
+def comparison(best, ref: str, other: str) -> dict:
+    """Paired quantities of ref against other on one group."""
+    both = pr.common_cases(best, [ref, other])
+    rb, ob = best.get(ref, {}), best.get(other, {})
+    counts = {"both": 0, "ref_only": 0, "other_only": 0, "neither": 0}
+    for c in both:
+        s1, s2 = rb[c].success, ob[c].success
+        counts["both" if s1 and s2 else "ref_only" if s1 else "other_only" if s2 else "neither"] += 1
+    cs = pr.common_successes(best, [ref, other])
+    ref_cost = [rb[c].cost_total for c in cs]
+    other_cost = [ob[c].cost_total for c in cs]
+    return {
+        "paired_cases": len(both), "counts": counts, "common": cs,
+        "ref_cost": ref_cost, "other_cost": other_cost,
+        "cost_t": pr.paired_t(other_cost, ref_cost),
+        "mcnemar_p": pr.mcnemar_exact(counts["ref_only"], counts["other_only"]),
+    }
+
+
+def cost_table(best, algorithms, ref: str) -> Table:
+    t = Table("cost", f"Total cost where both succeed ({ref} vs each)",
+              ["reference", "other", "n_pairs", "reference_mean", "reference_sd", "other_mean",
+               "other_sd", "improvement_pct", "t", "df", "p", "report"])
+    for other in algorithms:
+        if other == ref or ref not in best:
+            continue
+        cmp = comparison(best, ref, other)
+        rm, rs = pr.mean_sd(cmp["ref_cost"])
+        om, osd = pr.mean_sd(cmp["other_cost"])
+        imp = pr.improvement_pct(rm, om)
+        ct = cmp["cost_t"]
+        t.add([ref, other, ct.n, rm, rs, om, osd, imp, ct.t, ct.df, ct.p, ct.report()],
+              [ref, other, str(ct.n), f"{fnum(rm)} ± {fnum(rs)}", "", f"{fnum(om)} ± {fnum(osd)}", "",
+               fpct(imp), fnum(ct.t), str(ct.df), pr.format_p(ct.p), ct.report()])
+    # Markdown folds mean and sd into one column each; the CSV keeps them apart.
+    t.md_columns = ["reference", "other", "n_pairs", "reference mean ± sd", "other mean ± sd",
+                    "improvement", "t", "df", "p", "report"]
+    t.md_rows = [[r[0], r[1], r[2], r[3], r[5], r[7], r[8], r[9], r[10], r[11]] for r in t.md_rows]
+    t.notes.append("improvement = 100 (other mean - reference mean) / other mean; "
+                   "t = paired t-test (scipy.stats.ttest_rel) of other - reference "
+                   "(positive: the reference is cheaper), df = n_pairs - 1.")
+    return t
+
+
+def paired_success_table(best, algorithms, ref: str) -> Table:
+    t = Table("paired_success", f"Paired success, exact McNemar test ({ref} vs each)",
+              ["reference", "other", "n_pairs", "both_succeed", "reference_only", "other_only",
+               "both_fail", "reference_rate", "other_rate", "difference_pp", "relative_pct", "mcnemar_p"])
+    for other in algorithms:
+        if other == ref or ref not in best:
+            continue
+        cmp = comparison(best, ref, other)
+        c, n = cmp["counts"], cmp["paired_cases"]
+        rr = (c["both"] + c["ref_only"]) / n if n else math.nan
+        orr = (c["both"] + c["other_only"]) / n if n else math.nan
+        diff = 100 * (rr - orr) if n else math.nan
+        rel = 100 * (rr - orr) / orr if n and orr > 0 else math.nan
+        p = cmp["mcnemar_p"]
+        t.add([ref, other, n, c["both"], c["ref_only"], c["other_only"], c["neither"], rr, orr, diff, rel, p],
+              [ref, other, str(n), str(c["both"]), str(c["ref_only"]), str(c["other_only"]),
+               str(c["neither"]), fpct(100 * rr), fpct(100 * orr), f"{diff:+.1f}" if n else "n/a",
+               f"{rel:+.1f}%" if math.isfinite(rel) else "n/a", pr.format_p(p)])
+    t.notes.append("Cases where both algorithms have a run. McNemar: two-sided exact binomial test "
+                   "on the discordant pairs (reference_only vs other_only, p = 1/2). "
+                   "difference_pp: success-rate difference in percentage points; "
+                   "relative_pct: the difference relative to the other's rate.")
+    return t
+
+
+def time_table(best, algorithms, protocol: str) -> Table:
+    cols = ["algorithm", "n", "mean_s", "median_s", "sd_s", "cost_map_mean_s", "optimize_mean_s"]
+    if protocol == "time_matched":
+        cols += ["restarts_mean"]
+    t = Table("time", "Single-run planning time (s)", cols)
+    for a in algorithms:
+        runs = list(best.get(a, {}).values())
+        times = [r.time_s for r in runs]
+        m, sd = pr.mean_sd(times)
+        med = float(np.median(times)) if times else math.nan
+        cm = [r.cost_map_s for r in runs if r.cost_map_s is not None]
+        op = [r.optimize_s for r in runs if r.optimize_s is not None]
+        row = [a, len(runs), m, med, sd, pr.mean_sd(cm)[0] if cm else None, pr.mean_sd(op)[0] if op else None]
+        if protocol == "time_matched":
+            rs = [r.restarts for r in runs if r.restarts is not None]
+            row.append(pr.mean_sd(rs)[0] if rs else None)
+        t.add(row)
+    t.notes.append("time_s of each case's recorded run (it includes what the algorithm needs, "
+                   "e.g. the cost map); cost_map/optimize: means of time.cost_map_s / time.optimize_s "
+                   "where present.")
+    return t
+
+
+def time_test_table(best, algorithms, baseline: str) -> Table:
+    t = Table("time_test", f"Paired t-test of time against {baseline} (cases where both succeed)",
+              ["algorithm", "baseline", "n_pairs", "mean_s", "baseline_mean_s", "mean_diff_s",
+               "t", "df", "p", "report"])
+    if baseline not in best:
+        t.notes.append(f"baseline algorithm {baseline} has no runs in this group.")
+        return t
+    for a in algorithms:
+        if a == baseline:
+            continue
+        cs = pr.common_successes(best, [a, baseline])
+        x = [best[a][c].time_s for c in cs]
+        y = [best[baseline][c].time_s for c in cs]
+        pt = pr.paired_t(x, y)
+        t.add([a, baseline, pt.n, pr.mean_sd(x)[0], pr.mean_sd(y)[0], pt.mean_diff, pt.t, pt.df, pt.p,
+               pt.report()],
+              [a, baseline, str(pt.n), fnum(pr.mean_sd(x)[0]), fnum(pr.mean_sd(y)[0]), fnum(pt.mean_diff),
+               fnum(pt.t), str(pt.df), pr.format_p(pt.p), pt.report()])
+    t.notes.append("t of algorithm - baseline (positive: the algorithm is slower), df = n_pairs - 1.")
+    return t
+
+
+def budget_table(best, algorithms) -> Table:
+    cols = ["scene", "seed", "budget_s"]
+    for a in algorithms:
+        cols += [f"{a}_time_s", f"{a}_restarts"]
+    t = Table("budget", "Per-case time budget (time_matched)", cols)
+    cases = sorted({c for per in best.values() for c in per})
+    budgets = []
+    for c in cases:
+        times = [best[a][c].time_s for a in algorithms if c in best.get(a, {})]
+        b = max(times)
+        budgets.append(b)
+        row = [c[0], c[1], b]
+        for a in algorithms:
+            r = best.get(a, {}).get(c)
+            row += [r.time_s if r else None, r.restarts if r else None]
+        t.add(row, [str(v) if isinstance(v, (str, int)) else fnum(v) for v in row])
+    if budgets:
+        t.notes.append(f"budget = the slowest algorithm's time_s in the case; over {len(budgets)} cases: "
+                       f"mean {fnum(float(np.mean(budgets)))} s, median {fnum(float(np.median(budgets)))} s, "
+                       f"min {fnum(min(budgets))} s, max {fnum(max(budgets))} s.")
+    return t
+
+
+def failure_table(best, algorithms) -> Table:
+    t = Table("failures", "Failure statuses (counts of failed cases)", ["status"] + list(algorithms))
+    counts = {a: {} for a in algorithms}
+    for a in algorithms:
+        for r in best.get(a, {}).values():
+            if not r.success:
+                counts[a][r.status] = counts[a].get(r.status, 0) + 1
+    statuses = [s for s in pr.STATUSES if any(s in counts[a] for a in algorithms)]
+    for s in statuses:
+        t.add([s] + [counts[a].get(s, 0) for a in algorithms])
+    t.add(["total"] + [sum(counts[a].values()) for a in algorithms])
+    return t
+
+
+def alpha_table(runs, task: str) -> Table:
+    t = Table("cost_vs_alpha", f"Total cost vs alpha ({task}, cases where all algorithms succeed)",
+              ["alpha", "algorithm", "n", "mean", "ci95_lo", "ci95_hi"])
+    curves = pr.alpha_curve(runs, common=True)
+    for alg, pts in curves.items():
+        for (a, n, m, lo, hi) in pts:
+            t.add([a, alg, n, m, lo, hi])
+    t.rows.sort(key=lambda r: (r[0], pr.order_algorithms(curves).index(r[1])))
+    t.md_rows = [[fnum(r[0]), r[1], str(r[2]), fnum(r[3]), fnum(r[4]), fnum(r[5])] for r in t.rows]
+    t.notes.append("95% CI: mean ± t(0.975, n-1) sd / sqrt(n).")
+    return t
+
+
+# --------------------------------------------------------------------------- driver
+
+def group_tables(key: pr.GroupKey, runs, baseline: str) -> List[Table]:
+    best = pr.best_per_case(runs)
+    algorithms = pr.order_algorithms(best)
+    ref = pr.REFERENCE_ALGORITHM
+    tables = [success_table(best, algorithms)]
+    if ref in best:
+        tables += [cost_table(best, algorithms, ref), paired_success_table(best, algorithms, ref)]
+    tables += [time_table(best, algorithms, key.protocol), time_test_table(best, algorithms, baseline)]
+    if key.protocol == "time_matched":
+        tables.append(budget_table(best, algorithms))
+    tables.append(failure_table(best, algorithms))
+    return tables
+
+
+def paper_comparison(groups, baseline: str, h1_protocol: str) -> List[str]:
+    ref = pr.REFERENCE_ALGORITHM
+    out = ["## Comparison with the paper (H1, Sec. VI-A1)", ""]
+    out.append(f"Ours: protocol `{h1_protocol}`, {ref} against {baseline}; "
+               "cost and time on the cases where both succeed.")
+    out.append("")
+    h1 = [(k, rs) for k, rs in groups.items() if k.protocol == h1_protocol]
+    if not h1:
+        out.append(f"No `{h1_protocol}` runs: comparison not available.")
+        return out + [""]
+    for key, runs in h1:
+        best = pr.best_per_case(runs)
+        if ref not in best or baseline not in best:
+            out.append(f"{key.title()}: needs both {ref} and {baseline}; not available.")
+            out.append("")
+            continue
+        cmp = comparison(best, ref, baseline)
+        c, n = cmp["counts"], cmp["paired_cases"]
+        rr = (c["both"] + c["ref_only"]) / n if n else math.nan
+        br = (c["both"] + c["other_only"]) / n if n else math.nan
+        diff = 100 * (rr - br)
+        rel = 100 * (rr - br) / br if br > 0 else math.nan
+        rm, om = pr.mean_sd(cmp["ref_cost"])[0], pr.mean_sd(cmp["other_cost"])[0]
+        imp = pr.improvement_pct(rm, om)
+        cs = cmp["common"]
+        time_t = pr.paired_t([best[ref][x].time_s for x in cs], [best[baseline][x].time_s for x in cs])
+        rel_text = f", relative {rel:+.1f}%" if math.isfinite(rel) else ""
+        ours_success = (f"{diff:+.1f} percentage points ({fpct(100 * rr)} vs {fpct(100 * br)}, "
+                        f"n = {n}{rel_text}; McNemar {pr.format_p(cmp['mcnemar_p'])})") if n else "n/a"
+        if math.isfinite(imp):
+            ours_cost = f"{abs(imp):.1f}% {'lower' if imp >= 0 else 'higher'} ({fnum(rm)} vs {fnum(om)})"
+        else:
+            ours_cost = "n/a"
+        out += [f"### {key.title()}", "",
+                "| measure | paper | ours |", "|---|---|---|",
+                f"| success rate | {PAPER['success']} | {ours_success} |",
+                f"| cost (both succeed) | {PAPER['cost']} | {ours_cost} |",
+                f"| cost t-test | {PAPER['cost_t']} | {cmp['cost_t'].report()} |",
+                f"| time t-test | {PAPER['time_t']} | {time_t.report()} |", ""]
+    out.append("The paper's +29% does not say whether it is relative or in percentage points; "
+               "both are given for ours.")
+    return out + [""]
+
+
+def write_summary(path, run_dir, manifest, runs, warnings, groups, tables_by_group, baseline, h1_protocol):
+    lines = ["# pregrasp-bench results", ""]
+    lines.append(f"Run directory: `{run_dir}`; {len(runs)} records.")
+    fields = pr.manifest_fields(manifest)
+    if fields:
+        lines += ["", "| manifest | value |", "|---|---|"]
+        lines += [f"| {k} | `{v}` |" for k, v in fields]
+    if warnings:
+        lines += ["", f"Warnings ({len(warnings)}):", ""] + [f"* {w}" for w in warnings]
+    lines += ["", "| task | protocol | alpha | runs | algorithms |", "|---|---|---|---|---|"]
+    for key, rs in groups.items():
+        algs = ", ".join(pr.order_algorithms({r.algorithm for r in rs}))
+        lines.append(f"| {key.task} | {key.protocol} | {'' if key.alpha is None else f'{key.alpha:g}'} "
+                     f"| {len(rs)} | {algs} |")
+    lines += [""] + paper_comparison(groups, baseline, h1_protocol)
+    for key, tables in tables_by_group:
+        lines += [f"## {key.title()}", ""]
+        reduced = pr.repeated_cases(groups[key]) if key in groups else 0
+        if reduced:
+            lines += [f"{reduced} runs repeat a (case, algorithm) and were reduced to the best run.", ""]
+        for t in tables:
+            if t.name == "budget":
+                # The per-case listing is long: the summary keeps the overview.
+                lines += [f"### {t.title}", ""] + t.notes + ["", f"Per case: `{key.prefix()}_budget.csv`.", ""]
+                continue
+            lines.append(t.markdown(level=3))
+    with open(path, "w", encoding="utf-8") as f:
+        f.write("\n".join(lines).rstrip() + "\n")
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description="Tables and statistics from a pregrasp-bench run directory.")
+    parser.add_argument("dir", metavar="DIR", help="run directory holding runs.jsonl")
+    parser.add_argument("--out", metavar="OUTDIR", help="output directory (default DIR/tables)")
+    parser.add_argument("--baseline-algorithm", default=pr.DEFAULT_BASELINE,
+                        help="algorithm the time t-test and the paper comparison use as baseline "
+                             "(default %(default)s)")
+    parser.add_argument("--h1-protocol", default=pr.H1_PROTOCOL, choices=pr.PROTOCOLS,
+                        help="protocol compared with the paper's H1 figures (default %(default)s)")
+    args = parser.parse_args(argv)
+
+    warnings: List[str] = []
+
+    def collect(msg):
+        warnings.append(msg)
+        pr.warn(msg)
+
+    try:
+        runs = pr.load_runs(args.dir, warn_fn=collect)
+    except pr.InputError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return pr.EXIT_BAD_INPUT
+    manifest = pr.load_manifest(args.dir, warn_fn=collect)
+    run_dir = args.dir if os.path.isdir(args.dir) else (os.path.dirname(args.dir) or ".")
+    outdir = args.out or os.path.join(run_dir, "tables")
+    if not any(r.algorithm == args.baseline_algorithm for r in runs):
+        collect(f"baseline algorithm {args.baseline_algorithm} has no runs")
+
+    groups = pr.split_groups(runs)
+    tables_by_group = [(key, group_tables(key, rs, args.baseline_algorithm)) for key, rs in groups.items()]
+    try:
+        os.makedirs(outdir, exist_ok=True)
+        written = 0
+        for key, tables in tables_by_group:
+            for t in tables:
+                t.write(outdir, key.prefix())
+                written += 2
+        for task in sorted({r.task for r in runs if r.protocol == "alpha_sweep"}):
+            t = alpha_table([r for r in runs if r.task == task], task)
+            t.write(outdir, f"{task}_alpha_sweep")
+            tables_by_group.append((pr.GroupKey(task, "alpha_sweep", None), [t]))
+            written += 2
+        write_summary(os.path.join(outdir, "summary.md"), args.dir, manifest, runs, warnings, groups,
+                      tables_by_group, args.baseline_algorithm, args.h1_protocol)
+    except OSError as e:
+        print(f"error: cannot write to {outdir}: {e}", file=sys.stderr)
+        return 1
+    print(f"{len(runs)} runs, {len(groups)} groups: wrote {written + 1} files to {outdir}")
+    return pr.EXIT_OK
+
+
+if __name__ == "__main__":
+    sys.exit(main())

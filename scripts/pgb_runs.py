@@ -1,0 +1,499 @@
+#!/usr/bin/env python3
+"""Loading, validation and statistics for pregrasp-bench run records.
+
+A run directory written by ``pregrasp-bench run`` holds ``runs.jsonl`` (one JSON
+object per run) and ``manifest.json``. This module reads and checks them and
+provides the statistics shared by ``analyze.py`` and ``plot.py``:
+
+* Wilson 95% score intervals for success rates,
+* paired t-tests (``scipy.stats.ttest_rel``) reported as ``t(df) = X, p = Y``,
+* the exact McNemar test (two-sided binomial test on the discordant pairs),
+* t-based 95% confidence intervals of means.
+
+Bad input raises :class:`InputError`; the command-line scripts turn it into a
+message on stderr and exit code 2 (:data:`EXIT_BAD_INPUT`).
+"""
+
+import json
+import math
+import os
+import sys
+from dataclasses import dataclass
+from typing import Dict, Iterable, List, Optional, Sequence, Tuple
+
+import numpy as np
+from scipy import stats
+
+SCHEMA_VERSION = 1
+EXIT_OK = 0
+EXIT_BAD_INPUT = 2
+
+PROTOCOLS = ("single", "time_matched", "alpha_sweep", "equal_iterations")
+STATUSES = ("ok", "collision", "joint_limits", "constraint", "goal", "unreachable",
+            "push_arm", "numerical", "timeout", "error")
+# Known algorithms in the order tables and figures list them; others follow by name.
+ALGORITHM_ORDER = ("reconfiguration_chomp", "pregrasp_chomp", "startset_chomp", "best_of")
+ALGORITHM_LABELS = {
+    "reconfiguration_chomp": "Reconfiguration CHOMP",
+    "pregrasp_chomp": "Pre-Grasp CHOMP",
+    "startset_chomp": "Start-Set CHOMP",
+    "best_of": "best of Pre-Grasp/Start-Set",
+}
+REFERENCE_ALGORITHM = "reconfiguration_chomp"
+DEFAULT_BASELINE = "startset_chomp"
+H1_PROTOCOL = "time_matched"
+
+# Two-sided 95%: the 0.975 quantile of the standard normal distribution.
+Z95 = 1.959963984540054
+
+Case = Tuple[str, int]  # (scene, seed)
+
+
+class InputError(Exception):
+    """A malformed or unusable input; the scripts exit with EXIT_BAD_INPUT."""
+
+
+@dataclass(frozen=True)
+class Run:
+    """One validated record of runs.jsonl (only the fields the analysis uses)."""
+    line: int
+    key: str
+    scene: str
+    task: str
+    seed: int
+    algorithm: str
+    protocol: str
+    alpha: float
+    success: bool
+    status: str
+    message: str
+    cost_total: Optional[float]
+    cost_transport: Optional[float]
+    cost_reconfiguration: Optional[float]
+    iterations: Optional[int]
+    time_s: float
+    restarts: Optional[int]
+    optimize_s: Optional[float]
+    cost_map_s: Optional[float]
+    validate_s: Optional[float]
+
+    @property
+    def case(self) -> Case:
+        return (self.scene, self.seed)
+
+
+def warn(message: str) -> None:
+    print(f"warning: {message}", file=sys.stderr)
+
+
+# --------------------------------------------------------------------------- loading
+
+def _is_int(v) -> bool:
+    return isinstance(v, int) and not isinstance(v, bool)
+
+
+def _is_number(v) -> bool:
+    return (isinstance(v, (int, float)) and not isinstance(v, bool)
+            and math.isfinite(float(v)))
+
+
+def _optional_number(obj: dict, name: str, where: str) -> Optional[float]:
+    if name not in obj or obj[name] is None:
+        return None
+    v = obj[name]
+    if not _is_number(v):
+        raise InputError(f"{where}: '{name}' must be a finite number or null, got {v!r}")
+    return float(v)
+
+
+def _require(obj: dict, name: str, where: str):
+    if name not in obj:
+        raise InputError(f"{where}: missing field '{name}'")
+    return obj[name]
+
+
+def parse_record(obj, where: str, line: int) -> Run:
+    """Validates one decoded record; ``where`` prefixes error messages."""
+    if not isinstance(obj, dict):
+        raise InputError(f"{where}: a record must be a JSON object, got {type(obj).__name__}")
+    schema = _require(obj, "schema", where)
+    if schema != SCHEMA_VERSION:
+        raise InputError(f"{where}: unsupported schema {schema!r} (this script reads {SCHEMA_VERSION})")
+    strings = {}
+    for name in ("key", "scene", "task", "algorithm", "protocol", "status"):
+        v = _require(obj, name, where)
+        if not isinstance(v, str) or not v:
+            raise InputError(f"{where}: '{name}' must be a non-empty string, got {v!r}")
+        strings[name] = v
+    if strings["protocol"] not in PROTOCOLS:
+        raise InputError(f"{where}: unknown protocol {strings['protocol']!r} "
+                         f"(expected one of {', '.join(PROTOCOLS)})")
+    if strings["status"] not in STATUSES:
+        raise InputError(f"{where}: unknown status {strings['status']!r} "
+                         f"(expected one of {', '.join(STATUSES)})")
+    seed = _require(obj, "seed", where)
+    if not _is_int(seed):
+        raise InputError(f"{where}: 'seed' must be an integer, got {seed!r}")
+    alpha = _require(obj, "alpha", where)
+    if not _is_number(alpha) or not 0.0 <= float(alpha) <= 1.0:
+        raise InputError(f"{where}: 'alpha' must be a number in [0, 1], got {alpha!r}")
+    success = _require(obj, "success", where)
+    if not isinstance(success, bool):
+        raise InputError(f"{where}: 'success' must be true or false, got {success!r}")
+    cost = obj.get("cost")
+    if cost is None:
+        cost = {}
+    if not isinstance(cost, dict):
+        raise InputError(f"{where}: 'cost' must be an object or null, got {cost!r}")
+    total = _optional_number(cost, "total", where + ": cost")
+    if success and total is None:
+        raise InputError(f"{where}: 'success' is true but 'cost.total' is missing or null")
+    time_s = _require(obj, "time_s", where)
+    if not _is_number(time_s) or time_s < 0:
+        raise InputError(f"{where}: 'time_s' must be a non-negative number, got {time_s!r}")
+    iterations = obj.get("iterations")
+    if iterations is not None and not _is_int(iterations):
+        raise InputError(f"{where}: 'iterations' must be an integer, got {iterations!r}")
+    restarts = obj.get("restarts")
+    if restarts is not None and (not _is_int(restarts) or restarts < 0):
+        raise InputError(f"{where}: 'restarts' must be a non-negative integer, got {restarts!r}")
+    timing = obj.get("time")
+    if timing is None:
+        timing = {}
+    if not isinstance(timing, dict):
+        raise InputError(f"{where}: 'time' must be an object, got {timing!r}")
+    message = obj.get("message", "")
+    if message is None:
+        message = ""
+    return Run(
+        line=line, key=strings["key"], scene=strings["scene"], task=strings["task"], seed=seed,
+        algorithm=strings["algorithm"], protocol=strings["protocol"], alpha=float(alpha),
+        success=success, status=strings["status"], message=str(message),
+        cost_total=total,
+        cost_transport=_optional_number(cost, "transport", where + ": cost"),
+        cost_reconfiguration=_optional_number(cost, "reconfiguration", where + ": cost"),
+        iterations=iterations, time_s=float(time_s), restarts=restarts,
+        optimize_s=_optional_number(timing, "optimize_s", where + ": time"),
+        cost_map_s=_optional_number(timing, "cost_map_s", where + ": time"),
+        validate_s=_optional_number(timing, "validate_s", where + ": time"),
+    )
+
+
+def runs_path(run_dir: str) -> str:
+    """runs.jsonl of a run directory (a path to the file itself is accepted too)."""
+    if os.path.isfile(run_dir):
+        return run_dir
+    return os.path.join(run_dir, "runs.jsonl")
+
+
+def load_runs(run_dir: str, warn_fn=warn) -> List[Run]:
+    """Reads and validates runs.jsonl.
+
+    Blank lines are ignored. A last line that is not valid JSON (a record torn by
+    an interrupted write) is skipped with a warning; invalid JSON anywhere else, or
+    a record that fails validation, raises InputError naming ``file:line``.
+    Records with a repeated key: the last one is kept, with a warning.
+    """
+    path = runs_path(run_dir)
+    try:
+        with open(path, "r", encoding="utf-8") as f:
+            lines = f.read().split("\n")
+    except OSError as e:
+        raise InputError(f"{path}: cannot read: {e.strerror or e}") from e
+    except UnicodeDecodeError as e:
+        raise InputError(f"{path}: not UTF-8 text: {e}") from e
+    numbered = [(i + 1, text) for i, text in enumerate(lines) if text.strip()]
+    by_key: Dict[str, Run] = {}
+    for index, (lineno, text) in enumerate(numbered):
+        where = f"{path}:{lineno}"
+        try:
+            obj = json.loads(text)
+        except json.JSONDecodeError as e:
+            if index == len(numbered) - 1:
+                warn_fn(f"{where}: skipping a torn last line (invalid JSON: {e.msg})")
+                continue
+            raise InputError(f"{where}: invalid JSON: {e.msg} (column {e.colno})") from e
+        run = parse_record(obj, where, lineno)
+        if run.key in by_key:
+            warn_fn(f"{where}: key {run.key} repeats line {by_key[run.key].line}; keeping this one")
+            del by_key[run.key]
+        by_key[run.key] = run
+    if not by_key:
+        raise InputError(f"{path}: no run records")
+    return sorted(by_key.values(), key=lambda r: r.line)
+
+
+def load_manifest(run_dir: str, warn_fn=warn) -> Optional[dict]:
+    """manifest.json of a run directory, or None when absent or unreadable (warning)."""
+    if os.path.isfile(run_dir):
+        run_dir = os.path.dirname(run_dir) or "."
+    path = os.path.join(run_dir, "manifest.json")
+    if not os.path.exists(path):
+        return None
+    try:
+        with open(path, "r", encoding="utf-8") as f:
+            data = json.load(f)
+    except (OSError, ValueError) as e:
+        warn_fn(f"{path}: ignoring an unreadable manifest: {e}")
+        return None
+    if not isinstance(data, dict):
+        warn_fn(f"{path}: ignoring a manifest that is not a JSON object")
+        return None
+    return data
+
+
+MANIFEST_FIELDS = ("tool", "tool_version", "version", "git_sha", "git", "config_hash",
+                   "config", "host", "date", "seed", "master_seed", "schema")
+
+
+def manifest_fields(manifest: Optional[dict]) -> List[Tuple[str, str]]:
+    """A few identifying fields of the manifest (top level or its 'context' block)."""
+    if not manifest:
+        return []
+    sources = [manifest]
+    if isinstance(manifest.get("context"), dict):
+        sources.append(manifest["context"])
+    out = []
+    for name in MANIFEST_FIELDS:
+        for src in sources:
+            if name in src:
+                v = src[name]
+                if isinstance(v, (dict, list)):
+                    text = json.dumps(v, sort_keys=True)
+                    if len(text) > 80:
+                        text = text[:77] + "..."
+                else:
+                    text = str(v)
+                out.append((name, text))
+                break
+    return out
+
+
+# --------------------------------------------------------------------------- grouping
+
+def order_algorithms(names: Iterable[str]) -> List[str]:
+    names = set(names)
+    known = [a for a in ALGORITHM_ORDER if a in names]
+    return known + sorted(names - set(ALGORITHM_ORDER))
+
+
+def label(algorithm: str) -> str:
+    return ALGORITHM_LABELS.get(algorithm, algorithm)
+
+
+@dataclass(frozen=True)
+class GroupKey:
+    task: str
+    protocol: str
+    alpha: Optional[float]  # None: the protocol uses a single alpha
+
+    def prefix(self) -> str:
+        text = f"{self.task}_{self.protocol}"
+        if self.alpha is not None:
+            text += f"_alpha{self.alpha:g}"
+        return text
+
+    def title(self) -> str:
+        text = f"{self.task} / {self.protocol}"
+        if self.alpha is not None:
+            text += f" / alpha = {self.alpha:g}"
+        return text
+
+
+def split_groups(runs: Sequence[Run]) -> Dict[GroupKey, List[Run]]:
+    """Groups runs by (task, protocol, alpha).
+
+    alpha is part of the key for alpha_sweep, and for any other protocol whose
+    runs use more than one alpha; otherwise it is None.
+    """
+    by_tp: Dict[Tuple[str, str], List[Run]] = {}
+    for r in runs:
+        by_tp.setdefault((r.task, r.protocol), []).append(r)
+    groups: Dict[GroupKey, List[Run]] = {}
+    for (task, protocol), rs in sorted(by_tp.items(), key=lambda kv: (kv[0][0], PROTOCOLS.index(kv[0][1]))):
+        alphas = sorted({r.alpha for r in rs})
+        if protocol == "alpha_sweep" or len(alphas) > 1:
+            for a in alphas:
+                groups[GroupKey(task, protocol, a)] = [r for r in rs if r.alpha == a]
+        else:
+            groups[GroupKey(task, protocol, None)] = list(rs)
+    return groups
+
+
+def _better(a: Run, b: Run) -> bool:
+    """True when run a is a better record of a case than run b."""
+    if a.success != b.success:
+        return a.success
+    if a.success and a.cost_total != b.cost_total:
+        return a.cost_total < b.cost_total
+    return a.line < b.line
+
+
+def best_per_case(runs: Sequence[Run]) -> Dict[str, Dict[Case, Run]]:
+    """algorithm -> case -> the best run (successful with the lowest total cost,
+    else the first failure). Normally there is one run per case and algorithm."""
+    out: Dict[str, Dict[Case, Run]] = {}
+    for r in runs:
+        per = out.setdefault(r.algorithm, {})
+        cur = per.get(r.case)
+        if cur is None or _better(r, cur):
+            per[r.case] = r
+    return out
+
+
+def repeated_cases(runs: Sequence[Run]) -> int:
+    """How many runs are reduced away by best_per_case."""
+    best = best_per_case(runs)
+    return len(runs) - sum(len(v) for v in best.values())
+
+
+def common_successes(best: Dict[str, Dict[Case, Run]], algorithms: Sequence[str]) -> List[Case]:
+    """Cases (sorted) where every one of the algorithms has a successful run."""
+    cases = None
+    for a in algorithms:
+        ok = {c for c, r in best.get(a, {}).items() if r.success}
+        cases = ok if cases is None else cases & ok
+    return sorted(cases or [])
+
+
+def common_cases(best: Dict[str, Dict[Case, Run]], algorithms: Sequence[str]) -> List[Case]:
+    """Cases (sorted) where every one of the algorithms has a run."""
+    cases = None
+    for a in algorithms:
+        have = set(best.get(a, {}))
+        cases = have if cases is None else cases & have
+    return sorted(cases or [])
+
+
+# --------------------------------------------------------------------------- statistics
+
+def wilson_interval(successes: int, n: int, z: float = Z95) -> Tuple[float, float]:
+    """Wilson score interval for a binomial proportion (95% with the default z).
+
+    centre = (p + z^2/2n) / (1 + z^2/n),
+    half   = z sqrt(p(1-p)/n + z^2/4n^2) / (1 + z^2/n).
+    For n = 0 the interval is (nan, nan).
+    """
+    if n <= 0:
+        return (math.nan, math.nan)
+    if not 0 <= successes <= n:
+        raise ValueError(f"successes {successes} outside [0, {n}]")
+    p = successes / n
+    z2 = z * z
+    denom = 1.0 + z2 / n
+    centre = (p + z2 / (2.0 * n)) / denom
+    half = z * math.sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n)) / denom
+    lo, hi = centre - half, centre + half
+    if successes == 0:
+        lo = 0.0
+    if successes == n:
+        hi = 1.0
+    return (max(0.0, lo), min(1.0, hi))
+
+
+def mcnemar_exact(b: int, c: int) -> float:
+    """Exact two-sided McNemar p-value: binomial test of b successes in b + c
+    discordant pairs with p = 1/2, p = min(1, 2 P[X <= min(b, c)]). 1 when b + c = 0."""
+    n = b + c
+    if n == 0:
+        return 1.0
+    return float(min(1.0, 2.0 * stats.binom.cdf(min(b, c), n, 0.5)))
+
+
+@dataclass(frozen=True)
+class PairedT:
+    n: int            # number of pairs
+    df: int           # n - 1
+    mean_diff: float  # mean of x - y
+    t: float
+    p: float
+
+    def report(self) -> str:
+        return format_t(self)
+
+
+def paired_t(x: Sequence[float], y: Sequence[float]) -> PairedT:
+    """Paired t-test of x against y (the differences are x - y), two-sided,
+    via scipy.stats.ttest_rel. t and p are nan for fewer than 2 pairs or when
+    all differences are equal."""
+    x = np.asarray(x, dtype=float)
+    y = np.asarray(y, dtype=float)
+    if x.shape != y.shape:
+        raise ValueError("paired samples differ in length")
+    n = int(x.size)
+    mean_diff = float(np.mean(x - y)) if n else math.nan
+    if n < 2:
+        return PairedT(n, max(n - 1, 0), mean_diff, math.nan, math.nan)
+    d = x - y
+    if np.all(d == d[0]):
+        return PairedT(n, n - 1, mean_diff, math.nan, math.nan)
+    res = stats.ttest_rel(x, y)
+    return PairedT(n, n - 1, mean_diff, float(res.statistic), float(res.pvalue))
+
+
+def format_p(p: float) -> str:
+    if p is None or not math.isfinite(p):
+        return "p = n/a"
+    if p < 0.001:
+        return "p < 0.001"
+    return f"p = {p:.3f}"
+
+
+def format_t(pt: PairedT) -> str:
+    """The paper's style: 't(50) = 16.58, p < 0.001'."""
+    if not math.isfinite(pt.t):
+        return f"t({pt.df}) = n/a (n = {pt.n})"
+    return f"t({pt.df}) = {pt.t:.2f}, {format_p(pt.p)}"
+
+
+def mean_sd(values: Sequence[float]) -> Tuple[float, float]:
+    """Mean and sample standard deviation (ddof = 1; nan when undefined)."""
+    v = np.asarray(values, dtype=float)
+    if v.size == 0:
+        return (math.nan, math.nan)
+    mean = float(np.mean(v))
+    sd = float(np.std(v, ddof=1)) if v.size > 1 else math.nan
+    return (mean, sd)
+
+
+def mean_ci(values: Sequence[float], level: float = 0.95) -> Tuple[float, float, float]:
+    """Mean and its t-based confidence interval: mean -/+ t_{(1+level)/2, n-1} sd / sqrt(n).
+    With one value the interval collapses to the value; with none all are nan."""
+    v = np.asarray(values, dtype=float)
+    if v.size == 0:
+        return (math.nan, math.nan, math.nan)
+    mean = float(np.mean(v))
+    if v.size == 1:
+        return (mean, mean, mean)
+    half = float(stats.t.ppf(0.5 + level / 2.0, v.size - 1) * np.std(v, ddof=1) / math.sqrt(v.size))
+    return (mean, mean - half, mean + half)
+
+
+def improvement_pct(reference_mean: float, other_mean: float) -> float:
+    """Relative improvement of the reference over the other in % of the other:
+    100 (other - reference) / other (positive: the reference has the lower cost)."""
+    if not (math.isfinite(reference_mean) and math.isfinite(other_mean)) or other_mean == 0:
+        return math.nan
+    return 100.0 * (other_mean - reference_mean) / other_mean
+
+
+def alpha_curve(runs: Sequence[Run], common: bool = True) -> Dict[str, List[Tuple[float, int, float, float, float]]]:
+    """Fig. 8 data for one task's alpha_sweep runs: algorithm -> list of
+    (alpha, n, mean, ci_lo, ci_hi) of the total cost. With common=True the cases
+    at each alpha are those where every algorithm (of the whole sweep) succeeds;
+    otherwise every successful run of the algorithm counts."""
+    sweep = [r for r in runs if r.protocol == "alpha_sweep"]
+    algorithms = order_algorithms({r.algorithm for r in sweep})
+    out: Dict[str, List[Tuple[float, int, float, float, float]]] = {a: [] for a in algorithms}
+    for a_value in sorted({r.alpha for r in sweep}):
+        best = best_per_case([r for r in sweep if r.alpha == a_value])
+        cases = common_successes(best, algorithms) if common else None
+        for alg in algorithms:
+            per = best.get(alg, {})
+            if common:
+                vals = [per[c].cost_total for c in cases]
+            else:
+                vals = [r.cost_total for r in per.values() if r.success]
+            mean, lo, hi = mean_ci(vals)
+            out[alg].append((a_value, len(vals), mean, lo, hi))
+    return out
