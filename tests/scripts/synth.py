@@ -64,7 +64,7 @@ def generate(rng_seed=1, scenes=9, seeds=14, protocols=("time_matched", "single"
                     for alg in ALGORITHMS:
                         ok = bool(rng.random() < success_p[alg])
                         trans = base * cost_scale[alg] * (1.0 + 0.02 * rng.standard_normal()) * (1 - 0.3 * alpha)
-                        reconf = 2.0 * (0.5 + alpha) * cost_scale[alg]
+                        reconf = 2.0 * (0.5 + alpha) * cost_scale[alg] * (1.0 + 0.05 * rng.standard_normal())
                         total = alpha * reconf + (1 - alpha) * trans
                         t = base_time[alg] * (1.0 + 0.05 * rng.standard_normal())
                         cm = 0.6 * (1 + 0.05 * rng.standard_normal()) if alg == "reconfiguration_chomp" else None
