@@ -9,7 +9,7 @@ import unittest
 import numpy as np
 from scipy import stats
 
-import helpers
+import support
 import synth
 
 REF = "reconfiguration_chomp"
@@ -46,7 +46,7 @@ class KnownDataTest(unittest.TestCase):
     def setUpClass(cls):
         cls.tmp = tempfile.TemporaryDirectory()
         synth.write_dir(cls.tmp.name, known_records())
-        cls.res = helpers.run_script("analyze.py", cls.tmp.name)
+        cls.res = support.run_script("analyze.py", cls.tmp.name)
         cls.out = os.path.join(cls.tmp.name, "tables")
 
     @classmethod
@@ -123,6 +123,21 @@ class KnownDataTest(unittest.TestCase):
         self.assertTrue(os.path.exists(os.path.join(self.out, "book_time_matched_cost.md")))
 
 
+class BaselineOptionTest(unittest.TestCase):
+    def test_baseline_algorithm(self):
+        with tempfile.TemporaryDirectory() as d:
+            synth.write_dir(d, known_records())
+            out = os.path.join(d, "t")
+            res = support.run_script("analyze.py", d, "--out", out, "--baseline-algorithm", REF)
+            self.assertEqual(res.returncode, 0, res.stderr)
+            (row,) = read_csv(os.path.join(out, "book_time_matched_time_test.csv"))
+            self.assertEqual((row["algorithm"], row["baseline"]), (BASE, REF))
+            self.assertLess(float(row["t"]), 0)  # Start-Set CHOMP is faster
+            res = support.run_script("analyze.py", d, "--out", out, "--baseline-algorithm", "nope")
+            self.assertEqual(res.returncode, 0)
+            self.assertIn("baseline algorithm nope has no runs", res.stderr)
+
+
 class RandomDataTest(unittest.TestCase):
     """Synthetic data with all protocols: every pairwise number against numpy/scipy."""
 
@@ -132,7 +147,7 @@ class RandomDataTest(unittest.TestCase):
         cls.records = synth.generate(rng_seed=11, scenes=4, seeds=8)
         synth.write_dir(cls.tmp.name, cls.records)
         cls.out = os.path.join(cls.tmp.name, "out")
-        cls.res = helpers.run_script("analyze.py", cls.tmp.name, "--out", cls.out)
+        cls.res = support.run_script("analyze.py", cls.tmp.name, "--out", cls.out)
 
     @classmethod
     def tearDownClass(cls):
@@ -207,7 +222,7 @@ class MissingProtocolTest(unittest.TestCase):
         with tempfile.TemporaryDirectory() as d:
             synth.write_dir(d, synth.generate(rng_seed=2, scenes=2, seeds=4, protocols=("single",)),
                             manifest=False)
-            res = helpers.run_script("analyze.py", d)
+            res = support.run_script("analyze.py", d)
             self.assertEqual(res.returncode, 0, res.stderr)
             files = os.listdir(os.path.join(d, "tables"))
             self.assertIn("book_single_success.csv", files)

@@ -5,7 +5,7 @@ import os
 import tempfile
 import unittest
 
-import helpers
+import support
 import pgb_runs as pr
 import synth
 
@@ -32,7 +32,7 @@ class LoaderTest(unittest.TestCase):
         self.assertIn(f":{len(recs) + 1}:", warnings[0])
         self.assertIn("torn", warnings[0])
         for script in ("analyze.py", "plot.py"):
-            res = helpers.run_script(script, self.dir)
+            res = support.run_script(script, self.dir)
             self.assertEqual(res.returncode, 0, res.stderr)
             self.assertIn("torn last line", res.stderr)
 
@@ -43,7 +43,7 @@ class LoaderTest(unittest.TestCase):
             pr.load_runs(self.dir)
         self.assertIn("runs.jsonl:5:", str(ctx.exception))
         for script in ("analyze.py", "plot.py"):
-            res = helpers.run_script(script, self.dir)
+            res = support.run_script(script, self.dir)
             self.assertEqual(res.returncode, 2, res.stdout + res.stderr)
             self.assertIn("runs.jsonl:5:", res.stderr)
             self.assertIn("invalid JSON", res.stderr)
@@ -54,13 +54,13 @@ class LoaderTest(unittest.TestCase):
         del bad["success"]
         recs2 = dict(recs[6], alpha=1.5)
         synth.write_dir(self.dir, recs, raw_lines={2: json.dumps(bad)})
-        res = helpers.run_script("analyze.py", self.dir)
+        res = support.run_script("analyze.py", self.dir)
         self.assertEqual(res.returncode, 2)
         self.assertIn("runs.jsonl:3:", res.stderr)
         self.assertIn("'success'", res.stderr)
         # a valid JSON last line that is not a valid record is an error too, not a torn line
         synth.write_dir(self.dir, recs[:6] + [recs2])
-        res = helpers.run_script("analyze.py", self.dir)
+        res = support.run_script("analyze.py", self.dir)
         self.assertEqual(res.returncode, 2)
         self.assertIn("runs.jsonl:7:", res.stderr)
         self.assertIn("'alpha'", res.stderr)
@@ -83,12 +83,12 @@ class LoaderTest(unittest.TestCase):
         self.assertIsNone(ok.cost_total)
 
     def test_missing_file_and_empty_file(self):
-        res = helpers.run_script("analyze.py", os.path.join(self.dir, "nothing"))
+        res = support.run_script("analyze.py", os.path.join(self.dir, "nothing"))
         self.assertEqual(res.returncode, 2)
         self.assertIn("cannot read", res.stderr)
         with open(os.path.join(self.dir, "runs.jsonl"), "w") as f:
             f.write("\n")
-        res = helpers.run_script("analyze.py", self.dir)
+        res = support.run_script("analyze.py", self.dir)
         self.assertEqual(res.returncode, 2)
         self.assertIn("no run records", res.stderr)
 
@@ -102,6 +102,22 @@ class LoaderTest(unittest.TestCase):
         self.assertEqual([r.time_s for r in runs if r.key == recs[0]["key"]], [99.0])
         self.assertEqual(len(warnings), 1)
 
+    def test_best_run_per_case(self):
+        recs = small_records()
+        first = recs[0]
+        worse = dict(first, key="k-worse", success=True, status="ok",
+                     cost={"total": 1e6, "transport": None, "reconfiguration": None})
+        fail = dict(first, key="k-fail", success=False, status="timeout", cost=None)
+        synth.write_dir(self.dir, recs + [worse, fail])
+        runs = pr.load_runs(self.dir)
+        best = pr.best_per_case(runs)
+        chosen = best[first["algorithm"]][(first["scene"], first["seed"])]
+        if first["success"]:
+            self.assertEqual(chosen.key, first["key"])
+        else:
+            self.assertEqual(chosen.key, "k-worse")
+        self.assertEqual(pr.repeated_cases(runs), 2)
+
     def test_manifest_fields(self):
         synth.write_dir(self.dir, small_records())
         fields = dict(pr.manifest_fields(pr.load_manifest(self.dir)))
@@ -114,8 +130,8 @@ class LoaderTest(unittest.TestCase):
         self.assertEqual(len(warnings), 1)
 
     def test_bad_usage_exits_2(self):
-        self.assertEqual(helpers.run_script("analyze.py").returncode, 2)
-        self.assertEqual(helpers.run_script("plot.py", self.dir, "--fig8-cases", "x").returncode, 2)
+        self.assertEqual(support.run_script("analyze.py").returncode, 2)
+        self.assertEqual(support.run_script("plot.py", self.dir, "--fig8-cases", "x").returncode, 2)
 
 
 if __name__ == "__main__":

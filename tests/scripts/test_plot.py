@@ -4,7 +4,7 @@ import os
 import tempfile
 import unittest
 
-import helpers
+import support
 import synth
 
 
@@ -19,11 +19,11 @@ class PlotTest(unittest.TestCase):
     def check_png(self, path, size):
         self.assertTrue(os.path.isfile(path), path)
         self.assertGreater(os.path.getsize(path), 1000)
-        self.assertEqual(helpers.png_size(path), size)
+        self.assertEqual(support.png_size(path), size)
 
     def test_both_figures(self):
         synth.write_dir(self.dir, synth.generate(rng_seed=4, scenes=3, seeds=5))
-        res = helpers.run_script("plot.py", self.dir)
+        res = support.run_script("plot.py", self.dir)
         self.assertEqual(res.returncode, 0, res.stderr)
         figs = os.path.join(self.dir, "figures")
         self.check_png(os.path.join(figs, "fig6_book.png"), (1200, 400))
@@ -32,7 +32,7 @@ class PlotTest(unittest.TestCase):
     def test_dpi_out_and_all_successes(self):
         synth.write_dir(self.dir, synth.generate(rng_seed=4, scenes=2, seeds=4))
         out = os.path.join(self.dir, "elsewhere")
-        res = helpers.run_script("plot.py", self.dir, "--out", out, "--dpi", "50", "--fig8-cases", "all")
+        res = support.run_script("plot.py", self.dir, "--out", out, "--dpi", "50", "--fig8-cases", "all")
         self.assertEqual(res.returncode, 0, res.stderr)
         self.check_png(os.path.join(out, "fig6_book.png"), (600, 200))
         self.check_png(os.path.join(out, "fig8_book.png"), (300, 225))
@@ -43,7 +43,7 @@ class PlotTest(unittest.TestCase):
         for r in recs:
             r.pop("time", None)
         synth.write_dir(self.dir, recs)
-        res = helpers.run_script("plot.py", self.dir)
+        res = support.run_script("plot.py", self.dir)
         self.assertEqual(res.returncode, 0, res.stderr)
         for task in ("book", "drill"):
             self.check_png(os.path.join(self.dir, "figures", f"fig6_{task}.png"), (1200, 400))
@@ -51,13 +51,13 @@ class PlotTest(unittest.TestCase):
 
     def test_missing_protocols_are_skipped(self):
         synth.write_dir(self.dir, synth.generate(rng_seed=8, scenes=2, seeds=3, protocols=("single",)))
-        res = helpers.run_script("plot.py", self.dir)
+        res = support.run_script("plot.py", self.dir)
         self.assertEqual(res.returncode, 0, res.stderr)
         self.assertIn("skipping Fig. 6 for book: no time_matched runs", res.stdout)
         self.assertIn("skipping Fig. 8 for book: no alpha_sweep runs", res.stdout)
         self.assertEqual(os.listdir(os.path.join(self.dir, "figures")), [])
         # the protocol of Fig. 6 can be chosen
-        res = helpers.run_script("plot.py", self.dir, "--h1-protocol", "single")
+        res = support.run_script("plot.py", self.dir, "--h1-protocol", "single")
         self.assertEqual(res.returncode, 0, res.stderr)
         self.check_png(os.path.join(self.dir, "figures", "fig6_book.png"), (1200, 400))
 
@@ -66,11 +66,11 @@ class PlotTest(unittest.TestCase):
                               success_p={"reconfiguration_chomp": 1.0, "pregrasp_chomp": 0.0,
                                          "startset_chomp": 1.0, "best_of": 1.0})
         synth.write_dir(self.dir, recs)
-        res = helpers.run_script("plot.py", self.dir)
+        res = support.run_script("plot.py", self.dir)
         self.assertEqual(res.returncode, 0, res.stderr)
         self.check_png(os.path.join(self.dir, "figures", "fig6_book.png"), (1200, 400))
         self.check_png(os.path.join(self.dir, "figures", "fig8_book.png"), (600, 450))
-        res = helpers.run_script("analyze.py", self.dir)
+        res = support.run_script("analyze.py", self.dir)
         self.assertEqual(res.returncode, 0, res.stderr)
 
 

@@ -6,7 +6,7 @@ import unittest
 import numpy as np
 from scipy import stats
 
-import helpers  # noqa: F401  (puts scripts/ on sys.path)
+import support  # noqa: F401  (puts scripts/ on sys.path)
 import pgb_runs as pr
 
 

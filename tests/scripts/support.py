@@ -1,4 +1,4 @@
-"""Shared helpers of the script tests: paths and running the scripts."""
+"""Shared test support: paths, running the scripts, reading PNG headers."""
 
 import os
 import subprocess
