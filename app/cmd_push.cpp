@@ -32,7 +32,8 @@ int runPush(const PushArgs& a) {
   j["scene"] = ctx.scene().name;
   Pose2 target;
   if (!a.to.empty()) {
-    if (a.to.size() != 3) throw InputError("--to: expected x,y,theta, got " + std::to_string(a.to.size()) + " values");
+    if (a.to.size() != 3)
+      throw InputError("--to: expected x,y,theta, got " + std::to_string(a.to.size()) + " values");
     target = Pose2{a.to[0], a.to[1], a.to[2]};
     j["target_source"] = "--to";
   } else {
@@ -49,9 +50,12 @@ int runPush(const PushArgs& a) {
   const StateId goal = pb.nearestState(target);
   const PushSummary sum = summarize(pb, rec.costToCome(), goal);
   j["target"] = {{"x", target.x}, {"y", target.y}, {"theta", target.theta}};
-  j["cost_map"] = {{"status", sum.status},        {"states", sum.states},
-                   {"reachable", sum.reachable},  {"max_cost_m", sum.max_cost_m},
-                   {"search_time_s", sum.time_s}, {"build_time_s", rec.buildTime()},
+  j["cost_map"] = {{"status", sum.status},
+                   {"states", sum.states},
+                   {"reachable", sum.reachable},
+                   {"max_cost_m", sum.max_cost_m},
+                   {"search_time_s", sum.time_s},
+                   {"build_time_s", rec.buildTime()},
                    {"turning_radius_m", sum.turning_radius_m}};
   j["cost_m"] = rec.costMap().value(target);
   j["reachable"] = sum.path_found;
@@ -59,9 +63,12 @@ int runPush(const PushArgs& a) {
   for (const PushWaypoint& w : sum.path) j["push_path"].push_back({w.x, w.y, w.theta, w.side});
   if (sum.path_found) {
     const PushArmResult arm = planPushArm(ctx, pb, rec.costToCome(), goal, arm_options, rng);
-    j["push_arm"] = {{"feasible", arm.feasible}, {"message", arm.message}, {"replans", arm.replans},
+    j["push_arm"] = {{"feasible", arm.feasible},
+                     {"message", arm.message},
+                     {"replans", arm.replans},
                      {"time_s", arm.time_s}};
-    for (const VecX& q : arm.arm) j["push_arm"]["trajectory"].push_back(std::vector<double>(q.data(), q.data() + q.size()));
+    for (const VecX& q : arm.arm)
+      j["push_arm"]["trajectory"].push_back(std::vector<double>(q.data(), q.data() + q.size()));
     if (arm.replans > 0) {
       j["push_arm"]["path"] = nlohmann::json::array();
       for (const PathSample& s : arm.samples)
@@ -86,8 +93,9 @@ const CommandRegistrar kRegistrar(
     [](CLI::App& sub) -> std::function<int()> {
       auto a = std::make_shared<PushArgs>();
       sub.add_option("scene", a->scene, "scene YAML file")->required();
-      sub.add_option("--to", a->to, "target object pose x,y,theta (m, m, rad); default: the "
-                                    "least-cost graspable pose on the constraint surface")
+      sub.add_option("--to", a->to,
+                     "target object pose x,y,theta (m, m, rad); default: the "
+                     "least-cost graspable pose on the constraint surface")
           ->delimiter(',');
       sub.add_option("--out", a->out, "write the JSON here instead of stdout");
       sub.add_option("--rng-seed", a->rng_seed, "seed of the IK restarts");

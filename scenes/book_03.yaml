@@ -34,7 +34,7 @@ world:
         - {position: [0.735, -0.85, 0.97]}
     - id: box_0
       primitives: [{type: box, dimensions: [0.12, 0.16, 0.14]}]
-      primitive_poses: [{position: [0.68, -0.14, 0.810], orientation: [0, 0, 0.0000000, 1.0000000]}]
+      primitive_poses: [{position: [0.76, -0.14, 0.810], orientation: [0, 0, 0.0000000, 1.0000000]}]
 support: table
 object:
   name: book

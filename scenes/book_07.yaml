@@ -34,10 +34,10 @@ world:
         - {position: [0.735, -0.85, 0.97]}
     - id: tall_0
       primitives: [{type: box, dimensions: [0.1, 0.1, 0.3]}]
-      primitive_poses: [{position: [0.72, -0.15, 0.890], orientation: [0, 0, 0.0000000, 1.0000000]}]
+      primitive_poses: [{position: [0.8, -0.14, 0.890], orientation: [0, 0, 0.0000000, 1.0000000]}]
     - id: mug_1
       primitives: [{type: cylinder, dimensions: [0.12, 0.045]}]
-      primitive_poses: [{position: [0.6, 0.26, 0.800], orientation: [0, 0, 0.0000000, 1.0000000]}]
+      primitive_poses: [{position: [0.62, 0.36, 0.800], orientation: [0, 0, 0.0000000, 1.0000000]}]
 support: table
 object:
   name: book

@@ -34,13 +34,13 @@ world:
         - {position: [0.735, -0.85, 0.97]}
     - id: box_0
       primitives: [{type: box, dimensions: [0.12, 0.16, 0.14]}]
-      primitive_poses: [{position: [0.7, -0.12, 0.810], orientation: [0, 0, 0.0000000, 1.0000000]}]
+      primitive_poses: [{position: [0.82, -0.13, 0.810], orientation: [0, 0, 0.0000000, 1.0000000]}]
     - id: long_1
       primitives: [{type: box, dimensions: [0.06, 0.34, 0.1]}]
       primitive_poses: [{position: [0.95, 0.1, 0.790], orientation: [0, 0, 0.7068252, 0.7073883]}]
     - id: mug_2
       primitives: [{type: cylinder, dimensions: [0.12, 0.045]}]
-      primitive_poses: [{position: [0.6, 0.0, 0.800], orientation: [0, 0, 0.0000000, 1.0000000]}]
+      primitive_poses: [{position: [0.6, 0.14, 0.800], orientation: [0, 0, 0.0000000, 1.0000000]}]
 support: table
 object:
   name: book

@@ -1,10 +1,9 @@
 #include "push/push_problem.h"
 
-#include <stdexcept>
-
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/error.h"
 

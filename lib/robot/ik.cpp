@@ -43,8 +43,8 @@ PoseError poseError(const Iso3& current, const Iso3& target, const Vec3& a) {
 PoseError descend(const RobotModel& model, KinematicsData& data, int link, const Iso3& offset,
                   const Iso3& target, VecX& q, const IkOptions& opt, const VecX& lo,
                   const VecX& hi) {
-  const Vec3 a = opt.free_axis.norm() > 0 ? Vec3(target.linear() * opt.free_axis.normalized())
-                                           : Vec3::Zero();
+  const Vec3 a =
+      opt.free_axis.norm() > 0 ? Vec3(target.linear() * opt.free_axis.normalized()) : Vec3::Zero();
   const Mat3 P = Mat3::Identity() - a * a.transpose();
   forwardKinematics(model, data, q);
   PoseError err = poseError(linkPose(model, data, link) * offset, target, a);

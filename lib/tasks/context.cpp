@@ -42,8 +42,10 @@ TaskContext::TaskContext(Scene scene, const ContextOptions& options)
   checker_ = std::make_unique<CollisionChecker>(model_, scene_.world, attached_,
                                                 scene_.allowed_collisions);
   auto push_allowed = scene_.allowed_collisions;
-  for (int i : attached_.touch_links) push_allowed.emplace_back(model_.link(i).name, scene_.support.id);
-  push_checker_ = std::make_unique<CollisionChecker>(model_, scene_.world, std::nullopt, push_allowed);
+  for (int i : attached_.touch_links)
+    push_allowed.emplace_back(model_.link(i).name, scene_.support.id);
+  push_checker_ =
+      std::make_unique<CollisionChecker>(model_, scene_.world, std::nullopt, push_allowed);
 
   KinematicsData data(model_);
   Rng rng(deriveSeed(options_.goal_seed, "goal/" + scene_.name));

@@ -38,7 +38,8 @@ Iso3 pushToolPoseAt(const Vec3& contact, const Vec3& d, const PushArmOptions& o)
 
 namespace {
 // World push direction and fingertip contact point for an object pose and side.
-void pushGeometry(const PushProblem& pb, const Pose2& object, PushSide side, Vec3& d, Vec3& contact) {
+void pushGeometry(const PushProblem& pb, const Pose2& object, PushSide side, Vec3& d,
+                  Vec3& contact) {
   const Vec3& size = pb.objectSize();
   const Eigen::Vector2d local = pushDirection(side);
   const double c = std::cos(object.theta), sn = std::sin(object.theta);
@@ -60,7 +61,8 @@ namespace {
 std::vector<PathSample> thin(const std::vector<PathSample>& all, double spacing) {
   std::vector<PathSample> out;
   for (const PathSample& s : all)
-    if (out.empty() || s.distance_m - out.back().distance_m >= spacing || s.segment != out.back().segment)
+    if (out.empty() || s.distance_m - out.back().distance_m >= spacing ||
+        s.segment != out.back().segment)
       out.push_back(s);
   if (!all.empty() && out.back().distance_m != all.back().distance_m) out.push_back(all.back());
   return out;
@@ -77,15 +79,17 @@ PushArmResult planPushArm(const TaskContext& ctx, const PushProblem& pb, const C
   BlockedEdges blocked;
   std::string last_failure;
   KinematicsData data(ctx.model());
-  const VecX home = ctx.scene().robot.home ? *ctx.scene().robot.home : VecX::Zero(ctx.model().dof());
+  const VecX home =
+      ctx.scene().robot.home ? *ctx.scene().robot.home : VecX::Zero(ctx.model().dof());
   IkOptions step_ik = ctx.options().ik;
   step_ik.restarts = 0;
   step_ik.free_axis = Vec3::UnitZ();  // the fingertips push; roll about the approach is free
   for (;;) {
     res.path = extractPath(pb, res.cost_to_come, goal);
     if (!res.path.found) {
-      res.message = res.replans == 0 ? "the grasp pose is not reachable by pushing"
-                                     : "no push path left that the arm can follow; last: " + last_failure;
+      res.message = res.replans == 0
+                        ? "the grasp pose is not reachable by pushing"
+                        : "no push path left that the arm can follow; last: " + last_failure;
       break;
     }
     res.samples = thin(samplePath(pb, res.path), options.sample_spacing_m);
@@ -120,10 +124,12 @@ PushArmResult planPushArm(const TaskContext& ctx, const PushProblem& pb, const C
       if (!ok) {
         failed_segment = res.samples[i].segment;
         failed_at_start = i == 0 || res.samples[i - 1].segment != failed_segment;
-        why = "the arm cannot follow the push at (" + std::to_string(res.samples[i].object.x) + ", " +
-              std::to_string(res.samples[i].object.y) + ", " + std::to_string(res.samples[i].object.theta) +
-              ") pushing " + toString(res.samples[i].side) + " (IK failed " + std::to_string(n_ik) +
-              ", joint jump " + std::to_string(n_jump) + ", collision " + std::to_string(n_coll) + ")";
+        why = "the arm cannot follow the push at (" + std::to_string(res.samples[i].object.x) +
+              ", " + std::to_string(res.samples[i].object.y) + ", " +
+              std::to_string(res.samples[i].object.theta) + ") pushing " +
+              toString(res.samples[i].side) + " (IK failed " + std::to_string(n_ik) +
+              ", joint jump " + std::to_string(n_jump) + ", collision " + std::to_string(n_coll) +
+              ")";
         break;
       }
       res.arm.push_back(q);
@@ -152,7 +158,8 @@ PushArmResult planPushArm(const TaskContext& ctx, const PushProblem& pb, const C
             continue;
           const StateId near = pb.state(ix + dx, iy + dy, k);
           for (int p = 0; p < kNumPrimitives; ++p)
-            blocked.insert(edgeKey(near, static_cast<int>(seg.side), static_cast<PrimitiveKind>(p)));
+            blocked.insert(
+                edgeKey(near, static_cast<int>(seg.side), static_cast<PrimitiveKind>(p)));
         }
     } else {
       blockSegment(blocked, seg);
@@ -192,16 +199,19 @@ ReachMap buildReachMap(const TaskContext& ctx, const PushProblem& pb, const Push
   ik.free_axis = Vec3::UnitZ();
   ik.restarts = 4;
   Rng rng(deriveSeed(1, "reach/" + ctx.scene().name));
-  const VecX home = ctx.scene().robot.home ? *ctx.scene().robot.home : VecX::Zero(ctx.model().dof());
+  const VecX home =
+      ctx.scene().robot.home ? *ctx.scene().robot.home : VecX::Zero(ctx.model().dof());
   const double z = sup.top_z + 0.5 * pb.objectSize().z();
   for (int k = 0; k < K; ++k) {
-    const Vec3 d(std::cos(m.angles[static_cast<size_t>(k)]), std::sin(m.angles[static_cast<size_t>(k)]), 0.0);
+    const Vec3 d(std::cos(m.angles[static_cast<size_t>(k)]),
+                 std::sin(m.angles[static_cast<size_t>(k)]), 0.0);
     VecX q = home;
     for (int iy = 0; iy < m.ny; ++iy)
       for (int j = 0; j < m.nx; ++j) {
         const int ix = iy % 2 ? m.nx - 1 - j : j;  // serpentine: each seed is a neighbour
         const Iso3 T = pushToolPoseAt(Vec3(m.x0 + ix * res, m.y0 + iy * res, z), d, o);
-        const IkResult r = solveIk(ctx.model(), data, ctx.tipLink(), Iso3::Identity(), T, q, ik, rng);
+        const IkResult r =
+            solveIk(ctx.model(), data, ctx.tipLink(), Iso3::Identity(), T, q, ik, rng);
         if (!r.success) continue;
         q = r.q;
         m.bits[static_cast<size_t>(iy * m.nx + ix)] |= 1u << k;
@@ -232,15 +242,19 @@ void restrictToArmReach(const TaskContext& ctx, PushProblem& pb, const PushArmOp
   std::ostringstream key;
   key.precision(17);
   key << ctx.scene().robot.urdf << '|' << ctx.scene().robot.tip_link << '|'
-      << ctx.model().basePose().matrix() << '|' << pb.support().top_z << '|' << pb.support().min.transpose()
-      << pb.support().max.transpose() << '|' << pb.objectSize().transpose() << '|' << pb.numHeadings() << '|'
-      << options.tilt_rad << '|' << options.tool_offset_m << '|' << resolution_m;
+      << ctx.model().basePose().matrix() << '|' << pb.support().top_z << '|'
+      << pb.support().min.transpose() << pb.support().max.transpose() << '|'
+      << pb.objectSize().transpose() << '|' << pb.numHeadings() << '|' << options.tilt_rad << '|'
+      << options.tool_offset_m << '|' << resolution_m;
   std::shared_ptr<const ReachMap> map;
   {
     std::lock_guard<std::mutex> lock(mutex);
     auto it = cache.find(key.str());
     if (it == cache.end())
-      it = cache.emplace(key.str(), std::make_shared<const ReachMap>(buildReachMap(ctx, pb, options, resolution_m))).first;
+      it = cache
+               .emplace(key.str(), std::make_shared<const ReachMap>(
+                                       buildReachMap(ctx, pb, options, resolution_m)))
+               .first;
     map = it->second;
   }
   const int K = pb.numHeadings();
@@ -260,7 +274,8 @@ void restrictToArmReach(const TaskContext& ctx, PushProblem& pb, const PushArmOp
           const int cx = static_cast<int>(std::lround((c.x() - map->x0) / map->res));
           const int cy = static_cast<int>(std::lround((c.y() - map->y0) / map->res));
           if (cx < 0 || cy < 0 || cx >= map->nx || cy >= map->ny) continue;
-          if ((map->bits[static_cast<size_t>(cy * map->nx + cx)] >> best) & 1) bits |= std::uint8_t(1u << side);
+          if ((map->bits[static_cast<size_t>(cy * map->nx + cx)] >> best) & 1)
+            bits |= std::uint8_t(1u << side);
         }
         mask[static_cast<size_t>(s)] = bits;
       }

@@ -34,10 +34,10 @@ struct PushArmResult {
   bool feasible = false;
   std::string message;
   int replans = 0;
-  CostToCome cost_to_come;            ///< the search the final path came from
+  CostToCome cost_to_come;  ///< the search the final path came from
   PushPath path;
-  std::vector<PathSample> samples;    ///< object and hand poses where the arm was solved
-  std::vector<VecX> arm;              ///< arm configuration at each sample
+  std::vector<PathSample> samples;  ///< object and hand poses where the arm was solved
+  std::vector<VecX> arm;            ///< arm configuration at each sample
   double time_s = 0.0;
 };
 

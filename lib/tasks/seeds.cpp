@@ -22,7 +22,7 @@ SeedSet sampleSeeds(const TaskContext& ctx, int count, std::uint64_t rng_seed) {
   KinematicsData data(ctx.model());
   const VecX home =
       ctx.scene().robot.home ? *ctx.scene().robot.home : VecX::Zero(ctx.model().dof());
-  for (int draw = 0; draw < 50 * count && static_cast<int>(set.seeds.size()) < count; ++draw) {
+  for (int draw = 0; draw < 100 * count && static_cast<int>(set.seeds.size()) < count; ++draw) {
     const SurfacePoint p = sampleSurface(ctx.scene(), rng);
     const Iso3 pose = surfacePose(ctx.scene(), p);
     const GoalSolution g = ctx.solveGrasp(pose, home, rng, data, 4);

@@ -29,7 +29,7 @@ struct SeedSet {
 };
 
 /// Samples `count` seeds; throws std::runtime_error when the goal is unreachable or
-/// fewer than `count` starts are found within 50 * count samples.
+/// fewer than `count` starts are found within 100 * count samples.
 SeedSet sampleSeeds(const TaskContext& ctx, int count, std::uint64_t rng_seed);
 
 /// Straight line a -> b with n >= 2 waypoints (rows).

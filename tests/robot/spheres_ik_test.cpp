@@ -154,8 +154,8 @@ namespace {
 
 // A 5-D target: position and the tool's z axis; rotation about z is free.
 TEST(Ik, FreeAxisMatchesPositionAndAxisOnly) {
-  const RobotModel m = RobotModel::fromUrdfString(testing::dhArmUrdf(testing::wamDh()), "mount",
-                                                  "flange");
+  const RobotModel m =
+      RobotModel::fromUrdfString(testing::dhArmUrdf(testing::wamDh()), "mount", "flange");
   KinematicsData d(m);
   Rng rng(9);
   IkOptions opt;
