@@ -36,8 +36,10 @@ int runOptimize(const OptimizeArgs& a) {
     throw InputError("--mode: expected start-set, reconfiguration or plain, got '" + a.mode + "'");
   const TaskContext ctx(loadScene(a.scene), ContextOptions{});
   const std::string seeds_file =
-      a.seeds.empty() ? (std::filesystem::path(a.scene).parent_path() / "seeds" / (ctx.scene().name + ".yaml")).string()
-                      : a.seeds;
+      a.seeds.empty()
+          ? (std::filesystem::path(a.scene).parent_path() / "seeds" / (ctx.scene().name + ".yaml"))
+                .string()
+          : a.seeds;
   const SeedSet set = loadSeeds(seeds_file, ctx);
   if (a.seed < 0 || a.seed >= static_cast<int>(set.seeds.size()))
     throw InputError("--seed: expected an index in 0.." + std::to_string(set.seeds.size() - 1) +
@@ -69,8 +71,10 @@ int runOptimize(const OptimizeArgs& a) {
   j["time_s"] = r.time_total_s;
   j["time_per_iteration_s"] = r.time_per_iteration_s;
   j["constraint_residual"] = r.constraint_residual;
-  j["costs"] = {{"smoothness", r.costs.smoothness}, {"obstacle", r.costs.obstacle},
-                {"self", r.costs.self},             {"start", r.costs.start},
+  j["costs"] = {{"smoothness", r.costs.smoothness},
+                {"obstacle", r.costs.obstacle},
+                {"self", r.costs.self},
+                {"start", r.costs.start},
                 {"total", r.costs.total()}};
   j["grasp_pose"] = {{"x", grasp.x}, {"y", grasp.y}, {"theta", grasp.theta}};
   j["collision_free"] = !coll.collision;
@@ -86,10 +90,10 @@ int runOptimize(const OptimizeArgs& a) {
     if (!f) throw InputError(SourceLocation{a.out, 0, 0, ""}, "cannot write the output file");
     f << text << "\n";
   }
-  std::cerr << ctx.scene().name << " seed " << a.seed << " (" << a.mode << "): " << toString(r.status)
-            << ", " << r.iterations << " iterations, " << r.time_total_s << " s, cost "
-            << r.costs.total() << (coll.collision ? ", IN COLLISION (" + coll.pair + ")" : ", collision-free")
-            << "\n";
+  std::cerr << ctx.scene().name << " seed " << a.seed << " (" << a.mode
+            << "): " << toString(r.status) << ", " << r.iterations << " iterations, "
+            << r.time_total_s << " s, cost " << r.costs.total()
+            << (coll.collision ? ", IN COLLISION (" + coll.pair + ")" : ", collision-free") << "\n";
   return r.status == ChompStatus::Numerical ? kExitCheckFailed : kExitOk;
 }
 

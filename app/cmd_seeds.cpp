@@ -19,12 +19,13 @@ struct SeedsArgs {
 };
 
 int runSeeds(const SeedsArgs& a) {
-  if (a.count < 1) throw InputError("--count: expected an integer >= 1, got " + std::to_string(a.count));
+  if (a.count < 1)
+    throw InputError("--count: expected an integer >= 1, got " + std::to_string(a.count));
   const TaskContext ctx(loadScene(a.scene), ContextOptions{});
   const SeedSet set = sampleSeeds(ctx, a.count, a.rng_seed);
-  const std::filesystem::path out =
-      a.out.empty() ? std::filesystem::path(a.scene).parent_path() / "seeds" / (ctx.scene().name + ".yaml")
-                    : std::filesystem::path(a.out);
+  const std::filesystem::path out = a.out.empty() ? std::filesystem::path(a.scene).parent_path() /
+                                                        "seeds" / (ctx.scene().name + ".yaml")
+                                                  : std::filesystem::path(a.out);
   if (!out.parent_path().empty()) std::filesystem::create_directories(out.parent_path());
   // Write to a temporary file first so a failure never leaves a half-written seed file.
   const std::string tmp = out.string() + ".tmp";
