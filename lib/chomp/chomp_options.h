@@ -20,7 +20,10 @@ struct ChompOptions {
   double self_weight = 200.0;      ///< factor on the self-collision cost; 0 disables it
   double start_cost_weight = 1.0;  ///< factor on the lifted start cost u (eq. 12)
   /// Largest joint motion allowed per iteration, rad; the step is scaled down to it. 0 = no cap.
-  double max_joint_step_rad = 0.0;
+  /// Seeds are straight lines that often start through the support (the object lifting
+  /// off it), where the obstacle gradient is large: uncapped, the first steps throw the
+  /// start onto the joint limits, where the start constraint can no longer be met.
+  double max_joint_step_rad = 0.1;
   int max_iterations = 200;            ///< iterations of eq. 7/11
   double relative_tolerance = 1e-5;    ///< converged when |U_prev - U| <= tol * |U|
   double time_limit_s = 60.0;          ///< wall-clock cap, s

@@ -200,6 +200,7 @@ TEST(Chomp, JointLimitsHoldAtEveryIteration) {
   ChompOptions o = quiet();
   o.start_cost_weight = 1e3;
   o.lambda = 2;
+  o.max_joint_step_rad = 0.0;  // uncapped steps, so that they overshoot the limits
   ChompWorkspace ws(p, o);
   // The seed bulges out of the limits in every joint.
   MatX xi = testing::curvedTrajectory(s.qs, s.goal, o.n_points, 2.0);

@@ -88,7 +88,9 @@ TEST(Seeds, MalformedSeedFileIsNamed) {
     loadSeeds(path, ctx);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(path + ":2:7: goal: expected a list of 7 numbers, got [0, 0, 0]"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find(path +
+                                         ":2:7: goal: expected a list of 7 numbers, got [0, 0, 0]"),
+              std::string::npos)
         << e.what();
   }
   std::remove(path.c_str());
@@ -126,6 +128,35 @@ TEST(Transport, ProblemFreesTheStartOnlyWithASurface) {
   ASSERT_TRUE(p.startFree());
   EXPECT_EQ(p.goal, ctx.goal().q);
   EXPECT_EQ(p.constraint->frame.matrix(), ctx.scene().constraint[0].frame.matrix());
+}
+
+}  // namespace
+}  // namespace pgb
+
+#include "chomp/optimizer.h"
+
+namespace pgb {
+namespace {
+
+// End to end on a bundled scene: CHOMP from a committed seed keeps the start on the
+// edge constraint and ends free of collision by the exact checker.
+TEST(Transport, StartSetChompOnABookSeedEndsOnTheSurfaceAndCollisionFree) {
+  const TaskContext& ctx = context();
+  const SeedSet set = loadSeeds(std::string(PGB_SOURCE_DIR) + "/scenes/seeds/book_01.yaml", ctx);
+  const Seed& seed = set.seeds[0];
+  const ChompProblem p = transportProblem(ctx, seed.point.surface, nullptr);
+  ChompOptions o;
+  o.max_iterations = 100;
+  const ChompResult r = optimizeTrajectory(p, o, straightLine(seed.start, set.goal, o.n_points));
+  EXPECT_LE(r.constraint_residual, 1e-6);
+  KinematicsData data(ctx.model());
+  const CollisionReport c = ctx.checker().checkTrajectory(r.trajectory, data);
+  EXPECT_FALSE(c.collision) << c.pair;
+  // The straight seed itself drives the book into the table: the optimizer had work to do.
+  EXPECT_TRUE(ctx.checker()
+                  .checkTrajectory(straightLine(seed.start, set.goal, o.n_points), data)
+                  .collision);
+  EXPECT_LT(r.cost_history.back(), r.cost_history.front());
 }
 
 }  // namespace
