@@ -21,12 +21,15 @@ struct PushArgs {
   std::vector<double> to;
   std::string out;
   std::uint64_t rng_seed = 1;
+  bool arm_aware = false;
 };
 
 int runPush(const PushArgs& a) {
   const TaskContext ctx(loadScene(a.scene), ContextOptions{});
   const PushArmOptions arm_options;
-  const Reconfiguration rec(ctx, PushOptions{}, &arm_options);
+  // As the paper: the lattice knows nothing of the arm, the arm's motion is found after
+  // and failing edges are removed. --arm-aware restricts the lattice beforehand.
+  const Reconfiguration rec(ctx, PushOptions{}, a.arm_aware ? &arm_options : nullptr);
   Rng rng(deriveSeed(a.rng_seed, "push/" + ctx.scene().name));
   nlohmann::json j;
   j["scene"] = ctx.scene().name;
@@ -99,6 +102,8 @@ const CommandRegistrar kRegistrar(
           ->delimiter(',');
       sub.add_option("--out", a->out, "write the JSON here instead of stdout");
       sub.add_option("--rng-seed", a->rng_seed, "seed of the IK restarts");
+      sub.add_flag("--arm-aware", a->arm_aware,
+                   "restrict the lattice to sides the arm can push (tool reach map)");
       return [a] { return runPush(*a); };
     });
 

@@ -1,8 +1,10 @@
 # Book scene 1: the book in the middle of the table, no obstacles
 # HERB-like robot at the origin facing +x; a table in front (top at z = 0.74); a
 # bookshelf to the robot's right whose slot opens towards +y. The right arm slides
-# the book to the right or the near edge of the table, grasps its spine (the book's
-# +y face) overhanging the edge and inserts the book into the slot.
+# the book to the table's right edge, grasps its spine (the book's +y face)
+# overhanging the edge and inserts the book into the slot. (The near edge is not a
+# constraint surface: every right-arm grasp there puts the upper arm into the torso
+# or the left arm.)
 name: book_01
 task: book
 robot:
@@ -48,4 +50,3 @@ constraint:
   type: edge
   edges:
     - {from: [1.2, -0.25], to: [0.5, -0.25], overhang: 0.085}   # right edge, outward -y
-    - {from: [0.5, -0.25], to: [0.5, 0.65], overhang: 0.085}    # near edge, outward -x

@@ -1,8 +1,10 @@
 # Book scene 7: the book far left, a tall box at the right-edge sweet spot
 # HERB-like robot at the origin facing +x; a table in front (top at z = 0.74); a
 # bookshelf to the robot's right whose slot opens towards +y. The right arm slides
-# the book to the right or the near edge of the table, grasps its spine (the book's
-# +y face) overhanging the edge and inserts the book into the slot.
+# the book to the table's right edge, grasps its spine (the book's +y face)
+# overhanging the edge and inserts the book into the slot. (The near edge is not a
+# constraint surface: every right-arm grasp there puts the upper arm into the torso
+# or the left arm.)
 name: book_07
 task: book
 robot:
@@ -34,7 +36,7 @@ world:
         - {position: [0.735, -0.85, 0.97]}
     - id: tall_0
       primitives: [{type: box, dimensions: [0.1, 0.1, 0.3]}]
-      primitive_poses: [{position: [0.8, -0.14, 0.890], orientation: [0, 0, 0.0000000, 1.0000000]}]
+      primitive_poses: [{position: [0.56, -0.13, 0.890], orientation: [0, 0, 0.0000000, 1.0000000]}]
     - id: mug_1
       primitives: [{type: cylinder, dimensions: [0.12, 0.045]}]
       primitive_poses: [{position: [0.62, 0.36, 0.800], orientation: [0, 0, 0.0000000, 1.0000000]}]
@@ -54,4 +56,3 @@ constraint:
   type: edge
   edges:
     - {from: [1.2, -0.25], to: [0.5, -0.25], overhang: 0.085}   # right edge, outward -y
-    - {from: [0.5, -0.25], to: [0.5, 0.65], overhang: 0.085}    # near edge, outward -x

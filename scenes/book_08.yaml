@@ -1,8 +1,10 @@
 # Book scene 8: four obstacles, a narrow passage to the right edge
 # HERB-like robot at the origin facing +x; a table in front (top at z = 0.74); a
 # bookshelf to the robot's right whose slot opens towards +y. The right arm slides
-# the book to the right or the near edge of the table, grasps its spine (the book's
-# +y face) overhanging the edge and inserts the book into the slot.
+# the book to the table's right edge, grasps its spine (the book's +y face)
+# overhanging the edge and inserts the book into the slot. (The near edge is not a
+# constraint surface: every right-arm grasp there puts the upper arm into the torso
+# or the left arm.)
 name: book_08
 task: book
 robot:
@@ -34,16 +36,16 @@ world:
         - {position: [0.735, -0.85, 0.97]}
     - id: box_0
       primitives: [{type: box, dimensions: [0.12, 0.16, 0.14]}]
-      primitive_poses: [{position: [0.72, 0.08, 0.810], orientation: [0, 0, 0.1986693, 0.9800666]}]
+      primitive_poses: [{position: [0.6, 0.1, 0.810], orientation: [0, 0, 0.1986693, 0.9800666]}]
     - id: mug_1
       primitives: [{type: cylinder, dimensions: [0.12, 0.045]}]
-      primitive_poses: [{position: [1.0, 0.05, 0.800], orientation: [0, 0, 0.0000000, 1.0000000]}]
+      primitive_poses: [{position: [1.05, 0.1, 0.800], orientation: [0, 0, 0.0000000, 1.0000000]}]
     - id: bottle_2
       primitives: [{type: cylinder, dimensions: [0.26, 0.035]}]
-      primitive_poses: [{position: [0.6, 0.45, 0.870], orientation: [0, 0, 0.0000000, 1.0000000]}]
+      primitive_poses: [{position: [0.62, 0.5, 0.870], orientation: [0, 0, 0.0000000, 1.0000000]}]
     - id: tall_3
       primitives: [{type: box, dimensions: [0.1, 0.1, 0.3]}]
-      primitive_poses: [{position: [0.58, -0.13, 0.890], orientation: [0, 0, 0.0000000, 1.0000000]}]
+      primitive_poses: [{position: [1.0, -0.14, 0.890], orientation: [0, 0, 0.0000000, 1.0000000]}]
 support: table
 object:
   name: book
@@ -60,4 +62,3 @@ constraint:
   type: edge
   edges:
     - {from: [1.2, -0.25], to: [0.5, -0.25], overhang: 0.085}   # right edge, outward -y
-    - {from: [0.5, -0.25], to: [0.5, 0.65], overhang: 0.085}    # near edge, outward -x

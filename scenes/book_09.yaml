@@ -1,8 +1,10 @@
 # Book scene 9: the book close to the near edge, obstacles towards the shelf
 # HERB-like robot at the origin facing +x; a table in front (top at z = 0.74); a
 # bookshelf to the robot's right whose slot opens towards +y. The right arm slides
-# the book to the right or the near edge of the table, grasps its spine (the book's
-# +y face) overhanging the edge and inserts the book into the slot.
+# the book to the table's right edge, grasps its spine (the book's +y face)
+# overhanging the edge and inserts the book into the slot. (The near edge is not a
+# constraint surface: every right-arm grasp there puts the upper arm into the torso
+# or the left arm.)
 name: book_09
 task: book
 robot:
@@ -34,13 +36,13 @@ world:
         - {position: [0.735, -0.85, 0.97]}
     - id: box_0
       primitives: [{type: box, dimensions: [0.12, 0.16, 0.14]}]
-      primitive_poses: [{position: [0.82, -0.13, 0.810], orientation: [0, 0, 0.0000000, 1.0000000]}]
+      primitive_poses: [{position: [0.98, -0.13, 0.810], orientation: [0, 0, 0.0000000, 1.0000000]}]
     - id: long_1
       primitives: [{type: box, dimensions: [0.06, 0.34, 0.1]}]
-      primitive_poses: [{position: [0.95, 0.1, 0.790], orientation: [0, 0, 0.7068252, 0.7073883]}]
+      primitive_poses: [{position: [1.0, 0.3, 0.790], orientation: [0, 0, 0.7068252, 0.7073883]}]
     - id: mug_2
       primitives: [{type: cylinder, dimensions: [0.12, 0.045]}]
-      primitive_poses: [{position: [0.6, 0.14, 0.800], orientation: [0, 0, 0.0000000, 1.0000000]}]
+      primitive_poses: [{position: [0.56, 0.45, 0.800], orientation: [0, 0, 0.0000000, 1.0000000]}]
 support: table
 object:
   name: book
@@ -57,4 +59,3 @@ constraint:
   type: edge
   edges:
     - {from: [1.2, -0.25], to: [0.5, -0.25], overhang: 0.085}   # right edge, outward -y
-    - {from: [0.5, -0.25], to: [0.5, 0.65], overhang: 0.085}    # near edge, outward -x

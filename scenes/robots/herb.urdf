@@ -37,15 +37,27 @@
       <mass value="80"/>
       <inertia ixx="7.216666667" ixy="0" ixz="0" iyy="7.216666667" iyz="0" izz="4.8"/>
     </inertial>
-    <!-- mobile base, 0.6 x 0.6 x 0.85 m on the floor -->
+    <!-- mobile base, 0.6 x 0.6 x 0.5 m on the floor -->
     <visual>
-      <origin xyz="0 0 0.425" rpy="0 0 0"/>
-      <geometry><box size="0.6 0.6 0.85"/></geometry>
+      <origin xyz="0 0 0.25" rpy="0 0 0"/>
+      <geometry><box size="0.6 0.6 0.5"/></geometry>
       <material name="grey"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0.425" rpy="0 0 0"/>
-      <geometry><box size="0.6 0.6 0.85"/></geometry>
+      <origin xyz="0 0 0.25" rpy="0 0 0"/>
+      <geometry><box size="0.6 0.6 0.5"/></geometry>
+    </collision>
+    <!-- torso block carrying the arm mounts, behind the arms' workspace: x in [-0.3, 0.05],
+         z in [0.5, 0.85]; the space below the shoulders in front of it stays free, so the
+         hands can work at table height close to the robot -->
+    <visual>
+      <origin xyz="-0.125 0 0.675" rpy="0 0 0"/>
+      <geometry><box size="0.35 0.6 0.35"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <collision>
+      <origin xyz="-0.125 0 0.675" rpy="0 0 0"/>
+      <geometry><box size="0.35 0.6 0.35"/></geometry>
     </collision>
     <!-- torso post / sensor mast behind the shoulders, up to 1.5 m -->
     <visual>
