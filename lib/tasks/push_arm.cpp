@@ -17,6 +17,8 @@ void PushArmOptions::validate() const {
   };
   if (!(tool_offset_m >= 0)) fail("tool_offset_m", "a number >= 0", tool_offset_m);
   if (!(tilt_rad >= 0 && tilt_rad < M_PI / 2)) fail("tilt_rad", "a number in [0, pi/2)", tilt_rad);
+  for (double t : tilt_alternatives_rad)
+    if (!(t >= 0 && t < M_PI / 2)) fail("tilt_alternatives_rad", "numbers in [0, pi/2)", t);
   if (!(sample_spacing_m > 0)) fail("sample_spacing_m", "a number > 0", sample_spacing_m);
   if (!(max_joint_step_rad > 0)) fail("max_joint_step_rad", "a number > 0", max_joint_step_rad);
   if (max_replans < 0) fail("max_replans", "an integer >= 0", max_replans);
@@ -99,27 +101,34 @@ PushArmResult planPushArm(const TaskContext& ctx, const PushProblem& pb, const C
     std::string why;
     VecX q = home;
     for (size_t i = 0; i < res.samples.size(); ++i) {
-      const Iso3 target = pushToolPose(pb, res.samples[i], options);
       bool ok = false;
       int n_ik = 0, n_jump = 0, n_coll = 0;
-      const int attempts = i == 0 ? options.first_attempts : 4;
-      for (int a = 0; a < attempts && !ok; ++a) {
-        const IkResult r = solveIk(ctx.model(), data, ctx.tipLink(), Iso3::Identity(), target,
-                                   a == 0 ? q : VecX(), step_ik, rng);
-        if (!r.success) {
-          ++n_ik;
-          continue;
+      std::vector<double> tilts{options.tilt_rad};
+      tilts.insert(tilts.end(), options.tilt_alternatives_rad.begin(),
+                   options.tilt_alternatives_rad.end());
+      for (size_t ti = 0; ti < tilts.size() && !ok; ++ti) {
+        PushArmOptions at_tilt = options;
+        at_tilt.tilt_rad = tilts[ti];
+        const Iso3 target = pushToolPose(pb, res.samples[i], at_tilt);
+        const int attempts = i == 0 ? options.first_attempts : 3;
+        for (int a = 0; a < attempts && !ok; ++a) {
+          const IkResult r = solveIk(ctx.model(), data, ctx.tipLink(), Iso3::Identity(), target,
+                                     a == 0 ? q : VecX(), step_ik, rng);
+          if (!r.success) {
+            ++n_ik;
+            continue;
+          }
+          if (i > 0 && (r.q - q).cwiseAbs().maxCoeff() > options.max_joint_step_rad) {
+            ++n_jump;
+            continue;
+          }
+          if (ctx.pushChecker().check(r.q, data).collision) {
+            ++n_coll;
+            continue;
+          }
+          q = r.q;
+          ok = true;
         }
-        if (i > 0 && (r.q - q).cwiseAbs().maxCoeff() > options.max_joint_step_rad) {
-          ++n_jump;
-          continue;
-        }
-        if (ctx.pushChecker().check(r.q, data).collision) {
-          ++n_coll;
-          continue;
-        }
-        q = r.q;
-        ok = true;
       }
       if (!ok) {
         failed_segment = res.samples[i].segment;
@@ -202,20 +211,28 @@ ReachMap buildReachMap(const TaskContext& ctx, const PushProblem& pb, const Push
   const VecX home =
       ctx.scene().robot.home ? *ctx.scene().robot.home : VecX::Zero(ctx.model().dof());
   const double z = sup.top_z + 0.5 * pb.objectSize().z();
-  for (int k = 0; k < K; ++k) {
-    const Vec3 d(std::cos(m.angles[static_cast<size_t>(k)]),
-                 std::sin(m.angles[static_cast<size_t>(k)]), 0.0);
-    VecX q = home;
-    for (int iy = 0; iy < m.ny; ++iy)
-      for (int j = 0; j < m.nx; ++j) {
-        const int ix = iy % 2 ? m.nx - 1 - j : j;  // serpentine: each seed is a neighbour
-        const Iso3 T = pushToolPoseAt(Vec3(m.x0 + ix * res, m.y0 + iy * res, z), d, o);
-        const IkResult r =
-            solveIk(ctx.model(), data, ctx.tipLink(), Iso3::Identity(), T, q, ik, rng);
-        if (!r.success) continue;
-        q = r.q;
-        m.bits[static_cast<size_t>(iy * m.nx + ix)] |= 1u << k;
-      }
+  std::vector<double> tilts{o.tilt_rad};
+  tilts.insert(tilts.end(), o.tilt_alternatives_rad.begin(), o.tilt_alternatives_rad.end());
+  for (double tilt : tilts) {
+    PushArmOptions at_tilt = o;
+    at_tilt.tilt_rad = tilt;
+    for (int k = 0; k < K; ++k) {
+      const double ang = m.angles[static_cast<size_t>(k)];
+      const Vec3 d(std::cos(ang), std::sin(ang), 0.0);
+      VecX q = home;
+      for (int iy = 0; iy < m.ny; ++iy)
+        for (int j = 0; j < m.nx; ++j) {
+          const int ix = iy % 2 ? m.nx - 1 - j : j;  // serpentine: each seed is a neighbour
+          std::uint32_t& bits = m.bits[static_cast<size_t>(iy * m.nx + ix)];
+          if ((bits >> k) & 1) continue;
+          const Iso3 T = pushToolPoseAt(Vec3(m.x0 + ix * res, m.y0 + iy * res, z), d, at_tilt);
+          const IkResult r =
+              solveIk(ctx.model(), data, ctx.tipLink(), Iso3::Identity(), T, q, ik, rng);
+          if (!r.success) continue;
+          q = r.q;
+          bits |= 1u << k;
+        }
+    }
   }
   // Erode by one cell: a contact position is trusted only when its four neighbours are
   // reachable too, since lookups round to the nearest cell and reach changes sharply at
@@ -245,7 +262,8 @@ void restrictToArmReach(const TaskContext& ctx, PushProblem& pb, const PushArmOp
       << ctx.model().basePose().matrix() << '|' << pb.support().top_z << '|'
       << pb.support().min.transpose() << pb.support().max.transpose() << '|'
       << pb.objectSize().transpose() << '|' << pb.numHeadings() << '|' << options.tilt_rad << '|'
-      << options.tool_offset_m << '|' << resolution_m;
+      << options.tilt_alternatives_rad.size() << '|' << options.tool_offset_m << '|'
+      << resolution_m;
   std::shared_ptr<const ReachMap> map;
   {
     std::lock_guard<std::mutex> lock(mutex);

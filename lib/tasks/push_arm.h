@@ -4,6 +4,8 @@
 // arm collides, or jumps), the offending lattice edge is removed and the push re-planned.
 #pragma once
 
+#include <vector>
+
 #include "push/cost_to_come.h"
 #include "push/push_problem.h"
 #include "tasks/context.h"
@@ -15,6 +17,8 @@ struct PushArmOptions {
   double tool_offset_m = 0.05;
   /// Approach pitched down from the horizontal push direction, rad (0 = level).
   double tilt_rad = 1.1;
+  /// Further tilts tried, in order, where the arm cannot reach the hand pose at tilt_rad.
+  std::vector<double> tilt_alternatives_rad = {0.8, 1.4, 0.5};
   /// Arc length between IK samples along the object's path, m.
   double sample_spacing_m = 0.03;
   /// Consecutive arm configurations may differ by at most this in any joint, rad.
