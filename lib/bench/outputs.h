@@ -1,0 +1,49 @@
+// Files derived from runs.jsonl in a run directory: runs.csv, summary.json and manifest.json
+// (lib/bench/README.md "Run directory"). Each is written to FILE.tmp, synced and renamed
+// over FILE, so a crash leaves either the old file or the new one, never half of one.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "bench/record.h"
+#include "bench/summary.h"
+
+namespace pgb::bench {
+
+/// Writes `contents` to path + ".tmp", fsyncs it and renames it to `path`. Throws
+/// std::runtime_error naming the file on failure (the temporary is removed).
+void writeFileAtomic(const std::string& path, const std::string& contents);
+
+/// Columns of runs.csv, in order (README "runs.csv").
+const std::vector<std::string>& csvColumns();
+/// One CSV line (RFC 4180 quoting, "\n" ended) of a record: numbers in shortest round-trip
+/// form, non-finite numbers as empty cells, booleans as true / false.
+std::string csvRow(const RunRecord& r);
+/// Header line and one row per record, in the given order.
+std::string runsCsv(const std::vector<RunRecord>& records);
+
+/// What the manifest records about the invocation besides the build and the machine.
+struct ManifestInput {
+  std::vector<std::string> command_line;   ///< argv
+  nlohmann::json config = nlohmann::json::object();  ///< the configuration the runs used
+  std::vector<std::string> seed_files;     ///< hashed by content (missing file: InputError)
+  /// Extra top-level fields (e.g. "master_seed", "shard"); may not replace a standard one.
+  nlohmann::json extra = nlohmann::json::object();
+};
+
+/// The manifest: tool, tool_version (PGB_VERSION), git_sha (PGB_GIT_SHA), schema, date (UTC,
+/// ISO 8601), host, command_line, config, config_hash (configHash()), seed_files
+/// [{path, hash}] with hash = hex of stableHash of the file's bytes, and the extra fields.
+nlohmann::json makeManifest(const ManifestInput& in);
+
+/// DIR/runs.csv, DIR/summary.json (toJson(summarize(records))) and DIR/manifest.json.
+void writeRunsCsv(const std::string& dir, const std::vector<RunRecord>& records);
+void writeSummary(const std::string& dir, const Summary& summary);
+void writeManifest(const std::string& dir, const nlohmann::json& manifest);
+/// All three, from the records of runs.jsonl.
+void writeOutputs(const std::string& dir, const std::vector<RunRecord>& records,
+                  const ManifestInput& manifest);
+
+}  // namespace pgb::bench

@@ -1,0 +1,157 @@
+// runs.jsonl: concurrent appends, torn last lines, malformed lines, repeated keys.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <set>
+#include <thread>
+
+#include "bench/run_log.h"
+#include "core/error.h"
+#include "fixtures.h"
+
+namespace pgb::bench {
+namespace {
+
+using testing::readFile;
+using testing::sampleRecord;
+using testing::ScratchDir;
+using testing::writeFile;
+
+std::string line(const RunRecord& r) { return toJson(r).dump() + "\n"; }
+
+TEST(RunLog, AppendsFromSeveralThreadsGiveCompleteLines) {
+  ScratchDir dir;
+  constexpr int kThreads = 8, kPerThread = 40;
+  {
+    RunLog log(dir.str());
+    std::vector<std::thread> threads;
+    for (int t = 0; t < kThreads; ++t) {
+      threads.emplace_back([&log, t] {
+        for (int i = 0; i < kPerThread; ++i) {
+          RunRecord r = sampleRecord("book_" + std::to_string(t), i);
+          r.message = std::string(static_cast<std::size_t>(500 + 37 * i), 'x');  // long lines
+          log.append(r);
+        }
+      });
+    }
+    for (auto& th : threads) th.join();
+  }
+  const std::string text = readFile(dir.file("runs.jsonl"));
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), kThreads * kPerThread);
+  const RunLogContents c = readRunLog(dir.file("runs.jsonl"));
+  EXPECT_TRUE(c.warnings.empty());
+  ASSERT_EQ(c.records.size(), static_cast<std::size_t>(kThreads * kPerThread));
+  std::set<std::string> keys;
+  for (const RunRecord& r : c.records) keys.insert(r.key);
+  EXPECT_EQ(keys.size(), c.records.size());
+}
+
+TEST(RunLog, ReopeningAppendsAfterExistingRecords) {
+  ScratchDir dir;
+  { RunLog(dir.str()).append(sampleRecord("a", 1)); }
+  RunLog log(dir.str());
+  ASSERT_EQ(log.existing().records.size(), 1u);
+  EXPECT_EQ(log.existing().records[0].scene, "a");
+  log.append(sampleRecord("b", 2));
+  const RunLogContents c = readRunLog(log.path());
+  ASSERT_EQ(c.records.size(), 2u);
+  EXPECT_EQ(c.records[1].scene, "b");
+  EXPECT_EQ(c.lines, (std::vector<int>{1, 2}));
+}
+
+TEST(RunLog, TornLastLineIsDroppedReportedAndTruncated) {
+  ScratchDir dir;
+  const std::string path = dir.file("runs.jsonl");
+  const std::string complete = line(sampleRecord("a", 1)) + line(sampleRecord("b", 2)) + "\n" +
+                               line(sampleRecord("c", 3));
+  const std::string torn = line(sampleRecord("d", 4)).substr(0, 150);
+  writeFile(path, complete + torn);
+
+  const RunLogContents c = readRunLog(path);
+  ASSERT_EQ(c.records.size(), 3u);
+  EXPECT_TRUE(c.torn_last_line);
+  EXPECT_EQ(c.complete_bytes, complete.size());
+  ASSERT_EQ(c.warnings.size(), 1u);
+  EXPECT_EQ(c.warnings[0], path + ":5: dropping a torn last line (150 bytes of invalid JSON)");
+  EXPECT_EQ(c.lines, (std::vector<int>{1, 2, 4}));
+  EXPECT_EQ(readFile(path), complete + torn);  // reading alone changes nothing
+
+  {
+    RunLog log(dir.str());
+    EXPECT_TRUE(log.existing().torn_last_line);
+    EXPECT_EQ(readFile(path), complete);
+    log.append(sampleRecord("e", 5));
+  }
+  EXPECT_EQ(readFile(path), complete + line(sampleRecord("e", 5)));
+  const RunLogContents after = readRunLog(path);
+  EXPECT_TRUE(after.warnings.empty());
+  ASSERT_EQ(after.records.size(), 4u);
+  EXPECT_EQ(after.records[3].scene, "e");
+}
+
+TEST(RunLog, MissingFinalNewlineIsAddedBeforeAppending) {
+  ScratchDir dir;
+  const std::string path = dir.file("runs.jsonl");
+  std::string first = line(sampleRecord("a", 1));
+  first.pop_back();
+  writeFile(path, first);
+  EXPECT_TRUE(readRunLog(path).missing_final_newline);
+  RunLog(dir.str()).append(sampleRecord("b", 2));
+  EXPECT_EQ(readFile(path), first + "\n" + line(sampleRecord("b", 2)));
+  EXPECT_EQ(readRunLog(path).records.size(), 2u);
+}
+
+TEST(RunLog, MalformedMiddleLineNamesItsLine) {
+  ScratchDir dir;
+  const std::string path = dir.file("runs.jsonl");
+  writeFile(path, line(sampleRecord("a", 1)) + "\n{\"schema\": 1, \"key\"\n" +
+                      line(sampleRecord("b", 2)));
+  try {
+    readRunLog(path);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(path + ":3: invalid JSON:", 0), 0u) << e.what();
+  }
+  EXPECT_THROW(RunLog{dir.str()}, InputError);  // never truncates a damaged middle
+  EXPECT_NE(readFile(path).find("\"key\"\n"), std::string::npos);
+}
+
+TEST(RunLog, InvalidRecordOnTheLastLineIsAnError) {
+  ScratchDir dir;
+  const std::string path = dir.file("runs.jsonl");
+  nlohmann::json bad = toJson(sampleRecord("b", 2));
+  bad.erase("time_s");
+  writeFile(path, line(sampleRecord("a", 1)) + bad.dump() + "\n");
+  try {
+    readRunLog(path);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), path + ":2: time_s: missing field");
+  }
+}
+
+TEST(RunLog, RepeatedKeyKeepsTheLastRecord) {
+  ScratchDir dir;
+  const std::string path = dir.file("runs.jsonl");
+  RunRecord second = sampleRecord("a", 1);
+  second.iterations = 999;
+  writeFile(path, line(sampleRecord("a", 1)) + line(sampleRecord("b", 2)) + line(second));
+  const RunLogContents c = readRunLog(path);
+  ASSERT_EQ(c.records.size(), 2u);
+  EXPECT_EQ(c.records[0].scene, "b");
+  EXPECT_EQ(c.records[1].iterations, 999);
+  EXPECT_EQ(c.lines, (std::vector<int>{2, 3}));
+  ASSERT_EQ(c.warnings.size(), 1u);
+  EXPECT_EQ(c.warnings[0], path + ":3: key " + second.key + " repeats line 1; keeping this one");
+}
+
+TEST(RunLog, MissingFileIsAnInputErrorButOpeningCreatesIt) {
+  ScratchDir dir;
+  EXPECT_THROW(readRunLog(dir.file("runs.jsonl")), InputError);
+  RunLog log(dir.file("sub"));
+  EXPECT_TRUE(std::filesystem::exists(dir.file("sub/runs.jsonl")));
+  EXPECT_TRUE(readRunLog(log.path()).records.empty());
+}
+
+}  // namespace
+}  // namespace pgb::bench
