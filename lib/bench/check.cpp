@@ -85,7 +85,8 @@ json loadSummary(const std::string& path) {
   if (!j.is_object()) bad(path, "", "expected a JSON object, got " + describe(j));
   if (!j.contains("schema") || j["schema"] != json(kSchemaVersion)) {
     bad(path, "schema",
-        "expected schema version 1, got " + (j.contains("schema") ? describe(j["schema"]) : "nothing"));
+        "expected schema version 1, got " +
+            (j.contains("schema") ? describe(j["schema"]) : "nothing"));
   }
   for (const char* section : {"groups", "comparisons"}) {
     if (!j.contains(section) || !j[section].is_object()) {

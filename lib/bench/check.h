@@ -12,12 +12,12 @@ namespace pgb::bench {
 
 /// Allowed differences from the baseline. A difference equal to the tolerance passes.
 struct CheckTolerances {
-  double cases = 0.0;            ///< groups: case count, absolute
-  double success_rate = 0.10;    ///< groups: absolute (0.10 = 10 percentage points)
-  double cost_mean = 0.10;       ///< groups: relative to the baseline's value
-  double cost_median = 0.10;     ///< groups: relative
-  double iterations_mean = 0.15; ///< groups: relative
-  double improvement_pct = 10.0; ///< comparisons: absolute, in percentage points
+  double cases = 0.0;             ///< groups: case count, absolute
+  double success_rate = 0.10;     ///< groups: absolute (0.10 = 10 percentage points)
+  double cost_mean = 0.10;        ///< groups: relative to the baseline's value
+  double cost_median = 0.10;      ///< groups: relative
+  double iterations_mean = 0.15;  ///< groups: relative
+  double improvement_pct = 10.0;  ///< comparisons: absolute, in percentage points
 };
 
 /// Reads a tolerances YAML file: a map with any of the keys of CheckTolerances, each a number

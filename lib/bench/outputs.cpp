@@ -92,10 +92,11 @@ void writeFileAtomic(const std::string& path, const std::string& contents) {
 
 const std::vector<std::string>& csvColumns() {
   static const std::vector<std::string> columns = {
-      "key",        "scene",      "task",        "seed",        "algorithm",
-      "protocol",   "alpha",      "success",     "status",      "cost_total",
-      "cost_transport", "cost_reconfiguration", "grasp_x", "grasp_y", "grasp_theta",
-      "iterations", "time_s",     "restarts",    "optimize_s",  "cost_map_s",
+      "key",        "scene",      "task",           "seed",
+      "algorithm",  "protocol",   "alpha",          "success",
+      "status",     "cost_total", "cost_transport", "cost_reconfiguration",
+      "grasp_x",    "grasp_y",    "grasp_theta",    "iterations",
+      "time_s",     "restarts",   "optimize_s",     "cost_map_s",
       "validate_s", "message"};
   return columns;
 }

@@ -26,9 +26,9 @@ std::string runsCsv(const std::vector<RunRecord>& records);
 
 /// What the manifest records about the invocation besides the build and the machine.
 struct ManifestInput {
-  std::vector<std::string> command_line;   ///< argv
+  std::vector<std::string> command_line;             ///< argv
   nlohmann::json config = nlohmann::json::object();  ///< the configuration the runs used
-  std::vector<std::string> seed_files;     ///< hashed by content (missing file: InputError)
+  std::vector<std::string> seed_files;  ///< hashed by content (missing file: InputError)
   /// Extra top-level fields (e.g. "master_seed", "shard"); may not replace a standard one.
   nlohmann::json extra = nlohmann::json::object();
 };

@@ -15,9 +15,9 @@ namespace {
 
 constexpr const char* kProtocolNames[] = {"single", "time_matched", "alpha_sweep",
                                           "equal_iterations"};
-constexpr const char* kStatusNames[] = {"ok",          "collision", "joint_limits", "constraint",
-                                        "goal",        "unreachable", "push_arm",   "numerical",
-                                        "timeout",     "error"};
+constexpr const char* kStatusNames[] = {"ok",      "collision",   "joint_limits", "constraint",
+                                        "goal",    "unreachable", "push_arm",     "numerical",
+                                        "timeout", "error"};
 
 json finiteOrNull(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
@@ -162,10 +162,10 @@ json toJson(const RunRecord& r) {
 
 RunRecord recordFromJson(const json& j, const std::string& file, int line) {
   const Reader in(file, line);
-  in.checkFields(j, "",
-                 {"schema", "key", "scene", "task", "seed", "algorithm", "protocol", "alpha",
-                  "success", "status", "message", "cost", "grasp_pose", "trajectory", "push_path",
-                  "iterations", "time_s", "restarts", "time", "options"});
+  in.checkFields(
+      j, "", {"schema",    "key",        "scene",  "task",     "seed", "algorithm",  "protocol",
+              "alpha",     "success",    "status", "message",  "cost", "grasp_pose", "trajectory",
+              "push_path", "iterations", "time_s", "restarts", "time", "options"});
   if (j["schema"] != json(kSchemaVersion)) {
     in.expected("schema", "schema version " + std::to_string(kSchemaVersion), j["schema"]);
   }
@@ -239,8 +239,8 @@ RunRecord recordFromJson(const json& j, const std::string& file, int line) {
     const std::string key = "push_path[" + std::to_string(i) + "]";
     const json& p = push[i];
     if (!p.is_array() || p.size() != 3) in.expected(key, "[x, y, theta]", p);
-    r.push_path.push_back({in.number(p[0], key + "[0]"), in.number(p[1], key + "[1]"),
-                           in.number(p[2], key + "[2]")});
+    r.push_path.push_back(
+        {in.number(p[0], key + "[0]"), in.number(p[1], key + "[1]"), in.number(p[2], key + "[2]")});
   }
 
   r.iterations = in.integer(j["iterations"], "iterations", 0);

@@ -60,8 +60,8 @@ struct RunTiming {
 };
 
 struct RunRecord {
-  std::string key;        ///< runKey() of the run's parameters
-  std::string scene;      ///< scene name
+  std::string key;    ///< runKey() of the run's parameters
+  std::string scene;  ///< scene name
   TaskType task = TaskType::Book;
   int seed = 0;           ///< seed index of the case
   std::string algorithm;  ///< e.g. "reconfiguration_chomp"
@@ -71,12 +71,12 @@ struct RunRecord {
   RunStatus status = RunStatus::Error;
   std::string message;  ///< why the run failed; empty on success
   RunCost cost;
-  Pose2 grasp_pose;           ///< object pose at the grasp, world frame (m, rad)
-  MatX trajectory;            ///< waypoints x joints, rad; 0 x 0 when there is none
+  Pose2 grasp_pose;              ///< object pose at the grasp, world frame (m, rad)
+  MatX trajectory;               ///< waypoints x joints, rad; 0 x 0 when there is none
   std::vector<Pose2> push_path;  ///< object poses along the push (m, rad)
-  int iterations = 0;         ///< optimiser iterations (summed over restarts)
-  double time_s = 0.0;        ///< planning time of the run, s
-  int restarts = 0;           ///< random restarts made (time_matched), else 0
+  int iterations = 0;            ///< optimiser iterations (summed over restarts)
+  double time_s = 0.0;           ///< planning time of the run, s
+  int restarts = 0;              ///< random restarts made (time_matched), else 0
   RunTiming time;
   nlohmann::json options = nlohmann::json::object();  ///< options the run used, as given
 };

@@ -20,9 +20,9 @@ namespace pgb::bench {
 namespace {
 
 struct Line {
-  int number = 0;           // 1-based
-  std::size_t begin = 0;    // byte offset of the first character
-  std::size_t end = 0;      // offset one past the last character (before any newline)
+  int number = 0;         // 1-based
+  std::size_t begin = 0;  // byte offset of the first character
+  std::size_t end = 0;    // offset one past the last character (before any newline)
   bool has_newline = false;
 };
 
@@ -129,7 +129,8 @@ RunLogContents readRunLog(const std::string& path) {
   return out;
 }
 
-RunLog::RunLog(const std::string& dir) : path_((std::filesystem::path(dir) / "runs.jsonl").string()) {
+RunLog::RunLog(const std::string& dir)
+    : path_((std::filesystem::path(dir) / "runs.jsonl").string()) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw std::runtime_error("cannot create " + dir + ": " + ec.message());

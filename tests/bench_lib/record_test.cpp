@@ -1,11 +1,12 @@
 // Run records: exact JSON round trip, null for undefined costs, strict reading, run keys.
+#include "bench/record.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <set>
 #include <thread>
 
-#include "bench/record.h"
 #include "core/error.h"
 #include "fixtures.h"
 
@@ -130,7 +131,8 @@ TEST(RecordRead, ErrorsNameTheFieldAndLine) {
 
   j = good;
   j["cost"]["total"] = nullptr;
-  EXPECT_EQ(readError(j), "runs.jsonl:7: cost.total: a successful run needs a total cost, got null");
+  EXPECT_EQ(readError(j),
+            "runs.jsonl:7: cost.total: a successful run needs a total cost, got null");
 
   j = good;
   j["success"] = false;
@@ -139,7 +141,8 @@ TEST(RecordRead, ErrorsNameTheFieldAndLine) {
 
   j = good;
   j["trajectory"][1] = {0.0, 1.0};
-  EXPECT_EQ(readError(j), "runs.jsonl:7: trajectory[1]: expected a list of 7 joint values, got [0.0,1.0]");
+  EXPECT_EQ(readError(j),
+            "runs.jsonl:7: trajectory[1]: expected a list of 7 joint values, got [0.0,1.0]");
 
   j = good;
   j["push_path"][0][2] = "north";
@@ -178,8 +181,8 @@ TEST(RecordEnums, NamesRoundTrip) {
 }
 
 TEST(RunKey, StableAcrossCallsAndThreads) {
-  const std::string key = runKey("book_03", 7, "reconfiguration_chomp", Protocol::TimeMatched, 0.5,
-                                 "00ff00ff00ff00ff");
+  const std::string key =
+      runKey("book_03", 7, "reconfiguration_chomp", Protocol::TimeMatched, 0.5, "00ff00ff00ff00ff");
   // Pinned (FNV-1a 64 of the joined text, computed independently): a change of the hash or of
   // the key text would orphan existing run logs.
   EXPECT_EQ(key, "10f40d8d9bcc3d68");

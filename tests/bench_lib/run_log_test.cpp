@@ -1,11 +1,12 @@
 // runs.jsonl: concurrent appends, torn last lines, malformed lines, repeated keys.
+#include "bench/run_log.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <set>
 #include <thread>
 
-#include "bench/run_log.h"
 #include "core/error.h"
 #include "fixtures.h"
 
@@ -62,8 +63,8 @@ TEST(RunLog, ReopeningAppendsAfterExistingRecords) {
 TEST(RunLog, TornLastLineIsDroppedReportedAndTruncated) {
   ScratchDir dir;
   const std::string path = dir.file("runs.jsonl");
-  const std::string complete = line(sampleRecord("a", 1)) + line(sampleRecord("b", 2)) + "\n" +
-                               line(sampleRecord("c", 3));
+  const std::string complete =
+      line(sampleRecord("a", 1)) + line(sampleRecord("b", 2)) + "\n" + line(sampleRecord("c", 3));
   const std::string torn = line(sampleRecord("d", 4)).substr(0, 150);
   writeFile(path, complete + torn);
 
