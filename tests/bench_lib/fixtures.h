@@ -1,4 +1,4 @@
-// Shared helpers of the bench_lib tests: sample records and scratch directories.
+// Shared fixtures of the bench_lib tests: sample records and scratch directories.
 #pragma once
 
 #include <gtest/gtest.h>
