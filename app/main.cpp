@@ -6,6 +6,7 @@
 
 #include "app/command.h"
 #include "core/error.h"
+#include "core/version.h"
 
 namespace pgb::app {
 std::vector<CommandEntry>& commandRegistry() {
@@ -17,7 +18,7 @@ std::vector<CommandEntry>& commandRegistry() {
 int main(int argc, char** argv) {
   using namespace pgb;
   CLI::App cli{"pregrasp-bench: pregrasp manipulation as trajectory optimisation"};
-  cli.set_version_flag("--version", std::string(PGB_VERSION) + " (" + PGB_GIT_SHA + ")");
+  cli.set_version_flag("--version", std::string(toolVersion()) + " (" + gitSha() + ")");
   cli.require_subcommand(1);
   auto& registry = app::commandRegistry();
   std::sort(registry.begin(), registry.end(),

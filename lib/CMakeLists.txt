@@ -16,8 +16,10 @@ function(pgb_library name)
 endfunction()
 
 pgb_library(core DEPS Eigen3::Eigen)
-target_compile_definitions(pgb_core PUBLIC
-  PGB_VERSION="${PROJECT_VERSION}" PGB_GIT_SHA="${PGB_GIT_SHA}")
+# Only this generated file changes with the git revision.
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/core/version.cpp.in
+               ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
+target_sources(pgb_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
 pgb_library(robot DEPS pgb_core urdfdom::urdfdom_model)
 pgb_library(world DEPS pgb_robot pgb_core fcl)
 pgb_library(scene DEPS pgb_world pgb_robot pgb_core yaml-cpp urdfdom::urdfdom_model)

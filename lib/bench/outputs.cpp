@@ -15,6 +15,7 @@
 
 #include "core/error.h"
 #include "core/rng.h"
+#include "core/version.h"
 
 namespace pgb::bench {
 
@@ -150,8 +151,8 @@ json makeManifest(const ManifestInput& in) {
   for (const std::string& a : in.command_line) joined += (joined.empty() ? "" : " ") + a;
   json m = {
       {"tool", "pregrasp-bench"},
-      {"tool_version", PGB_VERSION},
-      {"git_sha", PGB_GIT_SHA},
+      {"tool_version", toolVersion()},
+      {"git_sha", gitSha()},
       {"schema", kSchemaVersion},
       {"date", utcNow()},
       {"host", hostName()},

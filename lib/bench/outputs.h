@@ -33,7 +33,7 @@ struct ManifestInput {
   nlohmann::json extra = nlohmann::json::object();
 };
 
-/// The manifest: tool, tool_version (PGB_VERSION), git_sha (PGB_GIT_SHA), schema, date (UTC,
+/// The manifest: tool, tool_version, git_sha (core/version.h), schema, date (UTC,
 /// ISO 8601), host, command_line, config, config_hash (configHash()), seed_files
 /// [{path, hash}] with hash = hex of stableHash of the file's bytes, and the extra fields.
 nlohmann::json makeManifest(const ManifestInput& in);

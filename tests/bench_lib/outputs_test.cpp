@@ -8,6 +8,7 @@
 #include "bench/run_log.h"
 #include "core/error.h"
 #include "core/rng.h"
+#include "core/version.h"
 #include "fixtures.h"
 
 namespace pgb::bench {
@@ -85,8 +86,8 @@ TEST(Outputs, RunDirectoryFiles) {
 
   const json m = json::parse(readFile(dir.file("manifest.json")));
   EXPECT_EQ(m["tool"], "pregrasp-bench");
-  EXPECT_EQ(m["tool_version"], PGB_VERSION);
-  EXPECT_EQ(m["git_sha"], PGB_GIT_SHA);
+  EXPECT_EQ(m["tool_version"], toolVersion());
+  EXPECT_EQ(m["git_sha"], gitSha());
   EXPECT_EQ(m["schema"], 1);
   EXPECT_EQ(m["command_line"], "pregrasp-bench run --config configs/paper.yaml");
   EXPECT_EQ(m["argv"].size(), 4u);
