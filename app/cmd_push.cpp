@@ -70,8 +70,12 @@ int runPush(const PushArgs& a) {
                      {"message", arm.message},
                      {"replans", arm.replans},
                      {"time_s", arm.time_s}};
-    for (const VecX& q : arm.arm)
+    for (size_t i = 0; i < arm.arm.size(); ++i) {
+      const VecX& q = arm.arm[i];
       j["push_arm"]["trajectory"].push_back(std::vector<double>(q.data(), q.data() + q.size()));
+      j["push_arm"]["arm"].push_back(
+          ctx.pushArms()[static_cast<size_t>(arm.arm_index[i])].tip_link);
+    }
     if (arm.replans > 0) {
       j["push_arm"]["path"] = nlohmann::json::array();
       for (const PathSample& s : arm.samples)

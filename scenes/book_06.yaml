@@ -1,7 +1,7 @@
 # Book scene 6: three objects around the book
 # HERB-like robot at the origin facing +x; a table in front (top at z = 0.74); a
-# bookshelf to the robot's right whose slot opens towards +y. The right arm slides
-# the book to the table's right edge, grasps its spine (the book's +y face)
+# bookshelf to the robot's right whose slot opens towards +y. Either hand slides the
+# book to the table's right edge; the right hand grasps its spine (the book's +y face)
 # overhanging the edge and inserts the book into the slot. (The near edge is not a
 # constraint surface: every right-arm grasp there puts the upper arm into the torso
 # or the left arm.)
@@ -12,6 +12,7 @@ robot:
   base_link: herb_base
   tip_link: right_hand_grasp
   home: [0.0, 0.6, 0.0, 1.8, 0.0, 0.6, 0.0]
+  push_tip_links: [right_hand_grasp, left_hand_grasp]   # either hand may push the book
 world:
   collision_objects:
     - id: table

@@ -113,7 +113,7 @@ VecX readConfiguration(const YamlNode& n, const UrdfChain& chain) {
 
 UrdfChain readRobot(const YamlNode& r, const std::string& base_dir, RobotSpec* robot) {
   if (!r.isMap()) r.fail("a map");
-  r.checkKeys({"urdf", "base_pose", "base_link", "tip_link", "home"});
+  r.checkKeys({"urdf", "base_pose", "base_link", "tip_link", "home", "push_tip_links"});
   const YamlNode urdf = r.get("urdf", "a path to a URDF file");
   fs::path p = nonEmptyString(urdf, "a path to a URDF file");
   if (p.is_relative()) p = fs::path(base_dir) / p;
@@ -140,6 +140,15 @@ UrdfChain readRobot(const YamlNode& r, const std::string& base_dir, RobotSpec* r
       tip.fail("a chain of revolute, continuous, prismatic or fixed joints", chain.message);
   }
   if (auto h = r.find("home")) robot->home = readConfiguration(*h, chain);
+  if (auto pt = r.find("push_tip_links")) {
+    if (!pt->isSequence() || pt->size() == 0) pt->fail("a list of link names");
+    for (const YamlNode& n : pt->items()) {
+      const std::string name = nonEmptyString(n, "a link name");
+      const UrdfChain c = urdfChain(robot->urdf, robot->base_link, name);
+      if (c.status != UrdfChain::Status::Ok) n.fail("a link below base_link", c.message);
+      robot->push_tip_links.push_back(name);
+    }
+  }
   return chain;
 }
 

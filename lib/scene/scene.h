@@ -21,6 +21,8 @@ struct RobotSpec {
   std::string tip_link;               ///< chain tip (the hand frame)
   /// Optional configuration used as the first IK seed (size dof), rad.
   std::optional<VecX> home;
+  /// Hands that may push the object (chain tips below base_link); empty: tip_link only.
+  std::vector<std::string> push_tip_links;
 };
 
 /// The manipulated object (book, drill): a box of the given size resting flat on the

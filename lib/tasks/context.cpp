@@ -41,11 +41,24 @@ TaskContext::TaskContext(Scene scene, const ContextOptions& options)
   sdf_no_support_ = DistanceField::build(others, same_grid);
   checker_ = std::make_unique<CollisionChecker>(model_, scene_.world, attached_,
                                                 scene_.allowed_collisions);
-  auto push_allowed = scene_.allowed_collisions;
-  for (int i : attached_.touch_links)
-    push_allowed.emplace_back(model_.link(i).name, scene_.support.id);
-  push_checker_ =
-      std::make_unique<CollisionChecker>(model_, scene_.world, std::nullopt, push_allowed);
+  std::vector<std::string> push_tips = scene_.robot.push_tip_links;
+  if (push_tips.empty()) push_tips.push_back(scene_.robot.tip_link);
+  for (const std::string& tip : push_tips) {
+    PushArm arm;
+    arm.tip_link = tip;
+    arm.model = RobotModel::fromUrdfFile(scene_.robot.urdf, scene_.robot.base_link, tip);
+    arm.model.setBasePose(scene_.robot.base_pose);
+    const int hand_frame = arm.model.link(arm.model.tipLink()).frame;
+    auto allowed = scene_.allowed_collisions;
+    for (int i = 0; i < static_cast<int>(arm.model.links().size()); ++i)
+      if (arm.model.link(i).frame == hand_frame)
+        allowed.emplace_back(arm.model.link(i).name, scene_.support.id);
+    arm.checker =
+        std::make_unique<CollisionChecker>(arm.model, scene_.world, std::nullopt, allowed);
+    arm.home = tip == scene_.robot.tip_link && scene_.robot.home ? *scene_.robot.home
+                                                                 : VecX::Zero(arm.model.dof());
+    push_arms_.push_back(std::move(arm));
+  }
 
   KinematicsData data(model_);
   Rng rng(deriveSeed(options_.goal_seed, "goal/" + scene_.name));

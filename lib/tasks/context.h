@@ -50,9 +50,16 @@ class TaskContext {
   const DistanceField& sdfWithoutSupport() const { return sdf_no_support_; }
   /// Exact checker of the transport: robot, world and the object held by the hand.
   const CollisionChecker& checker() const { return *checker_; }
-  /// Exact checker while pushing: robot and world, no held object; the hand may touch
-  /// the support it pushes on.
-  const CollisionChecker& pushChecker() const { return *push_checker_; }
+  /// An arm that may push the object (Scene::RobotSpec::push_tip_links): its chain, and
+  /// the exact checker while pushing (robot and world, no held object; the hand may touch
+  /// the support it pushes on).
+  struct PushArm {
+    std::string tip_link;
+    RobotModel model;
+    std::unique_ptr<CollisionChecker> checker;
+    VecX home;  ///< first IK seed
+  };
+  const std::vector<PushArm>& pushArms() const { return push_arms_; }
   const GoalSolution& goal() const { return goal_; }
   const ContextOptions& options() const { return options_; }
 
@@ -73,7 +80,7 @@ class TaskContext {
   DistanceField sdf_;
   DistanceField sdf_no_support_;
   std::unique_ptr<CollisionChecker> checker_;
-  std::unique_ptr<CollisionChecker> push_checker_;
+  std::vector<PushArm> push_arms_;
   GoalSolution goal_;
 };
 

@@ -80,12 +80,14 @@ PushArmResult planPushArm(const TaskContext& ctx, const PushProblem& pb, const C
   res.cost_to_come = ctc;
   BlockedEdges blocked;
   std::string last_failure;
-  KinematicsData data(ctx.model());
-  const VecX home =
-      ctx.scene().robot.home ? *ctx.scene().robot.home : VecX::Zero(ctx.model().dof());
+  std::vector<KinematicsData> data;
+  for (const auto& arm : ctx.pushArms()) data.emplace_back(arm.model);
   IkOptions step_ik = ctx.options().ik;
   step_ik.restarts = 0;
   step_ik.free_axis = Vec3::UnitZ();  // the fingertips push; roll about the approach is free
+  std::vector<double> tilts{options.tilt_rad};
+  tilts.insert(tilts.end(), options.tilt_alternatives_rad.begin(),
+               options.tilt_alternatives_rad.end());
   for (;;) {
     res.path = extractPath(pb, res.cost_to_come, goal);
     if (!res.path.found) {
@@ -96,45 +98,60 @@ PushArmResult planPushArm(const TaskContext& ctx, const PushProblem& pb, const C
     }
     res.samples = thin(samplePath(pb, res.path), options.sample_spacing_m);
     res.arm.clear();
+    res.arm_index.clear();
     int failed_segment = -1;
     bool failed_at_start = false;
     std::string why;
-    VecX q = home;
+    int current = -1;  // the arm pushing now
+    VecX q;
     for (size_t i = 0; i < res.samples.size(); ++i) {
+      // Within a segment the same arm follows continuously; where a segment starts (where
+      // the pushed side may change) any arm may take over.
+      const bool new_segment = i == 0 || res.samples[i - 1].segment != res.samples[i].segment;
+      std::vector<int> arms;
+      if (current >= 0) arms.push_back(current);
+      if (new_segment)
+        for (int a = 0; a < static_cast<int>(ctx.pushArms().size()); ++a)
+          if (a != current) arms.push_back(a);
       bool ok = false;
       int n_ik = 0, n_jump = 0, n_coll = 0;
-      std::vector<double> tilts{options.tilt_rad};
-      tilts.insert(tilts.end(), options.tilt_alternatives_rad.begin(),
-                   options.tilt_alternatives_rad.end());
-      for (size_t ti = 0; ti < tilts.size() && !ok; ++ti) {
-        PushArmOptions at_tilt = options;
-        at_tilt.tilt_rad = tilts[ti];
-        const Iso3 target = pushToolPose(pb, res.samples[i], at_tilt);
-        const int attempts = i == 0 ? options.first_attempts : 3;
-        for (int a = 0; a < attempts && !ok; ++a) {
-          const IkResult r = solveIk(ctx.model(), data, ctx.tipLink(), Iso3::Identity(), target,
-                                     a == 0 ? q : VecX(), step_ik, rng);
-          if (!r.success) {
-            ++n_ik;
-            continue;
+      for (size_t ai = 0; ai < arms.size() && !ok; ++ai) {
+        const int a = arms[ai];
+        const TaskContext::PushArm& arm = ctx.pushArms()[static_cast<size_t>(a)];
+        const bool continuing = a == current;
+        const VecX seed = continuing ? q : arm.home;
+        for (size_t ti = 0; ti < tilts.size() && !ok; ++ti) {
+          PushArmOptions at_tilt = options;
+          at_tilt.tilt_rad = tilts[ti];
+          const Iso3 target = pushToolPose(pb, res.samples[i], at_tilt);
+          const int attempts = continuing ? 3 : options.first_attempts;
+          for (int k = 0; k < attempts && !ok; ++k) {
+            const IkResult r =
+                solveIk(arm.model, data[static_cast<size_t>(a)], arm.model.tipLink(),
+                        Iso3::Identity(), target, k == 0 ? seed : VecX(), step_ik, rng);
+            if (!r.success) {
+              ++n_ik;
+              continue;
+            }
+            if (continuing && (r.q - q).cwiseAbs().maxCoeff() > options.max_joint_step_rad) {
+              ++n_jump;
+              continue;
+            }
+            if (arm.checker->check(r.q, data[static_cast<size_t>(a)]).collision) {
+              ++n_coll;
+              continue;
+            }
+            q = r.q;
+            current = a;
+            ok = true;
           }
-          if (i > 0 && (r.q - q).cwiseAbs().maxCoeff() > options.max_joint_step_rad) {
-            ++n_jump;
-            continue;
-          }
-          if (ctx.pushChecker().check(r.q, data).collision) {
-            ++n_coll;
-            continue;
-          }
-          q = r.q;
-          ok = true;
         }
       }
       if (!ok) {
         failed_segment = res.samples[i].segment;
-        failed_at_start = i == 0 || res.samples[i - 1].segment != failed_segment;
-        why = "the arm cannot follow the push at (" + std::to_string(res.samples[i].object.x) +
-              ", " + std::to_string(res.samples[i].object.y) + ", " +
+        failed_at_start = new_segment;
+        why = "no arm can follow the push at (" + std::to_string(res.samples[i].object.x) + ", " +
+              std::to_string(res.samples[i].object.y) + ", " +
               std::to_string(res.samples[i].object.theta) + ") pushing " +
               toString(res.samples[i].side) + " (IK failed " + std::to_string(n_ik) +
               ", joint jump " + std::to_string(n_jump) + ", collision " + std::to_string(n_coll) +
@@ -142,6 +159,7 @@ PushArmResult planPushArm(const TaskContext& ctx, const PushProblem& pb, const C
         break;
       }
       res.arm.push_back(q);
+      res.arm_index.push_back(current);
     }
     if (failed_segment < 0) {
       res.feasible = true;
@@ -203,35 +221,35 @@ ReachMap buildReachMap(const TaskContext& ctx, const PushProblem& pb, const Push
   const int K = pb.numHeadings();
   for (int k = 0; k < K; ++k) m.angles.push_back(pb.lattice().angle(k));
   m.bits.assign(static_cast<size_t>(m.nx * m.ny), 0u);
-  KinematicsData data(ctx.model());
   IkOptions ik = ctx.options().ik;
   ik.free_axis = Vec3::UnitZ();
   ik.restarts = 4;
   Rng rng(deriveSeed(1, "reach/" + ctx.scene().name));
-  const VecX home =
-      ctx.scene().robot.home ? *ctx.scene().robot.home : VecX::Zero(ctx.model().dof());
   const double z = sup.top_z + 0.5 * pb.objectSize().z();
   std::vector<double> tilts{o.tilt_rad};
   tilts.insert(tilts.end(), o.tilt_alternatives_rad.begin(), o.tilt_alternatives_rad.end());
-  for (double tilt : tilts) {
-    PushArmOptions at_tilt = o;
-    at_tilt.tilt_rad = tilt;
-    for (int k = 0; k < K; ++k) {
-      const double ang = m.angles[static_cast<size_t>(k)];
-      const Vec3 d(std::cos(ang), std::sin(ang), 0.0);
-      VecX q = home;
-      for (int iy = 0; iy < m.ny; ++iy)
-        for (int j = 0; j < m.nx; ++j) {
-          const int ix = iy % 2 ? m.nx - 1 - j : j;  // serpentine: each seed is a neighbour
-          std::uint32_t& bits = m.bits[static_cast<size_t>(iy * m.nx + ix)];
-          if ((bits >> k) & 1) continue;
-          const Iso3 T = pushToolPoseAt(Vec3(m.x0 + ix * res, m.y0 + iy * res, z), d, at_tilt);
-          const IkResult r =
-              solveIk(ctx.model(), data, ctx.tipLink(), Iso3::Identity(), T, q, ik, rng);
-          if (!r.success) continue;
-          q = r.q;
-          bits |= 1u << k;
-        }
+  for (const TaskContext::PushArm& arm : ctx.pushArms()) {
+    KinematicsData data(arm.model);
+    for (double tilt : tilts) {
+      PushArmOptions at_tilt = o;
+      at_tilt.tilt_rad = tilt;
+      for (int k = 0; k < K; ++k) {
+        const double ang = m.angles[static_cast<size_t>(k)];
+        const Vec3 d(std::cos(ang), std::sin(ang), 0.0);
+        VecX q = arm.home;
+        for (int iy = 0; iy < m.ny; ++iy)
+          for (int j = 0; j < m.nx; ++j) {
+            const int ix = iy % 2 ? m.nx - 1 - j : j;  // serpentine: each seed is a neighbour
+            std::uint32_t& bits = m.bits[static_cast<size_t>(iy * m.nx + ix)];
+            if ((bits >> k) & 1) continue;
+            const Iso3 T = pushToolPoseAt(Vec3(m.x0 + ix * res, m.y0 + iy * res, z), d, at_tilt);
+            const IkResult r =
+                solveIk(arm.model, data, arm.model.tipLink(), Iso3::Identity(), T, q, ik, rng);
+            if (!r.success) continue;
+            q = r.q;
+            bits |= 1u << k;
+          }
+      }
     }
   }
   // Erode by one cell: a contact position is trusted only when its four neighbours are
@@ -258,8 +276,9 @@ void restrictToArmReach(const TaskContext& ctx, PushProblem& pb, const PushArmOp
   static std::map<std::string, std::shared_ptr<const ReachMap>> cache;
   std::ostringstream key;
   key.precision(17);
-  key << ctx.scene().robot.urdf << '|' << ctx.scene().robot.tip_link << '|'
-      << ctx.model().basePose().matrix() << '|' << pb.support().top_z << '|'
+  key << ctx.scene().robot.urdf << '|';
+  for (const auto& arm : ctx.pushArms()) key << arm.tip_link << '|';
+  key << ctx.model().basePose().matrix() << '|' << pb.support().top_z << '|'
       << pb.support().min.transpose() << pb.support().max.transpose() << '|'
       << pb.objectSize().transpose() << '|' << pb.numHeadings() << '|' << options.tilt_rad << '|'
       << options.tilt_alternatives_rad.size() << '|' << options.tool_offset_m << '|'

@@ -42,6 +42,7 @@ struct PushArmResult {
   PushPath path;
   std::vector<PathSample> samples;  ///< object and hand poses where the arm was solved
   std::vector<VecX> arm;            ///< arm configuration at each sample
+  std::vector<int> arm_index;       ///< which of TaskContext::pushArms() pushes at each sample
   double time_s = 0.0;
 };
 
