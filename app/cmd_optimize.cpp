@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/command.h"
+#include "app/json_output.h"
 #include "chomp/optimizer.h"
 #include "core/error.h"
 #include "scene/loader.h"
@@ -82,14 +83,7 @@ int runOptimize(const OptimizeArgs& a) {
   if (rec) j["reconfiguration_cost_m"] = rec->costMap().value(grasp);
   j["cost_history"] = r.cost_history;
   j["trajectory"] = rows(r.trajectory);
-  const std::string text = j.dump(2);
-  if (a.out.empty()) {
-    std::cout << text << "\n";
-  } else {
-    std::ofstream f(a.out);
-    if (!f) throw InputError(SourceLocation{a.out, 0, 0, ""}, "cannot write the output file");
-    f << text << "\n";
-  }
+  writeJson(j, a.out);
   std::cerr << ctx.scene().name << " seed " << a.seed << " (" << a.mode
             << "): " << toString(r.status) << ", " << r.iterations << " iterations, "
             << r.time_total_s << " s, cost " << r.costs.total()

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/command.h"
+#include "app/json_output.h"
 #include "core/error.h"
 #include "push/push_model.h"
 #include "push/push_summary.h"
@@ -82,13 +83,8 @@ int runPush(const PushArgs& a) {
         j["push_arm"]["path"].push_back({s.object.x, s.object.y, s.object.theta, toString(s.side)});
     }
   }
-  const std::string text = j.dump(2);
-  if (a.out.empty()) {
-    std::cout << text << "\n";
-  } else {
-    std::ofstream f(a.out);
-    if (!f) throw InputError(SourceLocation{a.out, 0, 0, ""}, "cannot write the output file");
-    f << text << "\n";
+  writeJson(j, a.out);
+  if (!a.out.empty()) {
     std::cerr << a.out << ": " << sum.reachable << " reachable states in " << rec.buildTime()
               << " s; path " << (sum.path_found ? "found" : "not found") << "\n";
   }
