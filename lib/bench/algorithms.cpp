@@ -1,0 +1,290 @@
+#include "bench/algorithms.h"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+
+#include "chomp/joint_limits.h"
+#include "chomp/optimizer.h"
+#include "core/error.h"
+#include "robot/kinematics.h"
+#include "scene/loader.h"
+#include "tasks/transport.h"
+
+namespace pgb::bench {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// Share of U_T kept at alpha = 1 (header comment).
+constexpr double kMinTransportShare = 1e-3;
+
+}  // namespace
+
+double startCostWeight(double alpha, double scale) {
+  return alpha * scale / std::max(1.0 - alpha, kMinTransportShare);
+}
+
+SceneSetup::SceneSetup(const std::string& scene_file, const RunnerOptions& options,
+                       const std::string& seeds_file)
+    : scene_file_(scene_file), master_seed_(options.master_seed) {
+  ctx_ = std::make_unique<TaskContext>(loadScene(scene_file), ContextOptions{});
+  seeds_file_ = seeds_file.empty() ? (std::filesystem::path(scene_file).parent_path() / "seeds" /
+                                      (ctx_->scene().name + ".yaml"))
+                                         .string()
+                                   : seeds_file;
+  seeds_ = loadSeeds(seeds_file_, *ctx_);
+  if (options.max_seeds > 0 && static_cast<int>(seeds_.seeds.size()) > options.max_seeds)
+    seeds_.seeds.resize(static_cast<size_t>(options.max_seeds));
+}
+
+const Reconfiguration& SceneSetup::reconfiguration() {
+  // As the paper: the lattice knows nothing of the arm; the arm is checked afterwards.
+  if (!rec_) rec_ = std::make_unique<Reconfiguration>(*ctx_, PushOptions{});
+  return *rec_;
+}
+
+const std::optional<Reconfiguration::Best>& SceneSetup::argmin() {
+  if (!argmin_done_) {
+    const Reconfiguration& rec = reconfiguration();
+    const auto t0 = Clock::now();
+    Rng rng(deriveSeed(master_seed_, "argmin/" + ctx_->scene().name));
+    argmin_ = rec.argminOnSurface(*ctx_, rng);
+    argmin_time_s_ = since(t0);
+    argmin_done_ = true;
+  }
+  return argmin_;
+}
+
+const PushArmResult& SceneSetup::pushArm(StateId goal) {
+  auto it = push_arm_.find(goal);
+  if (it == push_arm_.end()) {
+    const Reconfiguration& rec = reconfiguration();
+    Rng rng(deriveSeed(master_seed_,
+                       "push_arm/" + ctx_->scene().name + "/" + std::to_string(goal)));
+    it = push_arm_
+             .emplace(goal, planPushArm(*ctx_, rec.problem(), rec.costToCome(), goal,
+                                        PushArmOptions{}, rng))
+             .first;
+  }
+  return it->second;
+}
+
+RunRecord newRecord(const SceneSetup& setup, int seed, const std::string& algorithm,
+                    Protocol protocol, const RunnerOptions& options) {
+  RunnerOptions echoed = options;
+  echoed.chomp = options.chompFor(protocol);
+  echoed.algorithms = {algorithm};
+  RunRecord r;
+  r.options = toJson(echoed);
+  if (algorithm == "reconfiguration_chomp")
+    r.options["chomp"]["start_cost_weight"] =
+        startCostWeight(options.alpha, options.cost_scale_per_m);
+  r.scene = setup.context().scene().name;
+  r.task = setup.context().scene().task;
+  r.seed = seed;
+  r.algorithm = algorithm;
+  r.protocol = protocol;
+  r.alpha = options.alpha;
+  r.key = runKey(r.scene, seed, algorithm, protocol, options.alpha, configHash(r.options));
+  return r;
+}
+
+namespace {
+
+void fail(RunRecord& r, RunStatus s, const std::string& message) {
+  r.success = false;
+  r.status = s;
+  r.message = message;
+}
+
+std::vector<Pose2> pathPoses(const PushProblem& pb, const PushPath& path) {
+  std::vector<Pose2> out;
+  for (size_t i = 0; i < path.segments.size(); ++i) {
+    if (i == 0) out.push_back(pb.pose(path.segments[i].from));
+    out.push_back(pb.pose(path.segments[i].to));
+  }
+  return out;
+}
+
+// Fills cost, grasp pose, push path and status of an optimised trajectory (success
+// criteria of the runner's header; the first failure found sets the status).
+void validate(SceneSetup& setup, const ChompResult& res, int surface,
+              const RunnerOptions& options, RunRecord& r) {
+  const auto t0 = Clock::now();
+  const TaskContext& ctx = setup.context();
+  const Reconfiguration& rec = setup.reconfiguration();
+  r.trajectory = res.trajectory;
+  r.iterations = res.iterations;
+  const double transport = res.costs.smoothness + res.costs.obstacle + res.costs.self;
+  double push_arm_s = 0.0;
+  const auto finish = [&] { r.time.validate_s = since(t0) + push_arm_s; };
+  if (res.status == ChompStatus::Numerical || !res.trajectory.allFinite() ||
+      !std::isfinite(transport)) {
+    // A non-finite trajectory cannot be written (records hold finite numbers only).
+    r.trajectory = MatX();
+    fail(r, RunStatus::Numerical,
+         res.message.empty() ? "non-finite trajectory or cost" : res.message);
+    return finish();
+  }
+  KinematicsData data(ctx.model());
+  const VecX q0 = res.trajectory.row(0).transpose();
+  r.grasp_pose = planarOf(ctx.objectPose(q0, data));
+  const double u = rec.costMap().value(r.grasp_pose);
+  r.cost.reconfiguration = options.cost_scale_per_m * u;
+  r.cost.transport = transport;
+  r.cost.total =
+      options.alpha * r.cost.reconfiguration + (1.0 - options.alpha) * r.cost.transport;
+
+  int segment = -1;
+  const CollisionReport coll =
+      ctx.checker().checkTrajectory(res.trajectory, data, options.check_step_rad, &segment);
+  if (coll.collision) {
+    fail(r, RunStatus::Collision,
+         "collision " + coll.pair + " on segment " + std::to_string(segment));
+    return finish();
+  }
+  const double limits = maxLimitViolation(res.trajectory, ctx.model().lowerLimits(),
+                                          ctx.model().upperLimits(), 0);
+  if (limits > options.joint_tolerance_rad) {
+    fail(r, RunStatus::JointLimits, "joint limit violated by " + formatNumber(limits) + " rad");
+    return finish();
+  }
+  forwardKinematics(ctx.model(), data, q0);
+  const double residual = constraintResidual(ctx.model(), data, startConstraint(ctx, surface));
+  if (!(residual <= options.constraint_tolerance)) {
+    fail(r, RunStatus::Constraint, "start constraint residual " + formatNumber(residual));
+    return finish();
+  }
+  const VecX& goal = ctx.goal().q;
+  const double goal_err =
+      (res.trajectory.row(res.trajectory.rows() - 1).transpose() - goal).cwiseAbs().maxCoeff();
+  if (goal_err > options.joint_tolerance_rad) {
+    fail(r, RunStatus::Goal, "last waypoint is " + formatNumber(goal_err) + " rad off the goal");
+    return finish();
+  }
+  const PushProblem& pb = rec.problem();
+  const StateId state = pb.nearestState(r.grasp_pose);
+  if (!rec.costMap().reachable(r.grasp_pose)) {
+    fail(r, RunStatus::Unreachable, "o_tau is not reachable by pushing");
+    return finish();
+  }
+  const PushArmResult& arm = setup.pushArm(state);
+  push_arm_s = arm.time_s;
+  r.push_path = pathPoses(pb, arm.path.found ? arm.path : extractPath(pb, rec.costToCome(), state));
+  if (!arm.feasible) {
+    fail(r, RunStatus::PushArm, "push arm: " + arm.message);
+    return finish();
+  }
+  r.success = true;
+  r.status = RunStatus::Ok;
+  r.message.clear();
+  finish();
+}
+
+void runChomp(SceneSetup& setup, int seed_index, const std::string& algorithm,
+              Protocol protocol, const RunnerOptions& options, RunRecord& r) {
+  const TaskContext& ctx = setup.context();
+  const Seed& seed = setup.seeds().seeds.at(static_cast<size_t>(seed_index));
+  const VecX& goal = setup.seeds().goal;
+  ChompOptions chomp = options.chompFor(protocol);
+  double prepare_s = 0.0;  // argmin and IK of Pre-Grasp CHOMP
+  r.time.cost_map_s = 0.0;
+  if (algorithm == "reconfiguration_chomp") {
+    const Reconfiguration& rec = setup.reconfiguration();
+    r.time.cost_map_s = rec.buildTime();
+    chomp.start_cost_weight = startCostWeight(options.alpha, options.cost_scale_per_m);
+    const PushStartCost cost(rec.costMap());
+    const ChompProblem problem = transportProblem(ctx, seed.point.surface, &cost);
+    const MatX xi0 = straightLine(seed.start, goal, chomp.n_points);
+    const ChompResult res = optimizeTrajectory(problem, chomp, xi0);
+    r.time.optimize_s = res.time_total_s;
+    validate(setup, res, seed.point.surface, options, r);
+  } else if (algorithm == "startset_chomp") {
+    const ChompProblem problem = transportProblem(ctx, seed.point.surface, nullptr);
+    const MatX xi0 = straightLine(seed.start, goal, chomp.n_points);
+    const ChompResult res = optimizeTrajectory(problem, chomp, xi0);
+    r.time.optimize_s = res.time_total_s;
+    validate(setup, res, seed.point.surface, options, r);
+  } else if (algorithm == "pregrasp_chomp") {
+    const Reconfiguration& rec = setup.reconfiguration();
+    r.time.cost_map_s = rec.buildTime();
+    const auto& best = setup.argmin();
+    prepare_s = setup.argminTime();
+    if (!best) {
+      fail(r, RunStatus::Unreachable, "no graspable pose on the surface is reachable by pushing");
+    } else {
+      r.grasp_pose = planarOf(best->pose);
+      const auto t0 = Clock::now();
+      Rng rng(deriveSeed(options.master_seed, r.key));
+      KinematicsData data(ctx.model());
+      const GoalSolution g =
+          ctx.solveGrasp(best->pose, seed.start, rng, data, options.grasp_attempts);
+      prepare_s += since(t0);
+      if (!g.collision_free) {
+        fail(r, g.reachable ? RunStatus::Collision : RunStatus::Unreachable,
+             "no collision-free grasp at o_tau: " + g.message);
+      } else {
+        const ChompProblem problem = transportProblem(ctx, -1, nullptr);
+        const MatX xi0 = straightLine(g.q, goal, chomp.n_points);
+        const ChompResult res = optimizeTrajectory(problem, chomp, xi0);
+        r.time.optimize_s = res.time_total_s;
+        validate(setup, res, best->point.surface, options, r);
+      }
+    }
+  } else {
+    throw InputError("unknown algorithm '" + algorithm + "'");
+  }
+  const auto part = [](double v) { return std::isfinite(v) ? v : 0.0; };
+  r.time_s = part(r.time.cost_map_s) + prepare_s + part(r.time.optimize_s) +
+             part(r.time.validate_s);
+}
+
+}  // namespace
+
+RunRecord runAlgorithm(SceneSetup& setup, int seed, const std::string& algorithm,
+                       Protocol protocol, const RunnerOptions& options) {
+  RunRecord r = newRecord(setup, seed, algorithm, protocol, options);
+  try {
+    runChomp(setup, seed, algorithm, protocol, options, r);
+  } catch (const std::exception& e) {
+    fail(r, RunStatus::Error, e.what());
+  }
+  return r;
+}
+
+RunRecord bestOf(const SceneSetup& setup, int seed, Protocol protocol,
+                 const RunnerOptions& options, const RunRecord& pregrasp,
+                 const RunRecord& startset) {
+  RunRecord r = newRecord(setup, seed, "best_of", protocol, options);
+  const bool use_startset =
+      startset.success && (!pregrasp.success || startset.cost.total < pregrasp.cost.total);
+  const RunRecord& chosen = use_startset ? startset : pregrasp;
+  r.success = chosen.success;
+  r.status = chosen.status;
+  r.message = chosen.success ? "" : "pregrasp_chomp: " + pregrasp.message +
+                                        "; startset_chomp: " + startset.message;
+  r.cost = chosen.cost;
+  r.grasp_pose = chosen.grasp_pose;
+  r.trajectory = chosen.trajectory;
+  r.push_path = chosen.push_path;
+  r.iterations = pregrasp.iterations + startset.iterations;
+  r.time_s = pregrasp.time_s + startset.time_s;
+  const auto sum = [](double a, double b) {
+    return std::isfinite(a) || std::isfinite(b)
+               ? (std::isfinite(a) ? a : 0.0) + (std::isfinite(b) ? b : 0.0)
+               : std::numeric_limits<double>::quiet_NaN();
+  };
+  r.time.optimize_s = sum(pregrasp.time.optimize_s, startset.time.optimize_s);
+  r.time.cost_map_s = sum(pregrasp.time.cost_map_s, startset.time.cost_map_s);
+  r.time.validate_s = sum(pregrasp.time.validate_s, startset.time.validate_s);
+  r.options["best_of"] = {{"of", {pregrasp.key, startset.key}},
+                          {"chosen", use_startset ? "startset_chomp" : "pregrasp_chomp"}};
+  return r;
+}
+
+}  // namespace pgb::bench

@@ -1,0 +1,82 @@
+// The algorithms of paper §VI-A on one case (scene, seed), and the validation that decides
+// a run's status. Everything a scene's runs share (the task context, the seeds, the pushing
+// cost map, its argmin on the constraint surface, the push-arm paths) lives in a SceneSetup,
+// built once and computed lazily.
+//
+// Costs (paper eq. 2): total = alpha s u_R(o_tau) + (1 - alpha) U_T, with u_R the pushing
+// cost map (m), s = RunnerOptions::cost_scale_per_m and U_T the CHOMP transport cost
+// (smoothness + obstacle + self, weights applied, without the start term). Records hold
+// cost.reconfiguration = s u_R and cost.transport = U_T.
+//
+// Reconfiguration CHOMP optimises U_T + w u_R with w = alpha s / (1 - alpha), which is the
+// total divided by (1 - alpha): the same minimiser, with CHOMP's step size (lambda) still
+// tuned for U_T. At alpha = 1 the share of U_T is kept at 1e-3 (w = s / 1e-3), so the
+// smoothness term still regularises the trajectory.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "bench/record.h"
+#include "bench/runner_options.h"
+#include "tasks/reconfiguration.h"
+#include "tasks/seeds.h"
+
+namespace pgb::bench {
+
+class SceneSetup {
+ public:
+  /// Loads the scene and its seed file (default: seeds/<scene name>.yaml beside the scene
+  /// file); bad input is an InputError.
+  SceneSetup(const std::string& scene_file, const RunnerOptions& options,
+             const std::string& seeds_file = "");
+
+  const std::string& sceneFile() const { return scene_file_; }
+  const std::string& seedsFile() const { return seeds_file_; }
+  const TaskContext& context() const { return *ctx_; }
+  SeedSet& seeds() { return seeds_; }
+  const SeedSet& seeds() const { return seeds_; }
+
+  /// The pushing lattice and cost map, built on first use.
+  const Reconfiguration& reconfiguration();
+  /// argmin of u_R* on the surface (Pre-Grasp CHOMP's o_tau), computed on first use with
+  /// Rng(deriveSeed(master_seed, "argmin/<scene>")); nullopt when none is graspable.
+  const std::optional<Reconfiguration::Best>& argmin();
+  double argminTime() const { return argmin_time_s_; }
+  /// The arm following the push to lattice state `goal`, planned once per state with
+  /// Rng(deriveSeed(master_seed, "push_arm/<scene>/<state>")).
+  const PushArmResult& pushArm(StateId goal);
+
+ private:
+  std::string scene_file_, seeds_file_;
+  std::uint64_t master_seed_;
+  std::unique_ptr<TaskContext> ctx_;
+  SeedSet seeds_;
+  std::unique_ptr<Reconfiguration> rec_;
+  bool argmin_done_ = false;
+  std::optional<Reconfiguration::Best> argmin_;
+  double argmin_time_s_ = 0.0;
+  std::map<StateId, PushArmResult> push_arm_;
+};
+
+/// The base of a record: key, case, algorithm, protocol, alpha and the options echoed.
+RunRecord newRecord(const SceneSetup& setup, int seed, const std::string& algorithm,
+                    Protocol protocol, const RunnerOptions& options);
+
+/// One run of `algorithm` (not best_of) on seed `seed` of the scene. Never throws for a
+/// failed run: exceptions become status error with their message.
+RunRecord runAlgorithm(SceneSetup& setup, int seed, const std::string& algorithm,
+                       Protocol protocol, const RunnerOptions& options);
+
+/// best_of from the records of pregrasp_chomp and startset_chomp on the same case: the
+/// success of lower total cost (ties: pregrasp); time_s and iterations are their sums.
+RunRecord bestOf(const SceneSetup& setup, int seed, Protocol protocol,
+                 const RunnerOptions& options, const RunRecord& pregrasp,
+                 const RunRecord& startset);
+
+/// Start-cost weight of Reconfiguration CHOMP for alpha and s (header comment).
+double startCostWeight(double alpha, double scale);
+
+}  // namespace pgb::bench

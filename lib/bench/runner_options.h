@@ -1,0 +1,61 @@
+// RunnerOptions: every setting of `pregrasp-bench run` (configs/book.yaml maps onto it
+// one-to-one): the CHOMP options, the cost weighting alpha (paper eq. 2), the scale of
+// the reconfiguration cost, the algorithms and the seeds of the random draws.
+#pragma once
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "bench/record.h"
+#include "chomp/chomp_options.h"
+#include "scene/yaml_reader.h"
+
+namespace pgb::bench {
+
+/// The algorithms of paper §VI-A, by their record names.
+const std::vector<std::string>& knownAlgorithms();
+
+struct RunnerOptions {
+  ChompOptions chomp;
+  /// Weighting of reconfiguration (alpha = 1) against transport (alpha = 0) cost, eq. 2.
+  double alpha = 0.5;
+  /// s: cost units per metre of pushing, so that total = alpha s u_R + (1 - alpha) U_T.
+  /// 100 puts s u_R (a push of 0.1-0.5 m) and U_T on the same order on the bundled book
+  /// scenes (configs/book.yaml states the measurement).
+  double cost_scale_per_m = 100.0;
+  /// Algorithms run on every case, in this order (knownAlgorithms()).
+  std::vector<std::string> algorithms = knownAlgorithms();
+  /// Master seed: each run draws from Rng(deriveSeed(master_seed, run key)).
+  std::uint64_t master_seed = 1;
+  /// Seeds per scene (the first ones of the seed file); 0 = all.
+  int max_seeds = 0;
+  /// Iteration budget of the equal_iterations protocol (early stop disabled).
+  int equal_iterations = 100;
+  /// IK attempts for Pre-Grasp CHOMP's start at o_tau (seeded by the seed's start first).
+  int grasp_attempts = 10;
+  /// Largest joint step between the exact collision checks of a trajectory, rad.
+  double check_step_rad = 0.04;
+  /// Joint-limit and goal tolerances of the validation, rad.
+  double joint_tolerance_rad = 1e-9;
+  /// Start-constraint residual allowed by the validation.
+  double constraint_tolerance = 1e-6;
+
+  /// Throws InputError naming the first field that breaks its rule.
+  void validate() const;
+  /// The CHOMP options a protocol runs with: equal_iterations fixes max_iterations to
+  /// equal_iterations and disables the early stop (relative_tolerance 0, no time limit).
+  ChompOptions chompFor(Protocol protocol) const;
+};
+
+/// Reads a config map (keys of configs/book.yaml); unknown keys and bad values are
+/// InputErrors naming file:line:col and the key.
+RunnerOptions runnerOptionsFromYaml(const YamlNode& root);
+RunnerOptions loadRunnerOptions(const std::string& path);
+
+/// Every field, as the records echo it.
+nlohmann::json toJson(const ChompOptions& o);
+nlohmann::json toJson(const RunnerOptions& o);
+
+}  // namespace pgb::bench
