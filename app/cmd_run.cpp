@@ -93,7 +93,8 @@ const CommandRegistrar kRegistrar(
         if (!a->config.empty()) a->argv.insert(a->argv.end(), {"--config", a->config});
         if (!a->out.empty()) a->argv.insert(a->argv.end(), {"--out", a->out});
         a->argv.insert(a->argv.end(), {"--protocol", a->protocol});
-        if (!std::isnan(a->alpha)) a->argv.insert(a->argv.end(), {"--alpha", formatNumber(a->alpha)});
+        if (!std::isnan(a->alpha))
+          a->argv.insert(a->argv.end(), {"--alpha", formatNumber(a->alpha)});
         return runRun(*a);
       };
     });

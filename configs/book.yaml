@@ -18,6 +18,8 @@ chomp:
 # Weighting of reconfiguration (1) against transport (0) cost, eq. 2.
 alpha: 0.5
 # s, cost units per metre of pushing: total = alpha s u_R + (1 - alpha) U_T.
+# Measured on book_01 (14 seeds, equal_iterations): u_R about 0.45-0.47 m, so
+# s u_R about 46, against U_T about 97-110: the two parts are of the same order.
 cost_scale_per_m: 100.0
 algorithms: [reconfiguration_chomp, pregrasp_chomp, startset_chomp, best_of]
 master_seed: 1

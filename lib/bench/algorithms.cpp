@@ -6,6 +6,7 @@
 
 #include "chomp/joint_limits.h"
 #include "chomp/optimizer.h"
+#include "chomp/start_projection.h"
 #include "core/error.h"
 #include "robot/kinematics.h"
 #include "scene/loader.h"
@@ -64,8 +65,8 @@ const PushArmResult& SceneSetup::pushArm(StateId goal) {
   auto it = push_arm_.find(goal);
   if (it == push_arm_.end()) {
     const Reconfiguration& rec = reconfiguration();
-    Rng rng(deriveSeed(master_seed_,
-                       "push_arm/" + ctx_->scene().name + "/" + std::to_string(goal)));
+    Rng rng(
+        deriveSeed(master_seed_, "push_arm/" + ctx_->scene().name + "/" + std::to_string(goal)));
     it = push_arm_
              .emplace(goal, planPushArm(*ctx_, rec.problem(), rec.costToCome(), goal,
                                         PushArmOptions{}, rng))
@@ -113,8 +114,8 @@ std::vector<Pose2> pathPoses(const PushProblem& pb, const PushPath& path) {
 
 // Fills cost, grasp pose, push path and status of an optimised trajectory (success
 // criteria of the runner's header; the first failure found sets the status).
-void validate(SceneSetup& setup, const ChompResult& res, int surface,
-              const RunnerOptions& options, RunRecord& r) {
+void validate(SceneSetup& setup, const ChompResult& res, int surface, const RunnerOptions& options,
+              RunRecord& r) {
   const auto t0 = Clock::now();
   const TaskContext& ctx = setup.context();
   const Reconfiguration& rec = setup.reconfiguration();
@@ -137,9 +138,12 @@ void validate(SceneSetup& setup, const ChompResult& res, int surface,
   const double u = rec.costMap().value(r.grasp_pose);
   r.cost.reconfiguration = options.cost_scale_per_m * u;
   r.cost.transport = transport;
-  r.cost.total =
-      options.alpha * r.cost.reconfiguration + (1.0 - options.alpha) * r.cost.transport;
+  r.cost.total = options.alpha * r.cost.reconfiguration + (1.0 - options.alpha) * r.cost.transport;
 
+  if (res.status == ChompStatus::Timeout) {
+    fail(r, RunStatus::Timeout, res.message);
+    return finish();
+  }
   int segment = -1;
   const CollisionReport coll =
       ctx.checker().checkTrajectory(res.trajectory, data, options.check_step_rad, &segment);
@@ -148,8 +152,8 @@ void validate(SceneSetup& setup, const ChompResult& res, int surface,
          "collision " + coll.pair + " on segment " + std::to_string(segment));
     return finish();
   }
-  const double limits = maxLimitViolation(res.trajectory, ctx.model().lowerLimits(),
-                                          ctx.model().upperLimits(), 0);
+  const double limits =
+      maxLimitViolation(res.trajectory, ctx.model().lowerLimits(), ctx.model().upperLimits(), 0);
   if (limits > options.joint_tolerance_rad) {
     fail(r, RunStatus::JointLimits, "joint limit violated by " + formatNumber(limits) + " rad");
     return finish();
@@ -186,8 +190,8 @@ void validate(SceneSetup& setup, const ChompResult& res, int surface,
   finish();
 }
 
-void runChomp(SceneSetup& setup, int seed_index, const std::string& algorithm,
-              Protocol protocol, const RunnerOptions& options, RunRecord& r) {
+void runChomp(SceneSetup& setup, int seed_index, const std::string& algorithm, Protocol protocol,
+              const RunnerOptions& options, RunRecord& r) {
   const TaskContext& ctx = setup.context();
   const Seed& seed = setup.seeds().seeds.at(static_cast<size_t>(seed_index));
   const VecX& goal = setup.seeds().goal;
@@ -229,8 +233,15 @@ void runChomp(SceneSetup& setup, int seed_index, const std::string& algorithm,
         fail(r, g.reachable ? RunStatus::Collision : RunStatus::Unreachable,
              "no collision-free grasp at o_tau: " + g.message);
       } else {
+        // IK meets o_tau to its own tolerance (0.1 mm); Newton steps of eq. 11c on q_tau
+        // alone put the start on the constraint piece to CHOMP's tolerance.
+        const auto t1 = Clock::now();
+        MatX q_tau = g.q.transpose();
+        correctOffset(ctx.model(), data, startConstraint(ctx, best->point.surface), VecX::Ones(1),
+                      q_tau, chomp.constraint_tolerance, 10);
+        prepare_s += since(t1);
         const ChompProblem problem = transportProblem(ctx, -1, nullptr);
-        const MatX xi0 = straightLine(g.q, goal, chomp.n_points);
+        const MatX xi0 = straightLine(q_tau.row(0).transpose(), goal, chomp.n_points);
         const ChompResult res = optimizeTrajectory(problem, chomp, xi0);
         r.time.optimize_s = res.time_total_s;
         validate(setup, res, best->point.surface, options, r);
@@ -240,14 +251,14 @@ void runChomp(SceneSetup& setup, int seed_index, const std::string& algorithm,
     throw InputError("unknown algorithm '" + algorithm + "'");
   }
   const auto part = [](double v) { return std::isfinite(v) ? v : 0.0; };
-  r.time_s = part(r.time.cost_map_s) + prepare_s + part(r.time.optimize_s) +
-             part(r.time.validate_s);
+  r.time_s =
+      part(r.time.cost_map_s) + prepare_s + part(r.time.optimize_s) + part(r.time.validate_s);
 }
 
 }  // namespace
 
-RunRecord runAlgorithm(SceneSetup& setup, int seed, const std::string& algorithm,
-                       Protocol protocol, const RunnerOptions& options) {
+RunRecord runAlgorithm(SceneSetup& setup, int seed, const std::string& algorithm, Protocol protocol,
+                       const RunnerOptions& options) {
   RunRecord r = newRecord(setup, seed, algorithm, protocol, options);
   try {
     runChomp(setup, seed, algorithm, protocol, options, r);
@@ -257,17 +268,17 @@ RunRecord runAlgorithm(SceneSetup& setup, int seed, const std::string& algorithm
   return r;
 }
 
-RunRecord bestOf(const SceneSetup& setup, int seed, Protocol protocol,
-                 const RunnerOptions& options, const RunRecord& pregrasp,
-                 const RunRecord& startset) {
+RunRecord bestOf(const SceneSetup& setup, int seed, Protocol protocol, const RunnerOptions& options,
+                 const RunRecord& pregrasp, const RunRecord& startset) {
   RunRecord r = newRecord(setup, seed, "best_of", protocol, options);
   const bool use_startset =
       startset.success && (!pregrasp.success || startset.cost.total < pregrasp.cost.total);
   const RunRecord& chosen = use_startset ? startset : pregrasp;
   r.success = chosen.success;
   r.status = chosen.status;
-  r.message = chosen.success ? "" : "pregrasp_chomp: " + pregrasp.message +
-                                        "; startset_chomp: " + startset.message;
+  r.message = chosen.success
+                  ? ""
+                  : "pregrasp_chomp: " + pregrasp.message + "; startset_chomp: " + startset.message;
   r.cost = chosen.cost;
   r.grasp_pose = chosen.grasp_pose;
   r.trajectory = chosen.trajectory;

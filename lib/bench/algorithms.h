@@ -67,14 +67,13 @@ RunRecord newRecord(const SceneSetup& setup, int seed, const std::string& algori
 
 /// One run of `algorithm` (not best_of) on seed `seed` of the scene. Never throws for a
 /// failed run: exceptions become status error with their message.
-RunRecord runAlgorithm(SceneSetup& setup, int seed, const std::string& algorithm,
-                       Protocol protocol, const RunnerOptions& options);
+RunRecord runAlgorithm(SceneSetup& setup, int seed, const std::string& algorithm, Protocol protocol,
+                       const RunnerOptions& options);
 
 /// best_of from the records of pregrasp_chomp and startset_chomp on the same case: the
 /// success of lower total cost (ties: pregrasp); time_s and iterations are their sums.
-RunRecord bestOf(const SceneSetup& setup, int seed, Protocol protocol,
-                 const RunnerOptions& options, const RunRecord& pregrasp,
-                 const RunRecord& startset);
+RunRecord bestOf(const SceneSetup& setup, int seed, Protocol protocol, const RunnerOptions& options,
+                 const RunRecord& pregrasp, const RunRecord& startset);
 
 /// Start-cost weight of Reconfiguration CHOMP for alpha and s (header comment).
 double startCostWeight(double alpha, double scale);

@@ -38,8 +38,7 @@ std::vector<RunRecord> runBatch(std::vector<SceneSetup*> scenes, const RunnerOpt
         if (!fresh) {
           r = found->second;
         } else if (algorithm == "best_of") {
-          r = bestOf(*setup, seed, protocol, options, get("pregrasp_chomp"),
-                     get("startset_chomp"));
+          r = bestOf(*setup, seed, protocol, options, get("pregrasp_chomp"), get("startset_chomp"));
         } else {
           r = runAlgorithm(*setup, seed, algorithm, protocol, options);
         }

@@ -39,10 +39,17 @@ const std::vector<std::string> kChompKeys = {"n_points",
                                              "max_limit_corrections",
                                              "object_sphere_tolerance_m"};
 
-const std::vector<std::string> kTopKeys = {
-    "chomp",          "alpha",          "cost_scale_per_m", "algorithms",
-    "master_seed",    "max_seeds",      "equal_iterations", "grasp_attempts",
-    "check_step_rad", "joint_tolerance_rad", "constraint_tolerance"};
+const std::vector<std::string> kTopKeys = {"chomp",
+                                           "alpha",
+                                           "cost_scale_per_m",
+                                           "algorithms",
+                                           "master_seed",
+                                           "max_seeds",
+                                           "equal_iterations",
+                                           "grasp_attempts",
+                                           "check_step_rad",
+                                           "joint_tolerance_rad",
+                                           "constraint_tolerance"};
 
 // "ChompOptions.lambda: ..." or "RunnerOptions.alpha: ..." -> the field's name.
 std::string fieldOf(const std::string& message) {
@@ -64,9 +71,10 @@ void RunnerOptions::validate() const {
     bool known = false;
     for (const std::string& k : knownAlgorithms()) known = known || a == k;
     if (!known)
-      throw InputError("RunnerOptions.algorithms: expected reconfiguration_chomp, "
-                       "pregrasp_chomp, startset_chomp or best_of, got '" +
-                       a + "'");
+      throw InputError(
+          "RunnerOptions.algorithms: expected reconfiguration_chomp, "
+          "pregrasp_chomp, startset_chomp or best_of, got '" +
+          a + "'");
   }
   require(max_seeds >= 0, "max_seeds", max_seeds, ">= 0");
   require(equal_iterations >= 1, "equal_iterations", equal_iterations, ">= 1");
@@ -75,8 +83,8 @@ void RunnerOptions::validate() const {
           "> 0");
   require(std::isfinite(joint_tolerance_rad) && joint_tolerance_rad >= 0, "joint_tolerance_rad",
           joint_tolerance_rad, ">= 0");
-  require(std::isfinite(constraint_tolerance) && constraint_tolerance > 0,
-          "constraint_tolerance", constraint_tolerance, "> 0");
+  require(std::isfinite(constraint_tolerance) && constraint_tolerance > 0, "constraint_tolerance",
+          constraint_tolerance, "> 0");
 }
 
 ChompOptions RunnerOptions::chompFor(Protocol protocol) const {

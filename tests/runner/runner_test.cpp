@@ -179,3 +179,30 @@ TEST(RunnerOptions, MalformedConfigsNameTheKey) {
 
 }  // namespace
 }  // namespace pgb::bench
+
+namespace pgb::bench {
+namespace {
+
+// Reconfiguration CHOMP minimises U_T + w u_R = total / (1 - alpha) (lib/bench/algorithms.h).
+TEST(RunnerWeighting, StartCostWeightIsTheTotalOverTheTransportShare) {
+  EXPECT_DOUBLE_EQ(startCostWeight(0.5, 100.0), 100.0);
+  EXPECT_DOUBLE_EQ(startCostWeight(0.0, 100.0), 0.0);
+  EXPECT_DOUBLE_EQ(startCostWeight(0.8, 10.0), 0.8 * 10.0 / (1.0 - 0.8));
+  // alpha = 1 keeps a 1e-3 share of U_T.
+  EXPECT_DOUBLE_EQ(startCostWeight(1.0, 100.0), 100.0 / 1e-3);
+}
+
+TEST(RunnerWeighting, ProtocolsSetTheIterationBudget) {
+  RunnerOptions o;
+  o.chomp.max_iterations = 77;
+  o.equal_iterations = 12;
+  EXPECT_EQ(o.chompFor(Protocol::Single).max_iterations, 77);
+  EXPECT_EQ(o.chompFor(Protocol::Single).relative_tolerance, o.chomp.relative_tolerance);
+  const ChompOptions e = o.chompFor(Protocol::EqualIterations);
+  EXPECT_EQ(e.max_iterations, 12);
+  EXPECT_EQ(e.relative_tolerance, 0.0);
+  EXPECT_NO_THROW(e.validate());
+}
+
+}  // namespace
+}  // namespace pgb::bench
