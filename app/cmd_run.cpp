@@ -1,8 +1,8 @@
 // `pregrasp-bench run SCENE... [--config FILE] [--out DIR] [--protocol P] [--alpha A]`:
 // the experiments of paper §VI-A. Every algorithm of the config on every seed of every
 // scene; one record per run appended to DIR/runs.jsonl, then runs.csv, summary.json and
-// manifest.json. Exit 0 when the batch completed (failed runs included), 2 on bad input
-// (nothing is written then).
+// manifest.json. --protocol single | equal_iterations | alpha_sweep. Exit 0 when the batch
+// completed (failed runs included), 2 on bad input (nothing is written then).
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -37,8 +37,9 @@ std::string timestampDir() {
 int runRun(const RunArgs& a) {
   using namespace bench;
   const auto protocol = protocolFromString(a.protocol);
-  if (!protocol || (*protocol != Protocol::Single && *protocol != Protocol::EqualIterations))
-    throw InputError("--protocol: expected single or equal_iterations, got '" + a.protocol + "'");
+  if (!protocol || *protocol == Protocol::TimeMatched)
+    throw InputError("--protocol: expected single, equal_iterations or alpha_sweep, got '" +
+                     a.protocol + "'");
   RunnerOptions options = a.config.empty() ? RunnerOptions{} : loadRunnerOptions(a.config);
   if (!std::isnan(a.alpha)) {
     if (!(a.alpha >= 0.0 && a.alpha <= 1.0))
@@ -60,7 +61,17 @@ int runRun(const RunArgs& a) {
                                           ? std::filesystem::path(".")
                                           : std::filesystem::path(dir).parent_path());
   RunLog log(dir);
-  const std::vector<RunRecord> records = runBatch(scenes, options, *protocol, log, &std::cerr);
+  std::vector<RunRecord> records;
+  // alpha_sweep: the whole batch once per weighting (single-run CHOMP options each time).
+  const std::vector<double> alphas = *protocol == Protocol::AlphaSweep && std::isnan(a.alpha)
+                                         ? options.alphas
+                                         : std::vector<double>{options.alpha};
+  for (double alpha : alphas) {
+    RunnerOptions o = options;
+    o.alpha = alpha;
+    for (RunRecord& r : runBatch(scenes, o, *protocol, log, &std::cerr))
+      records.push_back(std::move(r));
+  }
 
   ManifestInput manifest;
   manifest.command_line = a.argv;
@@ -85,7 +96,9 @@ const CommandRegistrar kRegistrar(
       sub.add_option("scenes", a->scenes, "scene YAML files")->required();
       sub.add_option("--config", a->config, "runner options (e.g. configs/book.yaml)");
       sub.add_option("--out", a->out, "run directory (default out/<UTC timestamp>)");
-      sub.add_option("--protocol", a->protocol, "single | equal_iterations");
+      sub.add_option(
+          "--protocol", a->protocol,
+          "single | equal_iterations | alpha_sweep (every alpha of the config's alphas)");
       sub.add_option("--alpha", a->alpha, "cost weighting alpha in [0, 1] (overrides the config)");
       return [a] {
         a->argv = {"pregrasp-bench", "run"};

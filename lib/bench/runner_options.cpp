@@ -45,6 +45,7 @@ const std::vector<std::string> kTopKeys = {"chomp",
                                            "algorithms",
                                            "master_seed",
                                            "max_seeds",
+                                           "alphas",
                                            "equal_iterations",
                                            "grasp_attempts",
                                            "check_step_rad",
@@ -76,6 +77,8 @@ void RunnerOptions::validate() const {
           "pregrasp_chomp, startset_chomp or best_of, got '" +
           a + "'");
   }
+  if (alphas.empty()) throw InputError("RunnerOptions.alphas: expected at least one");
+  for (double a : alphas) require(std::isfinite(a) && a >= 0 && a <= 1, "alphas", a, "in [0, 1]");
   require(max_seeds >= 0, "max_seeds", max_seeds, ">= 0");
   require(equal_iterations >= 1, "equal_iterations", equal_iterations, ">= 1");
   require(grasp_attempts >= 1, "grasp_attempts", grasp_attempts, ">= 1");
@@ -154,6 +157,10 @@ RunnerOptions runnerOptionsFromYaml(const YamlNode& root) {
     for (const YamlNode& n : a->items()) o.algorithms.push_back(n.string());
     where.emplace("algorithms", *a);
   }
+  if (auto a = root.find("alphas")) {
+    o.alphas = a->numbers();
+    where.emplace("alphas", *a);
+  }
   if (auto n = root.find("master_seed")) {
     const int v = n->integer();
     if (v < 0) n->fail("an integer >= 0");
@@ -208,6 +215,7 @@ nlohmann::json toJson(const RunnerOptions& o) {
           {"alpha", o.alpha},
           {"cost_scale_per_m", o.cost_scale_per_m},
           {"algorithms", o.algorithms},
+          {"alphas", o.alphas},
           {"master_seed", o.master_seed},
           {"max_seeds", o.max_seeds},
           {"equal_iterations", o.equal_iterations},

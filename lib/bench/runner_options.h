@@ -31,6 +31,8 @@ struct RunnerOptions {
   std::uint64_t master_seed = 1;
   /// Seeds per scene (the first ones of the seed file); 0 = all.
   int max_seeds = 0;
+  /// Weightings of the alpha_sweep protocol (paper §VI H2, Fig. 8), each in [0, 1].
+  std::vector<double> alphas = {0.0, 0.25, 0.5, 0.75, 1.0};
   /// Iteration budget of the equal_iterations protocol (early stop disabled).
   int equal_iterations = 100;
   /// IK attempts for Pre-Grasp CHOMP's start at o_tau (seeded by the seed's start first).
