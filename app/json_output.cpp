@@ -17,7 +17,8 @@ void writeJson(const nlohmann::json& j, const std::string& path) {
   const std::string tmp = path + ".tmp";
   {
     std::ofstream f(tmp);
-    if (!(f << text)) throw InputError(SourceLocation{path, 0, 0, ""}, "cannot write the output file");
+    if (!(f << text))
+      throw InputError(SourceLocation{path, 0, 0, ""}, "cannot write the output file");
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0)
     throw InputError(SourceLocation{path, 0, 0, ""}, "cannot write the output file");
