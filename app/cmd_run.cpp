@@ -25,14 +25,7 @@ struct RunArgs {
   std::vector<std::string> argv;
 };
 
-std::string timestampDir() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "out/%Y%m%dT%H%M%SZ", &tm);
-  return buf;
-}
+std::string timestampDir() { return bench::utcNow("out/%Y%m%dT%H%M%SZ"); }
 
 int runRun(const RunArgs& a) {
   using namespace bench;

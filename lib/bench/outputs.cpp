@@ -35,15 +35,6 @@ std::string csvText(const std::string& s) {
   return out + "\"";
 }
 
-std::string utcNow() {
-  const std::time_t now = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
-
 std::string hostName() {
   char buf[256] = {};
   if (::gethostname(buf, sizeof buf - 1) != 0) return "unknown";
@@ -55,6 +46,15 @@ std::string dumpFile(const json& j) {
 }
 
 }  // namespace
+
+std::string utcNow(const char* format) {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[64];
+  std::strftime(buf, sizeof buf, format, &tm);
+  return buf;
+}
 
 void writeFileAtomic(const std::string& path, const std::string& contents) {
   const std::string tmp = path + ".tmp";
@@ -154,7 +154,7 @@ json makeManifest(const ManifestInput& in) {
       {"tool_version", toolVersion()},
       {"git_sha", gitSha()},
       {"schema", kSchemaVersion},
-      {"date", utcNow()},
+      {"date", utcNow("%Y-%m-%dT%H:%M:%SZ")},
       {"host", hostName()},
       {"command_line", joined},
       {"argv", in.command_line},

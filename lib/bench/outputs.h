@@ -12,6 +12,9 @@
 
 namespace pgb::bench {
 
+/// The current UTC time formatted with strftime's `format` (e.g. "%Y-%m-%dT%H:%M:%SZ").
+std::string utcNow(const char* format);
+
 /// Writes `contents` to path + ".tmp", fsyncs it and renames it to `path`. Throws
 /// std::runtime_error naming the file on failure (the temporary is removed).
 void writeFileAtomic(const std::string& path, const std::string& contents);
