@@ -10,6 +10,13 @@
 
 namespace pgb::testing {
 
+/// A 7-vector from its entries.
+inline VecX vec7(double a, double b, double c, double d, double e, double f, double g) {
+  VecX v(7);
+  v << a, b, c, d, e, f, g;
+  return v;
+}
+
 inline RobotModel chompArm() {
   return RobotModel::fromUrdfString(dhArmUrdf(wamDh()), "mount", "flange");
 }

@@ -8,12 +8,7 @@ namespace pgb {
 namespace {
 
 using testing::chompArm;
-
-VecX vec7(double a, double b, double c, double d, double e, double f, double g) {
-  VecX v(7);
-  v << a, b, c, d, e, f, g;
-  return v;
-}
+using testing::vec7;
 
 // Smallest clearance of any body sphere along the trajectory, by the exact distance to the
 // primitives (independent of the distance field's grid).

@@ -12,12 +12,7 @@ namespace pgb {
 namespace {
 
 using testing::chompArm;
-
-VecX vec7(double a, double b, double c, double d, double e, double f, double g) {
-  VecX v(7);
-  v << a, b, c, d, e, f, g;
-  return v;
-}
+using testing::vec7;
 
 // A level surface through the object pose at q_s: the grasp is chosen so that the object is
 // level there, heading 0, at world height z of the flange.
