@@ -29,3 +29,8 @@ max_seeds: 0
 # Iteration budget of --protocol equal_iterations (early stop disabled).
 equal_iterations: 100
 grasp_attempts: 10
+# The pushing lattice uses only the sides some push arm can reach (restrictToArmReach):
+# u_R* and its reachable set then account for the arm, as the paper's re-planning around
+# edges the arm cannot follow does once it has removed them all. planPushArm still
+# follows the final push with IK and the exact checker, and re-plans where it fails.
+arm_aware_push: true

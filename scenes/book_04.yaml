@@ -37,7 +37,7 @@ world:
         - {position: [0.735, -0.85, 0.97]}
     - id: mug_0
       primitives: [{type: cylinder, dimensions: [0.12, 0.045]}]
-      primitive_poses: [{position: [0.88, 0.0, 0.800], orientation: [0, 0, 0.0000000, 1.0000000]}]
+      primitive_poses: [{position: [0.98, 0.1, 0.800], orientation: [0, 0, 0.0000000, 1.0000000]}]
     - id: box_1
       primitives: [{type: box, dimensions: [0.12, 0.16, 0.14]}]
       primitive_poses: [{position: [0.62, -0.12, 0.810], orientation: [0, 0, 0.1494381, 0.9887711]}]
@@ -51,8 +51,11 @@ object:
   # closing across its thickness. T_g = the book's pose in the tool frame.
   grasp: {position: [0, 0, 0.08], orientation: [-0.5, 0.5, -0.5, 0.5]}
 goal:
-  # Standing in the slot, spine out (+y), 8 cm proud of the shelf front.
+  # Standing in the slot, spine out (+y), 8 cm proud of the shelf front. The transport
+  # ends 12 cm out along +y, the book aligned with the slot and clear of the shelved
+  # books; a straight insertion (the same for every run) slides it in.
   object_pose: {position: [0.6, -0.73, 0.963], orientation: [0, -0.7071068, 0, 0.7071068]}
+  approach: {direction: [0, 1, 0], distance: 0.12}
 constraint:
   type: edge
   edges:

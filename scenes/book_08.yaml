@@ -52,13 +52,16 @@ object:
   name: book
   size: [0.26, 0.22, 0.03]
   mass: 0.8
-  start: {x: 0.85, y: 0.3, theta: 2.5}
+  start: {x: 0.82, y: 0.22, theta: 2.5}
   # Tool frame 3 cm inside the spine, approaching along -y of the book, fingers
   # closing across its thickness. T_g = the book's pose in the tool frame.
   grasp: {position: [0, 0, 0.08], orientation: [-0.5, 0.5, -0.5, 0.5]}
 goal:
-  # Standing in the slot, spine out (+y), 8 cm proud of the shelf front.
+  # Standing in the slot, spine out (+y), 8 cm proud of the shelf front. The transport
+  # ends 12 cm out along +y, the book aligned with the slot and clear of the shelved
+  # books; a straight insertion (the same for every run) slides it in.
   object_pose: {position: [0.6, -0.73, 0.963], orientation: [0, -0.7071068, 0, 0.7071068]}
+  approach: {direction: [0, 1, 0], distance: 0.12}
 constraint:
   type: edge
   edges:

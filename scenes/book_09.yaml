@@ -54,8 +54,11 @@ object:
   # closing across its thickness. T_g = the book's pose in the tool frame.
   grasp: {position: [0, 0, 0.08], orientation: [-0.5, 0.5, -0.5, 0.5]}
 goal:
-  # Standing in the slot, spine out (+y), 8 cm proud of the shelf front.
+  # Standing in the slot, spine out (+y), 8 cm proud of the shelf front. The transport
+  # ends 12 cm out along +y, the book aligned with the slot and clear of the shelved
+  # books; a straight insertion (the same for every run) slides it in.
   object_pose: {position: [0.6, -0.73, 0.963], orientation: [0, -0.7071068, 0, 0.7071068]}
+  approach: {direction: [0, 1, 0], distance: 0.12}
 constraint:
   type: edge
   edges:

@@ -32,7 +32,9 @@ double startCostWeight(double alpha, double scale) {
 
 SceneSetup::SceneSetup(const std::string& scene_file, const RunnerOptions& options,
                        const std::string& seeds_file)
-    : scene_file_(scene_file), master_seed_(options.master_seed) {
+    : scene_file_(scene_file),
+      master_seed_(options.master_seed),
+      arm_aware_(options.arm_aware_push) {
   ctx_ = std::make_unique<TaskContext>(loadScene(scene_file), ContextOptions{});
   seeds_file_ = seeds_file.empty() ? (std::filesystem::path(scene_file).parent_path() / "seeds" /
                                       (ctx_->scene().name + ".yaml"))
@@ -44,8 +46,11 @@ SceneSetup::SceneSetup(const std::string& scene_file, const RunnerOptions& optio
 }
 
 const Reconfiguration& SceneSetup::reconfiguration() {
-  // As the paper: the lattice knows nothing of the arm; the arm is checked afterwards.
-  if (!rec_) rec_ = std::make_unique<Reconfiguration>(*ctx_, PushOptions{});
+  // arm_aware_push false, as the paper: the lattice knows nothing of the arm, which is
+  // checked afterwards along the push.
+  const PushArmOptions arm;
+  if (!rec_)
+    rec_ = std::make_unique<Reconfiguration>(*ctx_, PushOptions{}, arm_aware_ ? &arm : nullptr);
   return *rec_;
 }
 
@@ -169,6 +174,10 @@ void validate(SceneSetup& setup, const ChompResult& res, int surface, const Runn
       (res.trajectory.row(res.trajectory.rows() - 1).transpose() - goal).cwiseAbs().maxCoeff();
   if (goal_err > options.joint_tolerance_rad) {
     fail(r, RunStatus::Goal, "last waypoint is " + formatNumber(goal_err) + " rad off the goal");
+    return finish();
+  }
+  if (!ctx.insertion().feasible) {
+    fail(r, RunStatus::Goal, "insertion: " + ctx.insertion().message);
     return finish();
   }
   const PushProblem& pb = rec.problem();

@@ -52,6 +52,7 @@ class SceneSetup {
  private:
   std::string scene_file_, seeds_file_;
   std::uint64_t master_seed_;
+  bool arm_aware_ = false;
   std::unique_ptr<TaskContext> ctx_;
   SeedSet seeds_;
   std::unique_ptr<Reconfiguration> rec_;

@@ -48,6 +48,7 @@ const std::vector<std::string> kTopKeys = {"chomp",
                                            "alphas",
                                            "equal_iterations",
                                            "grasp_attempts",
+                                           "arm_aware_push",
                                            "check_step_rad",
                                            "joint_tolerance_rad",
                                            "constraint_tolerance"};
@@ -169,6 +170,7 @@ RunnerOptions runnerOptionsFromYaml(const YamlNode& root) {
   integer(root, "max_seeds", o.max_seeds);
   integer(root, "equal_iterations", o.equal_iterations);
   integer(root, "grasp_attempts", o.grasp_attempts);
+  if (auto n = root.find("arm_aware_push")) o.arm_aware_push = n->boolean();
   num(root, "check_step_rad", o.check_step_rad);
   num(root, "joint_tolerance_rad", o.joint_tolerance_rad);
   num(root, "constraint_tolerance", o.constraint_tolerance);
@@ -220,6 +222,7 @@ nlohmann::json toJson(const RunnerOptions& o) {
           {"max_seeds", o.max_seeds},
           {"equal_iterations", o.equal_iterations},
           {"grasp_attempts", o.grasp_attempts},
+          {"arm_aware_push", o.arm_aware_push},
           {"check_step_rad", o.check_step_rad},
           {"joint_tolerance_rad", o.joint_tolerance_rad},
           {"constraint_tolerance", o.constraint_tolerance}};

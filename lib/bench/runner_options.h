@@ -37,6 +37,12 @@ struct RunnerOptions {
   int equal_iterations = 100;
   /// IK attempts for Pre-Grasp CHOMP's start at o_tau (seeded by the seed's start first).
   int grasp_attempts = 10;
+  /// Build the pushing lattice with only the sides some push arm can reach
+  /// (restrictToArmReach), so that u_R* and its reachable set account for the arm's
+  /// kinematic reach; false: the lattice knows nothing of the arm, which is checked only
+  /// along the final push (planPushArm re-plans around what it cannot follow, at most
+  /// PushArmOptions::max_replans times).
+  bool arm_aware_push = true;
   /// Largest joint step between the exact collision checks of a trajectory, rad.
   double check_step_rad = 0.04;
   /// Joint-limit and goal tolerances of the validation, rad.

@@ -199,9 +199,21 @@ void checkStartOnSupport(const YamlNode& start, const ObjectSpec& obj, const Sup
 
 GoalSpec readGoal(const YamlNode& g, const UrdfChain& chain) {
   if (!g.isMap()) g.fail("a map");
-  g.checkKeys({"object_pose", "configuration"});
+  g.checkKeys({"object_pose", "approach", "configuration"});
   GoalSpec goal;
   goal.object_pose = readPose(g.get("object_pose", "a pose"));
+  if (auto a = g.find("approach")) {
+    if (!a->isMap()) a->fail("a map {direction, distance}");
+    a->checkKeys({"direction", "distance"});
+    const YamlNode dir = a->get("direction", "3 numbers");
+    const std::vector<double> d = dir.numbers(3);
+    const Vec3 v(d[0], d[1], d[2]);
+    if (!(v.norm() > 1e-9)) dir.fail("a non-zero direction");
+    const YamlNode dist = a->get("distance", "a positive number (m)");
+    const double m = dist.number();
+    if (!(m > 0.0)) dist.fail("a positive number (m)");
+    goal.approach = ApproachSpec{v.normalized(), m};
+  }
   if (auto c = g.find("configuration")) goal.configuration = readConfiguration(*c, chain);
   return goal;
 }

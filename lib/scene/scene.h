@@ -56,9 +56,27 @@ struct ConstraintSurface {
   Vec3 free_max = Vec3::Zero();
 };
 
+/// A straight final approach to the goal (a book slid into its shelf slot): the transport
+/// ends at the pre-insertion pose, object_pose translated by distance_m along direction
+/// (world frame, unit length), and a straight Cartesian insertion common to every run
+/// carries the object from there to object_pose (TaskContext::insertion()).
+struct ApproachSpec {
+  Vec3 direction = Vec3::UnitZ();
+  double distance_m = 0.0;
+};
+
 struct GoalSpec {
   Iso3 object_pose = Iso3::Identity();  ///< object pose at the goal (world)
-  std::optional<VecX> configuration;    ///< goal configuration; else solved by IK
+  std::optional<ApproachSpec> approach;
+  /// Transport goal configuration (at the pre-insertion pose when there is an approach);
+  /// else solved by IK.
+  std::optional<VecX> configuration;
+  /// Where the transport ends: object_pose, moved back along the approach if there is one.
+  Iso3 transportPose() const {
+    Iso3 p = object_pose;
+    if (approach) p.translation() += approach->distance_m * approach->direction;
+    return p;
+  }
 };
 
 struct Scene {

@@ -1,6 +1,10 @@
 #include "tasks/context.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "core/error.h"
+#include "scene/yaml_reader.h"
 
 namespace pgb {
 
@@ -67,17 +71,58 @@ TaskContext::TaskContext(Scene scene, const ContextOptions& options)
     goal_.q = *scene_.goal.configuration;
     const Iso3 o = objectPose(goal_.q, data);
     const double err =
-        (o.translation() - scene_.goal.object_pose.translation()).norm() +
-        rotationLog(o.linear() * scene_.goal.object_pose.linear().transpose()).norm();
+        (o.translation() - scene_.goal.transportPose().translation()).norm() +
+        rotationLog(o.linear() * scene_.goal.transportPose().linear().transpose()).norm();
     goal_.reachable = model_.withinLimits(goal_.q) && err < 1e-3;
     goal_.collision_free = !checker_->check(goal_.q, data).collision;
     if (!goal_.reachable)
-      goal_.message = "goal.configuration does not hold the object at goal.object_pose";
+      goal_.message = "goal.configuration does not hold the object at the goal pose";
   } else {
-    goal_ = solveGrasp(scene_.goal.object_pose, seed, rng, data, options_.goal_attempts);
+    goal_ = solveGrasp(scene_.goal.transportPose(), seed, rng, data, options_.goal_attempts);
   }
   if (goal_.reachable && !goal_.collision_free && goal_.message.empty())
     goal_.message = "the goal configuration is in collision";
+  planInsertion(data);
+}
+
+void TaskContext::planInsertion(KinematicsData& data) {
+  if (!scene_.goal.approach) return;
+  InsertionPlan& plan = insertion_;
+  plan.feasible = false;
+  if (!goal_.collision_free) {
+    plan.message = "no insertion: the transport's goal is not reachable";
+    return;
+  }
+  const ApproachSpec& a = *scene_.goal.approach;
+  const int steps = std::max(1, static_cast<int>(std::ceil(a.distance_m / kInsertionStepM)));
+  plan.waypoints.resize(steps + 1, goal_.q.size());
+  plan.waypoints.row(0) = goal_.q.transpose();
+  IkOptions ik = options_.ik;
+  ik.restarts = 0;
+  Rng unused(0);
+  VecX q = goal_.q;
+  for (int k = 1; k <= steps; ++k) {
+    Iso3 pose = scene_.goal.object_pose;
+    pose.translation() += (1.0 - static_cast<double>(k) / steps) * a.distance_m * a.direction;
+    const IkResult r = solveIk(model_, data, model_.tipLink(), Iso3::Identity(),
+                               pose * scene_.object.grasp.inverse(), q, ik, unused);
+    const double jump = (r.q - q).cwiseAbs().maxCoeff();
+    if (!r.success || jump > kInsertionJointStepRad) {
+      plan.message = "insertion step " + std::to_string(k) + " of " + std::to_string(steps) +
+                     (r.success ? ": the arm jumps " + formatNumber(jump) + " rad"
+                                : ": no IK solution within the joint limits");
+      return;
+    }
+    q = r.q;
+    plan.waypoints.row(k) = q.transpose();
+  }
+  int segment = -1;
+  const CollisionReport c = checker_->checkTrajectory(plan.waypoints, data, 0.04, &segment);
+  if (c.collision) {
+    plan.message = "insertion collides: " + c.pair + " on step " + std::to_string(segment);
+    return;
+  }
+  plan.feasible = true;
 }
 
 Iso3 TaskContext::objectPose(const VecX& q, KinematicsData& data) const {

@@ -26,6 +26,14 @@ struct ContextOptions {
   void validate() const;
 };
 
+/// The straight insertion at the end of the task (GoalSpec::approach): from the transport's
+/// goal configuration to the object at goal.object_pose.
+struct InsertionPlan {
+  bool feasible = true;  ///< true, with no waypoints, when the scene has no approach
+  MatX waypoints;        ///< configurations, the transport's goal first; rad
+  std::string message;   ///< why it is infeasible
+};
+
 struct GoalSolution {
   bool reachable = false;       ///< an IK solution within limits exists
   bool collision_free = false;  ///< ... and is free of collision (robot and object)
@@ -60,7 +68,16 @@ class TaskContext {
     VecX home;  ///< first IK seed
   };
   const std::vector<PushArm>& pushArms() const { return push_arms_; }
+  /// The transport's goal configuration: the hand holding the object at
+  /// GoalSpec::transportPose() (the pre-insertion pose when the goal has an approach).
   const GoalSolution& goal() const { return goal_; }
+  /// The insertion from goal() to goal.object_pose, planned once when the context is built:
+  /// Cartesian steps of at most kInsertionStepM along the approach, IK seeded by the
+  /// previous step (no restarts, so the arm moves continuously), each joint step at most
+  /// kInsertionJointStepRad, and the whole path checked by the exact checker.
+  const InsertionPlan& insertion() const { return insertion_; }
+  static constexpr double kInsertionStepM = 0.005;
+  static constexpr double kInsertionJointStepRad = 0.1;
   const ContextOptions& options() const { return options_; }
 
   /// Object pose in the world at configuration q (data is scratch space).
@@ -82,6 +99,9 @@ class TaskContext {
   std::unique_ptr<CollisionChecker> checker_;
   std::vector<PushArm> push_arms_;
   GoalSolution goal_;
+  InsertionPlan insertion_;
+
+  void planInsertion(KinematicsData& data);
 };
 
 }  // namespace pgb

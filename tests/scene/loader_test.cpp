@@ -143,6 +143,24 @@ constraint: {type: plane}
   EXPECT_NEAR((c.free_max - Vec3(0.5, 1.0, M_PI)).norm(), 0.0, 1e-9);
 }
 
+TEST(ParseScene, GoalApproachIsNormalisedAndMovesTheTransportPose) {
+  const std::string yaml = R"(task: drill
+robot: {urdf: tiny_arm.urdf, base_link: mount, tip_link: link3}
+world: {collision_objects: [{id: bench, primitives: [{type: box, dimensions: [1, 2, 0.5]}],
+                             primitive_poses: [{position: [1, 0, 0.25]}]}]}
+support: bench
+object: {size: [0.2, 0.1, 0.3], mass: 1.5, start: {x: 1.2, y: -0.5}, grasp: {}}
+goal: {object_pose: {position: [0.5, 0, 1.0]}, approach: {direction: [0, 3, 4], distance: 0.1}}
+constraint: {type: plane}
+)";
+  const Scene s = parseScene(yaml, "scenes/drill_8.yaml", kDir + "good");
+  ASSERT_TRUE(s.goal.approach.has_value());
+  EXPECT_NEAR((s.goal.approach->direction - Vec3(0, 0.6, 0.8)).norm(), 0.0, 1e-12);
+  EXPECT_DOUBLE_EQ(s.goal.approach->distance_m, 0.1);
+  expectPose(s.goal.transportPose(), Vec3(0.5, 0.06, 1.08), Mat3::Identity(), 1e-12);
+  expectPose(s.goal.object_pose, Vec3(0.5, 0, 1.0), Mat3::Identity(), 1e-12);
+}
+
 TEST(UrdfChain, CountsMovableJointsBetweenLinks) {
   const std::string urdf = kDir + "good/tiny_arm.urdf";
   EXPECT_EQ(urdfChainJointNames(urdf, "base", "hand"),
