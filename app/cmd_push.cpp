@@ -60,6 +60,7 @@ int runPush(const PushArgs& a) {
                    {"max_cost_m", sum.max_cost_m},
                    {"search_time_s", sum.time_s},
                    {"build_time_s", rec.buildTime()},
+                   {"reach_map_time_s", rec.reachMapTime()},
                    {"turning_radius_m", sum.turning_radius_m}};
   j["cost_m"] = rec.costMap().value(target);
   j["reachable"] = sum.path_found;

@@ -199,69 +199,104 @@ void validate(SceneSetup& setup, const ChompResult& res, int surface, const Runn
   finish();
 }
 
+// The start of Pre-Grasp CHOMP, and of every algorithm in the alpha_sweep protocol (paper
+// §VI-A2, H2: the cases whose seed starts at the optimal reconfiguration pose): the hand
+// holding the object at o* = argmin u_R* on the surface, by IK seeded with the seed's start
+// (then restarts from Rng(deriveSeed(master_seed, "informed_start/<scene>/<seed>")), so all
+// algorithms of a case get the same configuration), put on the constraint piece by Newton
+// steps. On failure fills r and returns nullopt.
+struct InformedStart {
+  MatX q;  ///< 1 x dof
+  const Reconfiguration::Best* best = nullptr;
+};
+std::optional<InformedStart> informedStart(SceneSetup& setup, int seed_index, const Seed& seed,
+                                           const RunnerOptions& options, const ChompOptions& chomp,
+                                           RunRecord& r, double& prepare_s) {
+  const TaskContext& ctx = setup.context();
+  const auto& best = setup.argmin();
+  prepare_s += setup.argminTime();
+  if (!best) {
+    fail(r, RunStatus::Unreachable, "no graspable pose on the surface is reachable by pushing");
+    return std::nullopt;
+  }
+  r.grasp_pose = planarOf(best->pose);
+  const auto t0 = Clock::now();
+  Rng rng(deriveSeed(options.master_seed,
+                     "informed_start/" + ctx.scene().name + "/" + std::to_string(seed_index)));
+  KinematicsData data(ctx.model());
+  const GoalSolution g = ctx.solveGrasp(best->pose, seed.start, rng, data, options.grasp_attempts);
+  if (!g.collision_free) {
+    prepare_s += since(t0);
+    fail(r, g.reachable ? RunStatus::Collision : RunStatus::Unreachable,
+         "no collision-free grasp at o_tau: " + g.message);
+    return std::nullopt;
+  }
+  // IK meets o_tau to its own tolerance (0.1 mm); Newton steps of eq. 11c on q_tau alone
+  // put the start on the constraint piece to CHOMP's tolerance.
+  InformedStart out;
+  out.q = g.q.transpose();
+  out.best = &*best;
+  correctOffset(ctx.model(), data, startConstraint(ctx, best->point.surface), VecX::Ones(1), out.q,
+                chomp.constraint_tolerance, 10);
+  prepare_s += since(t0);
+  return out;
+}
+
 void runChomp(SceneSetup& setup, int seed_index, const std::string& algorithm, Protocol protocol,
               const RunnerOptions& options, RunRecord& r) {
   const TaskContext& ctx = setup.context();
   const Seed& seed = setup.seeds().seeds.at(static_cast<size_t>(seed_index));
   const VecX& goal = setup.seeds().goal;
   ChompOptions chomp = options.chompFor(protocol);
-  double prepare_s = 0.0;  // argmin and IK of Pre-Grasp CHOMP
+  double prepare_s = 0.0;  // argmin and IK of the informed start
   r.time.cost_map_s = 0.0;
+  const auto finishTime = [&] {
+    const auto part = [](double v) { return std::isfinite(v) ? v : 0.0; };
+    r.time_s =
+        part(r.time.cost_map_s) + prepare_s + part(r.time.optimize_s) + part(r.time.validate_s);
+  };
+  // The seed trajectory's start: the sampled seed, or (pregrasp_chomp, and everything in
+  // alpha_sweep) the optimal reconfiguration pose.
+  VecX start = seed.start;
+  const bool informed = algorithm == "pregrasp_chomp" || protocol == Protocol::AlphaSweep;
+  if (algorithm != "reconfiguration_chomp" && algorithm != "startset_chomp" &&
+      algorithm != "pregrasp_chomp")
+    throw InputError("unknown algorithm '" + algorithm + "'");
+  if (informed) {
+    const Reconfiguration& rec = setup.reconfiguration();
+    if (algorithm == "pregrasp_chomp") r.time.cost_map_s = rec.buildTime();
+    const auto s = informedStart(setup, seed_index, seed, options, chomp, r, prepare_s);
+    if (!s) return finishTime();
+    start = s->q.row(0).transpose();
+    if (algorithm == "pregrasp_chomp") {
+      const ChompProblem problem = transportProblem(ctx, -1, nullptr);
+      const ChompResult res =
+          optimizeTrajectory(problem, chomp, straightLine(start, goal, chomp.n_points));
+      r.time.optimize_s = res.time_total_s;
+      validate(setup, res, s->best->point.surface, options, r);
+      return finishTime();
+    }
+  }
+  // The surface piece the start lies on: the seed's, or o*'s for an informed start.
+  const int surface = informed ? setup.argmin()->point.surface : seed.point.surface;
+  const MatX xi0 = straightLine(start, goal, chomp.n_points);
   if (algorithm == "reconfiguration_chomp") {
     const Reconfiguration& rec = setup.reconfiguration();
     r.time.cost_map_s = rec.buildTime();
     chomp.start_cost_weight = startCostWeight(options.alpha, options.cost_scale_per_m);
     const PushStartCost cost(rec.costMap());
-    const ChompProblem problem = transportProblem(ctx, seed.point.surface, &cost);
-    const MatX xi0 = straightLine(seed.start, goal, chomp.n_points);
+    const ChompProblem problem = transportProblem(ctx, surface, &cost);
     const ChompResult res = optimizeTrajectory(problem, chomp, xi0);
     r.time.optimize_s = res.time_total_s;
-    validate(setup, res, seed.point.surface, options, r);
-  } else if (algorithm == "startset_chomp") {
-    const ChompProblem problem = transportProblem(ctx, seed.point.surface, nullptr);
-    const MatX xi0 = straightLine(seed.start, goal, chomp.n_points);
-    const ChompResult res = optimizeTrajectory(problem, chomp, xi0);
-    r.time.optimize_s = res.time_total_s;
-    validate(setup, res, seed.point.surface, options, r);
-  } else if (algorithm == "pregrasp_chomp") {
-    const Reconfiguration& rec = setup.reconfiguration();
-    r.time.cost_map_s = rec.buildTime();
-    const auto& best = setup.argmin();
-    prepare_s = setup.argminTime();
-    if (!best) {
-      fail(r, RunStatus::Unreachable, "no graspable pose on the surface is reachable by pushing");
-    } else {
-      r.grasp_pose = planarOf(best->pose);
-      const auto t0 = Clock::now();
-      Rng rng(deriveSeed(options.master_seed, r.key));
-      KinematicsData data(ctx.model());
-      const GoalSolution g =
-          ctx.solveGrasp(best->pose, seed.start, rng, data, options.grasp_attempts);
-      prepare_s += since(t0);
-      if (!g.collision_free) {
-        fail(r, g.reachable ? RunStatus::Collision : RunStatus::Unreachable,
-             "no collision-free grasp at o_tau: " + g.message);
-      } else {
-        // IK meets o_tau to its own tolerance (0.1 mm); Newton steps of eq. 11c on q_tau
-        // alone put the start on the constraint piece to CHOMP's tolerance.
-        const auto t1 = Clock::now();
-        MatX q_tau = g.q.transpose();
-        correctOffset(ctx.model(), data, startConstraint(ctx, best->point.surface), VecX::Ones(1),
-                      q_tau, chomp.constraint_tolerance, 10);
-        prepare_s += since(t1);
-        const ChompProblem problem = transportProblem(ctx, -1, nullptr);
-        const MatX xi0 = straightLine(q_tau.row(0).transpose(), goal, chomp.n_points);
-        const ChompResult res = optimizeTrajectory(problem, chomp, xi0);
-        r.time.optimize_s = res.time_total_s;
-        validate(setup, res, best->point.surface, options, r);
-      }
-    }
+    validate(setup, res, surface, options, r);
   } else {
-    throw InputError("unknown algorithm '" + algorithm + "'");
+    // startset_chomp: u_R* = 0 in eq. 5; charged alpha s u_R(o_tau) by validate().
+    const ChompProblem problem = transportProblem(ctx, surface, nullptr);
+    const ChompResult res = optimizeTrajectory(problem, chomp, xi0);
+    r.time.optimize_s = res.time_total_s;
+    validate(setup, res, surface, options, r);
   }
-  const auto part = [](double v) { return std::isfinite(v) ? v : 0.0; };
-  r.time_s =
-      part(r.time.cost_map_s) + prepare_s + part(r.time.optimize_s) + part(r.time.validate_s);
+  finishTime();
 }
 
 }  // namespace

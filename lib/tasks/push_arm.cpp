@@ -268,8 +268,8 @@ ReachMap buildReachMap(const TaskContext& ctx, const PushProblem& pb, const Push
 
 }  // namespace
 
-void restrictToArmReach(const TaskContext& ctx, PushProblem& pb, const PushArmOptions& options,
-                        double resolution_m) {
+double restrictToArmReach(const TaskContext& ctx, PushProblem& pb, const PushArmOptions& options,
+                          double resolution_m) {
   // The map depends on the robot, its base, the support height, the object and the
   // options, not on the obstacles: cache it for every scene that shares them.
   static std::mutex mutex;
@@ -284,6 +284,7 @@ void restrictToArmReach(const TaskContext& ctx, PushProblem& pb, const PushArmOp
       << options.tilt_alternatives_rad.size() << '|' << options.tool_offset_m << '|'
       << resolution_m;
   std::shared_ptr<const ReachMap> map;
+  const auto t0 = std::chrono::steady_clock::now();
   {
     std::lock_guard<std::mutex> lock(mutex);
     auto it = cache.find(key.str());
@@ -294,6 +295,8 @@ void restrictToArmReach(const TaskContext& ctx, PushProblem& pb, const PushArmOp
                .first;
     map = it->second;
   }
+  const double obtain_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const int K = pb.numHeadings();
   std::vector<std::uint8_t> mask(static_cast<size_t>(pb.numStates()), 0);
   for (int iy = 0; iy < pb.states().ny; ++iy)
@@ -317,6 +320,7 @@ void restrictToArmReach(const TaskContext& ctx, PushProblem& pb, const PushArmOp
         mask[static_cast<size_t>(s)] = bits;
       }
   pb.setSideMask(std::move(mask));
+  return obtain_s;
 }
 
 }  // namespace pgb

@@ -57,9 +57,10 @@ Iso3 pushToolPose(const PushProblem& pb, const PathSample& sample, const PushArm
 /// hand pose of every (state, side) is looked up in a reach map of the tool over contact
 /// positions (cells of `resolution_m`) and the lattice's push directions, built by IK
 /// once and cached for the same robot, support height and options. Kinematic reach only:
-/// collisions are checked while following the path.
-void restrictToArmReach(const TaskContext& ctx, PushProblem& pb, const PushArmOptions& options,
-                        double resolution_m = 0.05);
+/// collisions are checked while following the path. Returns the time spent obtaining the
+/// reach map (building it, or waiting for another thread to build it; ~0 when cached), s.
+double restrictToArmReach(const TaskContext& ctx, PushProblem& pb, const PushArmOptions& options,
+                          double resolution_m = 0.05);
 
 /// Follows the lattice path to `goal` with the arm, re-planning around edges the arm
 /// cannot follow. `ctc` is the unblocked search from o_s (reused when nothing fails).

@@ -10,10 +10,11 @@ Reconfiguration::Reconfiguration(const TaskContext& ctx, const PushOptions& opti
                                  const PushArmOptions* push_arm) {
   const auto t0 = std::chrono::steady_clock::now();
   problem_ = std::make_unique<PushProblem>(fromScene(ctx.scene(), options));
-  if (push_arm) restrictToArmReach(ctx, *problem_, *push_arm);
+  if (push_arm) reach_map_time_s_ = restrictToArmReach(ctx, *problem_, *push_arm);
   ctc_ = computeCostToCome(*problem_);
   map_ = std::make_unique<StartCostMap>(*problem_, ctc_);
-  build_time_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  build_time_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() -
+                  reach_map_time_s_;
 }
 
 double Reconfiguration::cost(const Iso3& object_pose) const {

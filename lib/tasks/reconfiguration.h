@@ -24,8 +24,12 @@ class Reconfiguration {
   const PushProblem& problem() const { return *problem_; }
   const CostToCome& costToCome() const { return ctc_; }
   const StartCostMap& costMap() const { return *map_; }
-  /// Time to build the lattice, search it and build the map, s.
+  /// Time to build the lattice, search it and build the map, s. Without the arm's reach
+  /// map, which depends on the robot and the support only, is built once per process and
+  /// shared by every scene that uses them: a precomputation like the robot model.
   double buildTime() const { return build_time_s_; }
+  /// Time this construction spent obtaining the reach map (0 when built elsewhere), s.
+  double reachMapTime() const { return reach_map_time_s_; }
 
   /// u_R* of an object pose (its planar projection), m.
   double cost(const Iso3& object_pose) const;
@@ -46,6 +50,7 @@ class Reconfiguration {
   CostToCome ctc_;
   std::unique_ptr<StartCostMap> map_;
   double build_time_s_ = 0.0;
+  double reach_map_time_s_ = 0.0;
 };
 
 }  // namespace pgb
