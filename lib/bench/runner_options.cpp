@@ -102,10 +102,17 @@ ChompOptions RunnerOptions::chompFor(Protocol protocol) const {
   return o;
 }
 
+const std::vector<std::string>& runnerOptionKeys() { return kTopKeys; }
+const std::vector<std::string>& chompOptionKeys() { return kChompKeys; }
+
 RunnerOptions runnerOptionsFromYaml(const YamlNode& root) {
+  return runnerOptionsFromYaml(root, RunnerOptions{});
+}
+
+RunnerOptions runnerOptionsFromYaml(const YamlNode& root, const RunnerOptions& base) {
   if (!root.isMap()) root.fail("a map of runner options");
   root.checkKeys(kTopKeys);
-  RunnerOptions o;
+  RunnerOptions o = base;
   std::map<std::string, YamlNode> where;  // field -> node, to place validate()'s complaints
   const auto num = [&](const YamlNode& m, const std::string& key, double& out) {
     if (auto n = m.find(key)) {

@@ -60,6 +60,11 @@ struct RunnerOptions {
 /// Reads a config map (keys of configs/book.yaml); unknown keys and bad values are
 /// InputErrors naming file:line:col and the key.
 RunnerOptions runnerOptionsFromYaml(const YamlNode& root);
+/// The same, starting from `base` instead of the defaults: the keys present override it.
+RunnerOptions runnerOptionsFromYaml(const YamlNode& root, const RunnerOptions& base);
+/// The keys of a config map, and of its `chomp` map.
+const std::vector<std::string>& runnerOptionKeys();
+const std::vector<std::string>& chompOptionKeys();
 RunnerOptions loadRunnerOptions(const std::string& path);
 
 /// Every field, as the records echo it.
