@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "robot/kinematics.h"
 #include "scene/loader.h"
+#include "tasks/seeds.h"
 #include "tasks/transport.h"
 
 namespace pgb::bench {
@@ -202,16 +203,18 @@ void validate(SceneSetup& setup, const ChompResult& res, int surface, const Runn
 // The start of Pre-Grasp CHOMP, and of every algorithm in the alpha_sweep protocol (paper
 // §VI-A2, H2: the cases whose seed starts at the optimal reconfiguration pose): the hand
 // holding the object at o* = argmin u_R* on the surface, by IK seeded with the seed's start
-// (then restarts from Rng(deriveSeed(master_seed, "informed_start/<scene>/<seed>")), so all
-// algorithms of a case get the same configuration), put on the constraint piece by Newton
-// steps. On failure fills r and returns nullopt.
+// (then restarts from Rng(deriveSeed(master_seed, "informed_start/<start_key>")), with
+// start_key "<scene>/<seed>" for a case's first run, so all algorithms of a case get the same
+// configuration), put on the constraint piece by Newton steps. On failure fills r and returns
+// nullopt.
 struct InformedStart {
   MatX q;  ///< 1 x dof
   const Reconfiguration::Best* best = nullptr;
 };
-std::optional<InformedStart> informedStart(SceneSetup& setup, int seed_index, const Seed& seed,
-                                           const RunnerOptions& options, const ChompOptions& chomp,
-                                           RunRecord& r, double& prepare_s) {
+std::optional<InformedStart> informedStart(SceneSetup& setup, const std::string& start_key,
+                                           const Seed& seed, const RunnerOptions& options,
+                                           const ChompOptions& chomp, RunRecord& r,
+                                           double& prepare_s) {
   const TaskContext& ctx = setup.context();
   const auto& best = setup.argmin();
   prepare_s += setup.argminTime();
@@ -221,8 +224,7 @@ std::optional<InformedStart> informedStart(SceneSetup& setup, int seed_index, co
   }
   r.grasp_pose = planarOf(best->pose);
   const auto t0 = Clock::now();
-  Rng rng(deriveSeed(options.master_seed,
-                     "informed_start/" + ctx.scene().name + "/" + std::to_string(seed_index)));
+  Rng rng(deriveSeed(options.master_seed, "informed_start/" + start_key));
   KinematicsData data(ctx.model());
   const GoalSolution g = ctx.solveGrasp(best->pose, seed.start, rng, data, options.grasp_attempts);
   if (!g.collision_free) {
@@ -242,10 +244,12 @@ std::optional<InformedStart> informedStart(SceneSetup& setup, int seed_index, co
   return out;
 }
 
-void runChomp(SceneSetup& setup, int seed_index, const std::string& algorithm, Protocol protocol,
-              const RunnerOptions& options, RunRecord& r) {
+// One CHOMP run from `seed`. charge_cost_map: the cost map's build time is part of this
+// run's time (a first run; not a restart, which reuses it).
+void runChomp(SceneSetup& setup, const Seed& seed, const std::string& start_key,
+              const std::string& algorithm, Protocol protocol, const RunnerOptions& options,
+              bool charge_cost_map, RunRecord& r) {
   const TaskContext& ctx = setup.context();
-  const Seed& seed = setup.seeds().seeds.at(static_cast<size_t>(seed_index));
   const VecX& goal = setup.seeds().goal;
   ChompOptions chomp = options.chompFor(protocol);
   double prepare_s = 0.0;  // argmin and IK of the informed start
@@ -264,8 +268,8 @@ void runChomp(SceneSetup& setup, int seed_index, const std::string& algorithm, P
     throw InputError("unknown algorithm '" + algorithm + "'");
   if (informed) {
     const Reconfiguration& rec = setup.reconfiguration();
-    if (algorithm == "pregrasp_chomp") r.time.cost_map_s = rec.buildTime();
-    const auto s = informedStart(setup, seed_index, seed, options, chomp, r, prepare_s);
+    if (algorithm == "pregrasp_chomp" && charge_cost_map) r.time.cost_map_s = rec.buildTime();
+    const auto s = informedStart(setup, start_key, seed, options, chomp, r, prepare_s);
     if (!s) return finishTime();
     start = s->q.row(0).transpose();
     if (algorithm == "pregrasp_chomp") {
@@ -282,7 +286,7 @@ void runChomp(SceneSetup& setup, int seed_index, const std::string& algorithm, P
   const MatX xi0 = straightLine(start, goal, chomp.n_points);
   if (algorithm == "reconfiguration_chomp") {
     const Reconfiguration& rec = setup.reconfiguration();
-    r.time.cost_map_s = rec.buildTime();
+    if (charge_cost_map) r.time.cost_map_s = rec.buildTime();
     chomp.start_cost_weight = startCostWeight(options.alpha, options.cost_scale_per_m);
     const PushStartCost cost(rec.costMap());
     const ChompProblem problem = transportProblem(ctx, surface, &cost);
@@ -305,11 +309,57 @@ RunRecord runAlgorithm(SceneSetup& setup, int seed, const std::string& algorithm
                        const RunnerOptions& options) {
   RunRecord r = newRecord(setup, seed, algorithm, protocol, options);
   try {
-    runChomp(setup, seed, algorithm, protocol, options, r);
+    runChomp(setup, setup.seeds().seeds.at(static_cast<size_t>(seed)),
+             setup.context().scene().name + "/" + std::to_string(seed), algorithm, protocol,
+             options, true, r);
   } catch (const std::exception& e) {
     fail(r, RunStatus::Error, e.what());
   }
   return r;
+}
+
+bool betterRun(const RunRecord& a, const RunRecord& b) {
+  if (a.success != b.success) return a.success;
+  if (!a.success) return false;
+  return a.cost.total < b.cost.total;
+}
+
+RunRecord runTimeMatched(SceneSetup& setup, int seed, const std::string& algorithm,
+                         const RunnerOptions& options, const RunRecord& first, double budget_s) {
+  RunRecord best = first;
+  double used = first.time_s;
+  int iterations = first.iterations, restarts = 0;
+  const TaskContext& ctx = setup.context();
+  Rng rng(deriveSeed(options.master_seed, first.key + "/restarts"));
+  KinematicsData data(ctx.model());
+  const VecX home =
+      ctx.scene().robot.home ? *ctx.scene().robot.home : VecX::Zero(ctx.model().dof());
+  while (used < budget_s) {
+    ++restarts;
+    RunRecord r = newRecord(setup, seed, algorithm, Protocol::TimeMatched, options);
+    const auto t0 = Clock::now();
+    try {
+      const std::optional<Seed> start = sampleSeed(ctx, rng, home, data);
+      if (!start) throw std::runtime_error("no collision-free start found on the surface");
+      const double sample_s = since(t0);
+      runChomp(setup, *start, first.key + "/" + std::to_string(restarts), algorithm,
+               Protocol::TimeMatched, options, false, r);
+      r.time_s += sample_s;
+    } catch (const std::exception& e) {
+      fail(r, RunStatus::Error, e.what());
+      r.time_s = since(t0);
+    }
+    used += r.time_s;
+    iterations += r.iterations;
+    if (betterRun(r, best)) best = std::move(r);
+  }
+  // The record is the best run's, with the whole time-matched effort.
+  best.key = first.key;
+  best.time_s = used;
+  best.iterations = iterations;
+  best.restarts = restarts;
+  best.time.cost_map_s = first.time.cost_map_s;
+  return best;
 }
 
 RunRecord bestOf(const SceneSetup& setup, int seed, Protocol protocol, const RunnerOptions& options,

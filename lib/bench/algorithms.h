@@ -71,6 +71,18 @@ RunRecord newRecord(const SceneSetup& setup, int seed, const std::string& algori
 RunRecord runAlgorithm(SceneSetup& setup, int seed, const std::string& algorithm, Protocol protocol,
                        const RunnerOptions& options);
 
+/// The time-matched protocol (paper §VI-A1, H1) for one algorithm on one case: `first` is its
+/// first run (runAlgorithm with Protocol::TimeMatched); while the time used is below budget_s
+/// (the slowest algorithm's first run on the case), restarts from a new start drawn uniformly
+/// on the constraint surface (Rng(deriveSeed(master_seed, "<key>/restarts"))), Pre-Grasp
+/// CHOMP from a new IK solution at o*, the cost map reused. Keeps the best run (a success
+/// before a failure, then the lower total cost); time_s and iterations are summed over all
+/// runs, restarts counts the restarts. The number of restarts depends on the machine's speed.
+RunRecord runTimeMatched(SceneSetup& setup, int seed, const std::string& algorithm,
+                         const RunnerOptions& options, const RunRecord& first, double budget_s);
+/// a is a better run than b: a success before a failure, then the lower total cost.
+bool betterRun(const RunRecord& a, const RunRecord& b);
+
 /// best_of from the records of pregrasp_chomp and startset_chomp on the same case: the
 /// success of lower total cost (ties: pregrasp); time_s and iterations are their sums.
 RunRecord bestOf(const SceneSetup& setup, int seed, Protocol protocol, const RunnerOptions& options,

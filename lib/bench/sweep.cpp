@@ -52,8 +52,8 @@ std::string overrideDocument(const std::vector<std::pair<std::string, YAML::Node
 std::string safeName(const std::string& s) {
   std::string out;
   for (char c : s) {
-    const bool ok = std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' ||
-                    c == '_' || c == '=';
+    const bool ok =
+        std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '_' || c == '=';
     out += ok ? c : '_';
   }
   return out;
@@ -107,7 +107,8 @@ SweepSpec loadSweep(const std::string& path) {
   }
 
   const YamlNode grid = root.get("grid", "a map of option -> list of values");
-  if (!grid.isMap() || grid.keys().empty()) grid.fail("a non-empty map of option -> list of values");
+  if (!grid.isMap() || grid.keys().empty())
+    grid.fail("a non-empty map of option -> list of values");
   grid.checkKeys(sweepableKeys());
   // Each value on its own: checked as the config reader checks it, placed in this file.
   std::vector<std::string> keys = grid.keys();
@@ -120,8 +121,7 @@ SweepSpec loadSweep(const std::string& path) {
       if (!written.insert(render(v.raw())).second) v.fail("values that are all different");
       try {
         runnerOptionsFromYaml(
-            YamlNode::parse(overrideDocument({{key, v.raw()}}), spec.file + " (grid value)"),
-            base);
+            YamlNode::parse(overrideDocument({{key, v.raw()}}), spec.file + " (grid value)"), base);
       } catch (const InputError& e) {
         v.error(e.message());
       }

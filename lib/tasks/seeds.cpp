@@ -10,6 +10,22 @@
 
 namespace pgb {
 
+std::optional<Seed> sampleSeed(const TaskContext& ctx, Rng& rng, const VecX& ik_seed,
+                               KinematicsData& data, int draws) {
+  for (int draw = 0; draw < draws; ++draw) {
+    const SurfacePoint p = sampleSurface(ctx.scene(), rng);
+    const Iso3 pose = surfacePose(ctx.scene(), p);
+    const GoalSolution g = ctx.solveGrasp(pose, ik_seed, rng, data, 4);
+    if (!g.collision_free) continue;
+    Seed s;
+    s.point = p;
+    s.object = planarOf(pose);
+    s.start = g.q;
+    return s;
+  }
+  return std::nullopt;
+}
+
 SeedSet sampleSeeds(const TaskContext& ctx, int count, std::uint64_t rng_seed) {
   if (!ctx.goal().collision_free)
     throw std::runtime_error("scene " + ctx.scene().name +

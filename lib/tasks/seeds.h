@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,12 @@ struct SeedSet {
 /// Samples `count` seeds; throws std::runtime_error when the goal is unreachable or
 /// fewer than `count` starts are found within 100 * count samples.
 SeedSet sampleSeeds(const TaskContext& ctx, int count, std::uint64_t rng_seed);
+
+/// One start drawn uniformly on the constraint surface with a collision-free grasp (IK from
+/// `ik_seed`, then random restarts), trying at most `draws` surface points; nullopt when none
+/// of them has one. sampleSeeds() draws its seeds this way.
+std::optional<Seed> sampleSeed(const TaskContext& ctx, Rng& rng, const VecX& ik_seed,
+                               KinematicsData& data, int draws = 100);
 
 /// Straight line a -> b with n >= 2 waypoints (rows).
 MatX straightLine(const VecX& a, const VecX& b, int n);

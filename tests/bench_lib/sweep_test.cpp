@@ -1,10 +1,11 @@
 // Sweep files: the grid's cartesian product, the overrides applied on the base config, and
 // bad files named with file:line:column and key.
+#include "bench/sweep.h"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
 
-#include "bench/sweep.h"
 #include "core/error.h"
 #include "fixtures.h"
 
@@ -55,9 +56,8 @@ TEST(Sweep, CartesianProductLastKeyFastestOverTheBaseConfig) {
   }
   EXPECT_EQ(s.points[1].name, "alpha=0.0,chomp.lambda=100");
   EXPECT_EQ(s.points[1].dir, "alpha=0.0__chomp.lambda=100");
-  EXPECT_EQ(s.points[5].overrides,
-            (std::vector<std::pair<std::string, std::string>>{{"alpha", "1"},
-                                                              {"chomp.lambda", "200"}}));
+  EXPECT_EQ(s.points[5].overrides, (std::vector<std::pair<std::string, std::string>>{
+                                       {"alpha", "1"}, {"chomp.lambda", "200"}}));
 }
 
 TEST(Sweep, ListValuedOptionsAndDefaults) {
