@@ -36,37 +36,49 @@ CostToCome computeCostToCome(const PushProblem& pb, const BlockedEdges& blocked)
   // Bucket width below the shortest edge: a state popped from bucket b has its final cost.
   const double w = pb.lattice().minLength() * (1.0 - 1e-9);
   std::vector<std::vector<StateId>> buckets(1);
-  std::vector<std::uint8_t> closed(n, 0);
-  for (StateId s : starts) r.cost[s] = 0.0, buckets[0].push_back(s);
+  // During the search a closed state holds its cost negated (exact, and never above any
+  // path cost, which is > 0), so one comparison rejects both closed and non-improving
+  // ends; signs are restored at the end.
+  double* cost = r.cost.data();
+  for (StateId s : starts) cost[s] = 0.0, buckets[0].push_back(s);
+  const int K = pb.numHeadings(), nx = pb.states().nx;
+  const bool masked = !pb.sideMaskEmpty();
+  std::vector<StateId> cur;
   for (std::size_t b = 0; b < buckets.size(); ++b) {
-    std::vector<StateId> cur;
+    cur.clear();
     cur.swap(buckets[b]);
     for (StateId u : cur) {
-      if (closed[u]) continue;
-      closed[u] = 1;
+      const double cu = cost[u];
+      if (std::signbit(cu)) continue;  // closed
+      cost[u] = -cu;
       ++r.reachable;
-      r.max_cost = std::max(r.max_cost, r.cost[u]);
-      int ix, iy, k;
-      pb.coords(u, ix, iy, k);
-      for (int side = 0; side < kNumPushSides; ++side)
-        for (int p = 0; p < kNumPrimitives; ++p) {
-          const PrimitiveKind kind = static_cast<PrimitiveKind>(p);
-          // Cheap tests first: the swept-cell test only runs for an improving edge.
-          const StateId v = pb.edgeTarget(ix, iy, k, side, kind);
-          if (v < 0 || closed[v]) continue;
-          const double c = r.cost[u] + pb.edgeInfo(k, side, kind).length_m;
-          if (c >= r.cost[v]) continue;
-          if (!blocked.empty() && blocked.count(edgeKey(u, side, kind))) continue;
-          if (!pb.edgeClear(ix, iy, k, side, kind)) continue;
-          r.cost[v] = c;
-          r.parent[v] = u;
-          r.parent_edge[v] = static_cast<std::uint8_t>(side * kNumPrimitives + p);
-          const std::size_t nb = std::max(b + 1, static_cast<std::size_t>(c / w));
-          if (nb >= buckets.size()) buckets.resize(nb + 1);
-          buckets[nb].push_back(v);
-        }
+      r.max_cost = std::max(r.max_cost, cu);
+      const int k = u % K, c = u / K;
+      const int ix = c % nx, iy = c / nx;
+      const int oc = pb.obstacleIndex(ix, iy);
+      const PushProblem::SearchEdge* edges = pb.searchEdges(k);
+      // Same edge order as edgeKey: side-major, then primitive.
+      for (int i = 0; i < kNumPushSides * kNumPrimitives; ++i) {
+        const PushProblem::SearchEdge& e = edges[i];
+        if (ix < e.ix_lo || ix > e.ix_hi || iy < e.iy_lo || iy > e.iy_hi) continue;
+        const StateId v = u + e.dstate;
+        const double cv = cu + e.length_m;
+        if (cv >= cost[v]) continue;  // closed, or no improvement
+        const int side = i / kNumPrimitives, p = i % kNumPrimitives;
+        if (!blocked.empty() && blocked.count(edgeKey(u, side, static_cast<PrimitiveKind>(p))))
+          continue;
+        if (masked && !pb.sideAllowed(u, side)) continue;
+        if (!pb.obstacleFree(oc, e)) continue;
+        cost[v] = cv;
+        r.parent[v] = u;
+        r.parent_edge[v] = static_cast<std::uint8_t>(i);
+        const std::size_t nb = std::max(b + 1, static_cast<std::size_t>(cv / w));
+        if (nb >= buckets.size()) buckets.resize(nb + 1);
+        buckets[nb].push_back(v);
+      }
     }
   }
+  for (int v = 0; v < n; ++v) cost[v] = std::abs(cost[v]);
   r.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

@@ -10,34 +10,51 @@
 namespace pgb {
 namespace {
 
-std::array<double, 2> radii(const Vec3& size, const PushOptions& o) {
-  return {turningRadius(size, PushSide::PosX, o), turningRadius(size, PushSide::PosY, o)};
-}
-
 const PushOptions& validated(const PushOptions& o) {
   o.validate();
   return o;
 }
 
-// Checked before the lattice is built: its radii come from the size.
+// Checked before the primitives are built: their radii come from the size.
 const Vec3& validatedSize(const Vec3& size) {
   if (!(size.x() > 0 && size.y() > 0 && size.z() > 0) || !size.allFinite())
     throw InputError("object.size: expected 3 positive numbers");
   return size;
 }
 
+std::shared_ptr<const PrimitiveSet> primitivesFor(const PushOptions& options, const Vec3& size,
+                                                  std::shared_ptr<const PrimitiveSet> given) {
+  const PrimitiveKey key = primitiveKey(size, options);
+  if (!given) return PrimitiveSet::shared(key);
+  if (!(given->key() == key))
+    throw std::invalid_argument("PushProblem: primitive set built for another object or options");
+  return given;
+}
+
+// The integer range [lo, hi] of i in [0, n) where ok(i) holds; ok must hold on one
+// interval (it is monotone on both ends). lo > hi when it holds nowhere.
+template <class F>
+std::pair<int, int> validRange(int n, F ok) {
+  int lo = 0, hi = n - 1;
+  while (lo < n && !ok(lo)) ++lo;
+  while (hi >= lo && !ok(hi)) --hi;
+  for (int i = lo; i <= hi; ++i)
+    if (!ok(i)) throw std::logic_error("PushProblem: support range is not an interval");
+  return {lo, hi};
+}
+
 }  // namespace
 
 PushProblem::PushProblem(const PushOptions& options, const Vec3& size, int symmetry,
                          const Pose2& start, const SupportSpec& support,
-                         const std::vector<CollisionObject>& world)
+                         const std::vector<CollisionObject>& world,
+                         std::shared_ptr<const PrimitiveSet> primitives)
     : options_(validated(options)),
       object_size_(validatedSize(size)),
       symmetry_(symmetry),
       start_(start),
       support_(support),
-      lattice_(options.resolution_m, options.num_headings, radii(size, options),
-               options.sample_spacing_m) {
+      primitives_(primitivesFor(options_, size, std::move(primitives))) {
   if (symmetry != 1 && symmetry != 2 && symmetry != 4)
     throw InputError("object.symmetry: expected 1, 2 or 4, got " + std::to_string(symmetry));
   if (symmetry == 4 && std::abs(size.x() - size.y()) > 1e-9)
@@ -52,30 +69,63 @@ PushProblem::PushProblem(const PushOptions& options, const Vec3& size, int symme
   states_.nx = static_cast<int>(std::floor((hi.x() - lo.x()) / h + 1e-9)) + 1;
   states_.ny = static_cast<int>(std::floor((hi.y() - lo.y()) / h + 1e-9)) + 1;
 
-  const Eigen::Vector2d hand = options_.handEnabled()
-                                   ? Eigen::Vector2d(options_.hand_depth_m, options_.hand_width_m)
-                                   : Eigen::Vector2d::Zero();
-  const int K = lattice_.numHeadings();
-  swept_.resize(static_cast<std::size_t>(K) * kNumPushSides * kNumPrimitives);
-  edges_.reserve(swept_.size());
+  const Lattice& lat = lattice();
+  const int K = lat.numHeadings();
+  edges_.reserve(static_cast<std::size_t>(K) * kNumPushSides * kNumPrimitives);
   for (int k = 0; k < K; ++k)
     for (int s = 0; s < kNumPushSides; ++s)
       for (int p = 0; p < kNumPrimitives; ++p) {
-        SweptRegion& r = swept_[(k * kNumPushSides + s) * kNumPrimitives + p];
-        const Primitive& prim = lattice_.primitive(k, s, static_cast<PrimitiveKind>(p));
-        r = sweepPrimitive(prim, lattice_.radius(s), s, size, hand, h);
-        edges_.push_back({prim.di, prim.dj, lattice_.wrap(k + prim.dk),
-                          options_.sides[s] ? prim.length_m : -1.0});
-        for (const auto& row : r.rows)
-          border_ = std::max({border_, std::abs(row.dy), std::abs(row.x0), std::abs(row.x1)});
+        const Primitive& prim = lat.primitive(k, s, static_cast<PrimitiveKind>(p));
+        edges_.push_back(
+            {prim.di, prim.dj, lat.wrap(k + prim.dk), options_.sides[s] ? prim.length_m : -1.0});
       }
-  border_ += 1;
+  border_ = primitives_->border();
   GridFrame occ;
   occ.resolution_m = h;
   occ.origin_x = states_.origin_x - border_ * h, occ.origin_y = states_.origin_y - border_ * h;
   occ.nx = states_.nx + 2 * border_, occ.ny = states_.ny + 2 * border_;
   obstacles_ = rasterizeObstacles(world, support.id, support.top_z,
                                   support.top_z + size.z() + options_.layer_margin_m, occ);
+
+  // The search's edge table: the same tests as edgeTarget and edgeClear, with the
+  // support test as integer ranges (x = origin + i h is monotone in i, so each bound
+  // holds on an interval) and the swept cells as obstacle-grid offsets.
+  search_edges_.reserve(edges_.size());
+  for (int k = 0; k < K; ++k)
+    for (int s = 0; s < kNumPushSides; ++s)
+      for (int p = 0; p < kNumPrimitives; ++p) {
+        const PrimitiveKind kind = static_cast<PrimitiveKind>(p);
+        const EdgeInfo& e = edgeInfo(k, s, kind);
+        const SweptRegion& r = swept(k, s, kind);
+        SearchEdge se;
+        const auto xr = validRange(states_.nx, [&](int ix) {
+          const double x = states_.origin_x + ix * h;
+          return ix + e.di >= 0 && ix + e.di < states_.nx &&
+                 !(x + r.com_min_x < support_.min.x() + m - 1e-9 ||
+                   x + r.com_max_x > support_.max.x() - m + 1e-9);
+        });
+        const auto yr = validRange(states_.ny, [&](int iy) {
+          const double y = states_.origin_y + iy * h;
+          return iy + e.dj >= 0 && iy + e.dj < states_.ny &&
+                 !(y + r.com_min_y < support_.min.y() + m - 1e-9 ||
+                   y + r.com_max_y > support_.max.y() - m + 1e-9);
+        });
+        se.ix_lo = xr.first, se.ix_hi = xr.second, se.iy_lo = yr.first, se.iy_hi = yr.second;
+        if (e.length_m < 0) se.ix_lo = 0, se.ix_hi = -1;
+        se.dstate = (e.dj * states_.nx + e.di) * K + (e.k_to - k);
+        se.length_m = e.length_m;
+        se.reach_thr = r.reach_m + 1e-6;
+        if (r.discs.size() != 3) throw std::logic_error("PushProblem: expected 3 discs");
+        for (int d = 0; d < 3; ++d) {
+          se.disc_off[d] = r.discs[d].dy * occ.nx + r.discs[d].dx;
+          se.disc_thr[d] = r.discs[d].radius_m + 1e-6;
+        }
+        se.row_begin = static_cast<int>(search_rows_.size());
+        for (const RowInterval& row : r.rows)
+          search_rows_.push_back({row.dy * occ.nx + row.x0, row.x1 - row.x0 + 1});
+        se.row_end = static_cast<int>(search_rows_.size());
+        search_edges_.push_back(se);
+      }
 }
 
 void PushProblem::coords(StateId s, int& ix, int& iy, int& k) const {
@@ -89,7 +139,7 @@ Pose2 PushProblem::pose(StateId s) const {
   int ix, iy, k;
   coords(s, ix, iy, k);
   const double h = states_.resolution_m;
-  return {states_.origin_x + ix * h, states_.origin_y + iy * h, lattice_.angle(k)};
+  return {states_.origin_x + ix * h, states_.origin_y + iy * h, lattice().angle(k)};
 }
 
 StateId PushProblem::nearestState(const Pose2& p) const {
@@ -102,7 +152,7 @@ StateId PushProblem::nearestState(const Pose2& p) const {
   int best = 0;
   double err = 1e9;
   for (int k = 0; k < numHeadings(); ++k) {
-    const double e = std::abs(wrapAngle(a - lattice_.angle(k)));
+    const double e = std::abs(wrapAngle(a - lattice().angle(k)));
     if (e < err) err = e, best = k;
   }
   return state(ix, iy, best);
@@ -114,7 +164,7 @@ std::vector<StateId> PushProblem::startStates() const {
   std::vector<StateId> out;
   for (int j = 0; j < symmetry_; ++j)
     out.push_back(s0 - s0 % numHeadings() +
-                  lattice_.wrap(s0 % numHeadings() + j * numHeadings() / symmetry_));
+                  lattice().wrap(s0 % numHeadings() + j * numHeadings() / symmetry_));
   return out;
 }
 
@@ -152,36 +202,24 @@ bool PushProblem::edgeClear(int ix, int iy, int k, int side, PrimitiveKind p) co
       y + r.com_min_y < support_.min.y() + m - 1e-9 ||
       y + r.com_max_y > support_.max.y() - m + 1e-9)
     return false;
-  const GridFrame& g = obstacles_.frame;
-  const int ox = ix + border_, oy = iy + border_;
-  if (obstacles_.clearance_m[g.index(ox, oy)] > r.reach_m + 1e-6) return true;
-  bool clear = true;
-  for (const SweptRegion::Disc& d : r.discs)
-    clear = clear && obstacles_.clearance_m[g.index(ox + d.dx, oy + d.dy)] > d.radius_m + 1e-6;
-  if (clear) return true;
-  const std::uint16_t* run = obstacles_.free_run.data() + g.index(ox, oy);
-  for (const RowInterval& row : r.rows)
-    if (run[row.dy * g.nx + row.x0] < row.x1 - row.x0 + 1) return false;
-  return true;
+  const SearchEdge& e = searchEdges(lattice().wrap(k))[side * kNumPrimitives + static_cast<int>(p)];
+  return obstacleFree(obstacleIndex(ix, iy), e);
 }
 
 std::size_t PushProblem::bytes() const {
   std::size_t b = sizeof(*this);
   b += obstacles_.occupied.capacity() + obstacles_.free_run.capacity() * 2 +
        obstacles_.clearance_m.capacity() * 4;
-  for (const auto& r : swept_) b += sizeof(r) + r.rows.capacity() * sizeof(RowInterval);
-  for (int k = 0; k < numHeadings(); ++k)
-    for (int s = 0; s < 2; ++s)
-      for (int p = 0; p < kNumPrimitives; ++p)
-        b += sizeof(Primitive) +
-             lattice_.primitive(k, s, static_cast<PrimitiveKind>(p)).samples.capacity() *
-                 sizeof(Eigen::Vector3d);
-  return b;
+  b += edges_.capacity() * sizeof(EdgeInfo) + search_edges_.capacity() * sizeof(SearchEdge) +
+       search_rows_.capacity() * sizeof(SearchRow) + side_mask_.capacity();
+  // The primitive set may be shared by several problems; counted here in full.
+  return b + primitives_->bytes();
 }
 
-PushProblem fromScene(const Scene& scene, const PushOptions& options) {
+PushProblem fromScene(const Scene& scene, const PushOptions& options,
+                      std::shared_ptr<const PrimitiveSet> primitives) {
   return PushProblem(options, scene.object.size, scene.object.symmetry, scene.object.start,
-                     scene.support, scene.world);
+                     scene.support, scene.world, std::move(primitives));
 }
 
 }  // namespace pgb

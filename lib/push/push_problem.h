@@ -4,11 +4,13 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <vector>
 
 #include "core/geometry.h"
 #include "push/lattice.h"
 #include "push/occupancy.h"
+#include "push/primitive_set.h"
 #include "push/push_model.h"
 #include "push/push_options.h"
 #include "push/swept_region.h"
@@ -22,12 +24,16 @@ using StateId = int;
 class PushProblem {
  public:
   /// Builds everything from plain data; validates the options (throws InputError) and
-  /// the object and support sizes.
+  /// the object and support sizes. The primitives and swept cells come from
+  /// `primitives` when given (its key must be primitiveKey(object_size, options), else
+  /// std::invalid_argument), otherwise from PrimitiveSet::shared.
   PushProblem(const PushOptions& options, const Vec3& object_size, int symmetry, const Pose2& start,
-              const SupportSpec& support, const std::vector<CollisionObject>& world);
+              const SupportSpec& support, const std::vector<CollisionObject>& world,
+              std::shared_ptr<const PrimitiveSet> primitives = nullptr);
 
   const PushOptions& options() const { return options_; }
-  const Lattice& lattice() const { return lattice_; }
+  const Lattice& lattice() const { return primitives_->lattice(); }
+  const std::shared_ptr<const PrimitiveSet>& primitives() const { return primitives_; }
   const GridFrame& states() const { return states_; }
   const OccupancyGrid& obstacles() const { return obstacles_; }
   const Vec3& objectSize() const { return object_size_; }
@@ -35,12 +41,12 @@ class PushProblem {
   int symmetry() const { return symmetry_; }
   const Pose2& start() const { return start_; }
   /// Radius of side s (turningRadius of push_model.h), m.
-  double radius(int side) const { return lattice_.radius(side); }
+  double radius(int side) const { return lattice().radius(side); }
 
-  int numHeadings() const { return lattice_.numHeadings(); }
+  int numHeadings() const { return lattice().numHeadings(); }
   int numStates() const { return states_.nx * states_.ny * numHeadings(); }
   StateId state(int ix, int iy, int k) const {
-    return (iy * states_.nx + ix) * numHeadings() + lattice_.wrap(k);
+    return (iy * states_.nx + ix) * numHeadings() + lattice().wrap(k);
   }
   void coords(StateId s, int& ix, int& iy, int& k) const;
   Pose2 pose(StateId s) const;
@@ -66,11 +72,52 @@ class PushProblem {
     return edges_[(k * kNumPushSides + side) * kNumPrimitives + static_cast<int>(p)];
   }
   const SweptRegion& swept(int k, int side, PrimitiveKind p) const {
-    return swept_[(lattice_.wrap(k) * kNumPushSides + side) * kNumPrimitives + static_cast<int>(p)];
+    return primitives_->swept(k, side, p);
+  }
+
+  /// The search's view of the 12 edges of object heading k (side-major, then primitive):
+  /// integer start-cell ranges in which the end is on the grid and the centre of mass
+  /// stays supported (empty when the side is disabled), the state offset of the end, and
+  /// the obstacle test as offsets into the obstacle grid. Exactly edgeTarget >= 0 &&
+  /// edgeClear, with sideAllowed left to the caller.
+  struct SearchEdge {
+    int ix_lo, ix_hi, iy_lo, iy_hi;
+    int dstate;  ///< end state minus start state
+    double length_m;
+    double reach_thr;  ///< start-cell clearance above this: clear
+    std::array<int, 3> disc_off;
+    std::array<double, 3> disc_thr;  ///< all three clearances above these: clear
+    int row_begin, row_end;          ///< into searchRows()
+  };
+  struct SearchRow {
+    int off;  ///< obstacle-grid index offset of the row's first cell
+    int len;  ///< cells in the row
+  };
+  const SearchEdge* searchEdges(int k) const {
+    return &search_edges_[static_cast<std::size_t>(k) * kNumPushSides * kNumPrimitives];
+  }
+  const std::vector<SearchRow>& searchRows() const { return search_rows_; }
+  /// Obstacle-grid index of state cell (ix, iy).
+  int obstacleIndex(int ix, int iy) const {
+    return obstacles_.frame.index(ix + border_, iy + border_);
+  }
+  /// The obstacle part of edgeClear: no swept cell of e occupied, from obstacle cell oc.
+  bool obstacleFree(int oc, const SearchEdge& e) const {
+    const float* cl = obstacles_.clearance_m.data() + oc;
+    if (cl[0] > e.reach_thr) return true;
+    if (cl[e.disc_off[0]] > e.disc_thr[0] && cl[e.disc_off[1]] > e.disc_thr[1] &&
+        cl[e.disc_off[2]] > e.disc_thr[2])
+      return true;
+    const std::uint16_t* run = obstacles_.free_run.data() + oc;
+    const SearchRow* rows = search_rows_.data();
+    for (int i = e.row_begin; i < e.row_end; ++i)
+      if (run[rows[i].off] < rows[i].len) return false;
+    return true;
   }
   /// Restricts the pushed sides per state: bit s of mask[state] allows side s (e.g. where
   /// the arm can reach the hand pose). Empty: every side allowed. Size numStates().
   void setSideMask(std::vector<std::uint8_t> mask);
+  bool sideMaskEmpty() const { return side_mask_.empty(); }
   bool sideAllowed(StateId s, int side) const {
     return side_mask_.empty() || ((side_mask_[static_cast<std::size_t>(s)] >> side) & 1);
   }
@@ -83,17 +130,20 @@ class PushProblem {
   int symmetry_;
   Pose2 start_;
   SupportSpec support_;
-  Lattice lattice_;
+  std::shared_ptr<const PrimitiveSet> primitives_;
   GridFrame states_;
   OccupancyGrid obstacles_;
   int border_ = 0;  ///< occupancy cell (ix + border, iy + border) is state cell (ix, iy)
-  std::vector<SweptRegion> swept_;
   std::vector<EdgeInfo> edges_;
+  std::vector<SearchEdge> search_edges_;
+  std::vector<SearchRow> search_rows_;
   std::vector<std::uint8_t> side_mask_;
 };
 
 /// The problem of a scene: object size, symmetry and start pose, the support's top face,
 /// and the world's collision objects (the support itself excluded) as obstacles.
-PushProblem fromScene(const Scene& scene, const PushOptions& options);
+/// With `primitives` null, the set comes from PrimitiveSet::shared.
+PushProblem fromScene(const Scene& scene, const PushOptions& options,
+                      std::shared_ptr<const PrimitiveSet> primitives = nullptr);
 
 }  // namespace pgb

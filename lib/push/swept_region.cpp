@@ -23,7 +23,12 @@ void rasterize(const Rect& r, double tol, double h, int ox, int oy, int w, int h
                                 r.c - hx * ex - hy * ey, r.c + hx * ex - hy * ey};
   double ymin = v[0].y(), ymax = v[0].y();
   for (const auto& p : v) ymin = std::min(ymin, p.y()), ymax = std::max(ymax, p.y());
-  for (int j = static_cast<int>(std::ceil(ymin / h)); j <= std::floor(ymax / h); ++j) {
+  // Rows ceil(ymin / h) .. floor(ymax / h), clipped to the mark grid (rows outside it
+  // would mark nothing).
+  const double j_lo = std::max(std::ceil(ymin / h), static_cast<double>(oy));
+  const double j_hi = std::min(std::floor(ymax / h), static_cast<double>(oy + ht - 1));
+  if (!(j_lo <= j_hi)) return;
+  for (int j = static_cast<int>(j_lo); j <= static_cast<int>(j_hi); ++j) {
     const double y = j * h;
     double xmin = 1e9, xmax = -1e9;
     for (int e = 0; e < 4; ++e) {
@@ -37,10 +42,14 @@ void rasterize(const Rect& r, double tol, double h, int ox, int oy, int w, int h
       const double x = a.x() + (y - a.y()) / (b.y() - a.y()) * (b.x() - a.x());
       xmin = std::min(xmin, x), xmax = std::max(xmax, x);
     }
-    for (int i = static_cast<int>(std::ceil(xmin / h)); i <= std::floor(xmax / h); ++i) {
-      const int li = i - ox, lj = j - oy;
-      if (li >= 0 && lj >= 0 && li < w && lj < ht) mark[lj * w + li] = 1;
-    }
+    // Cells ceil(xmin / h) .. floor(xmax / h) (none when no edge crosses the row),
+    // clipped to the mark grid, as one span.
+    const double i_lo = std::max(std::ceil(xmin / h), static_cast<double>(ox));
+    const double i_hi = std::min(std::floor(xmax / h), static_cast<double>(ox + w - 1));
+    if (!(i_lo <= i_hi)) continue;
+    const int li = static_cast<int>(i_lo) - ox,
+              n = static_cast<int>(i_hi) - static_cast<int>(i_lo) + 1;
+    std::fill_n(mark.begin() + (static_cast<std::ptrdiff_t>(j - oy) * w + li), n, std::uint8_t{1});
   }
 }
 
@@ -52,8 +61,23 @@ int SweptRegion::numCells() const {
   return n;
 }
 
+CellDistances::CellDistances() : table_((2 * kHalf + 1) * (2 * kHalf + 1), -1.0) {}
+
+double CellDistances::operator()(int a, int b) {
+  if (a < -kHalf || a > kHalf || b < -kHalf || b > kHalf) return std::hypot(a, b);
+  double& d = table_[static_cast<std::size_t>(a + kHalf) * (2 * kHalf + 1) + (b + kHalf)];
+  if (d < 0) d = std::hypot(a, b);
+  return d;
+}
+
 SweptRegion sweepPrimitive(const Primitive& prim, double R, int side, const Vec3& size,
                            const Eigen::Vector2d& hand, double h) {
+  CellDistances distances;
+  return sweepPrimitive(prim, R, side, size, hand, h, distances);
+}
+
+SweptRegion sweepPrimitive(const Primitive& prim, double R, int side, const Vec3& size,
+                           const Eigen::Vector2d& hand, double h, CellDistances& cell_distance) {
   const PushSide s = static_cast<PushSide>(side);
   const bool with_hand = hand.x() > 0 && hand.y() > 0;
   const double depth = 0.5 * ((side % 2 == 0) ? size.x() : size.y());
@@ -93,7 +117,7 @@ SweptRegion sweepPrimitive(const Primitive& prim, double R, int side, const Vec3
       out.rows.push_back({static_cast<std::int16_t>(lj + oy), static_cast<std::int16_t>(li + ox),
                           static_cast<std::int16_t>(e + ox)});
       for (int i : {li + ox, e + ox})
-        out.reach_m = std::max(out.reach_m, h * std::hypot(i, lj + oy));
+        out.reach_m = std::max(out.reach_m, h * cell_distance(i, lj + oy));
       li = e;
     }
   // Cover by discs about three cells of the centre's path; each cell joins the nearest.
@@ -107,7 +131,7 @@ SweptRegion sweepPrimitive(const Primitive& prim, double R, int side, const Vec3
       SweptRegion::Disc* best = nullptr;
       double bd = 1e9;
       for (auto& d : out.discs) {
-        const double dist = h * std::hypot(i - d.dx, row.dy - d.dy);
+        const double dist = h * cell_distance(i - d.dx, row.dy - d.dy);
         if (dist < bd) bd = dist, best = &d;
       }
       best->radius_m = std::max(best->radius_m, bd);

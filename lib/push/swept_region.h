@@ -38,11 +38,27 @@ struct SweptRegion {
   int numCells() const;
 };
 
+/// std::hypot(a, b) of integer cell offsets, each pair computed once (the same call, so
+/// the same value) and then looked up: the swept-cell construction needs it per cell.
+class CellDistances {
+ public:
+  CellDistances();
+  double operator()(int a, int b);
+
+ private:
+  static constexpr int kHalf = 128;
+  std::vector<double> table_;  ///< -1 where not yet computed
+};
+
 /// Bodies swept along a primitive: the object box (full extents object_size.xy) at
 /// heading motion - side pi/2 and, when hand_size has positive entries, the hand box
 /// behind the pushed face (hand_size = depth along the push, width across).
 SweptRegion sweepPrimitive(const Primitive& prim, double turning_radius_m, int side,
                            const Vec3& object_size, const Eigen::Vector2d& hand_size,
                            double resolution_m);
+/// As above, sharing `cell_distance` across calls (e.g. all primitives of a lattice).
+SweptRegion sweepPrimitive(const Primitive& prim, double turning_radius_m, int side,
+                           const Vec3& object_size, const Eigen::Vector2d& hand_size,
+                           double resolution_m, CellDistances& cell_distance);
 
 }  // namespace pgb
