@@ -27,8 +27,8 @@ struct PrimitiveKey {
   double resolution_m = 0.0;
   int num_headings = 0;
   double sample_spacing_m = 0.0;
-  std::array<double, 2> radius_m = {0.0, 0.0};  ///< +-x sides, +-y sides
-  double object_x = 0.0, object_y = 0.0;        ///< footprint extents
+  std::array<double, 2> radius_m = {0.0, 0.0};    ///< +-x sides, +-y sides
+  double object_x = 0.0, object_y = 0.0;          ///< footprint extents
   double hand_depth_m = 0.0, hand_width_m = 0.0;  ///< both 0 when the hand check is off
   bool operator==(const PrimitiveKey& o) const;
   bool operator<(const PrimitiveKey& o) const;
@@ -53,8 +53,7 @@ class PrimitiveSet {
   const PrimitiveKey& key() const { return key_; }
   const Lattice& lattice() const { return lattice_; }
   const SweptRegion& swept(int k, int side, PrimitiveKind p) const {
-    return swept_[(lattice_.wrap(k) * kNumPushSides + side) * kNumPrimitives +
-                  static_cast<int>(p)];
+    return swept_[(lattice_.wrap(k) * kNumPushSides + side) * kNumPrimitives + static_cast<int>(p)];
   }
   /// Largest |offset| of any swept cell from its start cell, + 1: the obstacle grid's
   /// margin around the state grid.

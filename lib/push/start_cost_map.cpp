@@ -17,26 +17,53 @@ StartCostMap::StartCostMap(const PushProblem& pb, const CostToCome& ctc)
   for (int k = 0; k < K_; ++k) angle_.push_back(pb.lattice().angle(k));
   angle_.push_back(2.0 * M_PI);
   const int nc = grid_.nx * grid_.ny;
-  values_.assign(static_cast<std::size_t>(nc) * K_, 0.0f);
-  reach_.assign(values_.size(), 0);
-  // Symmetric headings are one physical state: take the best of them.
+  const std::size_t n = static_cast<std::size_t>(nc) * K_;
+  values_.resize(n);
+  reach_.resize(n);
+  // Symmetric headings are one physical state: take the best of them. u = +inf where
+  // none of them is reached.
   const int period = K_ / symmetry_;
-  std::vector<double> u(values_.size(), std::numeric_limits<double>::infinity());
-  for (int c = 0; c < nc; ++c)
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> u_sym;
+  const double* u = nullptr;
+  const bool full = ctc.cost.size() >= n && ctc.parent.size() >= n;
+  if (symmetry_ == 1 && full) {
+    u = ctc.cost.data();  // reached(s) is cost[s] < 1e300, and unreached costs are +inf
+  } else {
+    u_sym.assign(n, inf);
+    std::vector<int> shifted(static_cast<std::size_t>(K_) * symmetry_);
     for (int k = 0; k < K_; ++k)
-      for (int j = 0; j < symmetry_; ++j) {
-        const int s = c * K_ + (k + j * period) % K_;
-        if (ctc.reached(s)) u[c * K_ + k] = std::min(u[c * K_ + k], ctc.cost[s]);
-      }
-  std::vector<std::uint8_t> any(nc, 0), mask(nc);
+      for (int j = 0; j < symmetry_; ++j) shifted[k * symmetry_ + j] = (k + j * period) % K_;
+    for (int c = 0; c < nc; ++c)
+      for (int k = 0; k < K_; ++k)
+        for (int j = 0; j < symmetry_; ++j) {
+          const int s = c * K_ + shifted[k * symmetry_ + j];
+          if (ctc.reached(s)) u_sym[c * K_ + k] = std::min(u_sym[c * K_ + k], ctc.cost[s]);
+        }
+    u = u_sym.data();
+  }
+  // Per heading, the cells where u is finite; any: of some heading.
+  std::vector<std::uint8_t> any(nc, 0), masks(n);
+  std::vector<std::uint8_t> has(K_, 0);
   for (int c = 0; c < nc; ++c)
-    for (int k = 0; k < K_; ++k) any[c] |= std::isfinite(u[c * K_ + k]);
-  const std::vector<double> d_any = squaredDistanceTransform(any, grid_.nx, grid_.ny);
+    for (int k = 0; k < K_; ++k) {
+      const std::size_t i = static_cast<std::size_t>(c) * K_ + k;
+      const std::uint8_t m = u[i] < 1e300;
+      masks[static_cast<std::size_t>(k) * nc + c] = m;
+      any[c] |= m, has[k] |= m;
+    }
+  std::vector<double> d_any;  // only needed for a heading without any reachable cell
+  std::vector<std::uint8_t> mask(nc);
   const double h = grid_.resolution_m;
   for (int k = 0; k < K_; ++k) {
-    bool has = false;
-    for (int c = 0; c < nc; ++c) has |= (mask[c] = std::isfinite(u[c * K_ + k])) != 0;
-    const std::vector<double> d2 = has ? squaredDistanceTransform(mask, grid_.nx, grid_.ny) : d_any;
+    std::copy_n(masks.begin() + static_cast<std::ptrdiff_t>(k) * nc, nc, mask.begin());
+    std::vector<double> d2_k;
+    if (has[k]) {
+      d2_k = squaredDistanceTransform(mask, grid_.nx, grid_.ny);
+    } else if (d_any.empty()) {
+      d_any = squaredDistanceTransform(any, grid_.nx, grid_.ny);
+    }
+    const std::vector<double>& d2 = has[k] ? d2_k : d_any;
     for (int c = 0; c < nc; ++c) {
       const std::size_t i = static_cast<std::size_t>(c) * K_ + k;
       reach_[i] = mask[c];

@@ -112,21 +112,51 @@ Digests digestOf(const PushProblem& pb) {
 // checksums of the book scenes").
 const std::map<std::string, Digests>& expected() {
   static const std::map<std::string, Digests> table = {
-      {"bench", {0x3df8f1b72faf0947ull, 0x81f99aeff83f5506ull, 0xb83935dd0f49c50full, 0x0a7ff5d80bc22393ull}},
-      {"bench_k24", {0x8325179b4ccf97afull, 0x7df55a520a740dfbull, 0x0e4e12037d476689ull, 0x7e6fc94c01ab6587ull}},
-      {"bench_no_hand", {0x2a81f6c39f514952ull, 0x09f7a83cbc580f9dull, 0x6e899478c4cf0f67ull, 0x3781d8d1fcf4207full}},
-      {"bench_side_mask", {0xcaed03aeb0a922a6ull, 0xaba87dbec60f44c6ull, 0x88a91d4db6fe30ddull, 0x0a7ff5d80bc22393ull}},
-      {"bench_symmetry2", {0xc2d5aba373e6bdceull, 0x99364f7920f0fc75ull, 0xb83935dd0f49c50full, 0x0a7ff5d80bc22393ull}},
-      {"bench_two_sides_r025", {0x6da2acb1888bc652ull, 0x4c9615c1e4d997dcull, 0x5b5ae8ee66aadc63ull, 0x54fc95bceefb48b3ull}},
-      {"book_01", {0xf5914ecb46b986e2ull, 0xb9f99e2db28f32b6ull, 0xfa7d06b49d628eb3ull, 0x68e835a0247eeff7ull}},
-      {"book_02", {0x337268aa05226b5dull, 0x316bf7c4899dbe30ull, 0xfa7d06b49d628eb3ull, 0x68e835a0247eeff7ull}},
-      {"book_03", {0x2d831b3dcdab4d1bull, 0xbb4211a9561db815ull, 0xcea50a88a05e8157ull, 0x68e835a0247eeff7ull}},
-      {"book_04", {0xcb219f25ec5216e3ull, 0xbd5bd3a5033a5c35ull, 0xa65d6dd46055f7b3ull, 0x68e835a0247eeff7ull}},
-      {"book_05", {0x5b51b1956a74f3c7ull, 0xe0970369f9cc67f5ull, 0xf79b9d29f552eb87ull, 0x68e835a0247eeff7ull}},
-      {"book_06", {0x7d7c33d80b4da514ull, 0x0d54c89213fc75d0ull, 0x0df614d198457397ull, 0x68e835a0247eeff7ull}},
-      {"book_07", {0x6eb3289e5a86080bull, 0x75e5bcfc082e7caaull, 0x171eded788a05c7full, 0x68e835a0247eeff7ull}},
-      {"book_08", {0x3a3cdfa0208461e9ull, 0x10b4e2b90ad98072ull, 0x956477abe15931b7ull, 0x68e835a0247eeff7ull}},
-      {"book_09", {0x20848a07c3f15a2bull, 0xdb91c88f72a6e5afull, 0x092a169f17fd8f1full, 0x68e835a0247eeff7ull}},
+      {"bench",
+       {0x3df8f1b72faf0947ull, 0x81f99aeff83f5506ull, 0xb83935dd0f49c50full,
+        0x0a7ff5d80bc22393ull}},
+      {"bench_k24",
+       {0x8325179b4ccf97afull, 0x7df55a520a740dfbull, 0x0e4e12037d476689ull,
+        0x7e6fc94c01ab6587ull}},
+      {"bench_no_hand",
+       {0x2a81f6c39f514952ull, 0x09f7a83cbc580f9dull, 0x6e899478c4cf0f67ull,
+        0x3781d8d1fcf4207full}},
+      {"bench_side_mask",
+       {0xcaed03aeb0a922a6ull, 0xaba87dbec60f44c6ull, 0x88a91d4db6fe30ddull,
+        0x0a7ff5d80bc22393ull}},
+      {"bench_symmetry2",
+       {0xc2d5aba373e6bdceull, 0x99364f7920f0fc75ull, 0xb83935dd0f49c50full,
+        0x0a7ff5d80bc22393ull}},
+      {"bench_two_sides_r025",
+       {0x6da2acb1888bc652ull, 0x4c9615c1e4d997dcull, 0x5b5ae8ee66aadc63ull,
+        0x54fc95bceefb48b3ull}},
+      {"book_01",
+       {0xf5914ecb46b986e2ull, 0xb9f99e2db28f32b6ull, 0xfa7d06b49d628eb3ull,
+        0x68e835a0247eeff7ull}},
+      {"book_02",
+       {0x337268aa05226b5dull, 0x316bf7c4899dbe30ull, 0xfa7d06b49d628eb3ull,
+        0x68e835a0247eeff7ull}},
+      {"book_03",
+       {0x2d831b3dcdab4d1bull, 0xbb4211a9561db815ull, 0xcea50a88a05e8157ull,
+        0x68e835a0247eeff7ull}},
+      {"book_04",
+       {0xcb219f25ec5216e3ull, 0xbd5bd3a5033a5c35ull, 0xa65d6dd46055f7b3ull,
+        0x68e835a0247eeff7ull}},
+      {"book_05",
+       {0x5b51b1956a74f3c7ull, 0xe0970369f9cc67f5ull, 0xf79b9d29f552eb87ull,
+        0x68e835a0247eeff7ull}},
+      {"book_06",
+       {0x7d7c33d80b4da514ull, 0x0d54c89213fc75d0ull, 0x0df614d198457397ull,
+        0x68e835a0247eeff7ull}},
+      {"book_07",
+       {0x6eb3289e5a86080bull, 0x75e5bcfc082e7caaull, 0x171eded788a05c7full,
+        0x68e835a0247eeff7ull}},
+      {"book_08",
+       {0x3a3cdfa0208461e9ull, 0x10b4e2b90ad98072ull, 0x956477abe15931b7ull,
+        0x68e835a0247eeff7ull}},
+      {"book_09",
+       {0x20848a07c3f15a2bull, 0xdb91c88f72a6e5afull, 0x092a169f17fd8f1full,
+        0x68e835a0247eeff7ull}},
   };
   return table;
 }
@@ -146,8 +176,7 @@ void check(const std::string& name, const PushProblem& pb) {
   EXPECT_EQ(d.search, it->second.search) << name << " (search); actual:\n" << line;
   EXPECT_EQ(d.map, it->second.map) << name << " (start-cost map); actual:\n" << line;
   EXPECT_EQ(d.edges, it->second.edges) << name << " (edge validity); actual:\n" << line;
-  EXPECT_EQ(d.swept, it->second.swept) << name << " (primitives, swept cells); actual:\n"
-                                       << line;
+  EXPECT_EQ(d.swept, it->second.swept) << name << " (primitives, swept cells); actual:\n" << line;
 }
 
 class BookSceneChecksum : public ::testing::TestWithParam<int> {};
