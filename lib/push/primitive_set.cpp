@@ -89,7 +89,9 @@ std::size_t PrimitiveSet::bytes() const {
   std::size_t b = sizeof(*this);
   for (const auto& r : swept_)
     b += sizeof(r) + r.rows.capacity() * sizeof(RowInterval) +
-         r.discs.capacity() * sizeof(SweptRegion::Disc);
+         r.discs.capacity() * sizeof(SweptRegion::Disc) +
+         r.probes.capacity() * sizeof(SweptRegion::Probe) +
+         r.residual.capacity() * sizeof(RowInterval);
   for (int k = 0; k < lattice_.numHeadings(); ++k)
     for (int s = 0; s < 2; ++s)
       for (int p = 0; p < kNumPrimitives; ++p)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -41,6 +42,14 @@ std::pair<int, int> validRange(int n, F ok) {
   for (int i = lo; i <= hi; ++i)
     if (!ok(i)) throw std::logic_error("PushProblem: support range is not an interval");
   return {lo, hi};
+}
+
+// A float threshold t with (clearance < t) exactly when (clearance < x) for every float
+// clearance: the least float >= x.
+float rejectBelow(double x) {
+  float t = static_cast<float>(x);
+  if (static_cast<double>(t) < x) t = std::nextafter(t, std::numeric_limits<float>::infinity());
+  return t;
 }
 
 }  // namespace
@@ -120,8 +129,12 @@ PushProblem::PushProblem(const PushOptions& options, const Vec3& size, int symme
           se.disc_off[d] = r.discs[d].dy * occ.nx + r.discs[d].dx;
           se.disc_thr[d] = r.discs[d].radius_m + 1e-6;
         }
+        se.probe_begin = static_cast<int>(search_probes_.size());
+        for (const SweptRegion::Probe& q : r.probes)
+          search_probes_.push_back({q.dy * occ.nx + q.dx, rejectBelow(q.reject_below_m)});
+        se.probe_end = static_cast<int>(search_probes_.size());
         se.row_begin = static_cast<int>(search_rows_.size());
-        for (const RowInterval& row : r.rows)
+        for (const RowInterval& row : r.residual)
           search_rows_.push_back({row.dy * occ.nx + row.x0, row.x1 - row.x0 + 1});
         se.row_end = static_cast<int>(search_rows_.size());
         search_edges_.push_back(se);
@@ -211,7 +224,8 @@ std::size_t PushProblem::bytes() const {
   b += obstacles_.occupied.capacity() + obstacles_.free_run.capacity() * 2 +
        obstacles_.clearance_m.capacity() * 4;
   b += edges_.capacity() * sizeof(EdgeInfo) + search_edges_.capacity() * sizeof(SearchEdge) +
-       search_rows_.capacity() * sizeof(SearchRow) + side_mask_.capacity();
+       search_rows_.capacity() * sizeof(SearchRow) +
+       search_probes_.capacity() * sizeof(SearchProbe) + side_mask_.capacity();
   // The primitive set may be shared by several problems; counted here in full.
   return b + primitives_->bytes();
 }

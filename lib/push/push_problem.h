@@ -87,7 +87,12 @@ class PushProblem {
     double reach_thr;  ///< start-cell clearance above this: clear
     std::array<int, 3> disc_off;
     std::array<double, 3> disc_thr;  ///< all three clearances above these: clear
-    int row_begin, row_end;          ///< into searchRows()
+    int probe_begin, probe_end;      ///< into searchProbes()
+    int row_begin, row_end;          ///< residual rows, into searchRows()
+  };
+  struct SearchProbe {
+    int off;             ///< obstacle-grid index offset of the probe cell
+    float reject_below;  ///< clearance below this: collision
   };
   struct SearchRow {
     int off;  ///< obstacle-grid index offset of the row's first cell
@@ -97,6 +102,7 @@ class PushProblem {
     return &search_edges_[static_cast<std::size_t>(k) * kNumPushSides * kNumPrimitives];
   }
   const std::vector<SearchRow>& searchRows() const { return search_rows_; }
+  const std::vector<SearchProbe>& searchProbes() const { return search_probes_; }
   /// Obstacle-grid index of state cell (ix, iy).
   int obstacleIndex(int ix, int iy) const {
     return obstacles_.frame.index(ix + border_, iy + border_);
@@ -108,6 +114,9 @@ class PushProblem {
     if (cl[e.disc_off[0]] > e.disc_thr[0] && cl[e.disc_off[1]] > e.disc_thr[1] &&
         cl[e.disc_off[2]] > e.disc_thr[2])
       return true;
+    const SearchProbe* probes = search_probes_.data();
+    for (int i = e.probe_begin; i < e.probe_end; ++i)
+      if (cl[probes[i].off] < probes[i].reject_below) return false;
     const std::uint16_t* run = obstacles_.free_run.data() + oc;
     const SearchRow* rows = search_rows_.data();
     for (int i = e.row_begin; i < e.row_end; ++i)
@@ -137,6 +146,7 @@ class PushProblem {
   std::vector<EdgeInfo> edges_;
   std::vector<SearchEdge> search_edges_;
   std::vector<SearchRow> search_rows_;
+  std::vector<SearchProbe> search_probes_;
   std::vector<std::uint8_t> side_mask_;
 };
 

@@ -53,7 +53,99 @@ void rasterize(const Rect& r, double tol, double h, int ox, int oy, int w, int h
   }
 }
 
+// Probes (fast reject) and the residual rows: candidate probe cells are the centre's and
+// the hand's cells at five points of the path. For each, s = the least squared cell
+// distance of a cell outside the region, so every cell at squared distance <= s - 1 is
+// swept; an obstacle cell nearer than the midpoint between sqrt(s - 1) and sqrt(s) cells
+// lies in the region. The residual rows are the region's cells outside every probe's
+// covered disc: when no probe rejects, those discs hold no obstacle.
+void addProbes(SweptRegion& out, const Primitive& prim, int side, const Vec3& size,
+               const Eigen::Vector2d& hand, double h, CellDistances& cd,
+               const std::vector<std::uint8_t>& mark, int ox, int oy, int w, int ht) {
+  const auto swept = [&](int i, int j) {
+    const int li = i - ox, lj = j - oy;
+    return li >= 0 && lj >= 0 && li < w && lj < ht && mark[lj * w + li];
+  };
+  const int n = static_cast<int>(prim.samples.size());
+  const bool with_hand = hand.x() > 0 && hand.y() > 0;
+  std::vector<std::pair<int, int>> cand;
+  for (int j : {0, n / 4, n / 2, (3 * n) / 4, n - 1}) {
+    const Eigen::Vector3d& p = prim.samples[j];
+    cand.emplace_back(static_cast<int>(std::lround(p.x() / h)),
+                      static_cast<int>(std::lround(p.y() / h)));
+    if (with_hand) {
+      const Pose2 hp = handPose({p.x(), p.y(), p.z() - 0.5 * M_PI * side}, size,
+                                static_cast<PushSide>(side), hand.x());
+      cand.emplace_back(static_cast<int>(std::lround(hp.x / h)),
+                        static_cast<int>(std::lround(hp.y / h)));
+    }
+  }
+  struct Covered {
+    int dx, dy, sq;  ///< cells at squared distance <= sq are swept
+  };
+  std::vector<Covered> cov;
+  const std::vector<std::array<int, 3>>& offsets = cd.sortedOffsets();
+  for (const auto& c : cand) {
+    if (!swept(c.first, c.second)) continue;
+    bool dup = false;
+    for (const Covered& k : cov) dup = dup || (k.dx == c.first && k.dy == c.second);
+    if (dup) continue;
+    int s_out = offsets.back()[2] + 1;  // all listed offsets swept: the next square is out
+    for (const auto& o : offsets)
+      if (!swept(c.first + o[0], c.second + o[1])) {
+        s_out = o[2];
+        break;
+      }
+    if (s_out - 1 < 4) continue;  // radius below 2 cells: not worth a look-up
+    cov.push_back({c.first, c.second, s_out - 1});
+    out.probes.push_back(
+        {c.first, c.second, 0.5 * h * (std::sqrt(s_out - 1.0) + std::sqrt(double(s_out)))});
+  }
+  // Largest covered disc first.
+  std::vector<int> order(cov.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return cov[a].sq > cov[b].sq; });
+  std::vector<SweptRegion::Probe> probes;
+  for (int i : order) probes.push_back(out.probes[i]);
+  out.probes = probes;
+  for (const RowInterval& row : out.rows) {
+    bool open = false;
+    int start = 0;
+    for (int i = row.x0; i <= row.x1 + 1; ++i) {
+      bool keep = i <= row.x1;
+      for (std::size_t q = 0; keep && q < cov.size(); ++q) {
+        const int dx = i - cov[q].dx, dy = row.dy - cov[q].dy;
+        keep = dx * dx + dy * dy > cov[q].sq;
+      }
+      if (keep && !open) start = i, open = true;
+      if (!keep && open) {
+        out.residual.push_back(
+            {row.dy, static_cast<std::int16_t>(start), static_cast<std::int16_t>(i - 1)});
+        open = false;
+      }
+    }
+  }
+  // Farthest from the start cell first: there a push meets obstacles the start pose
+  // did not.
+  std::stable_sort(
+      out.residual.begin(), out.residual.end(), [&](const RowInterval& a, const RowInterval& b) {
+        return std::hypot(0.5 * (a.x0 + a.x1), a.dy) > std::hypot(0.5 * (b.x0 + b.x1), b.dy);
+      });
+}
+
 }  // namespace
+
+const std::vector<std::array<int, 3>>& CellDistances::sortedOffsets() {
+  if (offsets_.empty()) {
+    constexpr int R = 40;
+    for (int a = -R; a <= R; ++a)
+      for (int b = -R; b <= R; ++b)
+        if (a * a + b * b <= R * R) offsets_.push_back({a, b, a * a + b * b});
+    std::stable_sort(offsets_.begin(), offsets_.end(),
+                     [](const auto& x, const auto& y) { return x[2] < y[2]; });
+  }
+  return offsets_;
+}
 
 int SweptRegion::numCells() const {
   int n = 0;
@@ -136,6 +228,7 @@ SweptRegion sweepPrimitive(const Primitive& prim, double R, int side, const Vec3
       }
       best->radius_m = std::max(best->radius_m, bd);
     }
+  addProbes(out, prim, side, size, hand, h, cell_distance, mark, ox, oy, w, ht);
   return out;
 }
 

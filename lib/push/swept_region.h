@@ -8,6 +8,7 @@
 // so "no swept cell occupied" implies no contact.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -33,6 +34,16 @@ struct SweptRegion {
     double radius_m;
   };
   std::vector<Disc> discs;
+  /// A fast reject: every cell within reject_below_m of cell (dx, dy) is swept, so an
+  /// obstacle cell that near (clearance below it) collides. Largest first.
+  struct Probe {
+    int dx, dy;
+    double reject_below_m;
+  };
+  std::vector<Probe> probes;
+  /// The rows' cells outside every probe's disc (the part still to test when no probe
+  /// rejects), farthest from the start cell first.
+  std::vector<RowInterval> residual;
   /// Bounding box of the centre-of-mass path relative to the start cell centre, m.
   double com_min_x = 0, com_max_x = 0, com_min_y = 0, com_max_y = 0;
   int numCells() const;
@@ -44,10 +55,13 @@ class CellDistances {
  public:
   CellDistances();
   double operator()(int a, int b);
+  /// Every offset (a, b, a^2 + b^2) with a^2 + b^2 <= 40^2, by increasing a^2 + b^2.
+  const std::vector<std::array<int, 3>>& sortedOffsets();
 
  private:
   static constexpr int kHalf = 128;
   std::vector<double> table_;  ///< -1 where not yet computed
+  std::vector<std::array<int, 3>> offsets_;
 };
 
 /// Bodies swept along a primitive: the object box (full extents object_size.xy) at
