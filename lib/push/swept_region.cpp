@@ -108,14 +108,18 @@ void addProbes(SweptRegion& out, const Primitive& prim, int side, const Vec3& si
   std::vector<SweptRegion::Probe> probes;
   for (int i : order) probes.push_back(out.probes[i]);
   out.probes = probes;
+  std::vector<const Covered*> near;
   for (const RowInterval& row : out.rows) {
+    near.clear();  // the probes whose disc reaches this row
+    for (const Covered& q : cov)
+      if ((row.dy - q.dy) * (row.dy - q.dy) <= q.sq) near.push_back(&q);
     bool open = false;
     int start = 0;
     for (int i = row.x0; i <= row.x1 + 1; ++i) {
       bool keep = i <= row.x1;
-      for (std::size_t q = 0; keep && q < cov.size(); ++q) {
-        const int dx = i - cov[q].dx, dy = row.dy - cov[q].dy;
-        keep = dx * dx + dy * dy > cov[q].sq;
+      for (std::size_t q = 0; keep && q < near.size(); ++q) {
+        const int dx = i - near[q]->dx, dy = row.dy - near[q]->dy;
+        keep = dx * dx + dy * dy > near[q]->sq;
       }
       if (keep && !open) start = i, open = true;
       if (!keep && open) {
