@@ -131,10 +131,13 @@ void addProbes(SweptRegion& out, const Primitive& prim, int side, const Vec3& si
   }
   // Farthest from the start cell first: there a push meets obstacles the start pose
   // did not.
-  std::stable_sort(
-      out.residual.begin(), out.residual.end(), [&](const RowInterval& a, const RowInterval& b) {
-        return std::hypot(0.5 * (a.x0 + a.x1), a.dy) > std::hypot(0.5 * (b.x0 + b.x1), b.dy);
-      });
+  // Key: (2 x distance of the interval's middle)^2, in integers.
+  const auto far = [](const RowInterval& r) {
+    const int mx = r.x0 + r.x1, my = 2 * r.dy;
+    return mx * mx + my * my;
+  };
+  std::stable_sort(out.residual.begin(), out.residual.end(),
+                   [&](const RowInterval& a, const RowInterval& b) { return far(a) > far(b); });
 }
 
 }  // namespace

@@ -78,9 +78,9 @@ TEST(PrimitiveSet, FreshAndSharedSetsGiveTheSameSearch) {
 TEST(PrimitiveSet, WrongKeyIsRejected) {
   PushOptions other;
   other.num_headings = 24;
-  EXPECT_THROW(fromScene(test::bookScene(), PushOptions(),
-                         PrimitiveSet::build(primitiveKey(kBook, other))),
-               std::invalid_argument);
+  EXPECT_THROW(
+      fromScene(test::bookScene(), PushOptions(), PrimitiveSet::build(primitiveKey(kBook, other))),
+      std::invalid_argument);
 }
 
 }  // namespace
