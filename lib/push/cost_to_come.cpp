@@ -40,6 +40,10 @@ CostToCome computeCostToCome(const PushProblem& pb, const BlockedEdges& blocked)
   // path cost, which is > 0), so one comparison rejects both closed and non-improving
   // ends; signs are restored at the end.
   double* cost = r.cost.data();
+  // Closed states also as bits (n / 8 bytes, cache-resident): most edges lead to closed
+  // states, and this skips them without touching the cost array.
+  std::vector<std::uint64_t> closed_bits((static_cast<std::size_t>(n) + 63) / 64, 0);
+  std::uint64_t* closed = closed_bits.data();
   for (StateId s : starts) cost[s] = 0.0, buckets[0].push_back(s);
   const int K = pb.numHeadings(), nx = pb.states().nx;
   const bool masked = !pb.sideMaskEmpty();
@@ -51,6 +55,7 @@ CostToCome computeCostToCome(const PushProblem& pb, const BlockedEdges& blocked)
       const double cu = cost[u];
       if (std::signbit(cu)) continue;  // closed
       cost[u] = -cu;
+      closed[u >> 6] |= std::uint64_t{1} << (u & 63);
       ++r.reachable;
       r.max_cost = std::max(r.max_cost, cu);
       const int k = u % K, c = u / K;
@@ -62,6 +67,7 @@ CostToCome computeCostToCome(const PushProblem& pb, const BlockedEdges& blocked)
         const PushProblem::SearchEdge& e = edges[i];
         if (ix < e.ix_lo || ix > e.ix_hi || iy < e.iy_lo || iy > e.iy_hi) continue;
         const StateId v = u + e.dstate;
+        if ((closed[v >> 6] >> (v & 63)) & 1) continue;
         const double cv = cu + e.length_m;
         if (cv >= cost[v]) continue;  // closed, or no improvement
         const int side = i / kNumPrimitives, p = i % kNumPrimitives;
