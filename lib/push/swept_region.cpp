@@ -23,7 +23,12 @@ void rasterize(const Rect& r, double tol, double h, int ox, int oy, int w, int h
                                 r.c - hx * ex - hy * ey, r.c + hx * ex - hy * ey};
   double ymin = v[0].y(), ymax = v[0].y();
   for (const auto& p : v) ymin = std::min(ymin, p.y()), ymax = std::max(ymax, p.y());
-  for (int j = static_cast<int>(std::ceil(ymin / h)); j <= std::floor(ymax / h); ++j) {
+  // Rows ceil(ymin / h) .. floor(ymax / h), clipped to the mark grid (rows outside it
+  // would mark nothing).
+  const double j_lo = std::max(std::ceil(ymin / h), static_cast<double>(oy));
+  const double j_hi = std::min(std::floor(ymax / h), static_cast<double>(oy + ht - 1));
+  if (!(j_lo <= j_hi)) return;
+  for (int j = static_cast<int>(j_lo); j <= static_cast<int>(j_hi); ++j) {
     const double y = j * h;
     double xmin = 1e9, xmax = -1e9;
     for (int e = 0; e < 4; ++e) {
@@ -37,14 +42,117 @@ void rasterize(const Rect& r, double tol, double h, int ox, int oy, int w, int h
       const double x = a.x() + (y - a.y()) / (b.y() - a.y()) * (b.x() - a.x());
       xmin = std::min(xmin, x), xmax = std::max(xmax, x);
     }
-    for (int i = static_cast<int>(std::ceil(xmin / h)); i <= std::floor(xmax / h); ++i) {
-      const int li = i - ox, lj = j - oy;
-      if (li >= 0 && lj >= 0 && li < w && lj < ht) mark[lj * w + li] = 1;
-    }
+    // Cells ceil(xmin / h) .. floor(xmax / h) (none when no edge crosses the row),
+    // clipped to the mark grid, as one span.
+    const double i_lo = std::max(std::ceil(xmin / h), static_cast<double>(ox));
+    const double i_hi = std::min(std::floor(xmax / h), static_cast<double>(ox + w - 1));
+    if (!(i_lo <= i_hi)) continue;
+    const int li = static_cast<int>(i_lo) - ox,
+              n = static_cast<int>(i_hi) - static_cast<int>(i_lo) + 1;
+    std::fill_n(mark.begin() + (static_cast<std::ptrdiff_t>(j - oy) * w + li), n, std::uint8_t{1});
   }
 }
 
+// Probes (fast reject) and the residual rows: candidate probe cells are the centre's and
+// the hand's cells at five points of the path. For each, s = the least squared cell
+// distance of a cell outside the region, so every cell at squared distance <= s - 1 is
+// swept; an obstacle cell nearer than the midpoint between sqrt(s - 1) and sqrt(s) cells
+// lies in the region. The residual rows are the region's cells outside every probe's
+// covered disc: when no probe rejects, those discs hold no obstacle.
+void addProbes(SweptRegion& out, const Primitive& prim, int side, const Vec3& size,
+               const Eigen::Vector2d& hand, double h, CellDistances& cd,
+               const std::vector<std::uint8_t>& mark, int ox, int oy, int w, int ht) {
+  const auto swept = [&](int i, int j) {
+    const int li = i - ox, lj = j - oy;
+    return li >= 0 && lj >= 0 && li < w && lj < ht && mark[lj * w + li];
+  };
+  const int n = static_cast<int>(prim.samples.size());
+  const bool with_hand = hand.x() > 0 && hand.y() > 0;
+  std::vector<std::pair<int, int>> cand;
+  for (int j : {0, n / 4, n / 2, (3 * n) / 4, n - 1}) {
+    const Eigen::Vector3d& p = prim.samples[j];
+    cand.emplace_back(static_cast<int>(std::lround(p.x() / h)),
+                      static_cast<int>(std::lround(p.y() / h)));
+    if (with_hand) {
+      const Pose2 hp = handPose({p.x(), p.y(), p.z() - 0.5 * M_PI * side}, size,
+                                static_cast<PushSide>(side), hand.x());
+      cand.emplace_back(static_cast<int>(std::lround(hp.x / h)),
+                        static_cast<int>(std::lround(hp.y / h)));
+    }
+  }
+  struct Covered {
+    int dx, dy, sq;  ///< cells at squared distance <= sq are swept
+  };
+  std::vector<Covered> cov;
+  const std::vector<std::array<int, 3>>& offsets = cd.sortedOffsets();
+  for (const auto& c : cand) {
+    if (!swept(c.first, c.second)) continue;
+    bool dup = false;
+    for (const Covered& k : cov) dup = dup || (k.dx == c.first && k.dy == c.second);
+    if (dup) continue;
+    int s_out = offsets.back()[2] + 1;  // all listed offsets swept: the next square is out
+    for (const auto& o : offsets)
+      if (!swept(c.first + o[0], c.second + o[1])) {
+        s_out = o[2];
+        break;
+      }
+    if (s_out - 1 < 4) continue;  // radius below 2 cells: not worth a look-up
+    cov.push_back({c.first, c.second, s_out - 1});
+    out.probes.push_back(
+        {c.first, c.second, 0.5 * h * (std::sqrt(s_out - 1.0) + std::sqrt(double(s_out)))});
+  }
+  // Largest covered disc first.
+  std::vector<int> order(cov.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return cov[a].sq > cov[b].sq; });
+  std::vector<SweptRegion::Probe> probes;
+  for (int i : order) probes.push_back(out.probes[i]);
+  out.probes = probes;
+  std::vector<const Covered*> near;
+  for (const RowInterval& row : out.rows) {
+    near.clear();  // the probes whose disc reaches this row
+    for (const Covered& q : cov)
+      if ((row.dy - q.dy) * (row.dy - q.dy) <= q.sq) near.push_back(&q);
+    bool open = false;
+    int start = 0;
+    for (int i = row.x0; i <= row.x1 + 1; ++i) {
+      bool keep = i <= row.x1;
+      for (std::size_t q = 0; keep && q < near.size(); ++q) {
+        const int dx = i - near[q]->dx, dy = row.dy - near[q]->dy;
+        keep = dx * dx + dy * dy > near[q]->sq;
+      }
+      if (keep && !open) start = i, open = true;
+      if (!keep && open) {
+        out.residual.push_back(
+            {row.dy, static_cast<std::int16_t>(start), static_cast<std::int16_t>(i - 1)});
+        open = false;
+      }
+    }
+  }
+  // Farthest from the start cell first: there a push meets obstacles the start pose
+  // did not.
+  // Key: (2 x distance of the interval's middle)^2, in integers.
+  const auto far = [](const RowInterval& r) {
+    const int mx = r.x0 + r.x1, my = 2 * r.dy;
+    return mx * mx + my * my;
+  };
+  std::stable_sort(out.residual.begin(), out.residual.end(),
+                   [&](const RowInterval& a, const RowInterval& b) { return far(a) > far(b); });
+}
+
 }  // namespace
+
+const std::vector<std::array<int, 3>>& CellDistances::sortedOffsets() {
+  if (offsets_.empty()) {
+    constexpr int R = 40;
+    for (int a = -R; a <= R; ++a)
+      for (int b = -R; b <= R; ++b)
+        if (a * a + b * b <= R * R) offsets_.push_back({a, b, a * a + b * b});
+    std::stable_sort(offsets_.begin(), offsets_.end(),
+                     [](const auto& x, const auto& y) { return x[2] < y[2]; });
+  }
+  return offsets_;
+}
 
 int SweptRegion::numCells() const {
   int n = 0;
@@ -52,8 +160,23 @@ int SweptRegion::numCells() const {
   return n;
 }
 
+CellDistances::CellDistances() : table_((2 * kHalf + 1) * (2 * kHalf + 1), -1.0) {}
+
+double CellDistances::operator()(int a, int b) {
+  if (a < -kHalf || a > kHalf || b < -kHalf || b > kHalf) return std::hypot(a, b);
+  double& d = table_[static_cast<std::size_t>(a + kHalf) * (2 * kHalf + 1) + (b + kHalf)];
+  if (d < 0) d = std::hypot(a, b);
+  return d;
+}
+
 SweptRegion sweepPrimitive(const Primitive& prim, double R, int side, const Vec3& size,
                            const Eigen::Vector2d& hand, double h) {
+  CellDistances distances;
+  return sweepPrimitive(prim, R, side, size, hand, h, distances);
+}
+
+SweptRegion sweepPrimitive(const Primitive& prim, double R, int side, const Vec3& size,
+                           const Eigen::Vector2d& hand, double h, CellDistances& cell_distance) {
   const PushSide s = static_cast<PushSide>(side);
   const bool with_hand = hand.x() > 0 && hand.y() > 0;
   const double depth = 0.5 * ((side % 2 == 0) ? size.x() : size.y());
@@ -93,7 +216,7 @@ SweptRegion sweepPrimitive(const Primitive& prim, double R, int side, const Vec3
       out.rows.push_back({static_cast<std::int16_t>(lj + oy), static_cast<std::int16_t>(li + ox),
                           static_cast<std::int16_t>(e + ox)});
       for (int i : {li + ox, e + ox})
-        out.reach_m = std::max(out.reach_m, h * std::hypot(i, lj + oy));
+        out.reach_m = std::max(out.reach_m, h * cell_distance(i, lj + oy));
       li = e;
     }
   // Cover by discs about three cells of the centre's path; each cell joins the nearest.
@@ -107,11 +230,12 @@ SweptRegion sweepPrimitive(const Primitive& prim, double R, int side, const Vec3
       SweptRegion::Disc* best = nullptr;
       double bd = 1e9;
       for (auto& d : out.discs) {
-        const double dist = h * std::hypot(i - d.dx, row.dy - d.dy);
+        const double dist = h * cell_distance(i - d.dx, row.dy - d.dy);
         if (dist < bd) bd = dist, best = &d;
       }
       best->radius_m = std::max(best->radius_m, bd);
     }
+  addProbes(out, prim, side, size, hand, h, cell_distance, mark, ox, oy, w, ht);
   return out;
 }
 

@@ -8,6 +8,7 @@
 // so "no swept cell occupied" implies no contact.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -33,9 +34,34 @@ struct SweptRegion {
     double radius_m;
   };
   std::vector<Disc> discs;
+  /// A fast reject: every cell within reject_below_m of cell (dx, dy) is swept, so an
+  /// obstacle cell that near (clearance below it) collides. Largest first.
+  struct Probe {
+    int dx, dy;
+    double reject_below_m;
+  };
+  std::vector<Probe> probes;
+  /// The rows' cells outside every probe's disc (the part still to test when no probe
+  /// rejects), farthest from the start cell first.
+  std::vector<RowInterval> residual;
   /// Bounding box of the centre-of-mass path relative to the start cell centre, m.
   double com_min_x = 0, com_max_x = 0, com_min_y = 0, com_max_y = 0;
   int numCells() const;
+};
+
+/// std::hypot(a, b) of integer cell offsets, each pair computed once (the same call, so
+/// the same value) and then looked up: the swept-cell construction needs it per cell.
+class CellDistances {
+ public:
+  CellDistances();
+  double operator()(int a, int b);
+  /// Every offset (a, b, a^2 + b^2) with a^2 + b^2 <= 40^2, by increasing a^2 + b^2.
+  const std::vector<std::array<int, 3>>& sortedOffsets();
+
+ private:
+  static constexpr int kHalf = 128;
+  std::vector<double> table_;  ///< -1 where not yet computed
+  std::vector<std::array<int, 3>> offsets_;
 };
 
 /// Bodies swept along a primitive: the object box (full extents object_size.xy) at
@@ -44,5 +70,9 @@ struct SweptRegion {
 SweptRegion sweepPrimitive(const Primitive& prim, double turning_radius_m, int side,
                            const Vec3& object_size, const Eigen::Vector2d& hand_size,
                            double resolution_m);
+/// As above, sharing `cell_distance` across calls (e.g. all primitives of a lattice).
+SweptRegion sweepPrimitive(const Primitive& prim, double turning_radius_m, int side,
+                           const Vec3& object_size, const Eigen::Vector2d& hand_size,
+                           double resolution_m, CellDistances& cell_distance);
 
 }  // namespace pgb
