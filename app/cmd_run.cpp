@@ -1,17 +1,26 @@
-// `pregrasp-bench run SCENE... [--config FILE] [--out DIR] [--protocol P] [--alpha A]`:
-// the experiments of paper §VI-A. Every algorithm of the config on every seed of every
-// scene; one record per run appended to DIR/runs.jsonl, then runs.csv, summary.json and
-// manifest.json. --protocol single | equal_iterations | alpha_sweep. Exit 0 when the batch
-// completed (failed runs included), 2 on bad input (nothing is written then).
+// `pregrasp-bench run SCENE... [--config FILE] [--out DIR] [--protocol P] [--alpha A]
+//  [--jobs N] [--shard I/N] [--resume] [--time-limit S] [--quiet]`: the experiments of paper
+// §VI-A. Every algorithm of the config on every seed of every scene (of the shard), cases run
+// by N threads; one record per run appended to DIR/runs.jsonl, then runs.csv, summary.json
+// and manifest.json. Exit 0 when the batch completed (failed runs included), 2 on bad input
+// or usage (nothing is written then), 130 when stopped by SIGINT or SIGTERM (the outputs are
+// written from the runs that completed).
+#include <signal.h>
+#include <unistd.h>
+
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <ctime>
 #include <filesystem>
 #include <iostream>
+#include <set>
+#include <thread>
 
 #include "app/command.h"
 #include "bench/batch.h"
 #include "bench/outputs.h"
+#include "bench/progress.h"
 #include "core/error.h"
 #include "scene/yaml_reader.h"
 
@@ -20,12 +29,63 @@ namespace {
 
 struct RunArgs {
   std::vector<std::string> scenes;
-  std::string config, out, protocol = "single";
+  std::string config, out, protocol = "single", shard;
   double alpha = std::numeric_limits<double>::quiet_NaN();
+  double time_limit = std::numeric_limits<double>::quiet_NaN();
+  int jobs = 0;  // 0: hardware_concurrency()
+  bool resume = false, quiet = false;
   std::vector<std::string> argv;
 };
 
 std::string timestampDir() { return bench::utcNow("out/%Y%m%dT%H%M%SZ"); }
+
+// SIGINT / SIGTERM: the first stops the batch taking new cases, a second one ends the
+// process at once (records already appended are safe either way).
+std::atomic<bool> g_stop{false};
+
+extern "C" void onStopSignal(int sig) {
+  if (g_stop.load()) {
+    ::signal(sig, SIG_DFL);
+    ::raise(sig);
+    return;
+  }
+  g_stop.store(true);
+  static const char kMessage[] =
+      "\nstopping: no new cases; finishing those in flight (signal again to stop at once)\n";
+  const ssize_t n = ::write(STDERR_FILENO, kMessage, sizeof kMessage - 1);
+  (void)n;
+}
+
+// Installs the handlers for its lifetime.
+class StopSignals {
+ public:
+  StopSignals() {
+    g_stop.store(false);
+    struct sigaction sa {};
+    sa.sa_handler = onStopSignal;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESTART;
+    ::sigaction(SIGINT, &sa, &old_int_);
+    ::sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~StopSignals() {
+    ::sigaction(SIGINT, &old_int_, nullptr);
+    ::sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  struct sigaction old_int_ {};
+  struct sigaction old_term_ {};
+};
+
+// Records already in DIR/runs.jsonl (0 when there is no such file).
+bool hasRuns(const std::string& dir) {
+  const auto path = std::filesystem::path(dir) / "runs.jsonl";
+  std::error_code ec;
+  return std::filesystem::is_regular_file(path, ec) && std::filesystem::file_size(path, ec) > 0;
+}
 
 int runRun(const RunArgs& a) {
   using namespace bench;
@@ -39,32 +99,59 @@ int runRun(const RunArgs& a) {
       throw InputError("--alpha: expected a number in [0, 1], got " + formatNumber(a.alpha));
     options.alpha = a.alpha;
   }
+  if (!std::isnan(a.time_limit)) {
+    if (!(a.time_limit >= 0.0) || !std::isfinite(a.time_limit))
+      throw InputError("--time-limit: expected seconds >= 0 (0 = no limit), got " +
+                       formatNumber(a.time_limit));
+    options.run_time_limit_s = a.time_limit;
+  }
   options.validate();
+  BatchOptions batch;
+  if (a.jobs < 0) throw InputError("--jobs: expected a number >= 1, got " + std::to_string(a.jobs));
+  batch.jobs = a.jobs > 0 ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
+  if (!a.shard.empty()) {
+    const auto shard = parseShard(a.shard);
+    if (!shard)
+      throw InputError("--shard: expected I/N with 0 <= I < N (I counts from 0), got '" + a.shard +
+                       "'");
+    batch.shard = *shard;
+  }
+  // alpha_sweep: the whole batch once per weighting (single-run CHOMP options each time).
+  if (*protocol == Protocol::AlphaSweep && std::isnan(a.alpha)) batch.alphas = options.alphas;
+
   // Everything is read before anything is written.
   std::vector<std::unique_ptr<SceneSetup>> setups;
   std::vector<SceneSetup*> scenes;
+  std::set<std::string> names;
   for (const std::string& file : a.scenes) {
     if (!std::filesystem::is_regular_file(file))
       throw InputError(SourceLocation{file, 0, 0, ""}, "expected a scene file, got nothing");
     setups.push_back(std::make_unique<SceneSetup>(file, options));
     scenes.push_back(setups.back().get());
+    if (!names.insert(scenes.back()->context().scene().name).second)
+      throw InputError(SourceLocation{file, 0, 0, ""},
+                       "scene '" + scenes.back()->context().scene().name + "' is given twice");
   }
   const std::string dir = a.out.empty() ? timestampDir() : a.out;
+  if (hasRuns(dir) && !a.resume)
+    throw InputError(dir +
+                     " already holds runs (runs.jsonl): pass --resume to continue that "
+                     "batch (runs already recorded are skipped), or choose another --out");
   std::filesystem::create_directories(std::filesystem::path(dir).parent_path().empty()
                                           ? std::filesystem::path(".")
                                           : std::filesystem::path(dir).parent_path());
   RunLog log(dir);
-  std::vector<RunRecord> records;
-  // alpha_sweep: the whole batch once per weighting (single-run CHOMP options each time).
-  const std::vector<double> alphas = *protocol == Protocol::AlphaSweep && std::isnan(a.alpha)
-                                         ? options.alphas
-                                         : std::vector<double>{options.alpha};
-  for (double alpha : alphas) {
-    RunnerOptions o = options;
-    o.alpha = alpha;
-    for (RunRecord& r : runBatch(scenes, o, *protocol, log, &std::cerr))
-      records.push_back(std::move(r));
+  for (const std::string& w : log.existing().warnings) std::cerr << "warning: " << w << "\n";
+
+  ProgressReporter reporter(std::cerr, ::isatty(STDERR_FILENO) == 1);
+  if (!a.quiet) batch.progress = [&](const BatchProgress& p) { reporter.update(p); };
+  BatchResult result;
+  {
+    const StopSignals signals;
+    batch.stop = &g_stop;
+    result = runBatch(scenes, options, *protocol, log, batch);
   }
+  reporter.finish();
 
   ManifestInput manifest;
   manifest.command_line = a.argv;
@@ -75,10 +162,25 @@ int runRun(const RunArgs& a) {
   for (const SceneSetup* s : scenes) manifest.seed_files.push_back(s->seedsFile());
   if (!a.config.empty()) manifest.seed_files.push_back(a.config);
   manifest.extra["master_seed"] = options.master_seed;
-  writeOutputs(dir, readRunLog(log.path()).records, manifest);
+  manifest.extra["jobs"] = batch.jobs;
+  manifest.extra["shard"] = {{"index", batch.shard.index}, {"count", batch.shard.count}};
+  nlohmann::json expected = nlohmann::json::array();
+  for (const ExpectedCase& c : result.expected_cases) expected.push_back(toJson(c));
+  manifest.extra["expected_cases"] = std::move(expected);
+  manifest.extra["complete"] = !result.interrupted;
+  std::vector<RunRecord> all = readRunLog(log.path()).records;
+  sortRecords(all, options.algorithms);
+  writeOutputs(dir, all, manifest);
   int ok = 0;
-  for (const RunRecord& r : records) ok += r.success ? 1 : 0;
-  std::cerr << dir << ": " << records.size() << " runs, " << ok << " successful\n";
+  for (const RunRecord& r : result.records) ok += r.success ? 1 : 0;
+  std::cerr << dir << ": " << result.records.size() << " runs, " << ok << " successful";
+  if (batch.shard.count > 1) std::cerr << " (shard " << batch.shard.toString() << ")";
+  std::cerr << "\n";
+  if (result.interrupted) {
+    std::cerr << "interrupted: " << result.cases_done << " of " << result.cases_total
+              << " cases recorded; continue with the same command and --resume\n";
+    return kExitInterrupted;
+  }
   return kExitOk;
 }
 
@@ -93,6 +195,17 @@ const CommandRegistrar kRegistrar(
           "--protocol", a->protocol,
           "single | equal_iterations | alpha_sweep (every alpha of the config's alphas)");
       sub.add_option("--alpha", a->alpha, "cost weighting alpha in [0, 1] (overrides the config)");
+      sub.add_option("--jobs,-j", a->jobs,
+                     "cases run in parallel (default: the number of cores); records do not "
+                     "depend on it");
+      sub.add_option("--shard", a->shard,
+                     "run only shard I of N (I/N, I counted from 0), a partition by case");
+      sub.add_flag("--resume", a->resume,
+                   "continue the batch in --out DIR: runs already in DIR/runs.jsonl are skipped "
+                   "(without it a DIR that holds runs is an error)");
+      sub.add_option("--time-limit", a->time_limit,
+                     "wall-clock limit of one run, s (overrides run_time_limit_s; 0 = none)");
+      sub.add_flag("--quiet,-q", a->quiet, "no progress on stderr (the final line stays)");
       return [a] {
         a->argv = {"pregrasp-bench", "run"};
         for (const std::string& s : a->scenes) a->argv.push_back(s);
@@ -101,6 +214,12 @@ const CommandRegistrar kRegistrar(
         a->argv.insert(a->argv.end(), {"--protocol", a->protocol});
         if (!std::isnan(a->alpha))
           a->argv.insert(a->argv.end(), {"--alpha", formatNumber(a->alpha)});
+        if (a->jobs > 0) a->argv.insert(a->argv.end(), {"--jobs", std::to_string(a->jobs)});
+        if (!a->shard.empty()) a->argv.insert(a->argv.end(), {"--shard", a->shard});
+        if (a->resume) a->argv.push_back("--resume");
+        if (!std::isnan(a->time_limit))
+          a->argv.insert(a->argv.end(), {"--time-limit", formatNumber(a->time_limit)});
+        if (a->quiet) a->argv.push_back("--quiet");
         return runRun(*a);
       };
     });

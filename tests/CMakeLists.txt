@@ -29,3 +29,14 @@ foreach(dir ${_dirs})
                          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   endif()
 endforeach()
+
+# Command-line tests of batch runs (tests/cli/batch_cli.py): kill -9 and resume, SIGINT and
+# SIGTERM, shards and merge, jobs, the run time limit, usage errors.
+set(PGB_PYTHON3 /usr/bin/python3 CACHE FILEPATH "Python 3 of the script tests")
+foreach(t kill_resume interrupt_int interrupt_term shards_merge jobs time_limit usage)
+  add_test(NAME cli_${t}
+           COMMAND ${PGB_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cli/batch_cli.py
+                   --bin $<TARGET_FILE:pregrasp-bench> ${t}
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(cli_${t} PROPERTIES TIMEOUT 600)
+endforeach()

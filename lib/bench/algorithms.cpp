@@ -45,34 +45,39 @@ SceneSetup::SceneSetup(const std::string& scene_file, const RunnerOptions& optio
 
 const Reconfiguration& SceneSetup::reconfiguration() {
   // As the paper: the lattice knows nothing of the arm; the arm is checked afterwards.
-  if (!rec_) rec_ = std::make_unique<Reconfiguration>(*ctx_, PushOptions{});
+  // (A throwing build leaves the flag unset: the next caller tries again.)
+  std::call_once(rec_once_,
+                 [&] { rec_ = std::make_unique<Reconfiguration>(*ctx_, PushOptions{}); });
   return *rec_;
 }
 
 const std::optional<Reconfiguration::Best>& SceneSetup::argmin() {
-  if (!argmin_done_) {
+  std::call_once(argmin_once_, [&] {
     const Reconfiguration& rec = reconfiguration();
     const auto t0 = Clock::now();
     Rng rng(deriveSeed(master_seed_, "argmin/" + ctx_->scene().name));
     argmin_ = rec.argminOnSurface(*ctx_, rng);
     argmin_time_s_ = since(t0);
-    argmin_done_ = true;
-  }
+  });
   return argmin_;
 }
 
 const PushArmResult& SceneSetup::pushArm(StateId goal) {
-  auto it = push_arm_.find(goal);
-  if (it == push_arm_.end()) {
-    const Reconfiguration& rec = reconfiguration();
+  const Reconfiguration& rec = reconfiguration();
+  PushArmEntry* entry = nullptr;
+  {
+    const std::lock_guard<std::mutex> lock(push_arm_mutex_);
+    auto& slot = push_arm_[goal];
+    if (!slot) slot = std::make_unique<PushArmEntry>();
+    entry = slot.get();  // stable: entries are never removed
+  }
+  std::call_once(entry->once, [&] {
     Rng rng(
         deriveSeed(master_seed_, "push_arm/" + ctx_->scene().name + "/" + std::to_string(goal)));
-    it = push_arm_
-             .emplace(goal, planPushArm(*ctx_, rec.problem(), rec.costToCome(), goal,
-                                        PushArmOptions{}, rng))
-             .first;
-  }
-  return it->second;
+    entry->result =
+        planPushArm(*ctx_, rec.problem(), rec.costToCome(), goal, PushArmOptions{}, rng);
+  });
+  return entry->result;
 }
 
 RunRecord newRecord(const SceneSetup& setup, int seed, const std::string& algorithm,
@@ -198,6 +203,24 @@ void runChomp(SceneSetup& setup, int seed_index, const std::string& algorithm, P
   ChompOptions chomp = options.chompFor(protocol);
   double prepare_s = 0.0;  // argmin and IK of Pre-Grasp CHOMP
   r.time.cost_map_s = 0.0;
+  // The scene's shared data (built once per scene, perhaps by another thread) first: the run
+  // time limit counts from when they are ready.
+  setup.reconfiguration();
+  if (algorithm == "pregrasp_chomp") setup.argmin();
+  const auto t_run = Clock::now();
+  const double limit = options.run_time_limit_s;
+  const auto optimizeAndValidate = [&](const ChompProblem& problem, const MatX& xi0, int surface) {
+    if (limit > 0) {
+      const double left = limit - since(t_run);
+      if (!(left > 0))
+        return fail(r, RunStatus::Timeout,
+                    "run_time_limit_s " + formatNumber(limit) + " reached before CHOMP");
+      chomp.time_limit_s = std::min(chomp.time_limit_s, left);
+    }
+    const ChompResult res = optimizeTrajectory(problem, chomp, xi0);
+    r.time.optimize_s = res.time_total_s;
+    validate(setup, res, surface, options, r);
+  };
   if (algorithm == "reconfiguration_chomp") {
     const Reconfiguration& rec = setup.reconfiguration();
     r.time.cost_map_s = rec.buildTime();
@@ -205,15 +228,11 @@ void runChomp(SceneSetup& setup, int seed_index, const std::string& algorithm, P
     const PushStartCost cost(rec.costMap());
     const ChompProblem problem = transportProblem(ctx, seed.point.surface, &cost);
     const MatX xi0 = straightLine(seed.start, goal, chomp.n_points);
-    const ChompResult res = optimizeTrajectory(problem, chomp, xi0);
-    r.time.optimize_s = res.time_total_s;
-    validate(setup, res, seed.point.surface, options, r);
+    optimizeAndValidate(problem, xi0, seed.point.surface);
   } else if (algorithm == "startset_chomp") {
     const ChompProblem problem = transportProblem(ctx, seed.point.surface, nullptr);
     const MatX xi0 = straightLine(seed.start, goal, chomp.n_points);
-    const ChompResult res = optimizeTrajectory(problem, chomp, xi0);
-    r.time.optimize_s = res.time_total_s;
-    validate(setup, res, seed.point.surface, options, r);
+    optimizeAndValidate(problem, xi0, seed.point.surface);
   } else if (algorithm == "pregrasp_chomp") {
     const Reconfiguration& rec = setup.reconfiguration();
     r.time.cost_map_s = rec.buildTime();
@@ -242,9 +261,7 @@ void runChomp(SceneSetup& setup, int seed_index, const std::string& algorithm, P
         prepare_s += since(t1);
         const ChompProblem problem = transportProblem(ctx, -1, nullptr);
         const MatX xi0 = straightLine(q_tau.row(0).transpose(), goal, chomp.n_points);
-        const ChompResult res = optimizeTrajectory(problem, chomp, xi0);
-        r.time.optimize_s = res.time_total_s;
-        validate(setup, res, best->point.surface, options, r);
+        optimizeAndValidate(problem, xi0, best->point.surface);
       }
     }
   } else {
@@ -253,6 +270,14 @@ void runChomp(SceneSetup& setup, int seed_index, const std::string& algorithm, P
   const auto part = [](double v) { return std::isfinite(v) ? v : 0.0; };
   r.time_s =
       part(r.time.cost_map_s) + prepare_s + part(r.time.optimize_s) + part(r.time.validate_s);
+  // A run over its limit times out, whatever it found (but a numerical failure, which says
+  // more); CHOMP itself stops at the time left.
+  const double own_s = since(t_run);
+  if (limit > 0 && own_s > limit && r.status != RunStatus::Numerical &&
+      r.status != RunStatus::Timeout)
+    fail(
+        r, RunStatus::Timeout,
+        "the run took " + formatNumber(own_s) + " s, over run_time_limit_s " + formatNumber(limit));
 }
 
 }  // namespace

@@ -1,7 +1,10 @@
 // The algorithms of paper §VI-A on one case (scene, seed), and the validation that decides
 // a run's status. Everything a scene's runs share (the task context, the seeds, the pushing
 // cost map, its argmin on the constraint surface, the push-arm paths) lives in a SceneSetup,
-// built once and computed lazily.
+// built once and computed lazily. A SceneSetup may be shared by any number of threads: each
+// lazy part is computed once (std::call_once; the push-arm path once per lattice state) and
+// read-only afterwards, and every random draw comes from a generator seeded by the run key
+// or the state, so results do not depend on which thread computes what, or in what order.
 //
 // Costs (paper eq. 2): total = alpha s u_R(o_tau) + (1 - alpha) U_T, with u_R the pushing
 // cost map (m), s = RunnerOptions::cost_scale_per_m and U_T the CHOMP transport cost
@@ -16,6 +19,7 @@
 
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 
@@ -39,26 +43,33 @@ class SceneSetup {
   SeedSet& seeds() { return seeds_; }
   const SeedSet& seeds() const { return seeds_; }
 
-  /// The pushing lattice and cost map, built on first use.
+  /// The pushing lattice and cost map, built on first use (once, whichever thread asks).
   const Reconfiguration& reconfiguration();
   /// argmin of u_R* on the surface (Pre-Grasp CHOMP's o_tau), computed on first use with
   /// Rng(deriveSeed(master_seed, "argmin/<scene>")); nullopt when none is graspable.
   const std::optional<Reconfiguration::Best>& argmin();
+  /// Time of the argmin search, s (0 before argmin() returned).
   double argminTime() const { return argmin_time_s_; }
   /// The arm following the push to lattice state `goal`, planned once per state with
   /// Rng(deriveSeed(master_seed, "push_arm/<scene>/<state>")).
+  /// Thread-safe: one thread plans a state's path, others asking for it wait.
   const PushArmResult& pushArm(StateId goal);
 
  private:
+  struct PushArmEntry {
+    std::once_flag once;
+    PushArmResult result;
+  };
   std::string scene_file_, seeds_file_;
   std::uint64_t master_seed_;
   std::unique_ptr<TaskContext> ctx_;
   SeedSet seeds_;
+  std::once_flag rec_once_, argmin_once_;
   std::unique_ptr<Reconfiguration> rec_;
-  bool argmin_done_ = false;
   std::optional<Reconfiguration::Best> argmin_;
   double argmin_time_s_ = 0.0;
-  std::map<StateId, PushArmResult> push_arm_;
+  std::mutex push_arm_mutex_;  // guards the map, not the entries
+  std::map<StateId, std::unique_ptr<PushArmEntry>> push_arm_;
 };
 
 /// The base of a record: key, case, algorithm, protocol, alpha and the options echoed.

@@ -1,11 +1,64 @@
 #include "bench/batch.h"
 
 #include <algorithm>
-#include <functional>
-#include <map>
+#include <chrono>
+#include <exception>
+#include <mutex>
 #include <sstream>
+#include <thread>
+#include <tuple>
+
+#include "core/rng.h"
 
 namespace pgb::bench {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// SplitMix64's finaliser: FNV-1a's low bits alone would give uneven shards.
+std::uint64_t mix(std::uint64_t z) {
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+}  // namespace
+
+std::string caseKey(const std::string& scene, int seed, Protocol protocol, double alpha) {
+  const char sep = '\x1f';
+  std::string text = "pgb-case-key-v1";
+  for (const std::string& part : {scene, std::to_string(seed), std::string(toString(protocol)),
+                                  nlohmann::json(alpha + 0.0).dump()}) {
+    text += sep;
+    text += part;
+  }
+  return hex64(stableHash(text));
+}
+
+bool Shard::contains(const std::string& case_key) const {
+  if (count <= 1) return true;
+  const std::uint64_t h = std::stoull(case_key, nullptr, 16);
+  return mix(h) % static_cast<std::uint64_t>(count) == static_cast<std::uint64_t>(index);
+}
+
+std::string Shard::toString() const { return std::to_string(index) + "/" + std::to_string(count); }
+
+std::optional<Shard> parseShard(const std::string& text) {
+  const auto slash = text.find('/');
+  if (slash == std::string::npos || slash == 0 || slash + 1 == text.size()) return std::nullopt;
+  const auto digits = [](const std::string& s) {
+    return !s.empty() && s.size() <= 6 &&
+           std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+  };
+  const std::string a = text.substr(0, slash), b = text.substr(slash + 1);
+  if (!digits(a) || !digits(b)) return std::nullopt;
+  Shard s;
+  s.index = std::stoi(a);
+  s.count = std::stoi(b);
+  if (s.count < 1 || s.index >= s.count) return std::nullopt;
+  return s;
+}
 
 std::string progressLine(const RunRecord& r) {
   std::ostringstream s;
@@ -15,45 +68,166 @@ std::string progressLine(const RunRecord& r) {
   return s.str();
 }
 
-std::vector<RunRecord> runBatch(std::vector<SceneSetup*> scenes, const RunnerOptions& options,
-                                Protocol protocol, RunLog& log, std::ostream* progress) {
-  std::map<std::string, RunRecord> done;
-  for (const RunRecord& r : log.existing().records) done.emplace(r.key, r);
-  const auto has = [&](const std::string& a) {
+void sortRecords(std::vector<RunRecord>& records, const std::vector<std::string>& algorithms) {
+  const auto rank = [&](const std::string& a) {
+    const auto it = std::find(algorithms.begin(), algorithms.end(), a);
+    return static_cast<std::size_t>(it - algorithms.begin());
+  };
+  std::stable_sort(records.begin(), records.end(), [&](const RunRecord& a, const RunRecord& b) {
+    const int pa = static_cast<int>(a.protocol), pb = static_cast<int>(b.protocol);
+    const std::size_t ra = rank(a.algorithm), rb = rank(b.algorithm);
+    return std::tie(pa, a.alpha, a.scene, a.seed, ra, a.algorithm, a.key) <
+           std::tie(pb, b.alpha, b.scene, b.seed, rb, b.algorithm, b.key);
+  });
+}
+
+std::vector<CaseRun> runCase(SceneSetup& setup, int seed, const RunnerOptions& options,
+                             Protocol protocol, const std::map<std::string, RunRecord>& done,
+                             const std::function<void(const CaseRun&)>& on_finished) {
+  const auto asked = [&](const std::string& a) {
     return std::find(options.algorithms.begin(), options.algorithms.end(), a) !=
            options.algorithms.end();
   };
-  std::vector<RunRecord> out;
-  for (SceneSetup* setup : scenes) {
-    for (int seed = 0; seed < static_cast<int>(setup->seeds().seeds.size()); ++seed) {
-      std::map<std::string, RunRecord> of_case;
-      std::function<const RunRecord&(const std::string&)> get =
-          [&](const std::string& algorithm) -> const RunRecord& {
-        auto it = of_case.find(algorithm);
-        if (it != of_case.end()) return it->second;
-        const RunRecord base = newRecord(*setup, seed, algorithm, protocol, options);
-        const auto found = done.find(base.key);
-        const bool fresh = found == done.end();
-        RunRecord r;
-        if (!fresh) {
-          r = found->second;
-        } else if (algorithm == "best_of") {
-          r = bestOf(*setup, seed, protocol, options, get("pregrasp_chomp"), get("startset_chomp"));
-        } else {
-          r = runAlgorithm(*setup, seed, algorithm, protocol, options);
-        }
-        // best_of's parts are written only when they were asked for.
-        if (has(algorithm)) {
-          if (fresh) log.append(r);
-          if (progress) *progress << progressLine(r) << (fresh ? "" : " [in the log]") << "\n";
-          out.push_back(r);
-        }
-        return of_case.emplace(algorithm, std::move(r)).first->second;
-      };
-      for (const std::string& a : options.algorithms) get(a);
+  std::map<std::string, CaseRun> of_case;
+  std::vector<CaseRun> out;
+  std::function<const CaseRun&(const std::string&)> get =
+      [&](const std::string& algorithm) -> const CaseRun& {
+    auto it = of_case.find(algorithm);
+    if (it != of_case.end()) return it->second;
+    const RunRecord base = newRecord(setup, seed, algorithm, protocol, options);
+    const auto found = done.find(base.key);
+    CaseRun c;
+    if (found != done.end()) {
+      c.record = found->second;
+      c.fresh = false;
+    } else if (algorithm == "best_of") {
+      const RunRecord& pregrasp = get("pregrasp_chomp").record;
+      const RunRecord& startset = get("startset_chomp").record;
+      c.record = bestOf(setup, seed, protocol, options, pregrasp, startset);
+    } else {
+      c.record = runAlgorithm(setup, seed, algorithm, protocol, options);
+    }
+    // best_of's parts are passed on only when they were asked for.
+    if (asked(algorithm)) {
+      if (c.fresh && on_finished) on_finished(c);
+      out.push_back(c);
+    }
+    return of_case.emplace(algorithm, std::move(c)).first->second;
+  };
+  for (const std::string& a : options.algorithms) get(a);
+  return out;
+}
+
+nlohmann::json toJson(const ExpectedCase& c) {
+  return {{"scene", c.scene}, {"seed", c.seed}, {"alpha", c.alpha}, {"keys", c.keys}};
+}
+
+std::vector<std::string> caseRunKeys(const SceneSetup& setup, int seed,
+                                     const RunnerOptions& options, Protocol protocol) {
+  std::vector<std::string> keys;
+  for (const std::string& a : options.algorithms)
+    keys.push_back(newRecord(setup, seed, a, protocol, options).key);
+  return keys;
+}
+
+BatchResult runBatch(const std::vector<SceneSetup*>& scenes, const RunnerOptions& options,
+                     Protocol protocol, RunLog& log, const BatchOptions& batch) {
+  const auto t0 = Clock::now();
+  std::map<std::string, RunRecord> done;
+  for (const RunRecord& r : log.existing().records) done.emplace(r.key, r);
+
+  // The cases of this shard, in the order scene, seed within each alpha.
+  std::vector<RunnerOptions> per_alpha;
+  for (double alpha : batch.alphas.empty() ? std::vector<double>{options.alpha} : batch.alphas) {
+    per_alpha.push_back(options);
+    per_alpha.back().alpha = alpha;
+  }
+  struct Case {
+    SceneSetup* setup;
+    int seed;
+    const RunnerOptions* options;
+  };
+  std::vector<Case> cases;
+  BatchResult result;
+  int runs_total = 0;
+  for (const RunnerOptions& o : per_alpha) {
+    for (SceneSetup* setup : scenes) {
+      for (int seed = 0; seed < static_cast<int>(setup->seeds().seeds.size()); ++seed) {
+        if (!batch.shard.contains(caseKey(setup->context().scene().name, seed, protocol, o.alpha)))
+          continue;
+        cases.push_back({setup, seed, &o});
+        result.expected_cases.push_back(
+            {setup->context().scene().name, seed, o.alpha, caseRunKeys(*setup, seed, o, protocol)});
+        runs_total += static_cast<int>(result.expected_cases.back().keys.size());
+      }
     }
   }
-  return out;
+  result.cases_total = static_cast<int>(cases.size());
+
+  std::mutex progress_mutex;
+  BatchProgress progress;
+  progress.runs_total = runs_total;
+  const auto report = [&](const CaseRun& c) {
+    const std::lock_guard<std::mutex> lock(progress_mutex);
+    ++progress.runs_done;
+    progress.runs_resumed += c.fresh ? 0 : 1;
+    progress.successes += c.record.success ? 1 : 0;
+    progress.elapsed_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    progress.last = &c.record;
+    if (batch.progress) batch.progress(progress);
+  };
+
+  std::vector<std::vector<CaseRun>> runs(cases.size());
+  std::vector<char> finished(cases.size(), 0);
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> failed{false};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  const auto worker = [&] {
+    try {
+      for (;;) {
+        if (failed.load() || (batch.stop && batch.stop->load())) return;
+        const std::size_t i = next.fetch_add(1);
+        if (i >= cases.size()) return;
+        const Case& c = cases[i];
+        runs[i] = runCase(*c.setup, c.seed, *c.options, protocol, done, [&](const CaseRun& run) {
+          log.append(run.record);
+          report(run);
+        });
+        for (const CaseRun& run : runs[i])
+          if (!run.fresh) report(run);
+        finished[i] = 1;
+      }
+    } catch (...) {
+      // A failed append (disk full, ...): stop every worker and rethrow after joining.
+      const std::lock_guard<std::mutex> lock(error_mutex);
+      if (!error) error = std::current_exception();
+      failed = true;
+    }
+  };
+  const int jobs = std::max(1, std::min<int>(batch.jobs, static_cast<int>(cases.size())));
+  if (jobs == 1) {
+    worker();
+  } else {
+    std::vector<std::thread> threads;
+    for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
+    for (std::thread& t : threads) t.join();
+  }
+  if (error) std::rethrow_exception(error);
+
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    if (!finished[i]) continue;
+    ++result.cases_done;
+    for (CaseRun& run : runs[i]) result.records.push_back(std::move(run.record));
+  }
+  result.interrupted = result.cases_done < result.cases_total;
+  sortRecords(result.records, options.algorithms);
+  return result;
+}
+
+std::vector<RunRecord> runBatch(const std::vector<SceneSetup*>& scenes,
+                                const RunnerOptions& options, Protocol protocol, RunLog& log) {
+  return runBatch(scenes, options, protocol, log, BatchOptions{}).records;
 }
 
 }  // namespace pgb::bench

@@ -50,7 +50,8 @@ const std::vector<std::string> kTopKeys = {"chomp",
                                            "grasp_attempts",
                                            "check_step_rad",
                                            "joint_tolerance_rad",
-                                           "constraint_tolerance"};
+                                           "constraint_tolerance",
+                                           "run_time_limit_s"};
 
 // "ChompOptions.lambda: ..." or "RunnerOptions.alpha: ..." -> the field's name.
 std::string fieldOf(const std::string& message) {
@@ -88,6 +89,8 @@ void RunnerOptions::validate() const {
           joint_tolerance_rad, ">= 0");
   require(std::isfinite(constraint_tolerance) && constraint_tolerance > 0, "constraint_tolerance",
           constraint_tolerance, "> 0");
+  require(std::isfinite(run_time_limit_s) && run_time_limit_s >= 0, "run_time_limit_s",
+          run_time_limit_s, ">= 0 (0 = no limit)");
 }
 
 ChompOptions RunnerOptions::chompFor(Protocol protocol) const {
@@ -172,6 +175,7 @@ RunnerOptions runnerOptionsFromYaml(const YamlNode& root) {
   num(root, "check_step_rad", o.check_step_rad);
   num(root, "joint_tolerance_rad", o.joint_tolerance_rad);
   num(root, "constraint_tolerance", o.constraint_tolerance);
+  num(root, "run_time_limit_s", o.run_time_limit_s);
   try {
     o.validate();
   } catch (const InputError& e) {
@@ -211,18 +215,21 @@ nlohmann::json toJson(const ChompOptions& o) {
 }
 
 nlohmann::json toJson(const RunnerOptions& o) {
-  return {{"chomp", toJson(o.chomp)},
-          {"alpha", o.alpha},
-          {"cost_scale_per_m", o.cost_scale_per_m},
-          {"algorithms", o.algorithms},
-          {"alphas", o.alphas},
-          {"master_seed", o.master_seed},
-          {"max_seeds", o.max_seeds},
-          {"equal_iterations", o.equal_iterations},
-          {"grasp_attempts", o.grasp_attempts},
-          {"check_step_rad", o.check_step_rad},
-          {"joint_tolerance_rad", o.joint_tolerance_rad},
-          {"constraint_tolerance", o.constraint_tolerance}};
+  nlohmann::json j = {{"chomp", toJson(o.chomp)},
+                      {"alpha", o.alpha},
+                      {"cost_scale_per_m", o.cost_scale_per_m},
+                      {"algorithms", o.algorithms},
+                      {"alphas", o.alphas},
+                      {"master_seed", o.master_seed},
+                      {"max_seeds", o.max_seeds},
+                      {"equal_iterations", o.equal_iterations},
+                      {"grasp_attempts", o.grasp_attempts},
+                      {"check_step_rad", o.check_step_rad},
+                      {"joint_tolerance_rad", o.joint_tolerance_rad},
+                      {"constraint_tolerance", o.constraint_tolerance}};
+  // Only when set: runs without a limit keep the keys they had before the option existed.
+  if (o.run_time_limit_s > 0) j["run_time_limit_s"] = o.run_time_limit_s;
+  return j;
 }
 
 }  // namespace pgb::bench

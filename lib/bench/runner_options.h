@@ -43,6 +43,12 @@ struct RunnerOptions {
   double joint_tolerance_rad = 1e-9;
   /// Start-constraint residual allowed by the validation.
   double constraint_tolerance = 1e-6;
+  /// Wall-clock limit of one run, s; 0 = none. It counts from when the scene's shared data
+  /// (lattice, cost map, argmin; built once per scene) are ready and covers the rest of the
+  /// run: IK, CHOMP (which stops at the time left) and the validation with the push-arm
+  /// planning. A run over it is recorded with status timeout. Echoed in the records only
+  /// when set, so the keys of runs without a limit do not change.
+  double run_time_limit_s = 0.0;
 
   /// Throws InputError naming the first field that breaks its rule.
   void validate() const;

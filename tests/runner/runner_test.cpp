@@ -177,6 +177,12 @@ TEST(RunnerOptions, MalformedConfigsNameTheKey) {
   EXPECT_NE(errorOf("bogus: 1\n").find("bogus"), std::string::npos);
   EXPECT_NE(errorOf("alphas: [0, 2]\n").find("c.yaml:1:9: alphas"), std::string::npos)
       << errorOf("alphas: [0, 2]\n");
+  EXPECT_NE(errorOf("run_time_limit_s: -1\n").find("c.yaml:1:19: run_time_limit_s"),
+            std::string::npos)
+      << errorOf("run_time_limit_s: -1\n");
+  EXPECT_DOUBLE_EQ(
+      runnerOptionsFromYaml(YamlNode::parse("run_time_limit_s: 2.5\n", "c.yaml")).run_time_limit_s,
+      2.5);
 }
 
 }  // namespace

@@ -1,0 +1,332 @@
+#!/usr/bin/env python3
+"""Command-line tests of `pregrasp-bench run` at scale and of `pregrasp-bench merge`.
+
+Each test runs a small batch (book_01 and book_02, three seeds each, a short CHOMP) and
+compares its records with those of an uninterrupted run, timings aside:
+
+  kill_resume     SIGKILL mid-run, a torn last line added, then --resume
+  interrupt_int   SIGINT mid-run: exit 130, outputs of the completed cases, then --resume
+  interrupt_term  the same with SIGTERM
+  shards_merge    three shards merged equal the unsharded run; a missing shard, a repeated
+                  shard and a shard of another configuration
+  jobs            --jobs 1 and --jobs 2 write the same runs.csv and summary.json
+  time_limit      --time-limit 1e-6: every run times out and the batch completes
+  usage           a directory that holds runs needs --resume; bad --jobs, --shard
+
+Usage: batch_cli.py --bin build/pregrasp-bench TEST (run from the source directory).
+"""
+
+import argparse
+import csv
+import io
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+SCENES = ["scenes/book_01.yaml", "scenes/book_02.yaml"]
+CONFIG = """\
+chomp:
+  n_points: 31
+  max_iterations: 30
+max_seeds: 3
+"""
+RUNS = 2 * 3 * 4  # scenes x seeds x algorithms
+TIMING_COLUMNS = {"time_s", "optimize_s", "cost_map_s", "validate_s"}
+
+BIN = None
+TMP = None
+
+
+def fail(message):
+    print("FAIL: " + message, file=sys.stderr)
+    sys.exit(1)
+
+
+def check(condition, message):
+    if not condition:
+        fail(message)
+
+
+def config_file():
+    path = os.path.join(TMP, "config.yaml")
+    if not os.path.exists(path):
+        with open(path, "w") as f:
+            f.write(CONFIG)
+    return path
+
+
+def run_args(out, *extra):
+    return [BIN, "run", *SCENES, "--config", config_file(), "--out", out, *extra]
+
+
+def run(out, *extra, expect=0):
+    p = subprocess.run(run_args(out, *extra), capture_output=True, text=True)
+    if p.returncode != expect:
+        fail(f"{' '.join(run_args(out, *extra))}: exit {p.returncode}, expected {expect}\n"
+             f"{p.stderr}")
+    return p
+
+
+def log_lines(out):
+    """Lines of runs.jsonl; every one complete (newline-terminated) and valid JSON."""
+    path = os.path.join(out, "runs.jsonl")
+    with open(path, "rb") as f:
+        data = f.read()
+    check(data == b"" or data.endswith(b"\n"), f"{path}: the last line is not terminated")
+    lines = data.decode().splitlines()
+    for i, line in enumerate(lines, 1):
+        try:
+            json.loads(line)
+        except ValueError:
+            fail(f"{path}:{i}: not a complete JSON record: {line[:60]}")
+    return lines
+
+
+def without_timings(record):
+    r = dict(record)
+    r.pop("time_s", None)
+    r.pop("time", None)
+    return r
+
+
+def records(out):
+    """key -> record without timings; every key once."""
+    out_records = {}
+    for line in log_lines(out):
+        r = json.loads(line)
+        check(r["key"] not in out_records, f"{out}: key {r['key']} appears twice")
+        out_records[r["key"]] = without_timings(r)
+    return out_records
+
+
+def csv_rows(out):
+    with open(os.path.join(out, "runs.csv"), newline="") as f:
+        rows = list(csv.DictReader(f))
+    for row in rows:
+        for c in TIMING_COLUMNS:
+            row.pop(c)
+    return rows
+
+
+def summary(out):
+    with open(os.path.join(out, "summary.json")) as f:
+        s = json.load(f)
+    for g in s["groups"].values():
+        g.pop("time_mean_s", None)
+        g.pop("time_median_s", None)
+    return s
+
+
+def manifest(out):
+    with open(os.path.join(out, "manifest.json")) as f:
+        return json.load(f)
+
+
+def reference():
+    ref = os.path.join(TMP, "ref")
+    run(ref, "--jobs", "2", "--quiet")
+    recs = records(ref)
+    check(len(recs) == RUNS, f"reference: {len(recs)} runs, expected {RUNS}")
+    return ref, recs
+
+
+def same_as_reference(out, ref, ref_records, what):
+    got = records(out)
+    check(set(got) == set(ref_records),
+          f"{what}: keys differ from the uninterrupted run "
+          f"({len(set(ref_records) - set(got))} missing, {len(set(got) - set(ref_records))} extra)")
+    for k, r in ref_records.items():
+        check(got[k] == r, f"{what}: record {k} ({r['scene']} seed {r['seed']} {r['algorithm']}) "
+                           f"differs from the uninterrupted run")
+    check(csv_rows(out) == csv_rows(ref), f"{what}: runs.csv differs beyond the timing columns")
+    check(summary(out) == summary(ref), f"{what}: summary.json differs beyond the timings")
+
+
+def start_and_wait(out, min_lines, *extra):
+    """Starts a run and returns the process once runs.jsonl has min_lines lines."""
+    p = subprocess.Popen(run_args(out, *extra), stdout=subprocess.DEVNULL,
+                         stderr=subprocess.PIPE, text=True)
+    path = os.path.join(out, "runs.jsonl")
+    deadline = time.time() + 120
+    while time.time() < deadline:
+        if p.poll() is not None:
+            fail(f"the run ended (exit {p.returncode}) before it could be stopped; make the test "
+                 f"batch longer\n{p.stderr.read()}")
+        try:
+            with open(path, "rb") as f:
+                if f.read().count(b"\n") >= min_lines:
+                    return p
+        except FileNotFoundError:
+            pass
+        time.sleep(0.005)
+    p.kill()
+    fail("no records within 120 s")
+
+
+def test_kill_resume():
+    ref, ref_records = reference()
+    out = os.path.join(TMP, "killed")
+    p = start_and_wait(out, 2, "--jobs", "2", "--quiet")
+    p.send_signal(signal.SIGKILL)
+    p.wait()
+    p.stderr.close()
+    done = len(log_lines(out))
+    check(0 < done < RUNS, f"killed after {done} of {RUNS} runs: expected mid-run")
+    # A write cut short: half a record with no newline.
+    with open(os.path.join(out, "runs.jsonl")) as f:
+        first = f.readline()
+    with open(os.path.join(out, "runs.jsonl"), "a") as f:
+        f.write(first[: len(first) // 2])
+    # Without --resume the directory is refused.
+    p2 = run(out, "--quiet", expect=2)
+    check("--resume" in p2.stderr, f"the refusal does not mention --resume: {p2.stderr}")
+    p3 = run(out, "--jobs", "2", "--quiet", "--resume")
+    check("dropping a torn last line" in p3.stderr, f"no warning about the torn line: {p3.stderr}")
+    same_as_reference(out, ref, ref_records, "kill -9 and --resume")
+    check(manifest(out)["complete"] is True, "manifest: complete is not true after the resume")
+    print(f"ok: killed after {done} of {RUNS} runs; resumed to the uninterrupted records")
+
+
+def test_interrupt(sig):
+    ref, ref_records = reference()
+    out = os.path.join(TMP, "interrupted")
+    p = start_and_wait(out, 1, "--jobs", "2")
+    p.send_signal(sig)
+    _, err = p.communicate(timeout=300)
+    check(p.returncode == 130, f"exit {p.returncode} after {sig.name}, expected 130\n{err}")
+    check("interrupted:" in err and "--resume" in err, f"no interruption notice: {err}")
+    recs = records(out)
+    check(len(recs) < RUNS, f"all {RUNS} runs were made: the signal came too late")
+    # The cases in flight were finished: every case has all four runs.
+    by_case = {}
+    for r in recs.values():
+        by_case.setdefault((r["scene"], r["seed"]), []).append(r["algorithm"])
+    for case, algs in by_case.items():
+        check(sorted(algs) == sorted(["reconfiguration_chomp", "pregrasp_chomp",
+                                      "startset_chomp", "best_of"]),
+              f"case {case} is incomplete after {sig.name}: {algs}")
+    rows = csv_rows(out)
+    check(len(rows) == len(recs), f"runs.csv has {len(rows)} rows for {len(recs)} records")
+    check(sum(g["runs"] for g in summary(out)["groups"].values()) == len(recs),
+          "summary.json does not count the completed runs")
+    check(manifest(out)["complete"] is False, "manifest: complete is not false")
+    run(out, "--jobs", "2", "--quiet", "--resume")
+    same_as_reference(out, ref, ref_records, f"{sig.name} and --resume")
+    print(f"ok: {sig.name} after {len(by_case)} cases; exit 130; resumed to the uninterrupted "
+          f"records")
+
+
+def merge(*dirs, out, expect):
+    p = subprocess.run([BIN, "merge", *dirs, "--out", out], capture_output=True, text=True)
+    if p.returncode != expect:
+        fail(f"merge {' '.join(dirs)}: exit {p.returncode}, expected {expect}\n{p.stderr}")
+    return p
+
+
+def test_shards_merge():
+    ref, ref_records = reference()
+    shards = []
+    counts = []
+    for i in range(3):
+        d = os.path.join(TMP, f"shard{i}")
+        run(d, "--shard", f"{i}/3", "--jobs", "1", "--quiet")
+        counts.append(len(records(d)))
+        shards.append(d)
+    check(sum(counts) == RUNS, f"shards hold {counts} runs, {RUNS} in all expected")
+    for c in counts:
+        check(c % 4 == 0, f"a shard holds {c} runs: cases were split ({counts})")
+    merged = os.path.join(TMP, "merged")
+    p = merge(*shards, out=merged, expect=0)
+    check(f"{RUNS} runs of {RUNS} expected, 0 missing" in p.stderr, p.stderr)
+    same_as_reference(merged, ref, ref_records, "three shards merged")
+    m = manifest(merged)
+    check(m["complete"] is True and len(m["merged_from"]) == 3, "merged manifest")
+    # The merged runs.jsonl is in the canonical order, the same as the reference's runs.csv.
+    keys = [json.loads(line)["key"] for line in log_lines(merged)]
+    check(keys == [r["key"] for r in csv_rows(ref)], "merged runs.jsonl is not in canonical order")
+
+    # A shard left out: exit 1, the missing shard and runs named; the directory is written.
+    p = merge(shards[0], shards[1], out=os.path.join(TMP, "partial"), expect=1)
+    check("missing: shard 2/3" in p.stderr and f"{counts[2]} missing" in p.stderr, p.stderr)
+    check(os.path.exists(os.path.join(TMP, "partial", "summary.json")), "partial merge not written")
+    # A shard given twice: duplicates reported, identical apart from timings.
+    p = merge(shards[0], shards[0], shards[1], shards[2], out=os.path.join(TMP, "dup"), expect=0)
+    check(f"{counts[0]} duplicates (0 conflicting)" in p.stderr, p.stderr)
+    check("shard 0/3 is given 2 times" in p.stderr, p.stderr)
+    # Another configuration: refused, nothing written.
+    other = os.path.join(TMP, "other")
+    run(other, "--shard", "2/3", "--alpha", "0.3", "--quiet")
+    bad = os.path.join(TMP, "bad")
+    p = merge(shards[0], shards[1], other, out=bad, expect=2)
+    check("config_hash" in p.stderr and "cannot be merged" in p.stderr, p.stderr)
+    check(not os.path.exists(bad), "a refused merge wrote its output")
+    # Into a directory that holds runs: refused.
+    p = merge(shards[0], out=merged, expect=2)
+    print(f"ok: shards of {counts} runs merged to the unsharded records")
+
+
+def test_jobs():
+    ref, ref_records = reference()
+    one = os.path.join(TMP, "one")
+    run(one, "--jobs", "1", "--quiet")
+    same_as_reference(one, ref, ref_records, "--jobs 1 against --jobs 2")
+    print("ok: --jobs 1 and --jobs 2 give the same runs.csv and summary.json")
+
+
+def test_time_limit():
+    out = os.path.join(TMP, "limited")
+    run(out, "--time-limit", "1e-6", "--jobs", "2", "--quiet")
+    recs = records(out)
+    check(len(recs) == RUNS, f"{len(recs)} runs, expected {RUNS}")
+    statuses = {r["status"] for r in recs.values()}
+    check(statuses == {"timeout"}, f"statuses {statuses}, expected timeout only")
+    check(all(r["options"]["run_time_limit_s"] == 1e-6 for r in recs.values()),
+          "the limit is not echoed in the options")
+    print(f"ok: {RUNS} timeout records, the batch completed")
+
+
+def test_usage():
+    out = os.path.join(TMP, "usage")
+    for bad, what in ((["--jobs", "-1"], "--jobs"), (["--shard", "3/3"], "--shard"),
+                      (["--shard", "x"], "--shard"), (["--time-limit", "-1"], "--time-limit")):
+        p = run(out, *bad, expect=2)
+        check(what in p.stderr, f"{bad}: {p.stderr}")
+        check(not os.path.exists(os.path.join(out, "runs.jsonl")), f"{bad}: wrote runs")
+    p = subprocess.run([BIN, "merge", os.path.join(TMP, "nothing"), "--out",
+                        os.path.join(TMP, "m")], capture_output=True, text=True)
+    check(p.returncode == 2 and "manifest" in p.stderr, f"merge of nothing: {p.stderr}")
+    print("ok: bad usage exits 2 and writes nothing")
+
+
+TESTS = {
+    "kill_resume": test_kill_resume,
+    "interrupt_int": lambda: test_interrupt(signal.SIGINT),
+    "interrupt_term": lambda: test_interrupt(signal.SIGTERM),
+    "shards_merge": test_shards_merge,
+    "jobs": test_jobs,
+    "time_limit": test_time_limit,
+    "usage": test_usage,
+}
+
+
+def main():
+    global BIN, TMP
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--bin", required=True)
+    ap.add_argument("test", choices=sorted(TESTS))
+    args = ap.parse_args()
+    BIN = os.path.abspath(args.bin)
+    TMP = tempfile.mkdtemp(prefix=f"pgb_cli_{args.test}_")
+    try:
+        TESTS[args.test]()
+    finally:
+        shutil.rmtree(TMP, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    main()
