@@ -167,6 +167,7 @@ int runRun(const RunArgs& a) {
   nlohmann::json expected = nlohmann::json::array();
   for (const ExpectedCase& c : result.expected_cases) expected.push_back(toJson(c));
   manifest.extra["expected_cases"] = std::move(expected);
+  manifest.extra["batch_runs"] = result.batch_runs;
   manifest.extra["complete"] = !result.interrupted;
   std::vector<RunRecord> all = readRunLog(log.path()).records;
   sortRecords(all, options.algorithms);

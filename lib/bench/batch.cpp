@@ -153,6 +153,7 @@ BatchResult runBatch(const std::vector<SceneSetup*>& scenes, const RunnerOptions
   for (const RunnerOptions& o : per_alpha) {
     for (SceneSetup* setup : scenes) {
       for (int seed = 0; seed < static_cast<int>(setup->seeds().seeds.size()); ++seed) {
+        result.batch_runs += static_cast<int>(o.algorithms.size());
         if (!batch.shard.contains(caseKey(setup->context().scene().name, seed, protocol, o.alpha)))
           continue;
         cases.push_back({setup, seed, &o});

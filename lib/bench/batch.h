@@ -93,6 +93,7 @@ struct BatchResult {
   std::vector<RunRecord> records;
   /// Every case of the batch (this shard) with its run keys, in the order alpha, scene, seed.
   std::vector<ExpectedCase> expected_cases;
+  int batch_runs = 0;   ///< runs of the whole batch, every shard
   int cases_total = 0;  ///< cases of this shard
   int cases_done = 0;   ///< cases whose every run is recorded
   bool interrupted = false;

@@ -173,6 +173,15 @@ MergeResult mergeRunDirs(const std::vector<std::string>& dirs,
       if (fresh) expected_cases.push_back(c);
     }
   }
+  // Runs of the whole batch (every shard), when the manifests say so and agree.
+  int batch_runs = -1;
+  for (const Part& p : parts) {
+    const int n = p.manifest.contains("batch_runs") && p.manifest["batch_runs"].is_number_integer()
+                      ? p.manifest["batch_runs"].get<int>()
+                      : -1;
+    if (&p == &parts.front()) batch_runs = n;
+    if (n != batch_runs) batch_runs = -1;
+  }
   if (known) {
     out.expected = static_cast<int>(expected_keys.size());
     int listed = 0;
@@ -186,6 +195,11 @@ MergeResult mergeRunDirs(const std::vector<std::string>& dirs,
       }
     }
     if (listed > 10) report << "... " << listed - 10 << " more missing runs\n";
+    // Runs of shards that no directory holds: counted, not named.
+    if (batch_runs > out.expected) {
+      out.missing += batch_runs - out.expected;
+      out.expected = batch_runs;
+    }
   } else {
     report << "note: a manifest without expected_cases (an older run directory): missing runs "
               "cannot be told\n";
