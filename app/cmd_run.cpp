@@ -80,7 +80,7 @@ class StopSignals {
   struct sigaction old_term_ {};
 };
 
-// Records already in DIR/runs.jsonl (0 when there is no such file).
+// Whether DIR/runs.jsonl exists and is not empty.
 bool hasRuns(const std::string& dir) {
   const auto path = std::filesystem::path(dir) / "runs.jsonl";
   std::error_code ec;
