@@ -48,37 +48,42 @@ SceneSetup::SceneSetup(const std::string& scene_file, const RunnerOptions& optio
 
 const Reconfiguration& SceneSetup::reconfiguration() {
   // arm_aware_push false, as the paper: the lattice knows nothing of the arm, which is
-  // checked afterwards along the push.
-  const PushArmOptions arm;
-  if (!rec_)
+  // checked afterwards along the push. (A throwing build leaves the flag unset: the next
+  // caller tries again.)
+  std::call_once(rec_once_, [&] {
+    const PushArmOptions arm;
     rec_ = std::make_unique<Reconfiguration>(*ctx_, PushOptions{}, arm_aware_ ? &arm : nullptr);
+  });
   return *rec_;
 }
 
 const std::optional<Reconfiguration::Best>& SceneSetup::argmin() {
-  if (!argmin_done_) {
+  std::call_once(argmin_once_, [&] {
     const Reconfiguration& rec = reconfiguration();
     const auto t0 = Clock::now();
     Rng rng(deriveSeed(master_seed_, "argmin/" + ctx_->scene().name));
     argmin_ = rec.argminOnSurface(*ctx_, rng);
     argmin_time_s_ = since(t0);
-    argmin_done_ = true;
-  }
+  });
   return argmin_;
 }
 
 const PushArmResult& SceneSetup::pushArm(StateId goal) {
-  auto it = push_arm_.find(goal);
-  if (it == push_arm_.end()) {
-    const Reconfiguration& rec = reconfiguration();
+  const Reconfiguration& rec = reconfiguration();
+  PushArmEntry* entry = nullptr;
+  {
+    const std::lock_guard<std::mutex> lock(push_arm_mutex_);
+    auto& slot = push_arm_[goal];
+    if (!slot) slot = std::make_unique<PushArmEntry>();
+    entry = slot.get();  // stable: entries are never removed
+  }
+  std::call_once(entry->once, [&] {
     Rng rng(
         deriveSeed(master_seed_, "push_arm/" + ctx_->scene().name + "/" + std::to_string(goal)));
-    it = push_arm_
-             .emplace(goal, planPushArm(*ctx_, rec.problem(), rec.costToCome(), goal,
-                                        PushArmOptions{}, rng))
-             .first;
-  }
-  return it->second;
+    entry->result =
+        planPushArm(*ctx_, rec.problem(), rec.costToCome(), goal, PushArmOptions{}, rng);
+  });
+  return entry->result;
 }
 
 RunRecord newRecord(const SceneSetup& setup, int seed, const std::string& algorithm,
@@ -213,11 +218,11 @@ struct InformedStart {
 };
 std::optional<InformedStart> informedStart(SceneSetup& setup, const std::string& start_key,
                                            const Seed& seed, const RunnerOptions& options,
-                                           const ChompOptions& chomp, RunRecord& r,
-                                           double& prepare_s) {
+                                           const ChompOptions& chomp, bool charge_argmin,
+                                           RunRecord& r, double& prepare_s) {
   const TaskContext& ctx = setup.context();
   const auto& best = setup.argmin();
-  prepare_s += setup.argminTime();
+  if (charge_argmin) prepare_s += setup.argminTime();
   if (!best) {
     fail(r, RunStatus::Unreachable, "no graspable pose on the surface is reachable by pushing");
     return std::nullopt;
@@ -254,53 +259,68 @@ void runChomp(SceneSetup& setup, const Seed& seed, const std::string& start_key,
   ChompOptions chomp = options.chompFor(protocol);
   double prepare_s = 0.0;  // argmin and IK of the informed start
   r.time.cost_map_s = 0.0;
-  const auto finishTime = [&] {
-    const auto part = [](double v) { return std::isfinite(v) ? v : 0.0; };
-    r.time_s =
-        part(r.time.cost_map_s) + prepare_s + part(r.time.optimize_s) + part(r.time.validate_s);
-  };
-  // The seed trajectory's start: the sampled seed, or (pregrasp_chomp, and everything in
-  // alpha_sweep) the optimal reconfiguration pose.
-  VecX start = seed.start;
-  const bool informed = algorithm == "pregrasp_chomp" || protocol == Protocol::AlphaSweep;
   if (algorithm != "reconfiguration_chomp" && algorithm != "startset_chomp" &&
       algorithm != "pregrasp_chomp")
     throw InputError("unknown algorithm '" + algorithm + "'");
-  if (informed) {
-    const Reconfiguration& rec = setup.reconfiguration();
-    if (algorithm == "pregrasp_chomp" && charge_cost_map) r.time.cost_map_s = rec.buildTime();
-    const auto s = informedStart(setup, start_key, seed, options, chomp, r, prepare_s);
-    if (!s) return finishTime();
-    start = s->q.row(0).transpose();
-    if (algorithm == "pregrasp_chomp") {
-      const ChompProblem problem = transportProblem(ctx, -1, nullptr);
-      const ChompResult res =
-          optimizeTrajectory(problem, chomp, straightLine(start, goal, chomp.n_points));
-      r.time.optimize_s = res.time_total_s;
-      validate(setup, res, s->best->point.surface, options, r);
-      return finishTime();
+  // The seed trajectory's start: the sampled seed, or (pregrasp_chomp, and everything in
+  // alpha_sweep) the optimal reconfiguration pose.
+  const bool informed = algorithm == "pregrasp_chomp" || protocol == Protocol::AlphaSweep;
+  // The scene's shared data (built once per scene, perhaps by another thread) first: the run
+  // time limit counts from when they are ready.
+  setup.reconfiguration();
+  if (informed) setup.argmin();
+  const auto t_run = Clock::now();
+  const double limit = options.run_time_limit_s;
+  const auto optimizeAndValidate = [&](const ChompProblem& problem, const MatX& xi0, int surface) {
+    if (limit > 0) {
+      const double left = limit - since(t_run);
+      if (!(left > 0))
+        return fail(r, RunStatus::Timeout,
+                    "run_time_limit_s " + formatNumber(limit) + " reached before CHOMP");
+      chomp.time_limit_s = std::min(chomp.time_limit_s, left);
     }
+    const ChompResult res = optimizeTrajectory(problem, chomp, xi0);
+    r.time.optimize_s = res.time_total_s;
+    validate(setup, res, surface, options, r);
+  };
+  const auto finish = [&] {
+    const auto part = [](double v) { return std::isfinite(v) ? v : 0.0; };
+    r.time_s =
+        part(r.time.cost_map_s) + prepare_s + part(r.time.optimize_s) + part(r.time.validate_s);
+    // A run over its limit times out, whatever it found (but a numerical failure, which says
+    // more); CHOMP itself stops at the time left.
+    const double own_s = since(t_run);
+    if (limit > 0 && own_s > limit && r.status != RunStatus::Numerical &&
+        r.status != RunStatus::Timeout)
+      fail(r, RunStatus::Timeout,
+           "the run took " + formatNumber(own_s) + " s, over run_time_limit_s " +
+               formatNumber(limit));
+  };
+  VecX start = seed.start;
+  int surface = seed.point.surface;
+  const Reconfiguration& rec = setup.reconfiguration();
+  if (informed) {
+    if (algorithm == "pregrasp_chomp" && charge_cost_map) r.time.cost_map_s = rec.buildTime();
+    const auto s =
+        informedStart(setup, start_key, seed, options, chomp, charge_cost_map, r, prepare_s);
+    if (!s) return finish();
+    start = s->q.row(0).transpose();
+    surface = s->best->point.surface;
   }
-  // The surface piece the start lies on: the seed's, or o*'s for an informed start.
-  const int surface = informed ? setup.argmin()->point.surface : seed.point.surface;
   const MatX xi0 = straightLine(start, goal, chomp.n_points);
-  if (algorithm == "reconfiguration_chomp") {
-    const Reconfiguration& rec = setup.reconfiguration();
+  if (algorithm == "pregrasp_chomp") {
+    // o_tau fixed: no free start.
+    optimizeAndValidate(transportProblem(ctx, -1, nullptr), xi0, surface);
+  } else if (algorithm == "reconfiguration_chomp") {
     if (charge_cost_map) r.time.cost_map_s = rec.buildTime();
     chomp.start_cost_weight = startCostWeight(options.alpha, options.cost_scale_per_m);
     const PushStartCost cost(rec.costMap());
-    const ChompProblem problem = transportProblem(ctx, surface, &cost);
-    const ChompResult res = optimizeTrajectory(problem, chomp, xi0);
-    r.time.optimize_s = res.time_total_s;
-    validate(setup, res, surface, options, r);
+    optimizeAndValidate(transportProblem(ctx, surface, &cost), xi0, surface);
   } else {
     // startset_chomp: u_R* = 0 in eq. 5; charged alpha s u_R(o_tau) by validate().
-    const ChompProblem problem = transportProblem(ctx, surface, nullptr);
-    const ChompResult res = optimizeTrajectory(problem, chomp, xi0);
-    r.time.optimize_s = res.time_total_s;
-    validate(setup, res, surface, options, r);
+    optimizeAndValidate(transportProblem(ctx, surface, nullptr), xi0, surface);
   }
-  finishTime();
+  finish();
 }
 
 }  // namespace

@@ -101,8 +101,7 @@ SweepSpec loadSweep(const std::string& path) {
   }
   if (auto p = root.find("protocol")) {
     const auto protocol = protocolFromString(p->string());
-    if (!protocol || *protocol == Protocol::TimeMatched)
-      p->fail("single, equal_iterations or alpha_sweep");
+    if (!protocol) p->fail("single, time_matched, equal_iterations or alpha_sweep");
     spec.protocol = *protocol;
   }
 

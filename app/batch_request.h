@@ -1,0 +1,33 @@
+// What `run` (and `sweep`, once per grid point) hands to the batch runner: the scenes, the
+// options, the protocol and the run directory, with the batch flags. executeBatch() reads
+// every scene before writing anything, runs the batch, writes runs.csv, summary.json and
+// manifest.json, and returns the exit code (0 done, 130 interrupted by SIGINT/SIGTERM).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "bench/batch.h"
+#include "bench/runner_options.h"
+
+namespace pgb::app {
+
+struct BatchRequest {
+  std::vector<std::string> scenes;
+  bench::RunnerOptions options;  ///< validated by executeBatch()
+  bench::Protocol protocol = bench::Protocol::Single;
+  /// alpha_sweep: run every alpha of options.alphas (false: options.alpha only, as --alpha).
+  bool sweep_alphas = false;
+  std::string dir;          ///< run directory
+  std::string config_file;  ///< empty: built-in defaults
+  int jobs = 1;
+  bench::Shard shard;
+  bool resume = false, quiet = false;
+  std::vector<std::string> argv;  ///< the command line, for the manifest
+  nlohmann::json manifest_extra;  ///< more manifest fields (e.g. the sweep point)
+};
+
+int executeBatch(const BatchRequest& request);
+
+}  // namespace pgb::app

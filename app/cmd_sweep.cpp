@@ -1,0 +1,91 @@
+// `pregrasp-bench sweep SWEEP.yaml [--out DIR] [--jobs N] [--shard I/N] [--resume]
+//  [--quiet]`: every point of the sweep file's grid (lib/bench/sweep.h) run as a batch of its
+// own in DIR/<point>/ (runs.jsonl, runs.csv, summary.json, manifest.json with the point's
+// overrides), and DIR/sweep.json, the index of the points. The whole file is read and checked
+// before anything runs. Exit 0 when every point completed, 2 on bad input, 130 when
+// interrupted (the points so far are written; --resume continues).
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#include "app/batch_request.h"
+#include "app/command.h"
+#include "app/json_output.h"
+#include "bench/outputs.h"
+#include "bench/sweep.h"
+#include "core/error.h"
+
+namespace pgb::app {
+namespace {
+
+struct SweepArgs {
+  std::string file, out, shard;
+  int jobs = 0;
+  bool resume = false, quiet = false;
+};
+
+int runSweep(const SweepArgs& a) {
+  using namespace bench;
+  const SweepSpec spec = loadSweep(a.file);
+  if (a.jobs < 0) throw InputError("--jobs: expected a number >= 1, got " + std::to_string(a.jobs));
+  Shard shard;
+  if (!a.shard.empty()) {
+    const auto s = parseShard(a.shard);
+    if (!s)
+      throw InputError("--shard: expected I/N with 0 <= I < N (I counts from 0), got '" + a.shard +
+                       "'");
+    shard = *s;
+  }
+  const std::string dir =
+      a.out.empty() ? utcNow("out/sweep-%Y%m%dT%H%M%SZ") : a.out;
+  std::filesystem::create_directories(dir);
+  nlohmann::json index = {{"sweep_file", spec.file},
+                          {"scenes", spec.scenes},
+                          {"config_file", spec.config},
+                          {"protocol", toString(spec.protocol)},
+                          {"points", nlohmann::json::array()}};
+  int rc = kExitOk;
+  for (std::size_t i = 0; i < spec.points.size(); ++i) {
+    const SweepPoint& p = spec.points[i];
+    std::cerr << "sweep point " << i + 1 << "/" << spec.points.size() << ": " << p.name << "\n";
+    BatchRequest req;
+    req.scenes = spec.scenes;
+    req.options = p.options;
+    req.protocol = spec.protocol;
+    req.sweep_alphas = spec.protocol == Protocol::AlphaSweep;
+    req.dir = (std::filesystem::path(dir) / p.dir).string();
+    req.config_file = spec.config;
+    req.jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    req.shard = shard;
+    req.resume = a.resume;
+    req.quiet = a.quiet;
+    req.argv = {"pregrasp-bench", "sweep", a.file, "--out", dir};
+    nlohmann::json overrides = nlohmann::json::object();
+    for (const auto& [k, v] : p.overrides) overrides[k] = v;
+    req.manifest_extra["sweep"] = {{"file", spec.file}, {"point", p.name}, {"overrides", overrides}};
+    rc = executeBatch(req);
+    index["points"].push_back({{"name", p.name}, {"dir", p.dir}, {"overrides", overrides}});
+    if (rc != kExitOk) break;
+  }
+  writeJson(index, (std::filesystem::path(dir) / "sweep.json").string());
+  std::cerr << dir << ": " << index["points"].size() << " of " << spec.points.size()
+            << " sweep points\n";
+  return rc;
+}
+
+const CommandRegistrar kRegistrar(
+    "sweep", "Run every point of a parameter grid (SWEEP.yaml), one run directory per point",
+    [](CLI::App& sub) -> std::function<int()> {
+      auto a = std::make_shared<SweepArgs>();
+      sub.add_option("sweep", a->file, "sweep file (lib/bench/sweep.h; e.g. configs/sweep_alpha.yaml)")
+          ->required();
+      sub.add_option("--out", a->out, "sweep directory (default out/sweep-<UTC timestamp>)");
+      sub.add_option("--jobs,-j", a->jobs, "cases run in parallel (default: the number of cores)");
+      sub.add_option("--shard", a->shard, "run only shard I of N of every point (I from 0)");
+      sub.add_flag("--resume", a->resume, "continue the sweep in --out DIR");
+      sub.add_flag("--quiet,-q", a->quiet, "no progress on stderr");
+      return [a] { return runSweep(*a); };
+    });
+
+}  // namespace
+}  // namespace pgb::app
