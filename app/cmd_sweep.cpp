@@ -36,8 +36,7 @@ int runSweep(const SweepArgs& a) {
                        "'");
     shard = *s;
   }
-  const std::string dir =
-      a.out.empty() ? utcNow("out/sweep-%Y%m%dT%H%M%SZ") : a.out;
+  const std::string dir = a.out.empty() ? utcNow("out/sweep-%Y%m%dT%H%M%SZ") : a.out;
   std::filesystem::create_directories(dir);
   nlohmann::json index = {{"sweep_file", spec.file},
                           {"scenes", spec.scenes},
@@ -55,14 +54,16 @@ int runSweep(const SweepArgs& a) {
     req.sweep_alphas = spec.protocol == Protocol::AlphaSweep;
     req.dir = (std::filesystem::path(dir) / p.dir).string();
     req.config_file = spec.config;
-    req.jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    req.jobs =
+        a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     req.shard = shard;
     req.resume = a.resume;
     req.quiet = a.quiet;
     req.argv = {"pregrasp-bench", "sweep", a.file, "--out", dir};
     nlohmann::json overrides = nlohmann::json::object();
     for (const auto& [k, v] : p.overrides) overrides[k] = v;
-    req.manifest_extra["sweep"] = {{"file", spec.file}, {"point", p.name}, {"overrides", overrides}};
+    req.manifest_extra["sweep"] = {
+        {"file", spec.file}, {"point", p.name}, {"overrides", overrides}};
     rc = executeBatch(req);
     index["points"].push_back({{"name", p.name}, {"dir", p.dir}, {"overrides", overrides}});
     if (rc != kExitOk) break;
@@ -77,7 +78,8 @@ const CommandRegistrar kRegistrar(
     "sweep", "Run every point of a parameter grid (SWEEP.yaml), one run directory per point",
     [](CLI::App& sub) -> std::function<int()> {
       auto a = std::make_shared<SweepArgs>();
-      sub.add_option("sweep", a->file, "sweep file (lib/bench/sweep.h; e.g. configs/sweep_alpha.yaml)")
+      sub.add_option("sweep", a->file,
+                     "sweep file (lib/bench/sweep.h; e.g. configs/sweep_alpha.yaml)")
           ->required();
       sub.add_option("--out", a->out, "sweep directory (default out/sweep-<UTC timestamp>)");
       sub.add_option("--jobs,-j", a->jobs, "cases run in parallel (default: the number of cores)");

@@ -5,7 +5,8 @@
 // regions, for the nine bundled book scenes and variants of the benchmark scene.
 //
 // The expected digests were recorded before the search, the swept regions and the
-// rasterisation were optimised: any change of a result, however small, changes them.
+// rasterisation were optimised (book_04 and book_08: recorded by that earlier code on the
+// scenes as they are now): any change of a result, however small, changes them.
 // A change that is meant to alter results must update the table (the test prints the
 // actual digests; PGB_PRINT_CHECKSUMS=1 prints them all).
 #include <gtest/gtest.h>
@@ -140,7 +141,7 @@ const std::map<std::string, Digests>& expected() {
        {0x2d831b3dcdab4d1bull, 0xbb4211a9561db815ull, 0xcea50a88a05e8157ull,
         0x68e835a0247eeff7ull}},
       {"book_04",
-       {0xcb219f25ec5216e3ull, 0xbd5bd3a5033a5c35ull, 0xa65d6dd46055f7b3ull,
+       {0x1bbca439089c94a8ull, 0x19636483ded3066bull, 0xa294b00dc14bad53ull,
         0x68e835a0247eeff7ull}},
       {"book_05",
        {0x5b51b1956a74f3c7ull, 0xe0970369f9cc67f5ull, 0xf79b9d29f552eb87ull,
@@ -152,7 +153,7 @@ const std::map<std::string, Digests>& expected() {
        {0x6eb3289e5a86080bull, 0x75e5bcfc082e7caaull, 0x171eded788a05c7full,
         0x68e835a0247eeff7ull}},
       {"book_08",
-       {0x3a3cdfa0208461e9ull, 0x10b4e2b90ad98072ull, 0x956477abe15931b7ull,
+       {0xa993126843fa593bull, 0x2d61794f04c92397ull, 0x956477abe15931b7ull,
         0x68e835a0247eeff7ull}},
       {"book_09",
        {0x20848a07c3f15a2bull, 0xdb91c88f72a6e5afull, 0x092a169f17fd8f1full,
