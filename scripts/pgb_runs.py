@@ -30,7 +30,7 @@ EXIT_BAD_INPUT = 2
 
 PROTOCOLS = ("single", "time_matched", "alpha_sweep", "equal_iterations")
 STATUSES = ("ok", "collision", "joint_limits", "constraint", "goal", "unreachable",
-            "push_arm", "numerical", "timeout", "error")
+            "push_arm", "torque", "numerical", "timeout", "error")
 # Known algorithms in the order tables and figures list them; others follow by name.
 ALGORITHM_ORDER = ("reconfiguration_chomp", "pregrasp_chomp", "startset_chomp", "best_of")
 ALGORITHM_LABELS = {

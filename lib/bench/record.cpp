@@ -15,9 +15,10 @@ namespace {
 
 constexpr const char* kProtocolNames[] = {"single", "time_matched", "alpha_sweep",
                                           "equal_iterations"};
-constexpr const char* kStatusNames[] = {"ok",      "collision",   "joint_limits", "constraint",
-                                        "goal",    "unreachable", "push_arm",     "numerical",
-                                        "timeout", "error"};
+constexpr const char* kStatusNames[] = {"ok",        "collision",   "joint_limits", "constraint",
+                                        "goal",      "unreachable", "push_arm",     "torque",
+                                        "numerical", "timeout",     "error"};
+constexpr int kStatusCount = static_cast<int>(sizeof kStatusNames / sizeof kStatusNames[0]);
 
 json finiteOrNull(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
@@ -109,7 +110,7 @@ std::optional<Protocol> protocolFromString(std::string_view s) {
 }
 
 std::optional<RunStatus> statusFromString(std::string_view s) {
-  for (int i = 0; i < 10; ++i) {
+  for (int i = 0; i < kStatusCount; ++i) {
     if (s == kStatusNames[i]) return static_cast<RunStatus>(i);
   }
   return std::nullopt;
@@ -191,7 +192,7 @@ RunRecord recordFromJson(const json& j, const std::string& file, int line) {
   if (!status) {
     in.expected("status",
                 "one of ok, collision, joint_limits, constraint, goal, unreachable, push_arm, "
-                "numerical, timeout, error",
+                "torque, numerical, timeout, error",
                 j["status"]);
   }
   r.status = *status;

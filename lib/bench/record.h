@@ -32,6 +32,7 @@ enum class RunStatus {
   Goal,
   Unreachable,
   PushArm,
+  Torque,  ///< drill lift: a joint's gravity torque above its effort limit
   Numerical,
   Timeout,
   Error,

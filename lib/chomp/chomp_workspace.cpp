@@ -82,9 +82,9 @@ ChompCosts ChompWorkspace::evaluate(const MatX& xi, MatX* g) {
   if (obstacle) c.obstacle = obstacle->evaluate(kin, f0, g);
   if (self) c.self = self->evaluate(kin, f0, g);
   if (problem.start_cost && options.start_cost_weight > 0.0) {
-    c.start =
-        options.start_cost_weight * liftedStartCost(model, kin.data[0], start_link, start_grasp,
-                                                    *problem.start_cost, g ? &start_grad : nullptr);
+    c.start = options.start_cost_weight *
+              problem.start_cost->valueAtStart(model, kin.data[0], scratch, start_link, start_grasp,
+                                               g ? &start_grad : nullptr);
     if (g) g->row(0).noalias() += options.start_cost_weight * start_grad.transpose();
   }
   if (g) g->row(xi.rows() - 1).setZero();

@@ -79,6 +79,11 @@ ChompResult optimizeTrajectory(const ChompProblem& problem, const ChompOptions& 
 }
 
 ChompResult optimizeTrajectory(ChompWorkspace& ws, const MatX& seed) {
+  return optimizeTrajectory(ws, seed, IterationObserver());
+}
+
+ChompResult optimizeTrajectory(ChompWorkspace& ws, const MatX& seed,
+                               const IterationObserver& observer) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   const ChompOptions& o = ws.options;
@@ -102,6 +107,7 @@ ChompResult optimizeTrajectory(ChompWorkspace& ws, const MatX& seed) {
   r.constraint_residual = enforceConstraints(ws, xi);
   r.costs = ws.evaluate(xi, &ws.grad);
   r.cost_history.push_back(r.costs.total());
+  if (observer) observer(0, xi, r.costs);
   bool converged = false, collision_free = p.checker == nullptr, timed_out = false;
   for (int it = 1; it <= o.max_iterations; ++it) {
     const double before = r.costs.total();
@@ -109,6 +115,7 @@ ChompResult optimizeTrajectory(ChompWorkspace& ws, const MatX& seed) {
     r.iterations = it;
     const double now = r.costs.total();
     r.cost_history.push_back(now);
+    if (observer) observer(it, xi, r.costs);
     if (!std::isfinite(now) || !allFinite(xi) || !ws.grad.allFinite())
       return finish(ChompStatus::Numerical,
                     "non-finite cost or trajectory at iteration " + std::to_string(it));

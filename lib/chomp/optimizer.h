@@ -30,6 +30,8 @@
 //   a residual left by that is reported (status ConstraintViolated above 1e-6).
 #pragma once
 
+#include <functional>
+
 #include "chomp/chomp_workspace.h"
 
 namespace pgb {
@@ -43,6 +45,15 @@ ChompResult optimizeTrajectory(const ChompProblem& problem, const ChompOptions& 
 /// Same with a caller-owned workspace (built from the same problem and options), reusable
 /// across runs of one thread.
 ChompResult optimizeTrajectory(ChompWorkspace& ws, const MatX& seed);
+
+/// Watches the optimizer's steps: called with iteration 0 for the projected seed, then after
+/// each iteration i = 1, 2, ... with the trajectory and its costs. It must not keep references.
+using IterationObserver =
+    std::function<void(int iteration, const MatX& xi, const ChompCosts& costs)>;
+
+/// Same, reporting every iterate to `observer` (may be empty).
+ChompResult optimizeTrajectory(ChompWorkspace& ws, const MatX& seed,
+                               const IterationObserver& observer);
 
 /// One iteration (steps 1-5) on xi, whose gradient is in ws.grad; then re-evaluates the
 /// costs and gradient at the new xi. Exposed for the benchmarks.

@@ -12,6 +12,12 @@ double QuadraticStartCost::value(const Pose2& o, Eigen::Vector3d* grad) const {
   return 0.5 * k_xy_ * (dx * dx + dy * dy) + 0.5 * k_th_ * dth * dth;
 }
 
+double StartCost::valueAtStart(const RobotModel& model, const KinematicsData& data,
+                               KinematicsData& /*scratch*/, int tip_link, const Iso3& grasp,
+                               VecX* grad) const {
+  return liftedStartCost(model, data, tip_link, grasp, *this, grad);
+}
+
 Pose2 planarProjection(const Iso3& object) {
   const Vec3 rpy = rpyFromRotation(object.linear());
   return {object.translation().x(), object.translation().y(), rpy[2]};

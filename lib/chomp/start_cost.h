@@ -22,6 +22,15 @@ class StartCost {
   virtual ~StartCost() = default;
   /// Value; d/d(x, y, theta) in *grad when non-null. Must be safe to call concurrently.
   virtual double value(const Pose2& o, Eigen::Vector3d* grad) const = 0;
+  /// The cost as CHOMP charges it at the start waypoint q_0 (data after forwardKinematics
+  /// at q_0; the object at linkPose(tip_link) * grasp), with its gradient w.r.t. q_0 (dof)
+  /// into *grad when non-null. The default is the lifted planar cost liftedStartCost(). A
+  /// cost that depends on the arm's configuration and not only on the object's planar pose
+  /// (the drill's joint-torque cost, tasks/drill_cost.h) overrides it; `scratch` is a
+  /// kinematics workspace of the same model it may overwrite (e.g. for finite differences).
+  virtual double valueAtStart(const RobotModel& model, const KinematicsData& data,
+                              KinematicsData& scratch, int tip_link, const Iso3& grasp,
+                              VecX* grad) const;
 };
 
 /// A quadratic bowl 1/2 [(x-x0)^2 + (y-y0)^2] * k_xy + 1/2 wrap(theta-theta0)^2 * k_theta.

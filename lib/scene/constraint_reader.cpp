@@ -86,7 +86,7 @@ ConstraintSurface readEdge(const YamlNode& e, const SupportSpec& sup, const Obje
 std::vector<ConstraintSurface> readConstraint(const YamlNode& n, const SupportSpec& sup,
                                               const ObjectSpec& obj) {
   if (!n.isMap()) n.fail("a map {type, clearance, edges}");
-  n.checkKeys({"type", "clearance", "edges"});
+  n.checkKeys({"type", "clearance", "edges", "margin"});
   const YamlNode type = n.get("type", "one of edge, plane");
   const std::string t = type.isScalar() ? type.string() : "";
   if (t != "edge" && t != "plane") type.fail("one of edge, plane");
@@ -102,7 +102,14 @@ std::vector<ConstraintSurface> readConstraint(const YamlNode& n, const SupportSp
     ConstraintSurface c;
     c.name = "plane";
     const Eigen::Vector2d centre = 0.5 * (sup.min + sup.max);
-    const Eigen::Vector2d half = 0.5 * (sup.max - sup.min);
+    Eigen::Vector2d half = 0.5 * (sup.max - sup.min);
+    if (auto m = n.find("margin")) {
+      const double margin = m->number();
+      if (!(margin >= 0.0 && margin < half.minCoeff()))
+        m->fail("a number in [0, " + formatNumber(half.minCoeff()) +
+                ") (m, less than half the top face)");
+      half -= Eigen::Vector2d::Constant(margin);
+    }
     c.frame.translation() = Vec3(centre.x(), centre.y(), height);
     c.select = {false, false, true, true, true, false};
     c.free_min = Vec3(-half.x(), -half.y(), -M_PI);
@@ -110,6 +117,7 @@ std::vector<ConstraintSurface> readConstraint(const YamlNode& n, const SupportSp
     out.push_back(c);
     return out;
   }
+  if (auto m = n.find("margin")) m->fail("no margin (it belongs to type plane)");
   const YamlNode edges = n.get("edges", "a list of 1 or more edges");
   if (!edges.isSequence() || edges.size() == 0) edges.fail("a list of 1 or more edges");
   for (std::size_t i = 0; i < edges.size(); ++i) {

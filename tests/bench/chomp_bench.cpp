@@ -2,11 +2,16 @@
 // herb_base -> right_hand_grasp, 7 DOF), all its moving body spheres, the book carried,
 // 101 waypoints, distance field at 2 cm. "plain" is single-goal CHOMP (fixed start);
 // "start_constrained" adds the free start on a table edge (eqs. 11b-c) and a start cost.
+// The drill variants (below) run on scenes/drill_01.yaml.
 #include <benchmark/benchmark.h>
 
 #include <vector>
 
 #include "chomp/optimizer.h"
+#include "scene/loader.h"
+#include "tasks/drill_cost.h"
+#include "tasks/seeds.h"
+#include "tasks/transport.h"
 #include "world/distance_field.h"
 
 namespace {
@@ -110,3 +115,88 @@ BENCHMARK(BM_ChompEvaluate_plain)->Name("BM_ChompEvaluate/plain")->Unit(benchmar
 BENCHMARK(BM_ChompEvaluate_start_constrained)
     ->Name("BM_ChompEvaluate/start_constrained")
     ->Unit(benchmark::kMicrosecond);
+
+// The drill scene of paper §VI-B (scenes/drill_01.yaml, its seed 0): the right iiwa holding
+// the drill, 101 waypoints. "drill_plain" is single-goal CHOMP from the seed (fixed start);
+// "drill_start_cost" frees the start on the table plane (eqs. 11b-c) with the drill's start
+// cost u_R* = beta_f u_f + beta_d u_d (u_f's gradient by central differences). The paper's
+// numbers: 30 ms -> 38 ms per iteration, 3.1 s -> 3.9 s per 100 iterations.
+namespace {
+
+struct DrillCase {
+  const pgb::TaskContext& ctx = context();
+  pgb::SeedSet seeds = pgb::loadSeeds(PGB_SOURCE_DIR "/scenes/seeds/drill_01.yaml", ctx);
+  pgb::DrillStartCost cost{params()};
+  pgb::ChompProblem problem;
+  explicit DrillCase(bool start_cost) {
+    problem = pgb::transportProblem(ctx, start_cost ? 0 : -1, start_cost ? &cost : nullptr);
+    problem.checker = nullptr;  // the optimisation alone
+  }
+  static const pgb::TaskContext& context() {
+    static const pgb::TaskContext c(pgb::loadScene(PGB_SOURCE_DIR "/scenes/drill_01.yaml"),
+                                    pgb::ContextOptions{});
+    return c;
+  }
+  pgb::DrillCostParams params() const {
+    pgb::DrillCostParams p;
+    p.beta_f = 0.1;
+    p.beta_d = 20.0;
+    p.mass_kg = ctx.scene().object.mass_kg;
+    p.com_in_tip = ctx.grasp().translation();
+    p.start = seeds.seeds.at(0).object;
+    return p;
+  }
+  pgb::MatX seed(int n) const { return pgb::straightLine(seeds.seeds.at(0).start, seeds.goal, n); }
+};
+
+void drillIterationBench(benchmark::State& state, bool start_cost) {
+  DrillCase dc(start_cost);
+  pgb::ChompOptions o;
+  pgb::ChompWorkspace ws(dc.problem, o);
+  pgb::MatX xi = dc.seed(o.n_points);
+  pgb::enforceConstraints(ws, xi);
+  ws.evaluate(xi, &ws.grad);
+  const pgb::MatX xi0 = xi, grad0 = ws.grad;
+  for (auto _ : state) {
+    state.PauseTiming();
+    xi = xi0;
+    ws.grad = grad0;
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(pgb::chompIteration(ws, xi).total());
+  }
+  state.counters["spheres"] = static_cast<double>(ws.spheres.size());
+}
+
+// 100 iterations from the seed (early stop disabled), the paper's "total planning time".
+void drillRunBench(benchmark::State& state, bool start_cost) {
+  DrillCase dc(start_cost);
+  pgb::ChompOptions o;
+  o.max_iterations = 100;
+  o.relative_tolerance = 0.0;
+  o.time_limit_s = 1e9;
+  pgb::ChompWorkspace ws(dc.problem, o);
+  const pgb::MatX xi0 = dc.seed(o.n_points);
+  for (auto _ : state) {
+    const pgb::ChompResult r = pgb::optimizeTrajectory(ws, xi0);
+    benchmark::DoNotOptimize(r.costs.total());
+    state.counters["iterations"] = r.iterations;
+  }
+}
+
+void BM_ChompIteration_drill_plain(benchmark::State& s) { drillIterationBench(s, false); }
+void BM_ChompIteration_drill_start_cost(benchmark::State& s) { drillIterationBench(s, true); }
+void BM_Chomp100_drill_plain(benchmark::State& s) { drillRunBench(s, false); }
+void BM_Chomp100_drill_start_cost(benchmark::State& s) { drillRunBench(s, true); }
+
+}  // namespace
+
+BENCHMARK(BM_ChompIteration_drill_plain)
+    ->Name("BM_ChompIteration/drill_plain")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ChompIteration_drill_start_cost)
+    ->Name("BM_ChompIteration/drill_start_cost")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Chomp100_drill_plain)->Name("BM_Chomp100/drill_plain")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Chomp100_drill_start_cost)
+    ->Name("BM_Chomp100/drill_start_cost")
+    ->Unit(benchmark::kMillisecond);

@@ -143,6 +143,36 @@ constraint: {type: plane}
   EXPECT_NEAR((c.free_max - Vec3(0.5, 1.0, M_PI)).norm(), 0.0, 1e-9);
 }
 
+// The plane's free x, y bounds inset by `margin`; margin is refused for edges and when it
+// leaves no room.
+TEST(ParseScene, PlaneMargin) {
+  const std::string head = R"(task: drill
+robot: {urdf: tiny_arm.urdf, base_link: mount, tip_link: link3}
+world:
+  collision_objects:
+    - id: bench
+      primitives: [{type: box, dimensions: [1.0, 2.0, 0.5]}]
+      primitive_poses: [{position: [1, 0, 0.25]}]
+support: bench
+object: {size: [0.2, 0.1, 0.3], mass: 1.5, start: {x: 1.2, y: -0.5}, grasp: {}}
+goal: {object_pose: {position: [0.5, 0, 1.0]}}
+)";
+  const Scene s =
+      parseScene(head + "constraint: {type: plane, margin: 0.1}\n", "d.yaml", kDir + "good");
+  EXPECT_NEAR((s.constraint[0].free_min - Vec3(-0.4, -0.9, -M_PI)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((s.constraint[0].free_max - Vec3(0.4, 0.9, M_PI)).norm(), 0.0, 1e-9);
+  EXPECT_THROW(
+      parseScene(head + "constraint: {type: plane, margin: 0.5}\n", "d.yaml", kDir + "good"),
+      InputError);
+  EXPECT_THROW(
+      parseScene(head + "constraint: {type: plane, margin: -0.1}\n", "d.yaml", kDir + "good"),
+      InputError);
+  EXPECT_THROW(parseScene(head + "constraint: {type: edge, margin: 0.1, edges: [{from: [0.5, 1], "
+                                 "to: [1.5, 1], overhang: 0.02}]}\n",
+                          "d.yaml", kDir + "good"),
+               InputError);
+}
+
 TEST(UrdfChain, CountsMovableJointsBetweenLinks) {
   const std::string urdf = kDir + "good/tiny_arm.urdf";
   EXPECT_EQ(urdfChainJointNames(urdf, "base", "hand"),

@@ -1,0 +1,31 @@
+# Drill experiment (paper §VI-B, Fig. 9), sweep of beta_d: the weight of the reconfiguration
+# distance u_d (m) grows while the weight of the joint-torque cost u_f (N^2 m^2) stays.
+# Read by `pregrasp-bench drill` (lib/bench/drill.h, DrillOptions); unknown keys are errors.
+runner:
+  # RunnerOptions as in configs/book.yaml; only chomp, master_seed, max_seeds,
+  # check_step_rad and the tolerances are used.
+  chomp:
+    n_points: 101
+    smoothness: velocity
+    lambda: 100.0
+    epsilon_m: 0.10
+    obstacle_weight: 200.0
+    self_epsilon_m: 0.04
+    self_weight: 200.0
+    max_joint_step_rad: 0.1
+    max_iterations: 200
+    relative_tolerance: 1.0e-5
+    time_limit_s: 60.0
+    collision_check_every: 10
+  master_seed: 1
+  max_seeds: 0
+sweep: beta_d
+# Share of the URDF effort limits a lift may use.
+torque_limit_fraction: 1.0
+weights:
+  - {beta_f: 0.3, beta_d: 0.0}
+  - {beta_f: 0.3, beta_d: 5.0}
+  - {beta_f: 0.3, beta_d: 20.0}
+  - {beta_f: 0.3, beta_d: 50.0}
+  - {beta_f: 0.3, beta_d: 100.0}
+  - {beta_f: 0.3, beta_d: 300.0}

@@ -1,0 +1,297 @@
+#include "bench/drill.h"
+
+#include <chrono>
+#include <cmath>
+#include <map>
+
+#include "chomp/joint_limits.h"
+#include "chomp/optimizer.h"
+#include "core/error.h"
+#include "robot/kinematics.h"
+#include "tasks/surface.h"
+#include "tasks/transport.h"
+
+namespace pgb::bench {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+void require(bool ok, const std::string& field, double v, const char* rule) {
+  if (!ok)
+    throw InputError("DrillOptions." + field + ": expected " + rule + ", got " + formatNumber(v));
+}
+
+nlohmann::json poseJson(const Pose2& p) { return {p.x, p.y, p.theta}; }
+
+nlohmann::json partsJson(const DrillCostParts& p) {
+  return {{"u_f", p.u_f}, {"u_d", p.u_d}, {"total", p.total}};
+}
+
+void fail(RunRecord& r, RunStatus s, const std::string& message) {
+  r.success = false;
+  r.status = s;
+  r.message = message;
+}
+
+}  // namespace
+
+void DrillOptions::validate() const {
+  runner.validate();
+  if (weights.empty()) throw InputError("DrillOptions.weights: expected at least one");
+  for (const DrillWeights& w : weights) {
+    require(std::isfinite(w.beta_f) && w.beta_f >= 0, "weights.beta_f", w.beta_f, ">= 0");
+    require(std::isfinite(w.beta_d) && w.beta_d >= 0, "weights.beta_d", w.beta_d, ">= 0");
+  }
+  require(std::isfinite(torque_limit_fraction) && torque_limit_fraction > 0,
+          "torque_limit_fraction", torque_limit_fraction, "> 0");
+  require(std::isfinite(distance_smoothing_m) && distance_smoothing_m > 0, "distance_smoothing_m",
+          distance_smoothing_m, "> 0");
+  require(std::isfinite(fd_step_rad) && fd_step_rad > 0 && fd_step_rad < 0.1, "fd_step_rad",
+          fd_step_rad, "in (0, 0.1)");
+}
+
+DrillOptions drillOptionsFromYaml(const YamlNode& root) {
+  if (!root.isMap()) root.fail("a map of drill options");
+  root.checkKeys({"runner", "sweep", "weights", "torque_limit_fraction", "distance_smoothing_m",
+                  "fd_step_rad"});
+  DrillOptions o;
+  if (auto n = root.find("runner")) o.runner = runnerOptionsFromYaml(*n);
+  o.sweep = root.getString("sweep", o.sweep);
+  const YamlNode w = root.get("weights", "a list of {beta_f, beta_d}");
+  if (!w.isSequence() || w.size() == 0) w.fail("a non-empty list of {beta_f, beta_d}");
+  for (const YamlNode& item : w.items()) {
+    if (!item.isMap()) item.fail("{beta_f: number, beta_d: number}");
+    item.checkKeys({"beta_f", "beta_d"});
+    DrillWeights dw{item.getNumber("beta_f"), item.getNumber("beta_d")};
+    if (dw.beta_f < 0) item.get("beta_f").fail("a number >= 0");
+    if (dw.beta_d < 0) item.get("beta_d").fail("a number >= 0");
+    o.weights.push_back(dw);
+  }
+  o.torque_limit_fraction = root.getNumber("torque_limit_fraction", o.torque_limit_fraction);
+  o.distance_smoothing_m = root.getNumber("distance_smoothing_m", o.distance_smoothing_m);
+  o.fd_step_rad = root.getNumber("fd_step_rad", o.fd_step_rad);
+  try {
+    o.validate();
+  } catch (const InputError& e) {
+    root.error(e.what());
+  }
+  return o;
+}
+
+DrillOptions loadDrillOptions(const std::string& path) {
+  return drillOptionsFromYaml(YamlNode::load(path));
+}
+
+nlohmann::json toJson(const DrillOptions& o) {
+  nlohmann::json w = nlohmann::json::array();
+  for (const DrillWeights& x : o.weights) w.push_back({{"beta_f", x.beta_f}, {"beta_d", x.beta_d}});
+  return {{"runner", toJson(o.runner)},
+          {"sweep", o.sweep},
+          {"weights", w},
+          {"torque_limit_fraction", o.torque_limit_fraction},
+          {"distance_smoothing_m", o.distance_smoothing_m},
+          {"fd_step_rad", o.fd_step_rad}};
+}
+
+DrillCostParams drillCostParams(const TaskContext& ctx, const DrillWeights& w, const Pose2& start,
+                                const DrillOptions& options) {
+  DrillCostParams p;
+  p.beta_f = w.beta_f;
+  p.beta_d = w.beta_d;
+  p.mass_kg = ctx.scene().object.mass_kg;
+  // The drill's centre of mass is its box centre, the object frame's origin: T_g * 0.
+  p.com_in_tip = ctx.grasp().translation();
+  p.tip_link = ctx.tipLink();
+  p.start = start;
+  p.distance_smoothing_m = options.distance_smoothing_m;
+  p.fd_step_rad = options.fd_step_rad;
+  return p;
+}
+
+nlohmann::json toJson(const DrillTrace& t) {
+  nlohmann::json steps = nlohmann::json::array();
+  for (const Pose2& p : t.steps) steps.push_back(poseJson(p));
+  return {{"key", t.key},
+          {"scene", t.scene},
+          {"seed", t.seed},
+          {"beta_f", t.weights.beta_f},
+          {"beta_d", t.weights.beta_d},
+          {"start", poseJson(t.start)},
+          {"grasp", poseJson(t.grasp)},
+          {"steps", steps},
+          {"seed_parts", partsJson(t.seed_parts)},
+          {"parts", partsJson(t.parts)},
+          {"torque",
+           {{"feasible", t.torque.feasible},
+            {"max_ratio", t.torque.max_ratio},
+            {"waypoint", t.torque.waypoint},
+            {"joint", t.torque.joint},
+            {"torque", t.torque.torque},
+            {"limit", t.torque.limit}}},
+          {"arm_base", {t.arm_base.x(), t.arm_base.y(), t.arm_base.z()}},
+          {"success", t.success},
+          {"status", t.status}};
+}
+
+std::string drillAlgorithm(const DrillWeights& w) {
+  return "reconfiguration_chomp/beta_f=" + nlohmann::json(w.beta_f).dump() +
+         "/beta_d=" + nlohmann::json(w.beta_d).dump();
+}
+
+namespace {
+
+void runOne(SceneSetup& setup, int seed_index, const DrillWeights& w, const DrillOptions& options,
+            DrillRun& out) {
+  RunRecord& r = out.record;
+  DrillTrace& tr = out.trace;
+  const TaskContext& ctx = setup.context();
+  const RobotModel& model = ctx.model();
+  const Seed& seed = setup.seeds().seeds.at(static_cast<size_t>(seed_index));
+  const DrillCostParams params = drillCostParams(ctx, w, seed.object, options);
+  const DrillStartCost cost(params);
+  ChompOptions chomp = options.runner.chomp;
+  chomp.start_cost_weight = 1.0;  // the betas weigh the start cost
+  chomp.validate();
+  const ChompProblem problem = transportProblem(ctx, seed.point.surface, &cost);
+  const MatX xi0 = straightLine(seed.start, setup.seeds().goal, chomp.n_points);
+
+  tr.start = seed.object;
+  KinematicsData data(model);
+  forwardKinematics(model, data, seed.start);
+  tr.arm_base = data.origins_world[0];
+  r.push_path = {seed.object};
+
+  ChompWorkspace ws(problem, chomp);
+  KinematicsData probe(model);
+  const auto observe = [&](int it, const MatX& xi, const ChompCosts&) {
+    forwardKinematics(model, probe, xi.row(0).transpose());
+    tr.steps.push_back(planarOf(linkPose(model, probe, ctx.tipLink()) * ctx.grasp()));
+    if (it == 0) tr.seed_parts = cost.parts(model, probe, ctx.grasp());
+  };
+  const ChompResult res = optimizeTrajectory(ws, xi0, observe);
+  r.time.optimize_s = res.time_total_s;
+  r.time.cost_map_s = 0.0;
+  r.iterations = res.iterations;
+  const auto t0 = Clock::now();
+  const auto finish = [&] { r.time.validate_s = since(t0); };
+
+  const double transport = res.costs.smoothness + res.costs.obstacle + res.costs.self;
+  if (res.status == ChompStatus::Numerical || !res.trajectory.allFinite() ||
+      !std::isfinite(transport)) {
+    fail(r, RunStatus::Numerical,
+         res.message.empty() ? "non-finite trajectory or cost" : res.message);
+    return finish();
+  }
+  r.trajectory = res.trajectory;
+  const VecX q0 = res.trajectory.row(0).transpose();
+  forwardKinematics(model, data, q0);
+  tr.parts = cost.parts(model, data, ctx.grasp());
+  tr.grasp = planarOf(linkPose(model, data, ctx.tipLink()) * ctx.grasp());
+  r.grasp_pose = tr.grasp;
+  r.push_path.push_back(tr.grasp);
+  r.cost.reconfiguration = tr.parts.total;
+  r.cost.transport = transport;
+  r.cost.total = transport + tr.parts.total;
+  tr.torque = checkLiftTorques(model, data, res.trajectory, params, options.torque_limit_fraction);
+
+  const RunnerOptions& ro = options.runner;
+  if (res.status == ChompStatus::Timeout) {
+    fail(r, RunStatus::Timeout, res.message);
+    return finish();
+  }
+  int segment = -1;
+  const CollisionReport coll =
+      ctx.checker().checkTrajectory(res.trajectory, data, ro.check_step_rad, &segment);
+  if (coll.collision) {
+    fail(r, RunStatus::Collision,
+         "collision " + coll.pair + " on segment " + std::to_string(segment));
+    return finish();
+  }
+  const double limits =
+      maxLimitViolation(res.trajectory, model.lowerLimits(), model.upperLimits(), 0);
+  if (limits > ro.joint_tolerance_rad) {
+    fail(r, RunStatus::JointLimits, "joint limit violated by " + formatNumber(limits) + " rad");
+    return finish();
+  }
+  forwardKinematics(model, data, q0);
+  const double residual =
+      constraintResidual(model, data, startConstraint(ctx, seed.point.surface));
+  if (!(residual <= ro.constraint_tolerance)) {
+    fail(r, RunStatus::Constraint, "start constraint residual " + formatNumber(residual));
+    return finish();
+  }
+  const double goal_err = (res.trajectory.row(res.trajectory.rows() - 1).transpose() - ctx.goal().q)
+                              .cwiseAbs()
+                              .maxCoeff();
+  if (goal_err > ro.joint_tolerance_rad) {
+    fail(r, RunStatus::Goal, "last waypoint is " + formatNumber(goal_err) + " rad off the goal");
+    return finish();
+  }
+  if (!tr.torque.feasible) {
+    fail(r, RunStatus::Torque,
+         "joint " + std::to_string(tr.torque.joint + 1) + " needs " +
+             formatNumber(tr.torque.torque) + " N m at waypoint " +
+             std::to_string(tr.torque.waypoint) + ", limit " + formatNumber(tr.torque.limit) +
+             " N m");
+    return finish();
+  }
+  r.success = true;
+  r.status = RunStatus::Ok;
+  r.message.clear();
+  finish();
+}
+
+}  // namespace
+
+RunRecord newDrillRecord(const SceneSetup& setup, int seed, const DrillWeights& w,
+                         const DrillOptions& options) {
+  RunRecord r;
+  const std::string algorithm = drillAlgorithm(w);
+  r.options = {{"chomp", toJson(options.runner.chomp)},
+               {"drill",
+                {{"beta_f", w.beta_f},
+                 {"beta_d", w.beta_d},
+                 {"sweep", options.sweep},
+                 {"torque_limit_fraction", options.torque_limit_fraction},
+                 {"distance_smoothing_m", options.distance_smoothing_m},
+                 {"fd_step_rad", options.fd_step_rad}}},
+               {"check_step_rad", options.runner.check_step_rad},
+               {"joint_tolerance_rad", options.runner.joint_tolerance_rad},
+               {"constraint_tolerance", options.runner.constraint_tolerance},
+               {"master_seed", options.runner.master_seed}};
+  r.options["chomp"]["start_cost_weight"] = 1.0;
+  r.scene = setup.context().scene().name;
+  r.task = setup.context().scene().task;
+  r.seed = seed;
+  r.algorithm = algorithm;
+  r.protocol = Protocol::Single;
+  r.alpha = 0.5;
+  r.key = runKey(r.scene, seed, algorithm, r.protocol, r.alpha, configHash(r.options));
+  return r;
+}
+
+DrillRun runDrill(SceneSetup& setup, int seed, const DrillWeights& w, const DrillOptions& options) {
+  DrillRun out;
+  RunRecord& r = out.record;
+  r = newDrillRecord(setup, seed, w, options);
+  out.trace.key = r.key;
+  out.trace.scene = r.scene;
+  out.trace.seed = seed;
+  out.trace.weights = w;
+  try {
+    runOne(setup, seed, w, options, out);
+  } catch (const std::exception& e) {
+    fail(r, RunStatus::Error, e.what());
+  }
+  const auto part = [](double v) { return std::isfinite(v) ? v : 0.0; };
+  r.time_s = part(r.time.optimize_s) + part(r.time.validate_s);
+  out.trace.success = r.success;
+  out.trace.status = toString(r.status);
+  return out;
+}
+
+}  // namespace pgb::bench

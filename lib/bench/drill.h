@@ -1,0 +1,95 @@
+// The drill experiment of paper §VI-B on one case: Reconfiguration CHOMP with the start on
+// the table plane (z, roll, pitch fixed) and the drill's start cost u_R* = beta_f u_f +
+// beta_d u_d (tasks/drill_cost.h) from a seed that grasps the drill where it lies (o_s), and
+// the validation of the lift.
+//
+// A case is (scene, seed): the seed file's start poses are the drill's initial poses o_s
+// (uniform on the table among those the hand can grasp without collision). A run returns a
+// RunRecord (schema 1) and a DrillTrace with what the record has no field for: o_s, o_tau
+// after every iteration (the optimizer's steps, Fig. 9), the cost parts and the torque check.
+//
+// Record fields of a drill run (lib/bench/README.md "Drill runs"): algorithm
+// "reconfiguration_chomp/beta_f=<x>/beta_d=<y>", protocol single, alpha 0.5 (not used);
+// cost.reconfiguration = u_R*(o_tau), cost.transport = U_T (smoothness + obstacle + self),
+// cost.total = U_T + u_R*, the objective CHOMP minimises; grasp_pose = o_tau; push_path =
+// [o_s, o_tau] (the slide u_d measures).
+//
+// Status, first failure found: numerical, timeout, collision (exact FCL check of the whole
+// trajectory, as the book runs), joint_limits, constraint, goal, torque (a joint's static
+// gravity torque, arm plus drill, above torque_limit_fraction of its URDF effort limit at some
+// waypoint), error (an exception).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "bench/algorithms.h"
+#include "bench/record.h"
+#include "bench/runner_options.h"
+#include "tasks/drill_cost.h"
+
+namespace pgb::bench {
+
+struct DrillWeights {
+  double beta_f = 0.0;  ///< per N^2 m^2
+  double beta_d = 0.0;  ///< per m
+};
+
+/// configs/drill_*.yaml (keys: runner, drill, weights; see configs/drill_beta_f.yaml).
+struct DrillOptions {
+  /// CHOMP options, master_seed, max_seeds, check_step_rad and the validation tolerances, as
+  /// in configs/book.yaml (alpha, cost_scale_per_m, algorithms and alphas are not used).
+  RunnerOptions runner;
+  std::string sweep = "weights";    ///< name of the sweep, echoed in the records
+  std::vector<DrillWeights> weights;  ///< one run per weighting and case
+  double torque_limit_fraction = 1.0;  ///< share of the URDF effort limits a lift may use
+  double distance_smoothing_m = 1e-3;  ///< delta of u_d
+  double fd_step_rad = 1e-4;           ///< central-difference step of grad u_f
+  /// Throws InputError naming the first bad field.
+  void validate() const;
+};
+
+DrillOptions drillOptionsFromYaml(const YamlNode& root);
+DrillOptions loadDrillOptions(const std::string& path);
+nlohmann::json toJson(const DrillOptions& o);
+
+/// The drill's parameters of a scene for one weighting and initial pose o_s.
+DrillCostParams drillCostParams(const TaskContext& ctx, const DrillWeights& w, const Pose2& start,
+                                const DrillOptions& options);
+
+/// What a drill run's record has no field for.
+struct DrillTrace {
+  std::string key;  ///< the record's key
+  std::string scene;
+  int seed = 0;
+  DrillWeights weights;
+  Pose2 start;                ///< o_s
+  Pose2 grasp;                ///< o_tau of the result
+  std::vector<Pose2> steps;   ///< o_tau after each iteration; [0] the projected seed
+  DrillCostParts seed_parts;  ///< u_f, u_d at the projected seed
+  DrillCostParts parts;       ///< at the result
+  TorqueCheck torque;         ///< of the result's trajectory
+  Vec3 arm_base = Vec3::Zero();  ///< world position of the holding arm's first joint
+  bool success = false;
+  std::string status;
+};
+nlohmann::json toJson(const DrillTrace& t);
+
+struct DrillRun {
+  RunRecord record;
+  DrillTrace trace;
+};
+
+/// Algorithm name of a weighting in the records.
+std::string drillAlgorithm(const DrillWeights& w);
+
+/// The base of a drill run's record: key, case, algorithm and the options echoed.
+RunRecord newDrillRecord(const SceneSetup& setup, int seed, const DrillWeights& w,
+                         const DrillOptions& options);
+
+/// One run on seed `seed` of the scene. Never throws for a failed run: an exception becomes
+/// status error with its message.
+DrillRun runDrill(SceneSetup& setup, int seed, const DrillWeights& w, const DrillOptions& options);
+
+}  // namespace pgb::bench
