@@ -7,7 +7,10 @@ runner:
   chomp:
     n_points: 101
     smoothness: velocity
-    lambda: 100.0
+    # 10x the book's: the drill's start costs are stiff (u_d's gradient has magnitude beta_d
+    # right up to o_s); at 100 the start overshoots and o_tau wanders by up to 0.15 m between
+    # iterations. The free start still reaches its optimum within about 60 iterations.
+    lambda: 1000.0
     epsilon_m: 0.10
     obstacle_weight: 200.0
     self_epsilon_m: 0.04
@@ -18,7 +21,7 @@ runner:
     time_limit_s: 60.0
     collision_check_every: 10
   master_seed: 1
-  max_seeds: 0
+  max_seeds: 6   # the first 6 of the 8 committed seeds per scene
 sweep: beta_f
 # Share of the URDF effort limits a lift may use.
 torque_limit_fraction: 1.0
@@ -30,3 +33,4 @@ weights:
   - {beta_f: 0.3, beta_d: 20.0}
   - {beta_f: 1.0, beta_d: 20.0}
   - {beta_f: 3.0, beta_d: 20.0}
+  - {beta_f: 10.0, beta_d: 20.0}

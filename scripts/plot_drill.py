@@ -6,7 +6,7 @@ the drill's initial pose o_s, o_tau after every CHOMP iteration, the cost parts
 and the torque check; lib/bench/drill.h), and the scene files named in
 DIR/manifest.json for the table and the drill's footprint.
 
-    /usr/bin/python3 scripts/plot_drill.py DIR [--out OUTDIR] [--cases N]
+    /usr/bin/python3 scripts/plot_drill.py DIR [--out OUTDIR] [--cases N] [--derate F]
 
 Writes, into OUTDIR (default DIR):
 
@@ -17,7 +17,10 @@ Writes, into OUTDIR (default DIR):
 * ``drill_sweep.md`` and ``drill_sweep.csv``: per weighting, over all cases:
   success, the planar distance from the holding arm's base (joint 1 axis) at o_s
   and at o_tau, the translation |o_tau - o_s|, the rotation |theta_tau - theta_s|,
-  u_f at o_s and at o_tau, and the largest torque ratio of the lift.
+  u_f at o_s and at o_tau, the largest torque ratio max_j |tau_j| / effort_j at the
+  lift (the trajectory's first waypoint) at o_s and at o_tau, and of the whole
+  trajectory; with ``--derate F``, how many lifts at o_s and at o_tau would stay
+  within F times the effort limits (a post-hoc reading of the same ratios).
 
 Exit codes: 0 success, 2 bad input (message on stderr).
 """
@@ -128,7 +131,7 @@ def base_distance(t, pose):
     return math.hypot(pose[0] - b[0], pose[1] - b[1])
 
 
-def sweep_rows(traces):
+def sweep_rows(traces, derate=None):
     rows = []
     for w in weights_of(traces):
         ts = [t for t in traces if (t["beta_f"], t["beta_d"]) == w]
@@ -151,13 +154,19 @@ def sweep_rows(traces):
              float(np.mean(rot)) / max(float(np.mean(moved)), 1e-9)),
             ("u_f_start", float(np.mean([t["seed_parts"]["u_f"] for t in ts]))),
             ("u_f_tau", float(np.mean([t["parts"]["u_f"] for t in ts]))),
+            ("lift_ratio_start", float(np.mean([t.get("seed_lift_ratio", math.nan) for t in ts]))),
+            ("lift_ratio_tau", float(np.mean([t.get("lift_ratio", math.nan) for t in ts]))),
             ("max_torque_ratio", float(max(t["torque"]["max_ratio"] for t in ts))),
             ("statuses", ", ".join(sorted({t["status"] for t in ts}))),
         ]))
+        if derate is not None:
+            rows[-1]["derated_ok_start"] = sum(1 for t in ts
+                                               if t.get("seed_lift_ratio", math.inf) <= derate)
+            rows[-1]["derated_ok_tau"] = sum(1 for t in ts if t.get("lift_ratio", math.inf) <= derate)
     return rows
 
 
-def write_tables(rows, out):
+def write_tables(rows, out, derate=None):
     with open(os.path.join(out, "drill_sweep.csv"), "w", newline="", encoding="utf-8") as f:
         w = csv.writer(f)
         w.writerow(rows[0].keys())
@@ -165,8 +174,12 @@ def write_tables(rows, out):
             w.writerow([f"{v:.6g}" if isinstance(v, float) else v for v in r.values()])
     head = ("| β_f | β_d | success | dist. to arm base at o_s (m) | at o_τ (m) | change (m) "
             "| closer | \\|o_τ − o_s\\| mean (median) (m) | rotation (rad) | u_f at o_s → o_τ (N²m²) "
-            "| max torque ratio |")
-    lines = [head, "|" + "---|" * 11]
+            "| lift torque ratio at o_s → o_τ | max torque ratio, whole lift |")
+    ncol = 12
+    if derate is not None:
+        head += f" lifts within {derate:g} × limits, o_s → o_τ |"
+        ncol += 1
+    lines = [head, "|" + "---|" * ncol]
     for r in rows:
         lines.append(
             f"| {r['beta_f']:g} | {r['beta_d']:g} | {r['success']}/{r['runs']} "
@@ -174,7 +187,10 @@ def write_tables(rows, out):
             f"| {r['base_dist_change_m']:+.3f} | {r['closer_runs']}/{r['runs']} "
             f"| {r['translation_m']:.3f} ({r['translation_median_m']:.3f}) "
             f"| {r['rotation_rad']:.3f} | {r['u_f_start']:.1f} → {r['u_f_tau']:.1f} "
-            f"| {r['max_torque_ratio']:.3f} |")
+            f"| {r['lift_ratio_start']:.3f} → {r['lift_ratio_tau']:.3f} "
+            f"| {r['max_torque_ratio']:.3f} |"
+            + (f" {r['derated_ok_start']} → {r['derated_ok_tau']} of {r['runs']} |"
+               if derate is not None else ""))
     with open(os.path.join(out, "drill_sweep.md"), "w", encoding="utf-8") as f:
         f.write("\n".join(lines) + "\n")
     return "\n".join(lines)
@@ -240,12 +256,13 @@ def main(argv=None):
     ap.add_argument("dir", help="run directory of `pregrasp-bench drill`")
     ap.add_argument("--out", help="output directory (default DIR)")
     ap.add_argument("--cases", type=int, default=6, help="cases per scene in the figures")
+    ap.add_argument("--derate", type=float, help="also count lifts within this share of the limits")
     a = ap.parse_args(argv)
     try:
         traces = load_traces(a.dir)
         out = a.out or a.dir
         os.makedirs(out, exist_ok=True)
-        print(write_tables(sweep_rows(traces), out))
+        print(write_tables(sweep_rows(traces, a.derate), out, a.derate))
         for f in plot(traces, load_scenes(a.dir), out, a.cases):
             print(f)
     except InputError as e:

@@ -132,6 +132,8 @@ nlohmann::json toJson(const DrillTrace& t) {
             {"joint", t.torque.joint},
             {"torque", t.torque.torque},
             {"limit", t.torque.limit}}},
+          {"seed_lift_ratio", t.seed_lift_ratio},
+          {"lift_ratio", t.lift_ratio},
           {"arm_base", {t.arm_base.x(), t.arm_base.y(), t.arm_base.z()}},
           {"success", t.success},
           {"status", t.status}};
@@ -197,6 +199,8 @@ void runOne(SceneSetup& setup, int seed_index, const DrillWeights& w, const Dril
   r.cost.transport = transport;
   r.cost.total = transport + tr.parts.total;
   tr.torque = checkLiftTorques(model, data, res.trajectory, params, options.torque_limit_fraction);
+  tr.lift_ratio = checkLiftTorques(model, data, res.trajectory.topRows(1), params).max_ratio;
+  tr.seed_lift_ratio = checkLiftTorques(model, data, seed.start.transpose(), params).max_ratio;
 
   const RunnerOptions& ro = options.runner;
   if (res.status == ChompStatus::Timeout) {
@@ -218,8 +222,7 @@ void runOne(SceneSetup& setup, int seed_index, const DrillWeights& w, const Dril
     return finish();
   }
   forwardKinematics(model, data, q0);
-  const double residual =
-      constraintResidual(model, data, startConstraint(ctx, seed.point.surface));
+  const double residual = constraintResidual(model, data, startConstraint(ctx, seed.point.surface));
   if (!(residual <= ro.constraint_tolerance)) {
     fail(r, RunStatus::Constraint, "start constraint residual " + formatNumber(residual));
     return finish();

@@ -41,8 +41,8 @@ struct DrillOptions {
   /// CHOMP options, master_seed, max_seeds, check_step_rad and the validation tolerances, as
   /// in configs/book.yaml (alpha, cost_scale_per_m, algorithms and alphas are not used).
   RunnerOptions runner;
-  std::string sweep = "weights";    ///< name of the sweep, echoed in the records
-  std::vector<DrillWeights> weights;  ///< one run per weighting and case
+  std::string sweep = "weights";       ///< name of the sweep, echoed in the records
+  std::vector<DrillWeights> weights;   ///< one run per weighting and case
   double torque_limit_fraction = 1.0;  ///< share of the URDF effort limits a lift may use
   double distance_smoothing_m = 1e-3;  ///< delta of u_d
   double fd_step_rad = 1e-4;           ///< central-difference step of grad u_f
@@ -70,6 +70,10 @@ struct DrillTrace {
   DrillCostParts seed_parts;  ///< u_f, u_d at the projected seed
   DrillCostParts parts;       ///< at the result
   TorqueCheck torque;         ///< of the result's trajectory
+  /// max_j |tau_j| / effort_j at the lift (waypoint 0) of the seed (o_s) and of the result
+  /// (o_tau), full URDF limits.
+  double seed_lift_ratio = 0.0;
+  double lift_ratio = 0.0;
   Vec3 arm_base = Vec3::Zero();  ///< world position of the holding arm's first joint
   bool success = false;
   std::string status;

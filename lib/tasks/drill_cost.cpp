@@ -83,7 +83,8 @@ double DrillStartCost::valueAtStart(const RobotModel& model, const KinematicsDat
   double u = liftedStartCost(model, data, tip_link, grasp, *this, grad);
   if (p_.beta_f > 0.0) {
     u += p_.beta_f * drillTorqueCost(model, data, p_);
-    if (grad) *grad += p_.beta_f * drillTorqueCostGradient(model, scratch, data.q, p_, p_.fd_step_rad);
+    if (grad)
+      *grad += p_.beta_f * drillTorqueCostGradient(model, scratch, data.q, p_, p_.fd_step_rad);
   }
   return u;
 }

@@ -39,13 +39,13 @@ namespace pgb {
 /// What the drill cost needs of the task: the drill's mass and centre of mass, the holding
 /// link and the initial pose o_s.
 struct DrillCostParams {
-  double beta_f = 1.0;             ///< weight of u_f, per N^2 m^2
-  double beta_d = 1.0;             ///< weight of u_d, per m
-  double mass_kg = 1.8;            ///< drill mass
-  Vec3 com_in_tip = Vec3::Zero();  ///< drill's centre of mass in the holding link's frame, m
-  int tip_link = -1;               ///< holding link; -1 = the model's tip
-  Pose2 start;                     ///< o_s (world x, y, heading)
-  double gravity = 9.81;           ///< m/s^2
+  double beta_f = 1.0;                 ///< weight of u_f, per N^2 m^2
+  double beta_d = 1.0;                 ///< weight of u_d, per m
+  double mass_kg = 1.8;                ///< drill mass
+  Vec3 com_in_tip = Vec3::Zero();      ///< drill's centre of mass in the holding link's frame, m
+  int tip_link = -1;                   ///< holding link; -1 = the model's tip
+  Pose2 start;                         ///< o_s (world x, y, heading)
+  double gravity = 9.81;               ///< m/s^2
   double distance_smoothing_m = 1e-3;  ///< delta of u_d
   double fd_step_rad = 1e-4;           ///< central-difference step of grad u_f
   /// Throws InputError naming the first bad field.
@@ -77,9 +77,8 @@ class DrillStartCost : public StartCost {
  public:
   explicit DrillStartCost(const DrillCostParams& params);
   double value(const Pose2& o, Eigen::Vector3d* grad) const override;
-  double valueAtStart(const RobotModel& model, const KinematicsData& data,
-                      KinematicsData& scratch, int tip_link, const Iso3& grasp,
-                      VecX* grad) const override;
+  double valueAtStart(const RobotModel& model, const KinematicsData& data, KinematicsData& scratch,
+                      int tip_link, const Iso3& grasp, VecX* grad) const override;
   /// Both parts at data (after forwardKinematics at q_0); grasp = T_g.
   DrillCostParts parts(const RobotModel& model, const KinematicsData& data,
                        const Iso3& grasp) const;

@@ -152,6 +152,7 @@ struct DrillCase {
 void drillIterationBench(benchmark::State& state, bool start_cost) {
   DrillCase dc(start_cost);
   pgb::ChompOptions o;
+  o.lambda = 1000.0;  // as configs/drill_*.yaml
   pgb::ChompWorkspace ws(dc.problem, o);
   pgb::MatX xi = dc.seed(o.n_points);
   pgb::enforceConstraints(ws, xi);
@@ -171,6 +172,7 @@ void drillIterationBench(benchmark::State& state, bool start_cost) {
 void drillRunBench(benchmark::State& state, bool start_cost) {
   DrillCase dc(start_cost);
   pgb::ChompOptions o;
+  o.lambda = 1000.0;
   o.max_iterations = 100;
   o.relative_tolerance = 0.0;
   o.time_limit_s = 1e9;

@@ -1,6 +1,8 @@
 // The drill task's cost (eq. 16-17) and lift feasibility, against references computed
 // here independently: the kinematic Hessian by hand, a recursive Newton-Euler pass over the
 // URDF's joints and a two-link arm whose torques are written in closed form.
+#include "tasks/drill_cost.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,7 +10,6 @@
 #include "robot/kinematics.h"
 #include "scene/loader.h"
 #include "tasks/context.h"
-#include "tasks/drill_cost.h"
 
 namespace pgb {
 namespace {
@@ -45,8 +46,7 @@ VecX analyticTorqueGradient(const RobotModel& m, const KinematicsData& d, const 
                             const Vec3& F) {
   const int n = m.dof();
   VecX tau(n), g = VecX::Zero(n);
-  for (int i = 0; i < n; ++i)
-    tau[i] = d.axes_world[i].cross(p - d.origins_world[i]).dot(F);
+  for (int i = 0; i < n; ++i) tau[i] = d.axes_world[i].cross(p - d.origins_world[i]).dot(F);
   for (int k = 0; k < n; ++k) {
     const Vec3& ak = d.axes_world[k];
     for (int i = 0; i < n; ++i) {
@@ -93,8 +93,8 @@ TEST(DrillCost, TorqueGradientMatchesTheKinematicHessian) {
       const VecX fd = drillTorqueCostGradient(m, scratch, q, p, h);
       // Central differences: truncation error ~ h^2 |u'''|.
       const double tol = (h >= 1e-3 ? 1e-4 : 1e-6) * exact.norm();
-      EXPECT_LT((fd - exact).norm(), tol) << "h = " << h << "\nfd " << fd.transpose()
-                                          << "\nexact " << exact.transpose();
+      EXPECT_LT((fd - exact).norm(), tol)
+          << "h = " << h << "\nfd " << fd.transpose() << "\nexact " << exact.transpose();
     }
   }
 }
@@ -232,7 +232,8 @@ TEST(LiftTorques, MatchRecursiveNewtonEulerOnTheIiwa) {
 
 // Two links in a vertical plane, joints about the world -y so that q = 0 points along +x and
 // q > 0 raises the arm; links of 0.5 m and 0.4 m (to the tool), masses 3 kg and 2 kg with
-// their centres at 0.2 m and 0.15 m, the drill (M) at the tool: tau_2 = g (m2 c2 + M l2) cos(q1 + q2), tau_1 = tau_2 + g (m1 c1 + (m2 + M) l1) cos q1.
+// their centres at 0.2 m and 0.15 m, the drill (M) at the tool: tau_2 = g (m2 c2 + M l2) cos(q1 +
+// q2), tau_1 = tau_2 + g (m1 c1 + (m2 + M) l1) cos q1.
 std::string twoLinkUrdf(double effort1, double effort2) {
   const std::string e1 = std::to_string(effort1), e2 = std::to_string(effort2);
   return "<robot name=\"two\"><link name=\"base\"/>"
