@@ -31,7 +31,7 @@ int runDrillCommand(const DrillArgs& a) {
   for (const std::string& file : a.scenes) {
     if (!std::filesystem::is_regular_file(file))
       throw InputError(SourceLocation{file, 0, 0, ""}, "expected a scene file, got nothing");
-    setups.push_back(std::make_unique<SceneSetup>(file, options.runner));
+    setups.push_back(std::make_unique<SceneSetup>(file, options.runner, "", drillContextOptions()));
     if (setups.back()->context().scene().task != TaskType::Drill)
       throw InputError(SourceLocation{file, 0, 0, "task"}, "expected a drill scene, got book");
   }

@@ -31,9 +31,9 @@ double startCostWeight(double alpha, double scale) {
 }
 
 SceneSetup::SceneSetup(const std::string& scene_file, const RunnerOptions& options,
-                       const std::string& seeds_file)
+                       const std::string& seeds_file, const ContextOptions& context)
     : scene_file_(scene_file), master_seed_(options.master_seed) {
-  ctx_ = std::make_unique<TaskContext>(loadScene(scene_file), ContextOptions{});
+  ctx_ = std::make_unique<TaskContext>(loadScene(scene_file), context);
   seeds_file_ = seeds_file.empty() ? (std::filesystem::path(scene_file).parent_path() / "seeds" /
                                       (ctx_->scene().name + ".yaml"))
                                          .string()

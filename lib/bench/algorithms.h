@@ -29,9 +29,10 @@ namespace pgb::bench {
 class SceneSetup {
  public:
   /// Loads the scene and its seed file (default: seeds/<scene name>.yaml beside the scene
-  /// file); bad input is an InputError.
+  /// file); bad input is an InputError. `context` configures the task context (body spheres,
+  /// distance field, IK); the drill runs give CHOMP the static links' spheres too.
   SceneSetup(const std::string& scene_file, const RunnerOptions& options,
-             const std::string& seeds_file = "");
+             const std::string& seeds_file = "", const ContextOptions& context = {});
 
   const std::string& sceneFile() const { return scene_file_; }
   const std::string& seedsFile() const { return seeds_file_; }

@@ -97,6 +97,12 @@ nlohmann::json toJson(const DrillOptions& o) {
           {"fd_step_rad", o.fd_step_rad}};
 }
 
+ContextOptions drillContextOptions() {
+  ContextOptions o;
+  o.spheres.include_static = true;
+  return o;
+}
+
 DrillCostParams drillCostParams(const TaskContext& ctx, const DrillWeights& w, const Pose2& start,
                                 const DrillOptions& options) {
   DrillCostParams p;

@@ -54,6 +54,11 @@ DrillOptions drillOptionsFromYaml(const YamlNode& root);
 DrillOptions loadDrillOptions(const std::string& path);
 nlohmann::json toJson(const DrillOptions& o);
 
+/// The task context of the drill runs: CHOMP also sees the spheres of the links fixed to the
+/// chain's base (the pedestal and the other arm, held at q = 0 pointing up), which the book
+/// runs leave to the exact check; lifting the drill swings the elbow past the other arm.
+ContextOptions drillContextOptions();
+
 /// The drill's parameters of a scene for one weighting and initial pose o_s.
 DrillCostParams drillCostParams(const TaskContext& ctx, const DrillWeights& w, const Pose2& start,
                                 const DrillOptions& options);

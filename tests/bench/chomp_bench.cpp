@@ -7,6 +7,7 @@
 
 #include <vector>
 
+#include "bench/drill.h"
 #include "chomp/optimizer.h"
 #include "scene/loader.h"
 #include "tasks/drill_cost.h"
@@ -134,7 +135,7 @@ struct DrillCase {
   }
   static const pgb::TaskContext& context() {
     static const pgb::TaskContext c(pgb::loadScene(PGB_SOURCE_DIR "/scenes/drill_01.yaml"),
-                                    pgb::ContextOptions{});
+                                    pgb::bench::drillContextOptions());
     return c;
   }
   pgb::DrillCostParams params() const {
