@@ -213,7 +213,7 @@ def plot(traces, scenes, out, max_cases):
         size = info.get("size", [0.25, 0.08, 0.25])
         cols = min(3, len(seeds))
         rows = int(math.ceil(len(seeds) / cols))
-        fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 4.2 * rows), squeeze=False)
+        fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 4.5 * rows), squeeze=False)
         for ax, seed in zip(axes.flat, seeds):
             ts = [t for t in st if t["seed"] == seed]
             ax.add_patch(Rectangle((-0.25, -0.35), 0.5, 0.7, color="0.8", zorder=0))

@@ -100,6 +100,9 @@ nlohmann::json toJson(const DrillOptions& o) {
 ContextOptions drillContextOptions() {
   ContextOptions o;
   o.spheres.include_static = true;
+  // The pedestal's box below the arm bases, covered to 2 cm, would add some thousand spheres
+  // (and self-collision pairs) that the arm does not approach; the exact check still sees it.
+  o.spheres.overrides["iiwa_base"] = {};
   return o;
 }
 

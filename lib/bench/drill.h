@@ -56,7 +56,8 @@ nlohmann::json toJson(const DrillOptions& o);
 
 /// The task context of the drill runs: CHOMP also sees the spheres of the links fixed to the
 /// chain's base (the pedestal and the other arm, held at q = 0 pointing up), which the book
-/// runs leave to the exact check; lifting the drill swings the elbow past the other arm.
+/// runs leave to the exact check; lifting the drill swings the elbow past the other arm. The
+/// iiwa platform's pedestal (link iiwa_base) gets no spheres (it is left to the exact check).
 ContextOptions drillContextOptions();
 
 /// The drill's parameters of a scene for one weighting and initial pose o_s.
