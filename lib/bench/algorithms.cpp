@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "robot/kinematics.h"
 #include "scene/loader.h"
+#include "tasks/seeds.h"
 #include "tasks/transport.h"
 
 namespace pgb::bench {
@@ -32,7 +33,9 @@ double startCostWeight(double alpha, double scale) {
 
 SceneSetup::SceneSetup(const std::string& scene_file, const RunnerOptions& options,
                        const std::string& seeds_file, const ContextOptions& context)
-    : scene_file_(scene_file), master_seed_(options.master_seed) {
+    : scene_file_(scene_file),
+      master_seed_(options.master_seed),
+      arm_aware_(options.arm_aware_push) {
   ctx_ = std::make_unique<TaskContext>(loadScene(scene_file), context);
   seeds_file_ = seeds_file.empty() ? (std::filesystem::path(scene_file).parent_path() / "seeds" /
                                       (ctx_->scene().name + ".yaml"))
@@ -44,8 +47,11 @@ SceneSetup::SceneSetup(const std::string& scene_file, const RunnerOptions& optio
 }
 
 const Reconfiguration& SceneSetup::reconfiguration() {
-  // As the paper: the lattice knows nothing of the arm; the arm is checked afterwards.
-  if (!rec_) rec_ = std::make_unique<Reconfiguration>(*ctx_, PushOptions{});
+  // arm_aware_push false, as the paper: the lattice knows nothing of the arm, which is
+  // checked afterwards along the push.
+  const PushArmOptions arm;
+  if (!rec_)
+    rec_ = std::make_unique<Reconfiguration>(*ctx_, PushOptions{}, arm_aware_ ? &arm : nullptr);
   return *rec_;
 }
 
@@ -171,6 +177,10 @@ void validate(SceneSetup& setup, const ChompResult& res, int surface, const Runn
     fail(r, RunStatus::Goal, "last waypoint is " + formatNumber(goal_err) + " rad off the goal");
     return finish();
   }
+  if (!ctx.insertion().feasible) {
+    fail(r, RunStatus::Goal, "insertion: " + ctx.insertion().message);
+    return finish();
+  }
   const PushProblem& pb = rec.problem();
   const StateId state = pb.nearestState(r.grasp_pose);
   if (!rec.costMap().reachable(r.grasp_pose)) {
@@ -190,69 +200,107 @@ void validate(SceneSetup& setup, const ChompResult& res, int surface, const Runn
   finish();
 }
 
-void runChomp(SceneSetup& setup, int seed_index, const std::string& algorithm, Protocol protocol,
-              const RunnerOptions& options, RunRecord& r) {
+// The start of Pre-Grasp CHOMP, and of every algorithm in the alpha_sweep protocol (paper
+// §VI-A2, H2: the cases whose seed starts at the optimal reconfiguration pose): the hand
+// holding the object at o* = argmin u_R* on the surface, by IK seeded with the seed's start
+// (then restarts from Rng(deriveSeed(master_seed, "informed_start/<start_key>")), with
+// start_key "<scene>/<seed>" for a case's first run, so all algorithms of a case get the same
+// configuration), put on the constraint piece by Newton steps. On failure fills r and returns
+// nullopt.
+struct InformedStart {
+  MatX q;  ///< 1 x dof
+  const Reconfiguration::Best* best = nullptr;
+};
+std::optional<InformedStart> informedStart(SceneSetup& setup, const std::string& start_key,
+                                           const Seed& seed, const RunnerOptions& options,
+                                           const ChompOptions& chomp, RunRecord& r,
+                                           double& prepare_s) {
   const TaskContext& ctx = setup.context();
-  const Seed& seed = setup.seeds().seeds.at(static_cast<size_t>(seed_index));
+  const auto& best = setup.argmin();
+  prepare_s += setup.argminTime();
+  if (!best) {
+    fail(r, RunStatus::Unreachable, "no graspable pose on the surface is reachable by pushing");
+    return std::nullopt;
+  }
+  r.grasp_pose = planarOf(best->pose);
+  const auto t0 = Clock::now();
+  Rng rng(deriveSeed(options.master_seed, "informed_start/" + start_key));
+  KinematicsData data(ctx.model());
+  const GoalSolution g = ctx.solveGrasp(best->pose, seed.start, rng, data, options.grasp_attempts);
+  if (!g.collision_free) {
+    prepare_s += since(t0);
+    fail(r, g.reachable ? RunStatus::Collision : RunStatus::Unreachable,
+         "no collision-free grasp at o_tau: " + g.message);
+    return std::nullopt;
+  }
+  // IK meets o_tau to its own tolerance (0.1 mm); Newton steps of eq. 11c on q_tau alone
+  // put the start on the constraint piece to CHOMP's tolerance.
+  InformedStart out;
+  out.q = g.q.transpose();
+  out.best = &*best;
+  correctOffset(ctx.model(), data, startConstraint(ctx, best->point.surface), VecX::Ones(1), out.q,
+                chomp.constraint_tolerance, 10);
+  prepare_s += since(t0);
+  return out;
+}
+
+// One CHOMP run from `seed`. charge_cost_map: the cost map's build time is part of this
+// run's time (a first run; not a restart, which reuses it).
+void runChomp(SceneSetup& setup, const Seed& seed, const std::string& start_key,
+              const std::string& algorithm, Protocol protocol, const RunnerOptions& options,
+              bool charge_cost_map, RunRecord& r) {
+  const TaskContext& ctx = setup.context();
   const VecX& goal = setup.seeds().goal;
   ChompOptions chomp = options.chompFor(protocol);
-  double prepare_s = 0.0;  // argmin and IK of Pre-Grasp CHOMP
+  double prepare_s = 0.0;  // argmin and IK of the informed start
   r.time.cost_map_s = 0.0;
+  const auto finishTime = [&] {
+    const auto part = [](double v) { return std::isfinite(v) ? v : 0.0; };
+    r.time_s =
+        part(r.time.cost_map_s) + prepare_s + part(r.time.optimize_s) + part(r.time.validate_s);
+  };
+  // The seed trajectory's start: the sampled seed, or (pregrasp_chomp, and everything in
+  // alpha_sweep) the optimal reconfiguration pose.
+  VecX start = seed.start;
+  const bool informed = algorithm == "pregrasp_chomp" || protocol == Protocol::AlphaSweep;
+  if (algorithm != "reconfiguration_chomp" && algorithm != "startset_chomp" &&
+      algorithm != "pregrasp_chomp")
+    throw InputError("unknown algorithm '" + algorithm + "'");
+  if (informed) {
+    const Reconfiguration& rec = setup.reconfiguration();
+    if (algorithm == "pregrasp_chomp" && charge_cost_map) r.time.cost_map_s = rec.buildTime();
+    const auto s = informedStart(setup, start_key, seed, options, chomp, r, prepare_s);
+    if (!s) return finishTime();
+    start = s->q.row(0).transpose();
+    if (algorithm == "pregrasp_chomp") {
+      const ChompProblem problem = transportProblem(ctx, -1, nullptr);
+      const ChompResult res =
+          optimizeTrajectory(problem, chomp, straightLine(start, goal, chomp.n_points));
+      r.time.optimize_s = res.time_total_s;
+      validate(setup, res, s->best->point.surface, options, r);
+      return finishTime();
+    }
+  }
+  // The surface piece the start lies on: the seed's, or o*'s for an informed start.
+  const int surface = informed ? setup.argmin()->point.surface : seed.point.surface;
+  const MatX xi0 = straightLine(start, goal, chomp.n_points);
   if (algorithm == "reconfiguration_chomp") {
     const Reconfiguration& rec = setup.reconfiguration();
-    r.time.cost_map_s = rec.buildTime();
+    if (charge_cost_map) r.time.cost_map_s = rec.buildTime();
     chomp.start_cost_weight = startCostWeight(options.alpha, options.cost_scale_per_m);
     const PushStartCost cost(rec.costMap());
-    const ChompProblem problem = transportProblem(ctx, seed.point.surface, &cost);
-    const MatX xi0 = straightLine(seed.start, goal, chomp.n_points);
+    const ChompProblem problem = transportProblem(ctx, surface, &cost);
     const ChompResult res = optimizeTrajectory(problem, chomp, xi0);
     r.time.optimize_s = res.time_total_s;
-    validate(setup, res, seed.point.surface, options, r);
-  } else if (algorithm == "startset_chomp") {
-    const ChompProblem problem = transportProblem(ctx, seed.point.surface, nullptr);
-    const MatX xi0 = straightLine(seed.start, goal, chomp.n_points);
-    const ChompResult res = optimizeTrajectory(problem, chomp, xi0);
-    r.time.optimize_s = res.time_total_s;
-    validate(setup, res, seed.point.surface, options, r);
-  } else if (algorithm == "pregrasp_chomp") {
-    const Reconfiguration& rec = setup.reconfiguration();
-    r.time.cost_map_s = rec.buildTime();
-    const auto& best = setup.argmin();
-    prepare_s = setup.argminTime();
-    if (!best) {
-      fail(r, RunStatus::Unreachable, "no graspable pose on the surface is reachable by pushing");
-    } else {
-      r.grasp_pose = planarOf(best->pose);
-      const auto t0 = Clock::now();
-      Rng rng(deriveSeed(options.master_seed, r.key));
-      KinematicsData data(ctx.model());
-      const GoalSolution g =
-          ctx.solveGrasp(best->pose, seed.start, rng, data, options.grasp_attempts);
-      prepare_s += since(t0);
-      if (!g.collision_free) {
-        fail(r, g.reachable ? RunStatus::Collision : RunStatus::Unreachable,
-             "no collision-free grasp at o_tau: " + g.message);
-      } else {
-        // IK meets o_tau to its own tolerance (0.1 mm); Newton steps of eq. 11c on q_tau
-        // alone put the start on the constraint piece to CHOMP's tolerance.
-        const auto t1 = Clock::now();
-        MatX q_tau = g.q.transpose();
-        correctOffset(ctx.model(), data, startConstraint(ctx, best->point.surface), VecX::Ones(1),
-                      q_tau, chomp.constraint_tolerance, 10);
-        prepare_s += since(t1);
-        const ChompProblem problem = transportProblem(ctx, -1, nullptr);
-        const MatX xi0 = straightLine(q_tau.row(0).transpose(), goal, chomp.n_points);
-        const ChompResult res = optimizeTrajectory(problem, chomp, xi0);
-        r.time.optimize_s = res.time_total_s;
-        validate(setup, res, best->point.surface, options, r);
-      }
-    }
+    validate(setup, res, surface, options, r);
   } else {
-    throw InputError("unknown algorithm '" + algorithm + "'");
+    // startset_chomp: u_R* = 0 in eq. 5; charged alpha s u_R(o_tau) by validate().
+    const ChompProblem problem = transportProblem(ctx, surface, nullptr);
+    const ChompResult res = optimizeTrajectory(problem, chomp, xi0);
+    r.time.optimize_s = res.time_total_s;
+    validate(setup, res, surface, options, r);
   }
-  const auto part = [](double v) { return std::isfinite(v) ? v : 0.0; };
-  r.time_s =
-      part(r.time.cost_map_s) + prepare_s + part(r.time.optimize_s) + part(r.time.validate_s);
+  finishTime();
 }
 
 }  // namespace
@@ -261,11 +309,57 @@ RunRecord runAlgorithm(SceneSetup& setup, int seed, const std::string& algorithm
                        const RunnerOptions& options) {
   RunRecord r = newRecord(setup, seed, algorithm, protocol, options);
   try {
-    runChomp(setup, seed, algorithm, protocol, options, r);
+    runChomp(setup, setup.seeds().seeds.at(static_cast<size_t>(seed)),
+             setup.context().scene().name + "/" + std::to_string(seed), algorithm, protocol,
+             options, true, r);
   } catch (const std::exception& e) {
     fail(r, RunStatus::Error, e.what());
   }
   return r;
+}
+
+bool betterRun(const RunRecord& a, const RunRecord& b) {
+  if (a.success != b.success) return a.success;
+  if (!a.success) return false;
+  return a.cost.total < b.cost.total;
+}
+
+RunRecord runTimeMatched(SceneSetup& setup, int seed, const std::string& algorithm,
+                         const RunnerOptions& options, const RunRecord& first, double budget_s) {
+  RunRecord best = first;
+  double used = first.time_s;
+  int iterations = first.iterations, restarts = 0;
+  const TaskContext& ctx = setup.context();
+  Rng rng(deriveSeed(options.master_seed, first.key + "/restarts"));
+  KinematicsData data(ctx.model());
+  const VecX home =
+      ctx.scene().robot.home ? *ctx.scene().robot.home : VecX::Zero(ctx.model().dof());
+  while (used < budget_s) {
+    ++restarts;
+    RunRecord r = newRecord(setup, seed, algorithm, Protocol::TimeMatched, options);
+    const auto t0 = Clock::now();
+    try {
+      const std::optional<Seed> start = sampleSeed(ctx, rng, home, data);
+      if (!start) throw std::runtime_error("no collision-free start found on the surface");
+      const double sample_s = since(t0);
+      runChomp(setup, *start, first.key + "/" + std::to_string(restarts), algorithm,
+               Protocol::TimeMatched, options, false, r);
+      r.time_s += sample_s;
+    } catch (const std::exception& e) {
+      fail(r, RunStatus::Error, e.what());
+      r.time_s = since(t0);
+    }
+    used += r.time_s;
+    iterations += r.iterations;
+    if (betterRun(r, best)) best = std::move(r);
+  }
+  // The record is the best run's, with the whole time-matched effort.
+  best.key = first.key;
+  best.time_s = used;
+  best.iterations = iterations;
+  best.restarts = restarts;
+  best.time.cost_map_s = first.time.cost_map_s;
+  return best;
 }
 
 RunRecord bestOf(const SceneSetup& setup, int seed, Protocol protocol, const RunnerOptions& options,

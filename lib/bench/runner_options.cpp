@@ -48,6 +48,7 @@ const std::vector<std::string> kTopKeys = {"chomp",
                                            "alphas",
                                            "equal_iterations",
                                            "grasp_attempts",
+                                           "arm_aware_push",
                                            "check_step_rad",
                                            "joint_tolerance_rad",
                                            "constraint_tolerance"};
@@ -101,10 +102,17 @@ ChompOptions RunnerOptions::chompFor(Protocol protocol) const {
   return o;
 }
 
+const std::vector<std::string>& runnerOptionKeys() { return kTopKeys; }
+const std::vector<std::string>& chompOptionKeys() { return kChompKeys; }
+
 RunnerOptions runnerOptionsFromYaml(const YamlNode& root) {
+  return runnerOptionsFromYaml(root, RunnerOptions{});
+}
+
+RunnerOptions runnerOptionsFromYaml(const YamlNode& root, const RunnerOptions& base) {
   if (!root.isMap()) root.fail("a map of runner options");
   root.checkKeys(kTopKeys);
-  RunnerOptions o;
+  RunnerOptions o = base;
   std::map<std::string, YamlNode> where;  // field -> node, to place validate()'s complaints
   const auto num = [&](const YamlNode& m, const std::string& key, double& out) {
     if (auto n = m.find(key)) {
@@ -169,6 +177,7 @@ RunnerOptions runnerOptionsFromYaml(const YamlNode& root) {
   integer(root, "max_seeds", o.max_seeds);
   integer(root, "equal_iterations", o.equal_iterations);
   integer(root, "grasp_attempts", o.grasp_attempts);
+  if (auto n = root.find("arm_aware_push")) o.arm_aware_push = n->boolean();
   num(root, "check_step_rad", o.check_step_rad);
   num(root, "joint_tolerance_rad", o.joint_tolerance_rad);
   num(root, "constraint_tolerance", o.constraint_tolerance);
@@ -220,6 +229,7 @@ nlohmann::json toJson(const RunnerOptions& o) {
           {"max_seeds", o.max_seeds},
           {"equal_iterations", o.equal_iterations},
           {"grasp_attempts", o.grasp_attempts},
+          {"arm_aware_push", o.arm_aware_push},
           {"check_step_rad", o.check_step_rad},
           {"joint_tolerance_rad", o.joint_tolerance_rad},
           {"constraint_tolerance", o.constraint_tolerance}};

@@ -43,10 +43,10 @@ TEST(DrillRun, RecordTraceAndTorqueCost) {
     EXPECT_NEAR(r->record.grasp_pose.y, r->trace.grasp.y, 1e-12);
     ASSERT_EQ(r->record.push_path.size(), 2u);
     EXPECT_NEAR(r->record.push_path[0].x, r->trace.start.x, 1e-12);
-    EXPECT_NEAR(r->record.cost.reconfiguration,
-                r->trace.weights.beta_f * r->trace.parts.u_f +
-                    r->trace.weights.beta_d * r->trace.parts.u_d,
-                1e-9 * (1 + r->record.cost.reconfiguration));
+    EXPECT_NEAR(
+        r->record.cost.reconfiguration,
+        r->trace.weights.beta_f * r->trace.parts.u_f + r->trace.weights.beta_d * r->trace.parts.u_d,
+        1e-9 * (1 + r->record.cost.reconfiguration));
     EXPECT_NEAR(r->record.cost.total, r->record.cost.transport + r->record.cost.reconfiguration,
                 1e-9 * r->record.cost.total);
     const RunRecord back = recordFromJson(toJson(r->record));
