@@ -76,21 +76,21 @@ std::string render(const YAML::Node& n) {
       return "null";
     case YAML::NodeType::Scalar:
       return n.Tag() == "!" ? "\"" + n.Scalar() + "\"" : n.Scalar();
+    // Long collections are cut short with ", ..." (so a cut list never looks complete);
+    // describe() then cuts the text itself.
     case YAML::NodeType::Sequence: {
       std::string s = "[";
-      for (std::size_t i = 0; i < n.size() && s.size() <= kMaxDescribe; ++i) {
-        s += (i ? ", " : "") + render(n[i]);
-      }
-      return s + "]";
+      std::size_t i = 0;
+      for (; i < n.size() && s.size() <= kMaxDescribe; ++i) s += (i ? ", " : "") + render(n[i]);
+      return s + (i < n.size() ? ", ...]" : "]");
     }
     case YAML::NodeType::Map: {
       std::string s = "{";
-      bool first = true;
-      for (auto it = n.begin(); it != n.end() && s.size() <= kMaxDescribe; ++it) {
+      auto it = n.begin();
+      for (bool first = true; it != n.end() && s.size() <= kMaxDescribe; ++it, first = false) {
         s += (first ? "" : ", ") + render(it->first) + ": " + render(it->second);
-        first = false;
       }
-      return s + "}";
+      return s + (it != n.end() ? ", ...}" : "}");
     }
   }
   return "?";
@@ -221,6 +221,17 @@ int YamlNode::integer() const {
   const long long v = std::strtoll(node_.Scalar().c_str(), nullptr, 10);
   if (errno == ERANGE || v < INT_MIN || v > INT_MAX) fail("an integer within int range");
   return static_cast<int>(v);
+}
+
+std::uint64_t YamlNode::unsignedInteger() const {
+  static const std::regex re(R"(\+?[0-9]+)");
+  if (!node_.IsScalar() || node_.Tag() == "!" || !std::regex_match(node_.Scalar(), re)) {
+    fail("a non-negative integer");
+  }
+  errno = 0;
+  const unsigned long long v = std::strtoull(node_.Scalar().c_str(), nullptr, 10);
+  if (errno == ERANGE || v > UINT64_MAX) fail("a non-negative integer below 2^64");
+  return static_cast<std::uint64_t>(v);
 }
 
 std::string YamlNode::string() const {

@@ -8,6 +8,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -51,10 +52,11 @@ class YamlNode {
   bool isMap() const { return node_.IsMap(); }
 
   // Scalars. Each fails unless the node has exactly that form.
-  double number() const;       ///< finite; YAML 1.2 core float/int syntax; .nan/.inf rejected
-  int integer() const;         ///< decimal integer within int range
-  std::string string() const;  ///< any scalar, quoted or not
-  bool boolean() const;        ///< true / false (also True, TRUE, False, FALSE)
+  double number() const;  ///< finite; YAML 1.2 core float/int syntax; .nan/.inf rejected
+  int integer() const;    ///< decimal integer within int range
+  std::uint64_t unsignedInteger() const;  ///< decimal integer in [0, 2^64)
+  std::string string() const;             ///< any scalar, quoted or not
+  bool boolean() const;                   ///< true / false (also True, TRUE, False, FALSE)
 
   // Sequences. Each fails unless the node is a sequence.
   std::size_t size() const;

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <fstream>
 #include <stdexcept>
 
@@ -95,13 +96,17 @@ void writeSeeds(const SeedSet& set, const std::string& path) {
 
 SeedSet loadSeeds(const std::string& path, const TaskContext& ctx) {
   const YamlNode root = YamlNode::load(path);
+  if (!root.isMap()) root.fail("a seed file (a map of scene, goal, seeds, ...)");
   root.checkKeys({"scene", "rng_seed", "rejected", "goal", "seeds"});
   SeedSet set;
   const YamlNode scene = root.get("scene", "the scene name");
   set.scene = scene.string();
   if (set.scene != ctx.scene().name) scene.fail("'" + ctx.scene().name + "' (the scene's name)");
-  set.rng_seed = static_cast<std::uint64_t>(root.getInt("rng_seed", 0));
-  set.rejected = root.getInt("rejected", 0);
+  if (auto r = root.find("rng_seed")) set.rng_seed = r->unsignedInteger();
+  if (auto r = root.find("rejected")) {
+    set.rejected = r->integer();
+    if (set.rejected < 0) r->fail("an integer >= 0");
+  }
   const auto dof = static_cast<size_t>(ctx.model().dof());
   const auto config = [&](const YamlNode& n) {
     const std::vector<double> v = n.numbers(dof);
@@ -111,20 +116,51 @@ SeedSet loadSeeds(const std::string& path, const TaskContext& ctx) {
   };
   set.goal = config(root.get("goal", std::to_string(dof) + " joint values"));
   const YamlNode seeds = root.get("seeds", "a list of seeds");
+  if (!seeds.isSequence()) seeds.fail("a list of seeds");
+  const std::vector<ConstraintSurface>& surfaces = ctx.scene().constraint;
   for (const YamlNode& n : seeds.items()) {
+    if (!n.isMap()) n.fail("a seed {id, surface, free, object, start}");
     n.checkKeys({"id", "surface", "free", "object", "start"});
     Seed s;
-    s.id = n.getInt("id");
+    const YamlNode id = n.get("id", "an integer");
+    s.id = id.integer();
+    const int position = static_cast<int>(set.seeds.size());
+    if (s.id != position) {
+      id.fail(std::to_string(position) + " (seeds are numbered from 0 in file order)");
+    }
     const YamlNode surf = n.get("surface", "a constraint surface index");
     s.point.surface = surf.integer();
-    if (s.point.surface < 0 || s.point.surface >= static_cast<int>(ctx.scene().constraint.size()))
+    if (s.point.surface < 0 || s.point.surface >= static_cast<int>(surfaces.size()))
       surf.fail("an index of the scene's constraint surfaces (0.." +
-                std::to_string(ctx.scene().constraint.size() - 1) + ")");
-    const std::vector<double> fr = n.getNumbers("free", 3);
+                std::to_string(surfaces.size() - 1) + ")");
+    const ConstraintSurface& c = surfaces[static_cast<size_t>(s.point.surface)];
+    const YamlNode free = n.get("free", "a list of 3 numbers");
+    const std::vector<double> fr = free.numbers(3);
     s.point.free = Vec3(fr[0], fr[1], fr[2]);
-    const YamlNode o = n.get("object", "{x, y, theta}");
+    constexpr double kBoundTolerance = 1e-9;
+    for (int k = 0; k < 3; ++k) {
+      if (!(s.point.free[k] >= c.free_min[k] - kBoundTolerance &&
+            s.point.free[k] <= c.free_max[k] + kBoundTolerance)) {
+        free.fail("free coordinates (x, y, yaw) within the bounds of surface " +
+                  std::to_string(s.point.surface) + ", " +
+                  formatNumbers({c.free_min.x(), c.free_min.y(), c.free_min.z()}) + " to " +
+                  formatNumbers({c.free_max.x(), c.free_max.y(), c.free_max.z()}));
+      }
+    }
+    const YamlNode o = n.get("object", "a map {x, y, theta}");
+    if (!o.isMap()) o.fail("a map {x, y, theta}");
     o.checkKeys({"x", "y", "theta"});
     s.object = Pose2{o.getNumber("x"), o.getNumber("y"), o.getNumber("theta")};
+    // The object's pose follows from the surface point; a mismatch means a hand-edited or
+    // stale file (the seeds were sampled for another version of the scene).
+    const Pose2 at = planarOf(surfacePose(ctx.scene(), s.point));
+    constexpr double kPoseTolerance = 1e-6;
+    const double dtheta = std::remainder(s.object.theta - at.theta, 2 * M_PI);
+    if (!(std::abs(s.object.x - at.x) <= kPoseTolerance &&
+          std::abs(s.object.y - at.y) <= kPoseTolerance && std::abs(dtheta) <= kPoseTolerance)) {
+      o.fail("the object's pose at the seed's surface point, {x: " + formatNumber(at.x) + ", y: " +
+             formatNumber(at.y) + ", theta: " + formatNumber(at.theta) + "} (within 1e-6)");
+    }
     s.start = config(n.get("start", std::to_string(dof) + " joint values"));
     set.seeds.push_back(s);
   }

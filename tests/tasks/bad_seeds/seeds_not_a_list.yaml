@@ -1,0 +1,6 @@
+# Seeds of scene book_01 (scenes/seeds/book_01.yaml, first two) with one defect.
+scene: book_01
+rng_seed: 1
+rejected: 4
+goal: [0.19088360587297493, 1.8744011762789234, -1.5932871652068903, 2.1843809212579521, -0.1869821692893813, -0.43766922050392226, 0.46403548625097341]
+seeds: 14
