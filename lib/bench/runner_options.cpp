@@ -1,5 +1,6 @@
 #include "bench/runner_options.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -14,6 +15,14 @@ const std::vector<std::string>& knownAlgorithms() {
 }
 
 namespace {
+
+constexpr const char* kAlgorithmChoice =
+    "one of reconfiguration_chomp, pregrasp_chomp, startset_chomp, best_of";
+
+bool isKnownAlgorithm(const std::string& name) {
+  const auto& k = knownAlgorithms();
+  return std::find(k.begin(), k.end(), name) != k.end();
+}
 
 void require(bool ok, const std::string& field, double value, const char* rule) {
   if (!ok)
@@ -64,21 +73,27 @@ std::string fieldOf(const std::string& message) {
 
 void RunnerOptions::validate() const {
   chomp.validate();
-  require(std::isfinite(alpha) && alpha >= 0 && alpha <= 1, "alpha", alpha, "in [0, 1]");
+  require(std::isfinite(alpha) && alpha >= 0 && alpha <= 1, "alpha", alpha, "a number in [0, 1]");
   require(std::isfinite(cost_scale_per_m) && cost_scale_per_m > 0, "cost_scale_per_m",
           cost_scale_per_m, "> 0");
   if (algorithms.empty()) throw InputError("RunnerOptions.algorithms: expected at least one");
-  for (const std::string& a : algorithms) {
-    bool known = false;
-    for (const std::string& k : knownAlgorithms()) known = known || a == k;
-    if (!known)
-      throw InputError(
-          "RunnerOptions.algorithms: expected reconfiguration_chomp, "
-          "pregrasp_chomp, startset_chomp or best_of, got '" +
-          a + "'");
+  for (std::size_t i = 0; i < algorithms.size(); ++i) {
+    const std::string& a = algorithms[i];
+    if (!isKnownAlgorithm(a))
+      throw InputError("RunnerOptions.algorithms: expected " + std::string(kAlgorithmChoice) +
+                       ", got '" + a + "'");
+    if (std::find(algorithms.begin(), algorithms.begin() + i, a) != algorithms.begin() + i)
+      throw InputError("RunnerOptions.algorithms: expected each algorithm once, got '" + a +
+                       "' twice");
   }
   if (alphas.empty()) throw InputError("RunnerOptions.alphas: expected at least one");
-  for (double a : alphas) require(std::isfinite(a) && a >= 0 && a <= 1, "alphas", a, "in [0, 1]");
+  for (std::size_t i = 0; i < alphas.size(); ++i) {
+    const double a = alphas[i];
+    require(std::isfinite(a) && a >= 0 && a <= 1, "alphas", a, "numbers in [0, 1]");
+    if (std::find(alphas.begin(), alphas.begin() + i, a) != alphas.begin() + i)
+      throw InputError("RunnerOptions.alphas: expected each weighting once, got " +
+                       formatNumber(a) + " twice");
+  }
   require(max_seeds >= 0, "max_seeds", max_seeds, ">= 0");
   require(equal_iterations >= 1, "equal_iterations", equal_iterations, ">= 1");
   require(grasp_attempts >= 1, "grasp_attempts", grasp_attempts, ">= 1");
@@ -126,8 +141,8 @@ RunnerOptions runnerOptionsFromYaml(const YamlNode& root) {
     if (auto n = c->find("smoothness")) {
       try {
         k.smoothness = smoothnessTypeFromString(n->string());
-      } catch (const InputError& e) {
-        n->error(e.message());
+      } catch (const InputError&) {
+        n->fail("velocity or acceleration");
       }
     }
     num(*c, "lambda", k.lambda);
@@ -153,19 +168,30 @@ RunnerOptions runnerOptionsFromYaml(const YamlNode& root) {
   num(root, "alpha", o.alpha);
   num(root, "cost_scale_per_m", o.cost_scale_per_m);
   if (auto a = root.find("algorithms")) {
+    if (!a->isSequence() || a->size() == 0) a->fail("a list of 1 or more algorithms");
     o.algorithms.clear();
-    for (const YamlNode& n : a->items()) o.algorithms.push_back(n.string());
+    for (const YamlNode& n : a->items()) {
+      const std::string name = n.isScalar() && n.raw().Tag() != "!" ? n.string() : "";
+      if (!isKnownAlgorithm(name)) n.fail(kAlgorithmChoice);
+      if (std::find(o.algorithms.begin(), o.algorithms.end(), name) != o.algorithms.end())
+        n.fail("an algorithm not listed before");
+      o.algorithms.push_back(name);
+    }
     where.emplace("algorithms", *a);
   }
   if (auto a = root.find("alphas")) {
-    o.alphas = a->numbers();
+    if (!a->isSequence() || a->size() == 0) a->fail("a list of 1 or more numbers in [0, 1]");
+    o.alphas.clear();
+    for (const YamlNode& n : a->items()) {
+      const double v = n.number();
+      if (!(v >= 0 && v <= 1)) n.fail("a number in [0, 1]");
+      if (std::find(o.alphas.begin(), o.alphas.end(), v) != o.alphas.end())
+        n.fail("a weighting not listed before");
+      o.alphas.push_back(v);
+    }
     where.emplace("alphas", *a);
   }
-  if (auto n = root.find("master_seed")) {
-    const int v = n->integer();
-    if (v < 0) n->fail("an integer >= 0");
-    o.master_seed = static_cast<std::uint64_t>(v);
-  }
+  if (auto n = root.find("master_seed")) o.master_seed = n->unsignedInteger();
   integer(root, "max_seeds", o.max_seeds);
   integer(root, "equal_iterations", o.equal_iterations);
   integer(root, "grasp_attempts", o.grasp_attempts);

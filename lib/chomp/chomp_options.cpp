@@ -1,6 +1,7 @@
 #include "chomp/chomp_options.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "core/error.h"
 
@@ -8,9 +9,11 @@ namespace pgb {
 
 namespace {
 void require(bool ok, const char* field, double value, const char* rule) {
-  if (!ok)
-    throw InputError(std::string("ChompOptions.") + field + ": expected " + rule + ", got " +
-                     std::to_string(value));
+  if (!ok) {
+    char got[32];
+    std::snprintf(got, sizeof got, "%.6g", value + 0.0);  // 0, not 0.000000; -0 as 0
+    throw InputError(std::string("ChompOptions.") + field + ": expected " + rule + ", got " + got);
+  }
 }
 }  // namespace
 

@@ -175,7 +175,7 @@ TEST(RunnerOptions, MalformedConfigsNameTheKey) {
       << errorOf("chomp:\n  lambda: -1\n");
   EXPECT_NE(errorOf("algorithms: [foo]\n").find("foo"), std::string::npos);
   EXPECT_NE(errorOf("bogus: 1\n").find("bogus"), std::string::npos);
-  EXPECT_NE(errorOf("alphas: [0, 2]\n").find("c.yaml:1:9: alphas"), std::string::npos)
+  EXPECT_NE(errorOf("alphas: [0, 2]\n").find("c.yaml:1:13: alphas[1]"), std::string::npos)
       << errorOf("alphas: [0, 2]\n");
 }
 

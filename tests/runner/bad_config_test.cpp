@@ -1,0 +1,115 @@
+// Every file in tests/bench/bad_configs/ is configs/book.yaml with exactly one defect;
+// loading it must fail with exactly the message listed here (file:line:column: key
+// path: expected ..., got ...).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <ostream>
+#include <set>
+#include <string>
+
+#include "bench/runner_options.h"
+#include "core/error.h"
+
+namespace pgb::bench {
+namespace {
+
+const std::string kBadDir = std::string(PGB_SOURCE_DIR) + "/tests/bench/bad_configs/";
+
+struct BadCase {
+  const char* file;
+  const char* message;  ///< what(), with the directory left out
+};
+
+// clang-format off
+const BadCase kCases[] = {
+    {"algorithms_not_a_list.yaml",
+     "algorithms_not_a_list.yaml:23:13: algorithms: expected a list of 1 or more algorithms, got best_of"},
+    {"alpha_out_of_range.yaml",
+     "alpha_out_of_range.yaml:16:8: alpha: expected a number in [0, 1], got 1.5"},
+    {"alpha_quoted.yaml",
+     "alpha_quoted.yaml:16:8: alpha: expected a number, got \"0.5\""},
+    {"alphas_out_of_range.yaml",
+     "alphas_out_of_range.yaml:22:32: alphas[4]: expected a number in [0, 1], got 1.25"},
+    {"chomp_not_a_map.yaml",
+     "chomp_not_a_map.yaml:2:8: chomp: expected a map of CHOMP options, got [101, velocity]"},
+    {"collision_check_every_zero.yaml",
+     "collision_check_every_zero.yaml:14:26: chomp.collision_check_every: expected >= 1, got 0"},
+    {"duplicate_algorithm.yaml",
+     "duplicate_algorithm.yaml:23:69: algorithms[3]: expected an algorithm not listed before, got pregrasp_chomp"},
+    {"duplicate_alpha.yaml",
+     "duplicate_alpha.yaml:22:26: alphas[3]: expected a weighting not listed before, got 0.25"},
+    {"duplicate_key.yaml",
+     "duplicate_key.yaml:26:1: alpha: expected each key once, got it twice"},
+    {"empty.yaml",
+     "empty.yaml:1:1: expected a map of runner options, got null"},
+    {"equal_iterations_zero.yaml",
+     "equal_iterations_zero.yaml:27:19: equal_iterations: expected >= 1, got 0"},
+    {"lambda_negative.yaml",
+     "lambda_negative.yaml:5:11: chomp.lambda: expected > 0, got -100"},
+    {"master_seed_negative.yaml",
+     "master_seed_negative.yaml:24:14: master_seed: expected a non-negative integer, got -1"},
+    {"max_iterations_overflow.yaml",
+     "max_iterations_overflow.yaml:11:19: chomp.max_iterations: expected an integer within int range, got 20000000000"},
+    {"n_points_not_integer.yaml",
+     "n_points_not_integer.yaml:3:13: chomp.n_points: expected an integer, got 101.5"},
+    {"no_algorithms.yaml",
+     "no_algorithms.yaml:23:13: algorithms: expected a list of 1 or more algorithms, got []"},
+    {"smoothness_unknown.yaml",
+     "smoothness_unknown.yaml:4:15: chomp.smoothness: expected velocity or acceleration, got jerk"},
+    {"time_limit_infinite.yaml",
+     "time_limit_infinite.yaml:13:17: chomp.time_limit_s: expected a finite number, got .inf"},
+    {"unknown_algorithm.yaml",
+     "unknown_algorithm.yaml:23:37: algorithms[1]: expected one of reconfiguration_chomp, pregrasp_chomp, startset_chomp, best_of, got rrt_connect"},
+    {"unknown_chomp_key.yaml",
+     "unknown_chomp_key.yaml:5:3: chomp.lamda: expected one of the keys {n_points, smoothness, lambda, epsilon_m, obstacle_weight, self_epsilon_m, self_weight, max_joint_step_rad, max_iterations, relative_tolerance, time_limit_s, collision_check_every, constraint_tolerance, max_newton_steps, support_release_waypoints, max_limit_corrections, object_sphere_tolerance_m}, got unknown key lamda"},
+    {"unknown_top_key.yaml",
+     "unknown_top_key.yaml:16:1: alhpa: expected one of the keys {chomp, alpha, cost_scale_per_m, algorithms, master_seed, max_seeds, alphas, equal_iterations, grasp_attempts, check_step_rad, joint_tolerance_rad, constraint_tolerance}, got unknown key alhpa"},
+    {"yaml_syntax_error.yaml",
+     "yaml_syntax_error.yaml:23:11: expected valid YAML, got a syntax error: end of sequence flow not found"},
+};
+// clang-format on
+
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.file; }
+
+class BadConfig : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(BadConfig, FailsWithExactMessage) {
+  const BadCase& c = GetParam();
+  try {
+    loadRunnerOptions(kBadDir + c.file);
+    FAIL() << c.file << " loaded without error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), kBadDir + c.message);
+    EXPECT_EQ(e.where().file, kBadDir + c.file);
+  }
+}
+
+std::string caseName(const ::testing::TestParamInfo<BadCase>& info) {
+  std::string n = std::filesystem::path(info.param.file).stem().string();
+  std::replace_if(
+      n.begin(), n.end(), [](char ch) { return !std::isalnum(static_cast<unsigned char>(ch)); },
+      '_');
+  return n;
+}
+
+INSTANTIATE_TEST_SUITE_P(Files, BadConfig, ::testing::ValuesIn(kCases), caseName);
+
+// Every bad file has an entry, so none goes untested.
+TEST(BadConfigTable, CoversEveryFile) {
+  std::set<std::string> listed;
+  for (const BadCase& c : kCases) listed.insert(c.file);
+  std::size_t files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kBadDir)) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++files;
+    EXPECT_TRUE(listed.count(entry.path().filename().string())) << entry.path();
+  }
+  EXPECT_EQ(files, listed.size());
+  EXPECT_GE(files, 12u);
+}
+
+}  // namespace
+}  // namespace pgb::bench
