@@ -22,6 +22,7 @@ struct RunArgs {
   std::vector<std::string> scenes;
   std::string config, out, protocol = "single";
   double alpha = std::numeric_limits<double>::quiet_NaN();
+  bool alpha_given = false;  ///< --alpha was passed (whatever its value, NaN included)
   std::vector<std::string> argv;
 };
 
@@ -34,7 +35,7 @@ int runRun(const RunArgs& a) {
     throw InputError("--protocol: expected single, equal_iterations or alpha_sweep, got '" +
                      a.protocol + "'");
   RunnerOptions options = a.config.empty() ? RunnerOptions{} : loadRunnerOptions(a.config);
-  if (!std::isnan(a.alpha)) {
+  if (a.alpha_given) {
     if (!(a.alpha >= 0.0 && a.alpha <= 1.0))
       throw InputError("--alpha: expected a number in [0, 1], got " + formatNumber(a.alpha));
     options.alpha = a.alpha;
@@ -56,7 +57,7 @@ int runRun(const RunArgs& a) {
   RunLog log(dir);
   std::vector<RunRecord> records;
   // alpha_sweep: the whole batch once per weighting (single-run CHOMP options each time).
-  const std::vector<double> alphas = *protocol == Protocol::AlphaSweep && std::isnan(a.alpha)
+  const std::vector<double> alphas = *protocol == Protocol::AlphaSweep && !a.alpha_given
                                          ? options.alphas
                                          : std::vector<double>{options.alpha};
   for (double alpha : alphas) {
@@ -92,15 +93,16 @@ const CommandRegistrar kRegistrar(
       sub.add_option(
           "--protocol", a->protocol,
           "single | equal_iterations | alpha_sweep (every alpha of the config's alphas)");
-      sub.add_option("--alpha", a->alpha, "cost weighting alpha in [0, 1] (overrides the config)");
-      return [a] {
+      CLI::Option* alpha = sub.add_option("--alpha", a->alpha,
+                                          "cost weighting alpha in [0, 1] (overrides the config)");
+      return [a, alpha] {
+        a->alpha_given = alpha->count() > 0;
         a->argv = {"pregrasp-bench", "run"};
         for (const std::string& s : a->scenes) a->argv.push_back(s);
         if (!a->config.empty()) a->argv.insert(a->argv.end(), {"--config", a->config});
         if (!a->out.empty()) a->argv.insert(a->argv.end(), {"--out", a->out});
         a->argv.insert(a->argv.end(), {"--protocol", a->protocol});
-        if (!std::isnan(a->alpha))
-          a->argv.insert(a->argv.end(), {"--alpha", formatNumber(a->alpha)});
+        if (a->alpha_given) a->argv.insert(a->argv.end(), {"--alpha", formatNumber(a->alpha)});
         return runRun(*a);
       };
     });

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <iostream>
+#include <string>
 
 #include "app/command.h"
 #include "core/error.h"
@@ -27,6 +28,21 @@ int main(int argc, char** argv) {
   for (auto& entry : registry) {
     CLI::App* sub = cli.add_subcommand(entry.name, entry.description);
     actions.emplace_back(sub, entry.setup(*sub));
+  }
+  // CLI11 would only say "A subcommand is required" for a misspelt command.
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string name = argv[1];
+    std::string names;
+    bool known = false;
+    for (const auto& entry : registry) {
+      known = known || entry.name == name;
+      names += (names.empty() ? "" : ", ") + entry.name;
+    }
+    if (!known) {
+      std::cerr << "error: unknown command '" << name << "' (commands: " << names << ")\n"
+                << "Run with --help for more information.\n";
+      return kExitBadInput;
+    }
   }
   try {
     cli.parse(argc, argv);

@@ -25,6 +25,11 @@ foreach(dir ${_dirs})
       endforeach()
       target_link_libraries(test_${name} PRIVATE ${_ompl_libs} fcl)
     endif()
+    if(name STREQUAL "cli")
+      # Runs the real binary.
+      add_dependencies(test_${name} pregrasp-bench)
+      target_compile_definitions(test_${name} PRIVATE PGB_CLI="$<TARGET_FILE:pregrasp-bench>")
+    endif()
     gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60
                          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   endif()
