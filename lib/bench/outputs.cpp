@@ -35,6 +35,24 @@ std::string csvText(const std::string& s) {
   return out + "\"";
 }
 
+// "<model name> (<n> logical CPUs)" from /proc/cpuinfo; "unknown" where there is none.
+std::string cpuDescription() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line, model;
+  int count = 0;
+  while (std::getline(in, line)) {
+    if (line.rfind("processor", 0) == 0) ++count;
+    if (model.empty() && line.rfind("model name", 0) == 0) {
+      const auto start = line.find_first_not_of(" \t", line.find(':') + 1);
+      if (line.find(':') != std::string::npos && start != std::string::npos) {
+        model = line.substr(start);
+      }
+    }
+  }
+  if (model.empty()) model = "unknown";
+  return count > 0 ? model + " (" + std::to_string(count) + " logical CPUs)" : model;
+}
+
 std::string hostName() {
   char buf[256] = {};
   if (::gethostname(buf, sizeof buf - 1) != 0) return "unknown";
@@ -156,6 +174,7 @@ json makeManifest(const ManifestInput& in) {
       {"schema", kSchemaVersion},
       {"date", utcNow("%Y-%m-%dT%H:%M:%SZ")},
       {"host", hostName()},
+      {"cpu", cpuDescription()},
       {"command_line", joined},
       {"argv", in.command_line},
       {"config", in.config},
