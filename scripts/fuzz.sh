@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer target of the scene loader (tests/fuzz/, clang, ASan + UBSan) in
 # build-fuzz/ and runs it for a bounded time on a seed corpus made of the bundled scenes,
-# the bad-scene test files and the committed regression inputs.
+# the bad-scene test files and the hard inputs of tests/scene/hard_inputs/.
 #   scripts/fuzz.sh            60 s
 #   scripts/fuzz.sh SECONDS    another time limit
 # A finding (crash, sanitizer report, an exception other than InputError, an InputError
 # without file:line:column, a hang) stops the run with a non-zero exit code and leaves the
-# input in build-fuzz/artifacts/; copy it to tests/scene/fuzz_regressions/ once fixed.
+# input in build-fuzz/artifacts/; once fixed, add it to tests/scene/hard_inputs/.
 # The growing corpus stays in build-fuzz/corpus/ between runs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -29,8 +29,8 @@ for f in scenes/*.yaml; do
   sed 's#urdf: robots/#urdf: ../../../scenes/robots/#' "$f" >"$SEEDS/scene_$(basename "$f")"
 done
 sed 's#urdf: tiny_arm.urdf#urdf: ../good/tiny_arm.urdf#' tests/scene/good/book.yaml >"$SEEDS/good_book.yaml"
-if compgen -G "tests/scene/fuzz_regressions/*.yaml" >/dev/null; then
-  cp tests/scene/fuzz_regressions/*.yaml "$SEEDS/"
+if compgen -G "tests/scene/hard_inputs/*.yaml" >/dev/null; then
+  cp tests/scene/hard_inputs/*.yaml "$SEEDS/"
 fi
 
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1}"

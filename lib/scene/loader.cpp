@@ -21,7 +21,8 @@ UrdfChain urdfChain(const std::string& urdf_path, const std::string& base_link,
   std::error_code ec;
   if (!fs::is_regular_file(urdf_path, ec)) {
     out.status = UrdfChain::Status::Unreadable;
-    out.message = "no such file: " + urdf_path;
+    out.message =
+        (fs::exists(urdf_path, ec) ? "not a regular file: " : "no such file: ") + urdf_path;
     return out;
   }
   urdf::ModelInterfaceSharedPtr model;
