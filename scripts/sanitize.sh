@@ -3,8 +3,13 @@
 # GCC, -O1 with line tables) in build-asan/ and runs it with CTest. Any report fails the
 # test that triggers it. Reports from third-party code only are suppressed by the files
 # in scripts/sanitizers/ (each entry says why); project code is never suppressed.
-#   scripts/sanitize.sh                     every test but those labelled slow_sanitized
+#   scripts/sanitize.sh                     every test but the slow ones below
 #   PGB_SANITIZE_ALL=1 scripts/sanitize.sh  every test
+# Left out by default (each takes 25-140 s under the sanitizers against 0.3-3 s in Release,
+# and runs code the other tests run too: CHOMP and the runner on the HERB book scene):
+# Transport.StartSetChompOnTheBookSeedsStaysOnTheSurface, Runner.* (the batch runner on
+# book_01), Seeds.SampledStartsHoldTheObjectOnTheSurfaceAndRoundTrip and
+# BadSeedsTable.CommittedSeedFilesLoad (nine scene contexts).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 JOBS="${PGB_JOBS:-$(nproc 2>/dev/null || echo 2)}"
@@ -19,5 +24,6 @@ export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:dete
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$SUPP/ubsan.supp"
 export LSAN_OPTIONS="suppressions=$SUPP/lsan.supp:print_suppressions=0"
 EXCLUDE=()
-if [[ "${PGB_SANITIZE_ALL:-0}" != "1" ]]; then EXCLUDE=(-LE slow_sanitized); fi
+SLOW='^(Transport\.StartSetChompOnTheBookSeedsStaysOnTheSurface|Runner\..*|Seeds\.SampledStartsHoldTheObjectOnTheSurfaceAndRoundTrip|BadSeedsTable\.CommittedSeedFilesLoad)$'
+if [[ "${PGB_SANITIZE_ALL:-0}" != "1" ]]; then EXCLUDE=(-E "$SLOW"); fi
 (cd "$BUILD" && ctest --output-on-failure -j"$JOBS" "${EXCLUDE[@]}")

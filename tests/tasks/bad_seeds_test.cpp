@@ -3,10 +3,7 @@
 // here (file:line:column: key path: expected ..., got ...).
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <cctype>
 #include <filesystem>
-#include <ostream>
 #include <set>
 #include <string>
 
@@ -79,30 +76,20 @@ const BadCase kCases[] = {
 };
 // clang-format on
 
-void PrintTo(const BadCase& c, std::ostream* os) { *os << c.file; }
-
-class BadSeeds : public ::testing::TestWithParam<BadCase> {};
-
-TEST_P(BadSeeds, FailsWithExactMessage) {
-  const BadCase& c = GetParam();
-  try {
-    loadSeeds(kBadDir + c.file, bookContext());
-    FAIL() << c.file << " loaded without error";
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), kBadDir + c.message);
-    EXPECT_EQ(e.where().file, kBadDir + c.file);
+// One test for all files: the scene's context is built once (CTest runs each test in a
+// process of its own, and the context takes seconds under the sanitizers).
+TEST(BadSeeds, EachFileFailsWithItsExactMessage) {
+  for (const BadCase& c : kCases) {
+    SCOPED_TRACE(c.file);
+    try {
+      loadSeeds(kBadDir + c.file, bookContext());
+      ADD_FAILURE() << c.file << " loaded without error";
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()), kBadDir + c.message);
+      EXPECT_EQ(e.where().file, kBadDir + c.file);
+    }
   }
 }
-
-std::string caseName(const ::testing::TestParamInfo<BadCase>& info) {
-  std::string n = std::filesystem::path(info.param.file).stem().string();
-  std::replace_if(
-      n.begin(), n.end(), [](char ch) { return !std::isalnum(static_cast<unsigned char>(ch)); },
-      '_');
-  return n;
-}
-
-INSTANTIATE_TEST_SUITE_P(Files, BadSeeds, ::testing::ValuesIn(kCases), caseName);
 
 // Every bad file has an entry, so none goes untested.
 TEST(BadSeedsTable, CoversEveryFile) {
