@@ -32,6 +32,7 @@ struct RunArgs {
   std::vector<std::string> scenes;
   std::string config, out, protocol = "single", shard;
   double alpha = std::numeric_limits<double>::quiet_NaN();
+  bool alpha_given = false;  ///< --alpha was passed (whatever its value, NaN included)
   double time_limit = std::numeric_limits<double>::quiet_NaN();
   int jobs = 0;  // 0: hardware_concurrency()
   bool resume = false, quiet = false;
@@ -96,7 +97,7 @@ int runRun(const RunArgs& a) {
         "--protocol: expected single, time_matched, equal_iterations or alpha_sweep, got '" +
         a.protocol + "'");
   RunnerOptions options = a.config.empty() ? RunnerOptions{} : loadRunnerOptions(a.config);
-  if (!std::isnan(a.alpha)) {
+  if (a.alpha_given) {
     if (!(a.alpha >= 0.0 && a.alpha <= 1.0))
       throw InputError("--alpha: expected a number in [0, 1], got " + formatNumber(a.alpha));
     options.alpha = a.alpha;
@@ -118,7 +119,7 @@ int runRun(const RunArgs& a) {
     req.shard = *shard;
   }
   // alpha_sweep: the whole batch once per weighting (single-run CHOMP options each time).
-  req.sweep_alphas = *protocol == Protocol::AlphaSweep && std::isnan(a.alpha);
+  req.sweep_alphas = *protocol == Protocol::AlphaSweep && !a.alpha_given;
   req.scenes = a.scenes;
   req.options = options;
   req.protocol = *protocol;
@@ -150,6 +151,10 @@ int executeBatch(const BatchRequest& req) {
     if (!std::filesystem::is_regular_file(file))
       throw InputError(SourceLocation{file, 0, 0, ""}, "expected a scene file, got nothing");
     setups.push_back(std::make_unique<SceneSetup>(file, options));
+    if (setups.back()->context().scene().task != TaskType::Book)
+      throw InputError(SourceLocation{file, 0, 0, "task"},
+                       "expected a book scene (drill scenes run with `pregrasp-bench drill SCENE "
+                       "--config configs/drill_beta_f.yaml`), got drill");
     scenes.push_back(setups.back().get());
     if (!names.insert(scenes.back()->context().scene().name).second)
       throw InputError(SourceLocation{file, 0, 0, ""},
@@ -221,7 +226,8 @@ const CommandRegistrar kRegistrar(
       sub.add_option(
           "--protocol", a->protocol,
           "single | equal_iterations | alpha_sweep (every alpha of the config's alphas)");
-      sub.add_option("--alpha", a->alpha, "cost weighting alpha in [0, 1] (overrides the config)");
+      CLI::Option* alpha = sub.add_option("--alpha", a->alpha,
+                                          "cost weighting alpha in [0, 1] (overrides the config)");
       sub.add_option("--jobs,-j", a->jobs,
                      "cases run in parallel (default: the number of cores); records do not "
                      "depend on it");
@@ -233,14 +239,14 @@ const CommandRegistrar kRegistrar(
       sub.add_option("--time-limit", a->time_limit,
                      "wall-clock limit of one run, s (overrides run_time_limit_s; 0 = none)");
       sub.add_flag("--quiet,-q", a->quiet, "no progress on stderr (the final line stays)");
-      return [a] {
+      return [a, alpha] {
+        a->alpha_given = alpha->count() > 0;
         a->argv = {"pregrasp-bench", "run"};
         for (const std::string& s : a->scenes) a->argv.push_back(s);
         if (!a->config.empty()) a->argv.insert(a->argv.end(), {"--config", a->config});
         if (!a->out.empty()) a->argv.insert(a->argv.end(), {"--out", a->out});
         a->argv.insert(a->argv.end(), {"--protocol", a->protocol});
-        if (!std::isnan(a->alpha))
-          a->argv.insert(a->argv.end(), {"--alpha", formatNumber(a->alpha)});
+        if (a->alpha_given) a->argv.insert(a->argv.end(), {"--alpha", formatNumber(a->alpha)});
         if (a->jobs > 0) a->argv.insert(a->argv.end(), {"--jobs", std::to_string(a->jobs)});
         if (!a->shard.empty()) a->argv.insert(a->argv.end(), {"--shard", a->shard});
         if (a->resume) a->argv.push_back("--resume");

@@ -16,7 +16,7 @@
 # Settings (environment, passed on to the jobs):
 #   PGB_SHARDS    number of shards / array tasks (default 8)
 #   PGB_OUT       directory of the shard directories and of merged/ (default out/slurm)
-#   PGB_SCENES    scene files (default scenes/*.yaml)
+#   PGB_SCENES    scene files (default scenes/book_*.yaml)
 #   PGB_RUN_ARGS  more arguments of `run`, e.g. "--config configs/book.yaml --protocol single"
 #   PGB_BIN       the binary (default build/pregrasp-bench)
 #   PGB_SBATCH_ARGS  more arguments of both sbatch calls, e.g. "--partition=short --account=x"
@@ -33,7 +33,7 @@ cd "${SLURM_SUBMIT_DIR:-$(dirname "$0")/..}"
 
 SHARDS="${PGB_SHARDS:-8}"
 OUT="${PGB_OUT:-out/slurm}"
-SCENES="${PGB_SCENES:-scenes/*.yaml}"
+SCENES="${PGB_SCENES:-scenes/book_*.yaml}"
 RUN_ARGS="${PGB_RUN_ARGS:-}"
 BIN="${PGB_BIN:-build/pregrasp-bench}"
 export PGB_SHARDS="$SHARDS" PGB_OUT="$OUT" PGB_SCENES="$SCENES" PGB_RUN_ARGS="$RUN_ARGS" PGB_BIN="$BIN"
