@@ -51,6 +51,12 @@ execute_process(COMMAND git rev-parse --short=12 HEAD
 if(NOT PGB_GIT_SHA)
   set(PGB_GIT_SHA "unknown")
 endif()
+# Re-configure (and so re-read the revision) whenever HEAD moves: a commit, checkout or merge
+# appends to .git/logs/HEAD.
+if(EXISTS ${CMAKE_SOURCE_DIR}/.git/logs/HEAD)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+                                         ${CMAKE_SOURCE_DIR}/.git/logs/HEAD)
+endif()
 
 add_subdirectory(lib)
 add_subdirectory(app)
