@@ -75,6 +75,13 @@ TEST(Sweep, ListValuedOptionsAndDefaults) {
   EXPECT_EQ(s.points[1].dir, "algorithms=_pregrasp_chomp__best_of_");
 }
 
+TEST(Sweep, TheBundledExampleLoads) {
+  const SweepSpec s = loadSweep(kSource + "/configs/sweep_example.yaml");
+  EXPECT_EQ(s.scenes.size(), 3u);
+  EXPECT_EQ(s.points.size(), 6u);
+  EXPECT_EQ(s.points.front().name, "alpha=0.25,chomp.lambda=100.0");
+}
+
 struct BadSweep {
   const char* text;
   const char* message;  ///< what(), after "<file>:"
