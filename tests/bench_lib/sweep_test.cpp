@@ -125,7 +125,7 @@ INSTANTIATE_TEST_SUITE_P(Files, BadSweepTest, ::testing::Values(
     BadSweep{"scenes: [base.yaml]\ngrid: {alpha: 0.5}\n",
              "2:15: grid.alpha: expected a non-empty list of values, got 0.5"},
     BadSweep{"scenes: [base.yaml]\ngrid: {alpha: [0.5, 2]}\n",
-             "2:21: grid.alpha[1]: expected in [0, 1], got 2"},
+             "2:21: grid.alpha[1]: expected a number in [0, 1], got 2"},
     BadSweep{"scenes: [base.yaml]\ngrid: {alpha: [0.5, 0.5]}\n",
              "2:21: grid.alpha[1]: expected values that are all different, got 0.5"},
     BadSweep{"scenes: [base.yaml]\ngrid:\n  chomp.lambda: [10, -1]\n",
