@@ -1,6 +1,7 @@
 // `pregrasp-bench run SCENE... [--config FILE] [--out DIR] [--protocol P] [--alpha A]
 //  [--jobs N] [--shard I/N] [--resume] [--time-limit S] [--quiet]`: the experiments of paper
-// §VI-A. Every algorithm of the config on every seed of every scene (of the shard), cases run
+// §VI. Every algorithm of the config on every seed of every book scene, and every weighting
+// of the drill's start cost on every seed of every drill scene (of the shard), cases run
 // by N threads; one record per run appended to DIR/runs.jsonl, then runs.csv, summary.json
 // and manifest.json. Exit 0 when the batch completed (failed runs included), 2 on bad input
 // or usage (nothing is written then), 130 when stopped by SIGINT or SIGTERM (the outputs are
@@ -151,15 +152,12 @@ int executeBatch(const BatchRequest& req) {
     if (!std::filesystem::is_regular_file(file))
       throw InputError(SourceLocation{file, 0, 0, ""}, "expected a scene file, got nothing");
     setups.push_back(std::make_unique<SceneSetup>(file, options));
-    if (setups.back()->context().scene().task != TaskType::Book)
-      throw InputError(SourceLocation{file, 0, 0, "task"},
-                       "expected a book scene (drill scenes run with `pregrasp-bench drill SCENE "
-                       "--config configs/drill_beta_f.yaml`), got drill");
     scenes.push_back(setups.back().get());
     if (!names.insert(scenes.back()->context().scene().name).second)
       throw InputError(SourceLocation{file, 0, 0, ""},
                        "scene '" + scenes.back()->context().scene().name + "' is given twice");
   }
+  requireProtocolFits(scenes, *protocol);
   const std::string& dir = req.dir;
   if (hasRuns(dir) && !req.resume)
     throw InputError(dir +
@@ -197,9 +195,10 @@ int executeBatch(const BatchRequest& req) {
   manifest.extra["expected_cases"] = std::move(expected);
   manifest.extra["batch_runs"] = result.batch_runs;
   manifest.extra["complete"] = !result.interrupted;
+  manifest.extra["algorithm_order"] = algorithmOrder(options);
   for (const auto& [k, v] : req.manifest_extra.items()) manifest.extra[k] = v;
   std::vector<RunRecord> all = readRunLog(log.path()).records;
-  sortRecords(all, options.algorithms);
+  sortRecords(all, algorithmOrder(options));
   writeOutputs(dir, all, manifest);
   int ok = 0;
   for (const RunRecord& r : result.records) ok += r.success ? 1 : 0;

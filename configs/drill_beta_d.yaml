@@ -1,15 +1,13 @@
 # Drill experiment (paper §VI-B, Fig. 9), sweep of beta_d: the weight of the reconfiguration
 # distance u_d (m) grows while the weight of the joint-torque cost u_f (N^2 m^2) stays.
-# Read by `pregrasp-bench drill` (lib/bench/drill.h, DrillOptions); unknown keys are errors.
-runner:
-  # RunnerOptions as in configs/book.yaml; only chomp, master_seed, max_seeds,
-  # check_step_rad and the tolerances are used.
+#   pregrasp-bench run scenes/drill_*.yaml --config configs/drill_beta_d.yaml --out DIR
+# A runner config; see configs/drill_beta_f.yaml for the drill map.
+master_seed: 1
+max_seeds: 6   # the first 6 of the 8 committed seeds per scene
+drill:
   chomp:
     n_points: 101
     smoothness: velocity
-    # 10x the book's: the drill's start costs are stiff (u_d's gradient has magnitude beta_d
-    # right up to o_s); at 100 the start overshoots and o_tau wanders by up to 0.15 m between
-    # iterations. The free start still reaches its optimum within about 60 iterations.
     lambda: 1000.0
     epsilon_m: 0.10
     obstacle_weight: 200.0
@@ -20,15 +18,7 @@ runner:
     relative_tolerance: 1.0e-5
     time_limit_s: 60.0
     collision_check_every: 10
-  master_seed: 1
-  max_seeds: 6   # the first 6 of the 8 committed seeds per scene
-sweep: beta_d
-# Share of the URDF effort limits a lift may use.
-torque_limit_fraction: 1.0
-weights:
-  - {beta_f: 0.3, beta_d: 0.0}
-  - {beta_f: 0.3, beta_d: 5.0}
-  - {beta_f: 0.3, beta_d: 20.0}
-  - {beta_f: 0.3, beta_d: 50.0}
-  - {beta_f: 0.3, beta_d: 100.0}
-  - {beta_f: 0.3, beta_d: 300.0}
+  sweep: beta_d
+  beta_f: 0.3
+  beta_d: [0.0, 5.0, 20.0, 50.0, 100.0, 300.0]
+  torque_limit_fraction: 1.0

@@ -1,9 +1,12 @@
 # Drill experiment (paper §VI-B, Fig. 9), sweep of beta_f: the weight of the joint-torque
 # cost u_f (N^2 m^2) grows while the weight of the reconfiguration distance u_d (m) stays.
-# Read by `pregrasp-bench drill` (lib/bench/drill.h, DrillOptions); unknown keys are errors.
-runner:
-  # RunnerOptions as in configs/book.yaml; only chomp, master_seed, max_seeds,
-  # check_step_rad and the tolerances are used.
+#   pregrasp-bench run scenes/drill_*.yaml --config configs/drill_beta_f.yaml --out DIR
+# A runner config (keys as in configs/book.yaml; unknown keys are errors). Drill scenes read
+# the `drill` map; book scenes given with this config would run with the book defaults.
+master_seed: 1
+max_seeds: 6   # the first 6 of the 8 committed seeds per scene
+drill:
+  # The CHOMP options of the drill runs (default: those of configs/book.yaml, lambda 1000).
   chomp:
     n_points: 101
     smoothness: velocity
@@ -20,17 +23,10 @@ runner:
     relative_tolerance: 1.0e-5
     time_limit_s: 60.0
     collision_check_every: 10
-  master_seed: 1
-  max_seeds: 6   # the first 6 of the 8 committed seeds per scene
-sweep: beta_f
-# Share of the URDF effort limits a lift may use.
-torque_limit_fraction: 1.0
-weights:
-  - {beta_f: 0.0, beta_d: 20.0}
-  - {beta_f: 0.01, beta_d: 20.0}
-  - {beta_f: 0.03, beta_d: 20.0}
-  - {beta_f: 0.1, beta_d: 20.0}
-  - {beta_f: 0.3, beta_d: 20.0}
-  - {beta_f: 1.0, beta_d: 20.0}
-  - {beta_f: 3.0, beta_d: 20.0}
-  - {beta_f: 10.0, beta_d: 20.0}
+  # A label of the weightings, echoed in the records.
+  sweep: beta_f
+  # One run per weighting beta_f x beta_d and case.
+  beta_f: [0.0, 0.01, 0.03, 0.1, 0.3, 1.0, 3.0, 10.0]
+  beta_d: 20.0
+  # Share of the URDF effort limits a lift may use.
+  torque_limit_fraction: 1.0

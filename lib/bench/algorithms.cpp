@@ -31,12 +31,25 @@ double startCostWeight(double alpha, double scale) {
   return alpha * scale / std::max(1.0 - alpha, kMinTransportShare);
 }
 
+ContextOptions contextOptionsFor(TaskType task) {
+  ContextOptions o;
+  if (task == TaskType::Drill) {
+    o.spheres.include_static = true;
+    // The pedestal's box below the arm bases, covered to 2 cm, would add some thousand
+    // spheres (and self-collision pairs) that the arm does not approach.
+    o.spheres.overrides["iiwa_base"] = {};
+  }
+  return o;
+}
+
 SceneSetup::SceneSetup(const std::string& scene_file, const RunnerOptions& options,
-                       const std::string& seeds_file, const ContextOptions& context)
+                       const std::string& seeds_file, const std::optional<ContextOptions>& context)
     : scene_file_(scene_file),
       master_seed_(options.master_seed),
       arm_aware_(options.arm_aware_push) {
-  ctx_ = std::make_unique<TaskContext>(loadScene(scene_file), context);
+  Scene scene = loadScene(scene_file);
+  const ContextOptions c = context ? *context : contextOptionsFor(scene.task);
+  ctx_ = std::make_unique<TaskContext>(std::move(scene), c);
   seeds_file_ = seeds_file.empty() ? (std::filesystem::path(scene_file).parent_path() / "seeds" /
                                       (ctx_->scene().name + ".yaml"))
                                          .string()
@@ -93,6 +106,7 @@ RunRecord newRecord(const SceneSetup& setup, int seed, const std::string& algori
   echoed.algorithms = {algorithm};
   RunRecord r;
   r.options = toJson(echoed);
+  r.options.erase("drill");  // not read by the book runs: their keys do not depend on it
   if (algorithm == "reconfiguration_chomp")
     r.options["chomp"]["start_cost_weight"] =
         startCostWeight(options.alpha, options.cost_scale_per_m);

@@ -30,13 +30,21 @@
 
 namespace pgb::bench {
 
+/// The task context options of a task's runs: the defaults for the book; for the drill,
+/// CHOMP also sees the spheres of the links fixed to the chain's base (the pedestal and the
+/// other arm, held at q = 0 pointing up), which the book runs leave to the exact check:
+/// lifting the drill swings the elbow past the other arm. The iiwa platform's pedestal (link
+/// iiwa_base) gets no spheres (it is left to the exact check).
+ContextOptions contextOptionsFor(TaskType task);
+
 class SceneSetup {
  public:
   /// Loads the scene and its seed file (default: seeds/<scene name>.yaml beside the scene
   /// file); bad input is an InputError. `context` configures the task context (body spheres,
-  /// distance field, IK); the drill runs give CHOMP the static links' spheres too.
+  /// distance field, IK); default: contextOptionsFor() the scene's task.
   SceneSetup(const std::string& scene_file, const RunnerOptions& options,
-             const std::string& seeds_file = "", const ContextOptions& context = {});
+             const std::string& seeds_file = "",
+             const std::optional<ContextOptions>& context = std::nullopt);
 
   const std::string& sceneFile() const { return scene_file_; }
   const std::string& seedsFile() const { return seeds_file_; }

@@ -8,6 +8,8 @@
 #include <thread>
 #include <tuple>
 
+#include "bench/drill.h"
+#include "core/error.h"
 #include "core/rng.h"
 
 namespace pgb::bench {
@@ -81,9 +83,48 @@ void sortRecords(std::vector<RunRecord>& records, const std::vector<std::string>
   });
 }
 
+std::vector<std::string> algorithmOrder(const RunnerOptions& options) {
+  std::vector<std::string> order = options.algorithms;
+  for (const std::string& a : drillAlgorithms(options)) order.push_back(a);
+  return order;
+}
+
+bool isDrill(const SceneSetup& setup) { return setup.context().scene().task == TaskType::Drill; }
+
+double caseAlpha(const SceneSetup& setup, const RunnerOptions& options) {
+  return isDrill(setup) ? kDrillRecordAlpha : options.alpha;
+}
+
+void requireProtocolFits(const std::vector<SceneSetup*>& scenes, Protocol protocol) {
+  if (protocol == Protocol::Single || protocol == Protocol::EqualIterations) return;
+  for (const SceneSetup* s : scenes)
+    if (isDrill(*s))
+      throw InputError(SourceLocation{s->sceneFile(), 0, 0, "task"},
+                       std::string("protocol ") + toString(protocol) +
+                           " is defined for book scenes; run drill scenes with single or "
+                           "equal_iterations");
+}
+
 std::vector<CaseRun> runCase(SceneSetup& setup, int seed, const RunnerOptions& options,
                              Protocol protocol, const std::map<std::string, RunRecord>& done,
                              const std::function<void(const CaseRun&)>& on_finished) {
+  if (isDrill(setup)) {
+    // Every weighting of options.drill, independently (no best_of, no time matching).
+    std::vector<CaseRun> out;
+    for (const DrillWeights& w : options.drill.weights()) {
+      CaseRun c;
+      const auto found = done.find(newDrillRecord(setup, seed, w, options, protocol).key);
+      if (found != done.end()) {
+        c.record = found->second;
+        c.fresh = false;
+      } else {
+        c.record = runDrill(setup, seed, w, options, protocol).record;
+        if (on_finished) on_finished(c);
+      }
+      out.push_back(std::move(c));
+    }
+    return out;
+  }
   const auto asked = [&](const std::string& a) {
     return std::find(options.algorithms.begin(), options.algorithms.end(), a) !=
            options.algorithms.end();
@@ -166,6 +207,11 @@ nlohmann::json toJson(const ExpectedCase& c) {
 std::vector<std::string> caseRunKeys(const SceneSetup& setup, int seed,
                                      const RunnerOptions& options, Protocol protocol) {
   std::vector<std::string> keys;
+  if (isDrill(setup)) {
+    for (const DrillWeights& w : options.drill.weights())
+      keys.push_back(newDrillRecord(setup, seed, w, options, protocol).key);
+    return keys;
+  }
   for (const std::string& a : options.algorithms)
     keys.push_back(newRecord(setup, seed, a, protocol, options).key);
   return keys;
@@ -173,6 +219,7 @@ std::vector<std::string> caseRunKeys(const SceneSetup& setup, int seed,
 
 BatchResult runBatch(const std::vector<SceneSetup*>& scenes, const RunnerOptions& options,
                      Protocol protocol, RunLog& log, const BatchOptions& batch) {
+  requireProtocolFits(scenes, protocol);
   const auto t0 = Clock::now();
   std::map<std::string, RunRecord> done;
   for (const RunRecord& r : log.existing().records) done.emplace(r.key, r);
@@ -193,13 +240,15 @@ BatchResult runBatch(const std::vector<SceneSetup*>& scenes, const RunnerOptions
   int runs_total = 0;
   for (const RunnerOptions& o : per_alpha) {
     for (SceneSetup* setup : scenes) {
+      const double alpha = caseAlpha(*setup, o);
       for (int seed = 0; seed < static_cast<int>(setup->seeds().seeds.size()); ++seed) {
-        result.batch_runs += static_cast<int>(o.algorithms.size());
-        if (!batch.shard.contains(caseKey(setup->context().scene().name, seed, protocol, o.alpha)))
+        std::vector<std::string> keys = caseRunKeys(*setup, seed, o, protocol);
+        result.batch_runs += static_cast<int>(keys.size());
+        if (!batch.shard.contains(caseKey(setup->context().scene().name, seed, protocol, alpha)))
           continue;
         cases.push_back({setup, seed, &o});
         result.expected_cases.push_back(
-            {setup->context().scene().name, seed, o.alpha, caseRunKeys(*setup, seed, o, protocol)});
+            {setup->context().scene().name, seed, alpha, std::move(keys)});
         runs_total += static_cast<int>(result.expected_cases.back().keys.size());
       }
     }
@@ -263,7 +312,7 @@ BatchResult runBatch(const std::vector<SceneSetup*>& scenes, const RunnerOptions
     for (CaseRun& run : runs[i]) result.records.push_back(std::move(run.record));
   }
   result.interrupted = result.cases_done < result.cases_total;
-  sortRecords(result.records, options.algorithms);
+  sortRecords(result.records, algorithmOrder(options));
   return result;
 }
 

@@ -1,4 +1,5 @@
-// A batch: every algorithm of the options on every case (scene, seed, alpha) of the scenes.
+// A batch: every algorithm of the options on every case (scene, seed, alpha) of the scenes
+// (on a drill scene, every weighting of the drill's start cost).
 // The unit of work is a case with all of its algorithms (best_of is made from the pregrasp
 // and startset records of the same case): runCase() runs one, and runBatch() hands cases to
 // `jobs` worker threads, appending each record to the run log as soon as it is finished. A
@@ -37,6 +38,18 @@ struct Shard {
 /// Parses "I/N" (0 <= I < N); nullopt when malformed.
 std::optional<Shard> parseShard(const std::string& text);
 
+/// The algorithm order of the canonical record order: options.algorithms (the book scenes'),
+/// then drillAlgorithms(options) (the drill scenes', one per weighting).
+std::vector<std::string> algorithmOrder(const RunnerOptions& options);
+
+/// alpha of a case's records: options.alpha for a book scene, 0.5 (not used) for a drill one.
+double caseAlpha(const SceneSetup& setup, const RunnerOptions& options);
+
+/// The drill scenes run with the single and equal_iterations protocols only (time matching
+/// and the alpha sweep are defined by the book's algorithms); InputError naming the scene
+/// file otherwise.
+void requireProtocolFits(const std::vector<SceneSetup*>& scenes, Protocol protocol);
+
 /// A record of a case, and whether it was run now (false: taken from the log).
 struct CaseRun {
   RunRecord record;
@@ -44,10 +57,11 @@ struct CaseRun {
 };
 
 /// Runs every algorithm of `options` (options.alpha is the case's alpha) on seed `seed` of
-/// the scene, in the order of options.algorithms. Records whose key is in `done` are taken
-/// from there instead of being run (best_of's parts too, when best_of is missing). Each
-/// fresh record of an asked-for algorithm is passed to `on_finished` as soon as it is made
-/// (from the calling thread). Never throws for a failed run.
+/// the scene, in the order of options.algorithms; on a drill scene, Reconfiguration CHOMP
+/// with the drill's start cost once per weighting of options.drill (bench/drill.h). Records whose
+/// key is in `done` are taken from there instead of being run (best_of's parts too, when best_of is
+/// missing). Each fresh record of an asked-for algorithm is passed to `on_finished` as soon as it
+/// is made (from the calling thread). Never throws for a failed run.
 std::vector<CaseRun> runCase(SceneSetup& setup, int seed, const RunnerOptions& options,
                              Protocol protocol, const std::map<std::string, RunRecord>& done,
                              const std::function<void(const CaseRun&)>& on_finished = {});

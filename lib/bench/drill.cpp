@@ -1,5 +1,6 @@
 #include "bench/drill.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -20,11 +21,6 @@ double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-void require(bool ok, const std::string& field, double v, const char* rule) {
-  if (!ok)
-    throw InputError("DrillOptions." + field + ": expected " + rule + ", got " + formatNumber(v));
-}
-
 nlohmann::json poseJson(const Pose2& p) { return {p.x, p.y, p.theta}; }
 
 nlohmann::json partsJson(const DrillCostParts& p) {
@@ -39,75 +35,8 @@ void fail(RunRecord& r, RunStatus s, const std::string& message) {
 
 }  // namespace
 
-void DrillOptions::validate() const {
-  runner.validate();
-  if (weights.empty()) throw InputError("DrillOptions.weights: expected at least one");
-  for (const DrillWeights& w : weights) {
-    require(std::isfinite(w.beta_f) && w.beta_f >= 0, "weights.beta_f", w.beta_f, ">= 0");
-    require(std::isfinite(w.beta_d) && w.beta_d >= 0, "weights.beta_d", w.beta_d, ">= 0");
-  }
-  require(std::isfinite(torque_limit_fraction) && torque_limit_fraction > 0,
-          "torque_limit_fraction", torque_limit_fraction, "> 0");
-  require(std::isfinite(distance_smoothing_m) && distance_smoothing_m > 0, "distance_smoothing_m",
-          distance_smoothing_m, "> 0");
-  require(std::isfinite(fd_step_rad) && fd_step_rad > 0 && fd_step_rad < 0.1, "fd_step_rad",
-          fd_step_rad, "in (0, 0.1)");
-}
-
-DrillOptions drillOptionsFromYaml(const YamlNode& root) {
-  if (!root.isMap()) root.fail("a map of drill options");
-  root.checkKeys({"runner", "sweep", "weights", "torque_limit_fraction", "distance_smoothing_m",
-                  "fd_step_rad"});
-  DrillOptions o;
-  if (auto n = root.find("runner")) o.runner = runnerOptionsFromYaml(*n);
-  o.sweep = root.getString("sweep", o.sweep);
-  const YamlNode w = root.get("weights", "a list of {beta_f, beta_d}");
-  if (!w.isSequence() || w.size() == 0) w.fail("a non-empty list of {beta_f, beta_d}");
-  for (const YamlNode& item : w.items()) {
-    if (!item.isMap()) item.fail("{beta_f: number, beta_d: number}");
-    item.checkKeys({"beta_f", "beta_d"});
-    DrillWeights dw{item.getNumber("beta_f"), item.getNumber("beta_d")};
-    if (dw.beta_f < 0) item.get("beta_f").fail("a number >= 0");
-    if (dw.beta_d < 0) item.get("beta_d").fail("a number >= 0");
-    o.weights.push_back(dw);
-  }
-  o.torque_limit_fraction = root.getNumber("torque_limit_fraction", o.torque_limit_fraction);
-  o.distance_smoothing_m = root.getNumber("distance_smoothing_m", o.distance_smoothing_m);
-  o.fd_step_rad = root.getNumber("fd_step_rad", o.fd_step_rad);
-  try {
-    o.validate();
-  } catch (const InputError& e) {
-    root.error(e.what());
-  }
-  return o;
-}
-
-DrillOptions loadDrillOptions(const std::string& path) {
-  return drillOptionsFromYaml(YamlNode::load(path));
-}
-
-nlohmann::json toJson(const DrillOptions& o) {
-  nlohmann::json w = nlohmann::json::array();
-  for (const DrillWeights& x : o.weights) w.push_back({{"beta_f", x.beta_f}, {"beta_d", x.beta_d}});
-  return {{"runner", toJson(o.runner)},
-          {"sweep", o.sweep},
-          {"weights", w},
-          {"torque_limit_fraction", o.torque_limit_fraction},
-          {"distance_smoothing_m", o.distance_smoothing_m},
-          {"fd_step_rad", o.fd_step_rad}};
-}
-
-ContextOptions drillContextOptions() {
-  ContextOptions o;
-  o.spheres.include_static = true;
-  // The pedestal's box below the arm bases, covered to 2 cm, would add some thousand spheres
-  // (and self-collision pairs) that the arm does not approach; the exact check still sees it.
-  o.spheres.overrides["iiwa_base"] = {};
-  return o;
-}
-
 DrillCostParams drillCostParams(const TaskContext& ctx, const DrillWeights& w, const Pose2& start,
-                                const DrillOptions& options) {
+                                const DrillSettings& settings) {
   DrillCostParams p;
   p.beta_f = w.beta_f;
   p.beta_d = w.beta_d;
@@ -116,8 +45,8 @@ DrillCostParams drillCostParams(const TaskContext& ctx, const DrillWeights& w, c
   p.com_in_tip = ctx.grasp().translation();
   p.tip_link = ctx.tipLink();
   p.start = start;
-  p.distance_smoothing_m = options.distance_smoothing_m;
-  p.fd_step_rad = options.fd_step_rad;
+  p.distance_smoothing_m = settings.distance_smoothing_m;
+  p.fd_step_rad = settings.fd_step_rad;
   return p;
 }
 
@@ -155,17 +84,29 @@ std::string drillAlgorithm(const DrillWeights& w) {
 
 namespace {
 
-void runOne(SceneSetup& setup, int seed_index, const DrillWeights& w, const DrillOptions& options,
-            DrillRun& out) {
+// The CHOMP options of a drill run: options.drill's, as RunnerOptions::chompFor() makes them
+// for the protocol, with start_cost_weight 1 (the betas weigh the start cost).
+ChompOptions drillChomp(const RunnerOptions& options, Protocol protocol) {
+  RunnerOptions o = options;
+  o.chomp = options.drill.chomp;
+  ChompOptions chomp = o.chompFor(protocol);
+  chomp.start_cost_weight = 1.0;
+  return chomp;
+}
+
+void runOne(SceneSetup& setup, int seed_index, const DrillWeights& w, const RunnerOptions& options,
+            Protocol protocol, DrillRun& out) {
   RunRecord& r = out.record;
   DrillTrace& tr = out.trace;
   const TaskContext& ctx = setup.context();
   const RobotModel& model = ctx.model();
   const Seed& seed = setup.seeds().seeds.at(static_cast<size_t>(seed_index));
-  const DrillCostParams params = drillCostParams(ctx, w, seed.object, options);
+  const DrillCostParams params = drillCostParams(ctx, w, seed.object, options.drill);
   const DrillStartCost cost(params);
-  ChompOptions chomp = options.runner.chomp;
-  chomp.start_cost_weight = 1.0;  // the betas weigh the start cost
+  ChompOptions chomp = drillChomp(options, protocol);
+  // CHOMP stops at the run's time limit (runDrill() times out a run that ends past it).
+  if (options.run_time_limit_s > 0)
+    chomp.time_limit_s = std::min(chomp.time_limit_s, options.run_time_limit_s);
   chomp.validate();
   const ChompProblem problem = transportProblem(ctx, seed.point.surface, &cost);
   const MatX xi0 = straightLine(seed.start, setup.seeds().goal, chomp.n_points);
@@ -207,11 +148,12 @@ void runOne(SceneSetup& setup, int seed_index, const DrillWeights& w, const Dril
   r.cost.reconfiguration = tr.parts.total;
   r.cost.transport = transport;
   r.cost.total = transport + tr.parts.total;
-  tr.torque = checkLiftTorques(model, data, res.trajectory, params, options.torque_limit_fraction);
+  tr.torque =
+      checkLiftTorques(model, data, res.trajectory, params, options.drill.torque_limit_fraction);
   tr.lift_ratio = checkLiftTorques(model, data, res.trajectory.topRows(1), params).max_ratio;
   tr.seed_lift_ratio = checkLiftTorques(model, data, seed.start.transpose(), params).max_ratio;
 
-  const RunnerOptions& ro = options.runner;
+  const RunnerOptions& ro = options;
   if (res.status == ChompStatus::Timeout) {
     fail(r, RunStatus::Timeout, res.message);
     return finish();
@@ -260,49 +202,64 @@ void runOne(SceneSetup& setup, int seed_index, const DrillWeights& w, const Dril
 }  // namespace
 
 RunRecord newDrillRecord(const SceneSetup& setup, int seed, const DrillWeights& w,
-                         const DrillOptions& options) {
+                         const RunnerOptions& options, Protocol protocol) {
+  const DrillSettings& d = options.drill;
   RunRecord r;
   const std::string algorithm = drillAlgorithm(w);
-  r.options = {{"chomp", toJson(options.runner.chomp)},
+  r.options = {{"chomp", toJson(drillChomp(options, protocol))},
                {"drill",
                 {{"beta_f", w.beta_f},
                  {"beta_d", w.beta_d},
-                 {"sweep", options.sweep},
-                 {"torque_limit_fraction", options.torque_limit_fraction},
-                 {"distance_smoothing_m", options.distance_smoothing_m},
-                 {"fd_step_rad", options.fd_step_rad}}},
-               {"check_step_rad", options.runner.check_step_rad},
-               {"joint_tolerance_rad", options.runner.joint_tolerance_rad},
-               {"constraint_tolerance", options.runner.constraint_tolerance},
-               {"master_seed", options.runner.master_seed}};
-  r.options["chomp"]["start_cost_weight"] = 1.0;
+                 {"sweep", d.sweep},
+                 {"torque_limit_fraction", d.torque_limit_fraction},
+                 {"distance_smoothing_m", d.distance_smoothing_m},
+                 {"fd_step_rad", d.fd_step_rad}}},
+               {"check_step_rad", options.check_step_rad},
+               {"joint_tolerance_rad", options.joint_tolerance_rad},
+               {"constraint_tolerance", options.constraint_tolerance},
+               {"master_seed", options.master_seed}};
+  if (options.run_time_limit_s > 0) r.options["run_time_limit_s"] = options.run_time_limit_s;
   r.scene = setup.context().scene().name;
   r.task = setup.context().scene().task;
   r.seed = seed;
   r.algorithm = algorithm;
-  r.protocol = Protocol::Single;
-  r.alpha = 0.5;
+  r.protocol = protocol;
+  r.alpha = kDrillRecordAlpha;
   r.key = runKey(r.scene, seed, algorithm, r.protocol, r.alpha, configHash(r.options));
   return r;
 }
 
-DrillRun runDrill(SceneSetup& setup, int seed, const DrillWeights& w, const DrillOptions& options) {
+std::vector<std::string> drillAlgorithms(const RunnerOptions& options) {
+  std::vector<std::string> out;
+  for (const DrillWeights& w : options.drill.weights()) out.push_back(drillAlgorithm(w));
+  return out;
+}
+
+DrillRun runDrill(SceneSetup& setup, int seed, const DrillWeights& w, const RunnerOptions& options,
+                  Protocol protocol) {
   DrillRun out;
   RunRecord& r = out.record;
-  r = newDrillRecord(setup, seed, w, options);
+  r = newDrillRecord(setup, seed, w, options, protocol);
   out.trace.key = r.key;
   out.trace.scene = r.scene;
   out.trace.seed = seed;
   out.trace.weights = w;
   try {
-    runOne(setup, seed, w, options, out);
+    runOne(setup, seed, w, options, protocol, out);
   } catch (const std::exception& e) {
     fail(r, RunStatus::Error, e.what());
   }
   const auto part = [](double v) { return std::isfinite(v) ? v : 0.0; };
   r.time_s = part(r.time.optimize_s) + part(r.time.validate_s);
+  const double limit = options.run_time_limit_s;
+  if (limit > 0 && r.time_s > limit && r.status != RunStatus::Numerical &&
+      r.status != RunStatus::Timeout)
+    fail(r, RunStatus::Timeout,
+         "the run took " + formatNumber(r.time_s) + " s, over run_time_limit_s " +
+             formatNumber(limit));
   out.trace.success = r.success;
   out.trace.status = toString(r.status);
+  r.drill = toJson(out.trace);
   return out;
 }
 

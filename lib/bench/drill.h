@@ -4,12 +4,16 @@
 // the validation of the lift.
 //
 // A case is (scene, seed): the seed file's start poses are the drill's initial poses o_s
-// (uniform on the table among those the hand can grasp without collision). A run returns a
-// RunRecord (schema 1) and a DrillTrace with what the record has no field for: o_s, o_tau
-// after every iteration (the optimizer's steps, Fig. 9), the cost parts and the torque check.
+// (uniform on the table among those the hand can grasp without collision). The batch runner
+// (bench/batch.h) runs every weighting of the config's `drill` map (RunnerOptions::drill) on
+// every case of a drill scene. A run returns a RunRecord (schema 1) and a DrillTrace with what
+// the record's other fields do not hold: o_s, o_tau after every iteration (the optimizer's
+// steps, Fig. 9), the cost parts and the torque check; the record carries it as its `drill`
+// field.
 //
 // Record fields of a drill run (lib/bench/README.md "Drill runs"): algorithm
-// "reconfiguration_chomp/beta_f=<x>/beta_d=<y>", protocol single, alpha 0.5 (not used);
+// "reconfiguration_chomp/beta_f=<x>/beta_d=<y>", protocol single or equal_iterations, alpha
+// 0.5 (not used);
 // cost.reconfiguration = u_R*(o_tau), cost.transport = U_T (smoothness + obstacle + self),
 // cost.total = U_T + u_R*, the objective CHOMP minimises; grasp_pose = o_tau; push_path =
 // [o_s, o_tau] (the slide u_d measures).
@@ -31,38 +35,12 @@
 
 namespace pgb::bench {
 
-struct DrillWeights {
-  double beta_f = 0.0;  ///< per N^2 m^2
-  double beta_d = 0.0;  ///< per m
-};
-
-/// configs/drill_*.yaml (keys: runner, drill, weights; see configs/drill_beta_f.yaml).
-struct DrillOptions {
-  /// CHOMP options, master_seed, max_seeds, check_step_rad and the validation tolerances, as
-  /// in configs/book.yaml (alpha, cost_scale_per_m, algorithms and alphas are not used).
-  RunnerOptions runner;
-  std::string sweep = "weights";       ///< name of the sweep, echoed in the records
-  std::vector<DrillWeights> weights;   ///< one run per weighting and case
-  double torque_limit_fraction = 1.0;  ///< share of the URDF effort limits a lift may use
-  double distance_smoothing_m = 1e-3;  ///< delta of u_d
-  double fd_step_rad = 1e-4;           ///< central-difference step of grad u_f
-  /// Throws InputError naming the first bad field.
-  void validate() const;
-};
-
-DrillOptions drillOptionsFromYaml(const YamlNode& root);
-DrillOptions loadDrillOptions(const std::string& path);
-nlohmann::json toJson(const DrillOptions& o);
-
-/// The task context of the drill runs: CHOMP also sees the spheres of the links fixed to the
-/// chain's base (the pedestal and the other arm, held at q = 0 pointing up), which the book
-/// runs leave to the exact check; lifting the drill swings the elbow past the other arm. The
-/// iiwa platform's pedestal (link iiwa_base) gets no spheres (it is left to the exact check).
-ContextOptions drillContextOptions();
+/// alpha of the drill runs' records (alpha weighs the book's pushing cost; not used here).
+inline constexpr double kDrillRecordAlpha = 0.5;
 
 /// The drill's parameters of a scene for one weighting and initial pose o_s.
 DrillCostParams drillCostParams(const TaskContext& ctx, const DrillWeights& w, const Pose2& start,
-                                const DrillOptions& options);
+                                const DrillSettings& settings);
 
 /// What a drill run's record has no field for.
 struct DrillTrace {
@@ -94,12 +72,20 @@ struct DrillRun {
 /// Algorithm name of a weighting in the records.
 std::string drillAlgorithm(const DrillWeights& w);
 
-/// The base of a drill run's record: key, case, algorithm and the options echoed.
+/// The base of a drill run's record: key, case, algorithm and the options echoed (the CHOMP
+/// options of options.drill for the protocol, the drill settings, the validation tolerances
+/// and the master seed).
 RunRecord newDrillRecord(const SceneSetup& setup, int seed, const DrillWeights& w,
-                         const DrillOptions& options);
+                         const RunnerOptions& options, Protocol protocol = Protocol::Single);
 
-/// One run on seed `seed` of the scene. Never throws for a failed run: an exception becomes
-/// status error with its message.
-DrillRun runDrill(SceneSetup& setup, int seed, const DrillWeights& w, const DrillOptions& options);
+/// The algorithm names of a drill scene's runs, one per weighting of options.drill.
+std::vector<std::string> drillAlgorithms(const RunnerOptions& options);
+
+/// One run on seed `seed` of the scene, with options.drill's CHOMP options (max_iterations
+/// fixed and the early stop disabled under equal_iterations, as for the book). The record's
+/// `drill` field holds the trace. Never throws for a failed run: an exception becomes status
+/// error with its message.
+DrillRun runDrill(SceneSetup& setup, int seed, const DrillWeights& w, const RunnerOptions& options,
+                  Protocol protocol = Protocol::Single);
 
 }  // namespace pgb::bench

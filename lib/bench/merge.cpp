@@ -208,7 +208,10 @@ MergeResult mergeRunDirs(const std::vector<std::string>& dirs,
     report << "missing: shard " << s << " (none of the directories holds it)\n";
 
   std::vector<std::string> algorithms;
-  if (first.manifest.contains("config") && first.manifest["config"].contains("algorithms"))
+  if (first.manifest.contains("algorithm_order") && first.manifest["algorithm_order"].is_array())
+    for (const json& a : first.manifest["algorithm_order"])
+      algorithms.push_back(a.get<std::string>());
+  else if (first.manifest.contains("config") && first.manifest["config"].contains("algorithms"))
     for (const json& a : first.manifest["config"]["algorithms"])
       algorithms.push_back(a.get<std::string>());
   sortRecords(out.records, algorithms);
@@ -262,6 +265,7 @@ void writeMerged(const std::string& dir, const MergeResult& merged) {
   writeManifest(dir, merged.manifest);
   writeRunsCsv(dir, merged.records);
   writeSummary(dir, summarize(merged.records));
+  writeDrillTraces(dir, merged.records);
 }
 
 }  // namespace pgb::bench

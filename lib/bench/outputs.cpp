@@ -210,6 +210,14 @@ void writeOutputs(const std::string& dir, const std::vector<RunRecord>& records,
   writeManifest(dir, makeManifest(manifest));
   writeRunsCsv(dir, records);
   writeSummary(dir, summarize(records));
+  writeDrillTraces(dir, records);
+}
+
+void writeDrillTraces(const std::string& dir, const std::vector<RunRecord>& records) {
+  std::string text;
+  for (const RunRecord& r : records)
+    if (!r.drill.is_null()) text += r.drill.dump() + "\n";
+  if (!text.empty()) writeFileAtomic((std::filesystem::path(dir) / "drill.jsonl").string(), text);
 }
 
 }  // namespace pgb::bench

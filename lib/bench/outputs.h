@@ -45,7 +45,10 @@ nlohmann::json makeManifest(const ManifestInput& in);
 void writeRunsCsv(const std::string& dir, const std::vector<RunRecord>& records);
 void writeSummary(const std::string& dir, const Summary& summary);
 void writeManifest(const std::string& dir, const nlohmann::json& manifest);
-/// All three, from the records of runs.jsonl.
+/// DIR/drill.jsonl: the `drill` traces of the records that have one, one per line in the
+/// records' order (bench/drill.h); not written when none has.
+void writeDrillTraces(const std::string& dir, const std::vector<RunRecord>& records);
+/// All of them, from the records of runs.jsonl.
 void writeOutputs(const std::string& dir, const std::vector<RunRecord>& records,
                   const ManifestInput& manifest);
 

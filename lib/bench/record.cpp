@@ -44,10 +44,12 @@ class Reader {
 
   /// The object's fields must be exactly `names`.
   void checkFields(const json& obj, const std::string& prefix,
-                   const std::vector<std::string>& names) const {
+                   const std::vector<std::string>& names,
+                   const std::vector<std::string>& optional = {}) const {
     const std::string where = prefix.empty() ? "record" : prefix;
     if (!obj.is_object()) expected(where, "a JSON object", obj);
-    const std::set<std::string> allowed(names.begin(), names.end());
+    std::set<std::string> allowed(names.begin(), names.end());
+    allowed.insert(optional.begin(), optional.end());
     for (const auto& item : obj.items()) {
       if (!allowed.count(item.key())) fail(join(prefix, item.key()), "unknown field");
     }
@@ -131,7 +133,7 @@ json toJson(const RunRecord& r) {
   }
   json push = json::array();
   for (const Pose2& p : r.push_path) push.push_back({p.x, p.y, p.theta});
-  return json{
+  json j{
       {"schema", kSchemaVersion},
       {"key", r.key},
       {"scene", r.scene},
@@ -159,6 +161,8 @@ json toJson(const RunRecord& r) {
         {"validate_s", finiteOrNull(r.time.validate_s)}}},
       {"options", r.options},
   };
+  if (!r.drill.is_null()) j["drill"] = r.drill;
+  return j;
 }
 
 RunRecord recordFromJson(const json& j, const std::string& file, int line) {
@@ -166,7 +170,8 @@ RunRecord recordFromJson(const json& j, const std::string& file, int line) {
   in.checkFields(
       j, "", {"schema",    "key",        "scene",  "task",     "seed", "algorithm",  "protocol",
               "alpha",     "success",    "status", "message",  "cost", "grasp_pose", "trajectory",
-              "push_path", "iterations", "time_s", "restarts", "time", "options"});
+              "push_path", "iterations", "time_s", "restarts", "time", "options"},
+      {"drill"});
   if (j["schema"] != json(kSchemaVersion)) {
     in.expected("schema", "schema version " + std::to_string(kSchemaVersion), j["schema"]);
   }
@@ -254,6 +259,10 @@ RunRecord recordFromJson(const json& j, const std::string& file, int line) {
   r.time.validate_s = in.numberOrNull(t["validate_s"], "time.validate_s", true);
   if (!j["options"].is_object()) in.expected("options", "a JSON object", j["options"]);
   r.options = j["options"];
+  if (j.contains("drill")) {
+    if (!j["drill"].is_object()) in.expected("drill", "a JSON object", j["drill"]);
+    r.drill = j["drill"];
+  }
   return r;
 }
 

@@ -80,6 +80,9 @@ struct RunRecord {
   int restarts = 0;              ///< random restarts made (time_matched), else 0
   RunTiming time;
   nlohmann::json options = nlohmann::json::object();  ///< options the run used, as given
+  /// Drill runs only: the run's trace (bench/drill.h, DrillTrace: o_s, o_tau after every
+  /// iteration, cost parts, torques), written as the optional field `drill`; null otherwise.
+  nlohmann::json drill = nullptr;
 };
 
 /// The record as one JSON object (schema 1). Non-finite numbers become null.
@@ -87,7 +90,7 @@ nlohmann::json toJson(const RunRecord& r);
 
 /// Reads and checks one record. Errors are InputError "<file>:<line>: <field>: expected ...,
 /// got ..."; `file` and `line` only go into messages (line 0: unknown). Every field is
-/// required and no other field is allowed.
+/// required but `drill` (a JSON object when present), and no other field is allowed.
 RunRecord recordFromJson(const nlohmann::json& j, const std::string& file = "", int line = 0);
 
 /// 16 lower-case hex digits of a 64-bit value.

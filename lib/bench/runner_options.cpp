@@ -61,7 +61,8 @@ const std::vector<std::string> kTopKeys = {"chomp",
                                            "check_step_rad",
                                            "joint_tolerance_rad",
                                            "constraint_tolerance",
-                                           "run_time_limit_s"};
+                                           "run_time_limit_s",
+                                           "drill"};
 
 // "ChompOptions.lambda: ..." or "RunnerOptions.alpha: ..." -> the field's name.
 std::string fieldOf(const std::string& message) {
@@ -69,6 +70,94 @@ std::string fieldOf(const std::string& message) {
   const auto colon = message.find(':');
   if (dot == std::string::npos || colon == std::string::npos || colon < dot) return "";
   return message.substr(dot + 1, colon - dot - 1);
+}
+
+const std::vector<std::string> kDrillKeys = {
+    "chomp",      "beta_f", "beta_d", "sweep", "torque_limit_fraction", "distance_smoothing_m",
+    "fd_step_rad"};
+
+using Where = std::map<std::string, YamlNode>;
+
+// The keys of a CHOMP map into `k`; each node is noted in `where` under prefix + key.
+void readChomp(const YamlNode& c, ChompOptions& k, const std::string& prefix, Where& where) {
+  if (!c.isMap()) c.fail("a map of CHOMP options");
+  c.checkKeys(kChompKeys);
+  const auto num = [&](const std::string& key, double& out) {
+    if (auto n = c.find(key)) {
+      out = n->number();
+      where.emplace(prefix + key, *n);
+    }
+  };
+  const auto integer = [&](const std::string& key, int& out) {
+    if (auto n = c.find(key)) {
+      out = n->integer();
+      where.emplace(prefix + key, *n);
+    }
+  };
+  integer("n_points", k.n_points);
+  if (auto n = c.find("smoothness")) {
+    try {
+      k.smoothness = smoothnessTypeFromString(n->string());
+    } catch (const InputError&) {
+      n->fail("velocity or acceleration");
+    }
+  }
+  num("lambda", k.lambda);
+  num("epsilon_m", k.epsilon_m);
+  num("obstacle_weight", k.obstacle_weight);
+  num("self_epsilon_m", k.self_epsilon_m);
+  num("self_weight", k.self_weight);
+  num("max_joint_step_rad", k.max_joint_step_rad);
+  integer("max_iterations", k.max_iterations);
+  num("relative_tolerance", k.relative_tolerance);
+  num("time_limit_s", k.time_limit_s);
+  integer("collision_check_every", k.collision_check_every);
+  num("constraint_tolerance", k.constraint_tolerance);
+  integer("max_newton_steps", k.max_newton_steps);
+  integer("support_release_waypoints", k.support_release_waypoints);
+  integer("max_limit_corrections", k.max_limit_corrections);
+  num("object_sphere_tolerance_m", k.object_sphere_tolerance_m);
+}
+
+// A number >= 0 or a non-empty list of distinct ones.
+std::vector<double> readWeights(const YamlNode& n) {
+  const char* rule = "a number >= 0 or a list of distinct numbers >= 0";
+  std::vector<double> out;
+  if (n.isSequence()) {
+    if (n.size() == 0) n.fail(rule);
+    for (const YamlNode& item : n.items()) {
+      const double v = item.number();
+      if (!(v >= 0) || !std::isfinite(v)) item.fail("a number >= 0");
+      if (std::find(out.begin(), out.end(), v) != out.end())
+        item.fail("a weight not listed before");
+      out.push_back(v);
+    }
+    return out;
+  }
+  const double v = n.number();
+  if (!(v >= 0) || !std::isfinite(v)) n.fail(rule);
+  return {v};
+}
+
+void readDrill(const YamlNode& d, DrillSettings& o, Where& where) {
+  if (!d.isMap()) d.fail("a map of drill options");
+  d.checkKeys(kDrillKeys);
+  if (auto c = d.find("chomp")) readChomp(*c, o.chomp, "drill.chomp.", where);
+  if (auto n = d.find("beta_f")) o.beta_f = readWeights(*n);
+  if (auto n = d.find("beta_d")) o.beta_d = readWeights(*n);
+  if (auto n = d.find("sweep")) {
+    o.sweep = n->string();
+    where.emplace("drill.sweep", *n);
+  }
+  const auto num = [&](const std::string& key, double& out) {
+    if (auto n = d.find(key)) {
+      out = n->number();
+      where.emplace("drill." + key, *n);
+    }
+  };
+  num("torque_limit_fraction", o.torque_limit_fraction);
+  num("distance_smoothing_m", o.distance_smoothing_m);
+  num("fd_step_rad", o.fd_step_rad);
 }
 
 }  // namespace
@@ -107,6 +196,40 @@ void RunnerOptions::validate() const {
           constraint_tolerance, "> 0");
   require(std::isfinite(run_time_limit_s) && run_time_limit_s >= 0, "run_time_limit_s",
           run_time_limit_s, ">= 0 (0 = no limit)");
+  try {
+    drill.chomp.validate();
+  } catch (const InputError& e) {
+    // "ChompOptions.lambda: ..." -> "RunnerOptions.drill.chomp.lambda: ...".
+    const std::string msg = e.message();
+    throw InputError("RunnerOptions.drill.chomp." + msg.substr(msg.find('.') + 1));
+  }
+  for (const auto* list : {&drill.beta_f, &drill.beta_d}) {
+    const char* name = list == &drill.beta_f ? "drill.beta_f" : "drill.beta_d";
+    if (list->empty())
+      throw InputError(std::string("RunnerOptions.") + name + ": expected at least one");
+    for (double v : *list) require(std::isfinite(v) && v >= 0, name, v, "numbers >= 0");
+  }
+  if (drill.sweep.empty())
+    throw InputError("RunnerOptions.drill.sweep: expected a non-empty label");
+  require(std::isfinite(drill.torque_limit_fraction) && drill.torque_limit_fraction > 0,
+          "drill.torque_limit_fraction", drill.torque_limit_fraction, "> 0");
+  require(std::isfinite(drill.distance_smoothing_m) && drill.distance_smoothing_m > 0,
+          "drill.distance_smoothing_m", drill.distance_smoothing_m, "> 0");
+  require(std::isfinite(drill.fd_step_rad) && drill.fd_step_rad > 0 && drill.fd_step_rad < 0.1,
+          "drill.fd_step_rad", drill.fd_step_rad, "in (0, 0.1)");
+}
+
+ChompOptions drillChompDefaults() {
+  ChompOptions o;
+  o.lambda = 1000.0;
+  return o;
+}
+
+std::vector<DrillWeights> DrillSettings::weights() const {
+  std::vector<DrillWeights> out;
+  for (double f : beta_f)
+    for (double d : beta_d) out.push_back({f, d});
+  return out;
 }
 
 ChompOptions RunnerOptions::chompFor(Protocol protocol) const {
@@ -122,6 +245,7 @@ ChompOptions RunnerOptions::chompFor(Protocol protocol) const {
 
 const std::vector<std::string>& runnerOptionKeys() { return kTopKeys; }
 const std::vector<std::string>& chompOptionKeys() { return kChompKeys; }
+const std::vector<std::string>& drillOptionKeys() { return kDrillKeys; }
 
 RunnerOptions runnerOptionsFromYaml(const YamlNode& root) {
   return runnerOptionsFromYaml(root, RunnerOptions{});
@@ -144,34 +268,7 @@ RunnerOptions runnerOptionsFromYaml(const YamlNode& root, const RunnerOptions& b
       where.emplace(key, *n);
     }
   };
-  if (auto c = root.find("chomp")) {
-    if (!c->isMap()) c->fail("a map of CHOMP options");
-    c->checkKeys(kChompKeys);
-    ChompOptions& k = o.chomp;
-    integer(*c, "n_points", k.n_points);
-    if (auto n = c->find("smoothness")) {
-      try {
-        k.smoothness = smoothnessTypeFromString(n->string());
-      } catch (const InputError&) {
-        n->fail("velocity or acceleration");
-      }
-    }
-    num(*c, "lambda", k.lambda);
-    num(*c, "epsilon_m", k.epsilon_m);
-    num(*c, "obstacle_weight", k.obstacle_weight);
-    num(*c, "self_epsilon_m", k.self_epsilon_m);
-    num(*c, "self_weight", k.self_weight);
-    num(*c, "max_joint_step_rad", k.max_joint_step_rad);
-    integer(*c, "max_iterations", k.max_iterations);
-    num(*c, "relative_tolerance", k.relative_tolerance);
-    num(*c, "time_limit_s", k.time_limit_s);
-    integer(*c, "collision_check_every", k.collision_check_every);
-    num(*c, "constraint_tolerance", k.constraint_tolerance);
-    integer(*c, "max_newton_steps", k.max_newton_steps);
-    integer(*c, "support_release_waypoints", k.support_release_waypoints);
-    integer(*c, "max_limit_corrections", k.max_limit_corrections);
-    num(*c, "object_sphere_tolerance_m", k.object_sphere_tolerance_m);
-  }
+  if (auto c = root.find("chomp")) readChomp(*c, o.chomp, "", where);
   // Top-level names after the CHOMP ones: constraint_tolerance exists in both, and a
   // RunnerOptions complaint names the top-level key.
   std::map<std::string, YamlNode> chomp_where;
@@ -211,10 +308,12 @@ RunnerOptions runnerOptionsFromYaml(const YamlNode& root, const RunnerOptions& b
   num(root, "joint_tolerance_rad", o.joint_tolerance_rad);
   num(root, "constraint_tolerance", o.constraint_tolerance);
   num(root, "run_time_limit_s", o.run_time_limit_s);
+  if (auto d = root.find("drill")) readDrill(*d, o.drill, where);
   try {
     o.validate();
   } catch (const InputError& e) {
     const std::string msg = e.message();
+    // "ChompOptions.<key>" is of the top-level chomp map (drill.chomp's are renamed).
     const bool chomp_field = msg.rfind("ChompOptions.", 0) == 0;
     const auto& table = chomp_field ? chomp_where : where;
     const auto it = table.find(fieldOf(msg));
@@ -265,7 +364,18 @@ nlohmann::json toJson(const RunnerOptions& o) {
                       {"constraint_tolerance", o.constraint_tolerance}};
   // Only when set: runs without a limit keep the keys they had before the option existed.
   if (o.run_time_limit_s > 0) j["run_time_limit_s"] = o.run_time_limit_s;
+  j["drill"] = toJson(o.drill);
   return j;
+}
+
+nlohmann::json toJson(const DrillSettings& o) {
+  return {{"chomp", toJson(o.chomp)},
+          {"beta_f", o.beta_f},
+          {"beta_d", o.beta_d},
+          {"sweep", o.sweep},
+          {"torque_limit_fraction", o.torque_limit_fraction},
+          {"distance_smoothing_m", o.distance_smoothing_m},
+          {"fd_step_rad", o.fd_step_rad}};
 }
 
 }  // namespace pgb::bench

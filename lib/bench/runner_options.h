@@ -17,6 +17,33 @@ namespace pgb::bench {
 /// The algorithms of paper §VI-A, by their record names.
 const std::vector<std::string>& knownAlgorithms();
 
+/// A weighting of the drill's start cost u_R* = beta_f u_f + beta_d u_d (paper §VI-B).
+struct DrillWeights {
+  double beta_f = 0.0;  ///< per N^2 m^2
+  double beta_d = 0.0;  ///< per m
+};
+
+/// The CHOMP options of the drill runs by default: the book's but lambda = 1000. The drill's
+/// start costs are stiff (u_d's gradient has magnitude beta_d right up to o_s); at 100 the
+/// start overshoots and o_tau wanders by up to 0.15 m between iterations. The free start
+/// still reaches its optimum within about 60 iterations.
+ChompOptions drillChompDefaults();
+
+/// How the drill scenes of a batch run (the `drill` map of a config): Reconfiguration CHOMP
+/// with the drill's start cost, once per weighting of beta_f x beta_d on every case. The book
+/// scenes do not read it, nor does it enter their records.
+struct DrillSettings {
+  ChompOptions chomp = drillChompDefaults();  ///< start_cost_weight is 1 (the betas weigh)
+  std::vector<double> beta_f = {0.3};         ///< weights of u_f, N^-2 m^-2
+  std::vector<double> beta_d = {20.0};        ///< weights of u_d, m^-1
+  std::string sweep = "default";              ///< a label of the weightings, echoed in records
+  double torque_limit_fraction = 1.0;         ///< share of the URDF effort limits a lift may use
+  double distance_smoothing_m = 1e-3;         ///< delta of u_d
+  double fd_step_rad = 1e-4;                  ///< central-difference step of grad u_f
+  /// beta_f x beta_d, beta_f outermost, in the order given.
+  std::vector<DrillWeights> weights() const;
+};
+
 struct RunnerOptions {
   ChompOptions chomp;
   /// Weighting of reconfiguration (alpha = 1) against transport (alpha = 0) cost, eq. 2.
@@ -55,6 +82,8 @@ struct RunnerOptions {
   /// planning. A run over it is recorded with status timeout. Echoed in the records only
   /// when set, so the keys of runs without a limit do not change.
   double run_time_limit_s = 0.0;
+  /// The drill scenes' settings.
+  DrillSettings drill;
 
   /// Throws InputError naming the first field that breaks its rule.
   void validate() const;
@@ -68,13 +97,16 @@ struct RunnerOptions {
 RunnerOptions runnerOptionsFromYaml(const YamlNode& root);
 /// The same, starting from `base` instead of the defaults: the keys present override it.
 RunnerOptions runnerOptionsFromYaml(const YamlNode& root, const RunnerOptions& base);
-/// The keys of a config map, and of its `chomp` map.
+/// The keys of a config map, of its `chomp` map and of its `drill` map (whose `chomp` map
+/// has the keys of the top-level one).
 const std::vector<std::string>& runnerOptionKeys();
 const std::vector<std::string>& chompOptionKeys();
+const std::vector<std::string>& drillOptionKeys();
 RunnerOptions loadRunnerOptions(const std::string& path);
 
 /// Every field, as the records echo it.
 nlohmann::json toJson(const ChompOptions& o);
 nlohmann::json toJson(const RunnerOptions& o);
+nlohmann::json toJson(const DrillSettings& o);
 
 }  // namespace pgb::bench

@@ -38,11 +38,15 @@ std::string render(const YAML::Node& n) {
 std::string overrideDocument(const std::vector<std::pair<std::string, YAML::Node>>& overrides) {
   YAML::Node doc(YAML::NodeType::Map);
   for (const auto& [key, value] : overrides) {
-    const auto dot = key.find('.');
-    if (dot == std::string::npos)
-      doc[key] = value;
-    else
-      doc[key.substr(0, dot)][key.substr(dot + 1)] = value;
+    // "drill.chomp.lambda" -> doc[drill][chomp][lambda]; reset() rebinds, = would copy.
+    YAML::Node map = doc;
+    std::size_t from = 0;
+    for (std::size_t dot = key.find('.'); dot != std::string::npos; dot = key.find('.', from)) {
+      YAML::Node next = map[key.substr(from, dot - from)];
+      map.reset(next);
+      from = dot + 1;
+    }
+    map[key.substr(from)] = value;
   }
   YAML::Emitter e;
   e << doc;
@@ -64,8 +68,11 @@ std::string safeName(const std::string& s) {
 std::vector<std::string> sweepableKeys() {
   std::vector<std::string> keys;
   for (const std::string& k : runnerOptionKeys())
-    if (k != "chomp") keys.push_back(k);
+    if (k != "chomp" && k != "drill") keys.push_back(k);
   for (const std::string& k : chompOptionKeys()) keys.push_back("chomp." + k);
+  for (const std::string& k : drillOptionKeys())
+    if (k != "chomp") keys.push_back("drill." + k);
+  for (const std::string& k : chompOptionKeys()) keys.push_back("drill.chomp." + k);
   return keys;
 }
 

@@ -4,9 +4,9 @@
 //   scenes: [../scenes/book_01.yaml, '../scenes/book_0[2-3].yaml']  # globs, relative to this file
 //   config: book.yaml            # base runner options (relative to this file); default: built-in
 //   protocol: single             # single | equal_iterations | alpha_sweep
-//   grid:                        # option -> values; dotted keys reach into chomp
+//   grid:                        # option -> values; dotted keys reach into chomp and drill
 //     alpha: [0.25, 0.75]
-//     chomp.lambda: [50, 100]
+//     chomp.lambda: [50, 100]    # (drill scenes: drill.beta_f, drill.chomp.lambda, ...)
 //
 // gives four points in file order (the last key varies fastest). Every value is checked when
 // the file is read, as the config reader would check it, with the sweep file's line and
@@ -44,8 +44,9 @@ struct SweepSpec {
 /// file, an empty or repeated grid list: InputError naming file:line:col and the key.
 SweepSpec loadSweep(const std::string& path);
 
-/// The run-option keys a grid may vary: the config's top-level keys except `chomp`, and
-/// `chomp.<key>` for each CHOMP key.
+/// The run-option keys a grid may vary: the config's top-level keys except `chomp` and
+/// `drill`, `chomp.<key>` for each CHOMP key, `drill.<key>` for each key of the drill map but
+/// `chomp`, and `drill.chomp.<key>`.
 std::vector<std::string> sweepableKeys();
 
 }  // namespace pgb::bench

@@ -135,7 +135,7 @@ struct DrillCase {
   }
   static const pgb::TaskContext& context() {
     static const pgb::TaskContext c(pgb::loadScene(PGB_SOURCE_DIR "/scenes/drill_01.yaml"),
-                                    pgb::bench::drillContextOptions());
+                                    pgb::bench::contextOptionsFor(pgb::TaskType::Drill));
     return c;
   }
   pgb::DrillCostParams params() const {

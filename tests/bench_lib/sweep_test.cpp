@@ -75,11 +75,48 @@ TEST(Sweep, ListValuedOptionsAndDefaults) {
   EXPECT_EQ(s.points[1].dir, "algorithms=_pregrasp_chomp__best_of_");
 }
 
+TEST(Sweep, DrillKeysReachIntoTheDrillMapAndItsChomp) {
+  ScratchDir dir;
+  write(dir, "base.yaml", "drill: {beta_d: [5, 50], chomp: {max_iterations: 40}}\n");
+  const std::string file = write(dir, "sweep.yaml",
+                                 "scenes: ['" + kSource +
+                                     "/scenes/drill_01.yaml']\nconfig: base.yaml\ngrid:\n"
+                                     "  drill.beta_f: [0.1, [1, 3]]\n"
+                                     "  drill.chomp.lambda: [500]\n");
+  const SweepSpec s = loadSweep(file);
+  ASSERT_EQ(s.points.size(), 2u);
+  EXPECT_EQ(s.points[0].options.drill.beta_f, (std::vector<double>{0.1}));
+  EXPECT_EQ(s.points[1].options.drill.beta_f, (std::vector<double>{1, 3}));
+  for (const SweepPoint& p : s.points) {
+    EXPECT_EQ(p.options.drill.beta_d, (std::vector<double>{5, 50}));  // the base config's
+    EXPECT_EQ(p.options.drill.chomp.lambda, 500.0);
+    EXPECT_EQ(p.options.drill.chomp.max_iterations, 40);
+    EXPECT_EQ(p.options.chomp.lambda, RunnerOptions{}.chomp.lambda);  // the book's untouched
+  }
+  EXPECT_EQ(s.points[0].name, "drill.beta_f=0.1,drill.chomp.lambda=500");
+  // A bad value inside the drill map is named at the sweep file's line and column.
+  const std::string bad = write(dir, "bad.yaml",
+                                "scenes: ['" + kSource +
+                                    "/scenes/drill_01.yaml']\ngrid:\n  drill.chomp.lambda: "
+                                    "[500, -1]\n");
+  try {
+    loadSweep(bad);
+    ADD_FAILURE() << "accepted a negative lambda";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(":3:29: grid.drill.chomp.lambda[1]: expected > 0, got -1"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Sweep, TheBundledExampleLoads) {
   const SweepSpec s = loadSweep(kSource + "/configs/sweep_example.yaml");
   EXPECT_EQ(s.scenes.size(), 3u);
   EXPECT_EQ(s.points.size(), 6u);
   EXPECT_EQ(s.points.front().name, "alpha=0.25,chomp.lambda=100.0");
+  const SweepSpec d = loadSweep(kSource + "/configs/sweep_drill.yaml");
+  EXPECT_EQ(d.scenes.size(), 3u);
+  EXPECT_EQ(d.points.size(), 4u);
 }
 
 struct BadSweep {

@@ -16,6 +16,9 @@ compares its records with those of an uninterrupted run, timings aside:
                   records and manifest, sweep.json; a bad grid value exits 2, runs nothing
   time_matched    every algorithm of a case restarts until the slowest first run's time
                   has passed: time_s >= that budget, restarts recorded
+  drill           book and drill scenes in one batch: a run per weighting on the drill
+                  scene with its trace, drill.jsonl, the same records for 1 and 2 jobs and
+                  for two shards merged; time_matched with a drill scene exits 2
 
 Usage: batch_cli.py --bin build/pregrasp-bench TEST (run from the source directory).
 """
@@ -376,6 +379,74 @@ def test_time_matched():
     print(f"ok: {len(cases)} time-matched cases, {restarts} restarts in all")
 
 
+DRILL_CONFIG = CONFIG + """\
+drill:
+  chomp: {n_points: 31, max_iterations: 30}
+  beta_f: [0.0, 1.0]
+  beta_d: 20.0
+"""
+
+
+def test_drill():
+    config = os.path.join(TMP, "drill.yaml")
+    with open(config, "w") as f:
+        f.write(DRILL_CONFIG.replace("max_seeds: 3", "max_seeds: 2"))
+    scenes = ["scenes/book_01.yaml", "scenes/drill_01.yaml"]
+
+    def go(out, *extra, expect=0):
+        args = [BIN, "run", *scenes, "--config", config, "--out", out, "--quiet", *extra]
+        p = subprocess.run(args, capture_output=True, text=True)
+        if p.returncode != expect:
+            fail(f"{' '.join(args)}: exit {p.returncode}, expected {expect}\n{p.stderr}")
+        return p
+
+    two = os.path.join(TMP, "two")
+    go(two, "--jobs", "2")
+    recs = records(two)
+    book = [r for r in recs.values() if r["task"] == "book"]
+    drill = [r for r in recs.values() if r["task"] == "drill"]
+    check(len(book) == 2 * 4, f"{len(book)} book runs, expected 8")
+    check(len(drill) == 2 * 2, f"{len(drill)} drill runs, expected 4 (2 seeds x 2 weightings)")
+    check(sorted({r["algorithm"] for r in drill}) ==
+          ["reconfiguration_chomp/beta_f=0.0/beta_d=20.0",
+           "reconfiguration_chomp/beta_f=1.0/beta_d=20.0"],
+          f"drill algorithms {sorted({r['algorithm'] for r in drill})}")
+    for r in drill:
+        check(r["options"]["chomp"]["n_points"] == 31 and r["options"]["chomp"]["lambda"] == 1000,
+              f"drill run {r['key']} did not use the drill map's CHOMP options")
+        check(len(r["drill"]["steps"]) == r["iterations"] + 1, "a drill trace lacks steps")
+        check(r["alpha"] == 0.5 and r["protocol"] == "single", "drill record alpha/protocol")
+    for r in book:
+        check("drill" not in r and "drill" not in r["options"], "a book record carries drill data")
+    # drill.jsonl: the traces, in the canonical (runs.csv) order.
+    with open(os.path.join(two, "drill.jsonl")) as f:
+        traces = [json.loads(line) for line in f]
+    order = [row["key"] for row in csv_rows(two) if row["task"] == "drill"]
+    check([t["key"] for t in traces] == order, "drill.jsonl is not in the records' order")
+    check(all(t == recs[t["key"]]["drill"] for t in traces), "drill.jsonl differs from the records")
+    # One job, and two shards merged, give the same records.
+    one = os.path.join(TMP, "one")
+    go(one, "--jobs", "1")
+    same_as_reference(one, two, recs, "mixed batch, --jobs 1 against --jobs 2")
+    shards = [os.path.join(TMP, f"s{i}") for i in range(2)]
+    for i, d in enumerate(shards):
+        go(d, "--shard", f"{i}/2", "--jobs", "1")
+    merged = os.path.join(TMP, "merged")
+    merge(*shards, out=merged, expect=0)
+    same_as_reference(merged, two, recs, "mixed batch, two shards merged")
+    with open(os.path.join(merged, "drill.jsonl")) as f:
+        check([json.loads(line) for line in f] == traces, "merged drill.jsonl differs")
+    # --resume of a complete batch runs nothing new.
+    p = go(two, "--resume")
+    check(len(log_lines(two)) == len(recs), "--resume of a complete batch added runs")
+    # Time matching is defined by the book's algorithms: refused, nothing written.
+    bad = os.path.join(TMP, "tm")
+    p = go(bad, "--protocol", "time_matched", expect=2)
+    check("drill_01.yaml" in p.stderr and "time_matched" in p.stderr, p.stderr)
+    check(not os.path.exists(bad), "a refused batch wrote its directory")
+    print(f"ok: {len(book)} book and {len(drill)} drill runs; jobs, shards and resume agree")
+
+
 TESTS = {
     "kill_resume": test_kill_resume,
     "interrupt_int": lambda: test_interrupt(signal.SIGINT),
@@ -386,6 +457,7 @@ TESTS = {
     "usage": test_usage,
     "sweep": test_sweep,
     "time_matched": test_time_matched,
+    "drill": test_drill,
 }
 
 

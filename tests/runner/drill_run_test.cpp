@@ -1,6 +1,7 @@
 // A drill run on drill_01 with a small iteration budget: the record round-trips through its
 // JSON form, the trace follows the optimizer's steps (the iteration observer), a larger beta_f
-// lowers u_f, limits derated far enough give status torque, and the config is read strictly.
+// lowers u_f, limits derated far enough give status torque, and the config's drill map is read
+// strictly.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,25 +14,25 @@ namespace {
 
 const std::string kScene = std::string(PGB_SOURCE_DIR) + "/scenes/drill_01.yaml";
 
-DrillOptions smallOptions() {
-  DrillOptions o;
-  o.runner.max_seeds = 1;
-  o.runner.chomp.n_points = 31;
-  o.runner.chomp.max_iterations = 30;
-  o.runner.chomp.lambda = 1000.0;
-  o.weights = {{0.0, 20.0}, {1.0, 20.0}};
+RunnerOptions smallOptions() {
+  RunnerOptions o;
+  o.max_seeds = 1;
+  o.drill.chomp.n_points = 31;
+  o.drill.chomp.max_iterations = 30;
+  o.drill.beta_f = {0.0, 1.0};
+  o.drill.beta_d = {20.0};
   return o;
 }
 
 SceneSetup& setup() {
-  static SceneSetup s(kScene, smallOptions().runner, "", drillContextOptions());
+  static SceneSetup s(kScene, smallOptions());
   return s;
 }
 
 TEST(DrillRun, RecordTraceAndTorqueCost) {
-  const DrillOptions o = smallOptions();
-  const DrillRun a = runDrill(setup(), 0, o.weights[0], o);
-  const DrillRun b = runDrill(setup(), 0, o.weights[1], o);
+  const RunnerOptions o = smallOptions();
+  const DrillRun a = runDrill(setup(), 0, o.drill.weights()[0], o);
+  const DrillRun b = runDrill(setup(), 0, o.drill.weights()[1], o);
   for (const DrillRun* r : {&a, &b}) {
     ASSERT_NE(r->record.status, RunStatus::Error) << r->record.message;
     EXPECT_EQ(r->record.task, TaskType::Drill);
@@ -53,6 +54,9 @@ TEST(DrillRun, RecordTraceAndTorqueCost) {
     EXPECT_EQ(back.status, r->record.status);
     EXPECT_EQ(back.algorithm, drillAlgorithm(r->trace.weights));
     EXPECT_TRUE(toJson(r->trace).contains("steps"));
+    // The record carries the trace, and it survives the round trip.
+    EXPECT_EQ(r->record.drill, toJson(r->trace));
+    EXPECT_EQ(back.drill, r->record.drill);
   }
   EXPECT_NE(a.record.key, b.record.key);
   // The torque cost's weight pulls the drill to a pose of lower u_f than without it.
@@ -61,9 +65,9 @@ TEST(DrillRun, RecordTraceAndTorqueCost) {
 }
 
 TEST(DrillRun, DeratedLimitsGiveStatusTorque) {
-  DrillOptions o = smallOptions();
-  o.torque_limit_fraction = 0.1;  // the shoulder alone needs more than 10 % of its limit
-  const DrillRun r = runDrill(setup(), 0, o.weights[0], o);
+  RunnerOptions o = smallOptions();
+  o.drill.torque_limit_fraction = 0.1;  // the shoulder alone needs more than 10 % of its limit
+  const DrillRun r = runDrill(setup(), 0, o.drill.weights()[0], o);
   if (r.record.status == RunStatus::Collision) GTEST_SKIP() << "collision comes first";
   EXPECT_EQ(r.record.status, RunStatus::Torque) << r.record.message;
   EXPECT_FALSE(r.record.success);
@@ -76,21 +80,52 @@ TEST(DrillRun, DeratedLimitsGiveStatusTorque) {
 
 TEST(DrillOptions, ReadStrictly) {
   const YamlNode ok = YamlNode::parse(
-      "runner: {max_seeds: 2, chomp: {lambda: 1000.0}}\nsweep: beta_f\n"
-      "weights: [{beta_f: 0.1, beta_d: 20}, {beta_f: 1, beta_d: 20}]\n"
-      "torque_limit_fraction: 0.5\n",
+      "max_seeds: 2\ndrill: {chomp: {lambda: 500.0}, sweep: beta_f, beta_f: [0.1, 1], "
+      "beta_d: 20, torque_limit_fraction: 0.5}\n",
       "d.yaml");
-  const DrillOptions o = drillOptionsFromYaml(ok);
-  EXPECT_EQ(o.runner.max_seeds, 2);
-  EXPECT_EQ(o.runner.chomp.lambda, 1000.0);
-  ASSERT_EQ(o.weights.size(), 2u);
-  EXPECT_EQ(o.weights[1].beta_f, 1.0);
-  EXPECT_EQ(o.torque_limit_fraction, 0.5);
-  for (const char* bad : {"weights: []\n", "weights: [{beta_f: -1, beta_d: 1}]\n",
-                          "weights: [{beta_f: 1}]\n", "weights: [{beta_f: 1, beta_d: 1, x: 2}]\n",
-                          "colour: red\nweights: [{beta_f: 1, beta_d: 1}]\n",
-                          "torque_limit_fraction: 0\nweights: [{beta_f: 1, beta_d: 1}]\n"})
-    EXPECT_THROW(drillOptionsFromYaml(YamlNode::parse(bad, "d.yaml")), InputError) << bad;
+  const RunnerOptions o = runnerOptionsFromYaml(ok);
+  EXPECT_EQ(o.max_seeds, 2);
+  EXPECT_EQ(o.drill.chomp.lambda, 500.0);
+  EXPECT_EQ(o.chomp.lambda, RunnerOptions{}.chomp.lambda);  // the book's are not touched
+  EXPECT_EQ(o.drill.chomp.n_points, drillChompDefaults().n_points);
+  const std::vector<DrillWeights> w = o.drill.weights();
+  ASSERT_EQ(w.size(), 2u);
+  EXPECT_EQ(w[1].beta_f, 1.0);
+  EXPECT_EQ(w[1].beta_d, 20.0);
+  EXPECT_EQ(o.drill.torque_limit_fraction, 0.5);
+  EXPECT_EQ(o.drill.sweep, "beta_f");
+  // A product, beta_f outermost.
+  RunnerOptions p;
+  p.drill.beta_f = {1, 2};
+  p.drill.beta_d = {3, 4, 5};
+  ASSERT_EQ(p.drill.weights().size(), 6u);
+  EXPECT_EQ(p.drill.weights()[4].beta_f, 2.0);
+  EXPECT_EQ(p.drill.weights()[4].beta_d, 4.0);
+  // Each bad value is named with its line, column and key.
+  const std::vector<std::pair<const char*, const char*>> bad = {
+      {"drill: {beta_f: []}\n",
+       "d.yaml:1:17: drill.beta_f: expected a number >= 0 or a list of distinct numbers >= 0, got "
+       "[]"},
+      {"drill: {beta_f: [-1]}\n", "d.yaml:1:18: drill.beta_f[0]: expected a number >= 0, got -1"},
+      {"drill: {beta_d: [1, 1]}\n",
+       "d.yaml:1:21: drill.beta_d[1]: expected a weight not listed before, got 1"},
+      {"drill: {colour: red}\n", "colour"},
+      {"drill: {torque_limit_fraction: 0}\n",
+       "d.yaml:1:32: drill.torque_limit_fraction: expected > 0, got 0"},
+      {"drill: {chomp: {lambda: -1}}\n", "d.yaml:1:25: drill.chomp.lambda: expected > 0, got -1"},
+      {"drill: {chomp: {colour: 1}}\n", "colour"},
+      {"drill: [1]\n", "d.yaml:1:8: drill: expected a map of drill options"},
+      {"drill: {fd_step_rad: 0.5}\n", "fd_step_rad: expected in (0, 0.1)"},
+  };
+  for (const auto& [text, message] : bad) {
+    try {
+      runnerOptionsFromYaml(YamlNode::parse(text, "d.yaml"));
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos)
+          << text << " -> " << e.what();
+    }
+  }
 }
 
 }  // namespace
