@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Figures and tables of the drill experiment (paper §VI-B, Fig. 9).
 
-Reads DIR/drill.jsonl, written by ``pregrasp-bench drill`` (one trace per run:
+Reads DIR/drill.jsonl, written by ``pregrasp-bench run`` for drill scenes (one trace per run:
 the drill's initial pose o_s, o_tau after every CHOMP iteration, the cost parts
 and the torque check; lib/bench/drill.h), and the scene files named in
 DIR/manifest.json for the table and the drill's footprint.
@@ -50,7 +50,7 @@ def wrap(a):
 def load_traces(directory):
     path = os.path.join(directory, "drill.jsonl")
     if not os.path.isfile(path):
-        raise InputError(f"{path}: no such file (run `pregrasp-bench drill ... --out {directory}`)")
+        raise InputError(f"{path}: no such file (run `pregrasp-bench run scenes/drill_*.yaml --config configs/drill_beta_f.yaml --out {directory}`)")
     traces = OrderedDict()
     with open(path, encoding="utf-8") as f:
         for n, line in enumerate(f, 1):
@@ -253,7 +253,7 @@ def plot(traces, scenes, out, max_cases):
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("dir", help="run directory of `pregrasp-bench drill`")
+    ap.add_argument("dir", help="run directory of `pregrasp-bench run` with drill scenes")
     ap.add_argument("--out", help="output directory (default DIR)")
     ap.add_argument("--cases", type=int, default=6, help="cases per scene in the figures")
     ap.add_argument("--derate", type=float, help="also count lifts within this share of the limits")
