@@ -30,4 +30,11 @@ struct BatchRequest {
 
 int executeBatch(const BatchRequest& request);
 
+/// The worker threads of a --jobs value: N >= 1 itself, 0 (not given) the number of cores;
+/// InputError for N < 0.
+int jobsFromFlag(int jobs);
+/// The shard of a --shard value ("I/N", I from 0); an empty value is the whole batch.
+/// InputError when malformed.
+bench::Shard shardFromFlag(const std::string& text);
+
 }  // namespace pgb::app

@@ -110,15 +110,8 @@ int runRun(const RunArgs& a) {
     options.run_time_limit_s = a.time_limit;
   }
   BatchRequest req;
-  if (a.jobs < 0) throw InputError("--jobs: expected a number >= 1, got " + std::to_string(a.jobs));
-  req.jobs = a.jobs > 0 ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
-  if (!a.shard.empty()) {
-    const auto shard = parseShard(a.shard);
-    if (!shard)
-      throw InputError("--shard: expected I/N with 0 <= I < N (I counts from 0), got '" + a.shard +
-                       "'");
-    req.shard = *shard;
-  }
+  req.jobs = jobsFromFlag(a.jobs);
+  req.shard = shardFromFlag(a.shard);
   // alpha_sweep: the whole batch once per weighting (single-run CHOMP options each time).
   req.sweep_alphas = *protocol == Protocol::AlphaSweep && !a.alpha_given;
   req.scenes = a.scenes;
@@ -133,6 +126,20 @@ int runRun(const RunArgs& a) {
 }
 
 }  // namespace
+
+int jobsFromFlag(int jobs) {
+  if (jobs < 0) throw InputError("--jobs: expected a number >= 1, got " + std::to_string(jobs));
+  return jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+bench::Shard shardFromFlag(const std::string& text) {
+  if (text.empty()) return {};
+  const auto shard = bench::parseShard(text);
+  if (!shard)
+    throw InputError("--shard: expected I/N with 0 <= I < N (I counts from 0), got '" + text +
+                     "'");
+  return *shard;
+}
 
 int executeBatch(const BatchRequest& req) {
   using namespace bench;

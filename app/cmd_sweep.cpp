@@ -6,7 +6,6 @@
 // interrupted (the points so far are written; --resume continues).
 #include <filesystem>
 #include <iostream>
-#include <thread>
 
 #include "app/batch_request.h"
 #include "app/command.h"
@@ -27,15 +26,8 @@ struct SweepArgs {
 int runSweep(const SweepArgs& a) {
   using namespace bench;
   const SweepSpec spec = loadSweep(a.file);
-  if (a.jobs < 0) throw InputError("--jobs: expected a number >= 1, got " + std::to_string(a.jobs));
-  Shard shard;
-  if (!a.shard.empty()) {
-    const auto s = parseShard(a.shard);
-    if (!s)
-      throw InputError("--shard: expected I/N with 0 <= I < N (I counts from 0), got '" + a.shard +
-                       "'");
-    shard = *s;
-  }
+  const int jobs = jobsFromFlag(a.jobs);
+  const Shard shard = shardFromFlag(a.shard);
   const std::string dir = a.out.empty() ? utcNow("out/sweep-%Y%m%dT%H%M%SZ") : a.out;
   std::filesystem::create_directories(dir);
   nlohmann::json index = {{"sweep_file", spec.file},
@@ -54,8 +46,7 @@ int runSweep(const SweepArgs& a) {
     req.sweep_alphas = spec.protocol == Protocol::AlphaSweep;
     req.dir = (std::filesystem::path(dir) / p.dir).string();
     req.config_file = spec.config;
-    req.jobs =
-        a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    req.jobs = jobs;
     req.shard = shard;
     req.resume = a.resume;
     req.quiet = a.quiet;
@@ -79,7 +70,7 @@ const CommandRegistrar kRegistrar(
     [](CLI::App& sub) -> std::function<int()> {
       auto a = std::make_shared<SweepArgs>();
       sub.add_option("sweep", a->file,
-                     "sweep file (lib/bench/sweep.h; e.g. configs/sweep_alpha.yaml)")
+                     "sweep file (lib/bench/sweep.h; e.g. configs/sweep_example.yaml)")
           ->required();
       sub.add_option("--out", a->out, "sweep directory (default out/sweep-<UTC timestamp>)");
       sub.add_option("--jobs,-j", a->jobs, "cases run in parallel (default: the number of cores)");

@@ -8,6 +8,8 @@ foreach(dir ${_dirs})
   if(IS_DIRECTORY ${dir} AND _src)
     add_executable(test_${name} ${_src})
     target_link_libraries(test_${name} PRIVATE pregrasp GTest::gtest_main)
+    # Shared test helpers: #include "common/..." (tests/common/ holds headers only).
+    target_include_directories(test_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(test_${name} PRIVATE PGB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                                     PGB_BINARY_DIR="${CMAKE_BINARY_DIR}")
     if(name STREQUAL "push")

@@ -3,14 +3,11 @@
 // path: expected ..., got ...).
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <cctype>
 #include <filesystem>
-#include <ostream>
-#include <set>
 #include <string>
 
 #include "bench/runner_options.h"
+#include "common/bad_files.h"
 #include "core/error.h"
 
 namespace pgb::bench {
@@ -18,10 +15,7 @@ namespace {
 
 const std::string kBadDir = std::string(PGB_SOURCE_DIR) + "/tests/bench/bad_configs/";
 
-struct BadCase {
-  const char* file;
-  const char* message;  ///< what(), with the directory left out
-};
+using BadCase = test::BadFile;
 
 // clang-format off
 const BadCase kCases[] = {
@@ -72,8 +66,6 @@ const BadCase kCases[] = {
 };
 // clang-format on
 
-void PrintTo(const BadCase& c, std::ostream* os) { *os << c.file; }
-
 class BadConfig : public ::testing::TestWithParam<BadCase> {};
 
 TEST_P(BadConfig, FailsWithExactMessage) {
@@ -87,28 +79,12 @@ TEST_P(BadConfig, FailsWithExactMessage) {
   }
 }
 
-std::string caseName(const ::testing::TestParamInfo<BadCase>& info) {
-  std::string n = std::filesystem::path(info.param.file).stem().string();
-  std::replace_if(
-      n.begin(), n.end(), [](char ch) { return !std::isalnum(static_cast<unsigned char>(ch)); },
-      '_');
-  return n;
-}
-
-INSTANTIATE_TEST_SUITE_P(Files, BadConfig, ::testing::ValuesIn(kCases), caseName);
+INSTANTIATE_TEST_SUITE_P(Files, BadConfig, ::testing::ValuesIn(kCases),
+                         test::badFileTestName);
 
 // Every bad file has an entry, so none goes untested.
 TEST(BadConfigTable, CoversEveryFile) {
-  std::set<std::string> listed;
-  for (const BadCase& c : kCases) listed.insert(c.file);
-  std::size_t files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(kBadDir)) {
-    if (entry.path().extension() != ".yaml") continue;
-    ++files;
-    EXPECT_TRUE(listed.count(entry.path().filename().string())) << entry.path();
-  }
-  EXPECT_EQ(files, listed.size());
-  EXPECT_GE(files, 12u);
+  test::expectTableCoversDirectory(kCases, kBadDir, 12);
 }
 
 }  // namespace

@@ -2,13 +2,10 @@
 // exactly the message listed here (file:line:column: key path: expected ..., got ...).
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <cctype>
 #include <filesystem>
-#include <ostream>
-#include <set>
 #include <string>
 
+#include "common/bad_files.h"
 #include "core/error.h"
 #include "scene/loader.h"
 
@@ -17,10 +14,8 @@ namespace {
 
 const std::string kBadDir = std::string(PGB_SOURCE_DIR) + "/tests/scene/bad/";
 
-struct BadCase {
-  const char* file;
-  const char* message;  ///< what(), with the directory left out; {DIR} stands for it
-};
+// message: what(), with the directory left out; {DIR} stands for it.
+using BadCase = test::BadFile;
 
 // clang-format off
 const BadCase kCases[] = {
@@ -143,8 +138,6 @@ const BadCase kCases[] = {
 };
 // clang-format on
 
-void PrintTo(const BadCase& c, std::ostream* os) { *os << c.file; }
-
 std::string expand(std::string s) {
   const std::string key = "{DIR}";
   for (std::size_t at = s.find(key); at != std::string::npos; at = s.find(key)) {
@@ -166,28 +159,12 @@ TEST_P(BadScene, FailsWithExactMessage) {
   }
 }
 
-std::string caseName(const ::testing::TestParamInfo<BadCase>& info) {
-  std::string n = std::filesystem::path(info.param.file).stem().string();
-  std::replace_if(
-      n.begin(), n.end(), [](char ch) { return !std::isalnum(static_cast<unsigned char>(ch)); },
-      '_');
-  return n;
-}
-
-INSTANTIATE_TEST_SUITE_P(Files, BadScene, ::testing::ValuesIn(kCases), caseName);
+INSTANTIATE_TEST_SUITE_P(Files, BadScene, ::testing::ValuesIn(kCases),
+                         test::badFileTestName);
 
 // Every bad file has an entry, so none goes untested.
 TEST(BadSceneTable, CoversEveryFile) {
-  std::set<std::string> listed;
-  for (const BadCase& c : kCases) listed.insert(c.file);
-  std::size_t files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(kBadDir)) {
-    if (entry.path().extension() != ".yaml") continue;
-    ++files;
-    EXPECT_TRUE(listed.count(entry.path().filename().string())) << entry.path();
-  }
-  EXPECT_EQ(files, listed.size());
-  EXPECT_GE(files, 20u);
+  test::expectTableCoversDirectory(kCases, kBadDir, 20);
 }
 
 }  // namespace

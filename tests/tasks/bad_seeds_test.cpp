@@ -4,9 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <set>
 #include <string>
 
+#include "common/bad_files.h"
 #include "core/error.h"
 #include "scene/loader.h"
 #include "tasks/seeds.h"
@@ -22,10 +22,7 @@ const TaskContext& bookContext() {
   return ctx;
 }
 
-struct BadCase {
-  const char* file;
-  const char* message;  ///< what(), with the directory left out
-};
+using BadCase = test::BadFile;
 
 // clang-format off
 const BadCase kCases[] = {
@@ -93,16 +90,7 @@ TEST(BadSeeds, EachFileFailsWithItsExactMessage) {
 
 // Every bad file has an entry, so none goes untested.
 TEST(BadSeedsTable, CoversEveryFile) {
-  std::set<std::string> listed;
-  for (const BadCase& c : kCases) listed.insert(c.file);
-  std::size_t files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(kBadDir)) {
-    if (entry.path().extension() != ".yaml") continue;
-    ++files;
-    EXPECT_TRUE(listed.count(entry.path().filename().string())) << entry.path();
-  }
-  EXPECT_EQ(files, listed.size());
-  EXPECT_GE(files, 12u);
+  test::expectTableCoversDirectory(kCases, kBadDir, 12);
 }
 
 // The committed seed files pass the same checks.
