@@ -136,8 +136,7 @@ bench::Shard shardFromFlag(const std::string& text) {
   if (text.empty()) return {};
   const auto shard = bench::parseShard(text);
   if (!shard)
-    throw InputError("--shard: expected I/N with 0 <= I < N (I counts from 0), got '" + text +
-                     "'");
+    throw InputError("--shard: expected I/N with 0 <= I < N (I counts from 0), got '" + text + "'");
   return *shard;
 }
 

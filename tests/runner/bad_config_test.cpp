@@ -79,13 +79,10 @@ TEST_P(BadConfig, FailsWithExactMessage) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Files, BadConfig, ::testing::ValuesIn(kCases),
-                         test::badFileTestName);
+INSTANTIATE_TEST_SUITE_P(Files, BadConfig, ::testing::ValuesIn(kCases), test::badFileTestName);
 
 // Every bad file has an entry, so none goes untested.
-TEST(BadConfigTable, CoversEveryFile) {
-  test::expectTableCoversDirectory(kCases, kBadDir, 12);
-}
+TEST(BadConfigTable, CoversEveryFile) { test::expectTableCoversDirectory(kCases, kBadDir, 12); }
 
 }  // namespace
 }  // namespace pgb::bench

@@ -159,13 +159,10 @@ TEST_P(BadScene, FailsWithExactMessage) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Files, BadScene, ::testing::ValuesIn(kCases),
-                         test::badFileTestName);
+INSTANTIATE_TEST_SUITE_P(Files, BadScene, ::testing::ValuesIn(kCases), test::badFileTestName);
 
 // Every bad file has an entry, so none goes untested.
-TEST(BadSceneTable, CoversEveryFile) {
-  test::expectTableCoversDirectory(kCases, kBadDir, 20);
-}
+TEST(BadSceneTable, CoversEveryFile) { test::expectTableCoversDirectory(kCases, kBadDir, 20); }
 
 }  // namespace
 }  // namespace pgb

@@ -89,9 +89,7 @@ TEST(BadSeeds, EachFileFailsWithItsExactMessage) {
 }
 
 // Every bad file has an entry, so none goes untested.
-TEST(BadSeedsTable, CoversEveryFile) {
-  test::expectTableCoversDirectory(kCases, kBadDir, 12);
-}
+TEST(BadSeedsTable, CoversEveryFile) { test::expectTableCoversDirectory(kCases, kBadDir, 12); }
 
 // The committed seed files pass the same checks.
 TEST(BadSeedsTable, CommittedSeedFilesLoad) {
