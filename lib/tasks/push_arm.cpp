@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <sstream>
@@ -209,7 +210,7 @@ struct ReachMap {
 };
 
 ReachMap buildReachMap(const TaskContext& ctx, const PushProblem& pb, const PushArmOptions& o,
-                       double res) {
+                       double res, const std::string& key) {
   ReachMap m;
   const SupportSpec& sup = pb.support();
   const double pad = 0.5 * pb.objectSize().head<2>().norm();
@@ -224,12 +225,18 @@ ReachMap buildReachMap(const TaskContext& ctx, const PushProblem& pb, const Push
   IkOptions ik = ctx.options().ik;
   ik.free_axis = Vec3::UnitZ();
   ik.restarts = 4;
-  Rng rng(deriveSeed(1, "reach/" + ctx.scene().name));
+  // Seeded by the cache key, not the scene: the map is shared by every scene of the same key,
+  // whichever of them (in whatever order or shard) builds it.
+  Rng rng(deriveSeed(1, "reach/" + key));
   const double z = sup.top_z + 0.5 * pb.objectSize().z();
   std::vector<double> tilts{o.tilt_rad};
   tilts.insert(tilts.end(), o.tilt_alternatives_rad.begin(), o.tilt_alternatives_rad.end());
   for (const TaskContext::PushArm& arm : ctx.pushArms()) {
     KinematicsData data(arm.model);
+    // IK's restarts are not spent on targets beyond the arm's reach (armReachBound).
+    forwardKinematics(arm.model, data, arm.home);
+    const Vec3 base = data.origins_world[0];
+    const double reach = armReachBound(arm.model, arm.home);
     for (double tilt : tilts) {
       PushArmOptions at_tilt = o;
       at_tilt.tilt_rad = tilt;
@@ -243,6 +250,7 @@ ReachMap buildReachMap(const TaskContext& ctx, const PushProblem& pb, const Push
             std::uint32_t& bits = m.bits[static_cast<size_t>(iy * m.nx + ix)];
             if ((bits >> k) & 1) continue;
             const Iso3 T = pushToolPoseAt(Vec3(m.x0 + ix * res, m.y0 + iy * res, z), d, at_tilt);
+            if ((T.translation() - base).norm() > reach + 1e-6) continue;
             const IkResult r =
                 solveIk(arm.model, data, arm.model.tipLink(), Iso3::Identity(), T, q, ik, rng);
             if (!r.success) continue;
@@ -268,6 +276,17 @@ ReachMap buildReachMap(const TaskContext& ctx, const PushProblem& pb, const Push
 
 }  // namespace
 
+double armReachBound(const RobotModel& model, const VecX& q) {
+  for (const auto& j : model.joints())
+    if (j.type != JointInfo::Type::Revolute) return std::numeric_limits<double>::infinity();
+  KinematicsData data(model);
+  forwardKinematics(model, data, q);
+  const auto& o = data.origins_world;
+  double reach = 0.0;
+  for (std::size_t i = 0; i + 1 < o.size(); ++i) reach += (o[i + 1] - o[i]).norm();
+  return reach + (linkPose(model, data, model.tipLink()).translation() - o.back()).norm();
+}
+
 double restrictToArmReach(const TaskContext& ctx, PushProblem& pb, const PushArmOptions& options,
                           double resolution_m) {
   // The map depends on the robot, its base, the support height, the object and the
@@ -291,7 +310,7 @@ double restrictToArmReach(const TaskContext& ctx, PushProblem& pb, const PushArm
     if (it == cache.end())
       it = cache
                .emplace(key.str(), std::make_shared<const ReachMap>(
-                                       buildReachMap(ctx, pb, options, resolution_m)))
+                                       buildReachMap(ctx, pb, options, resolution_m, key.str())))
                .first;
     map = it->second;
   }

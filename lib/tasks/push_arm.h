@@ -53,6 +53,13 @@ Iso3 pushToolPoseAt(const Vec3& contact, const Vec3& d, const PushArmOptions& op
 /// the middle of the face opposite to the motion, at mid height.
 Iso3 pushToolPose(const PushProblem& pb, const PathSample& sample, const PushArmOptions& options);
 
+/// An upper bound of the distance of the tip link's origin from the first joint's origin
+/// (which no joint moves) over every configuration: the sum of the distances between
+/// successive joint origins and from the last one to the tip, constant for revolute joints
+/// (their axes pass through their origins), measured at q. Infinity when a joint is
+/// prismatic. A target farther away cannot be reached.
+double armReachBound(const RobotModel& model, const VecX& q);
+
 /// Restricts the lattice to the sides the arm can push (PushProblem::setSideMask): the
 /// hand pose of every (state, side) is looked up in a reach map of the tool over contact
 /// positions (cells of `resolution_m`) and the lattice's push directions, built by IK

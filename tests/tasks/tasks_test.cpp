@@ -1,10 +1,12 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include "chomp/start_constraint.h"
 #include "core/error.h"
+#include "robot/kinematics.h"
 #include "scene/loader.h"
 #include "tasks/push_arm.h"
 #include "tasks/seeds.h"
@@ -125,6 +127,31 @@ TEST(PushArm, ToolPoseTouchesThePushedFace) {
   EXPECT_NEAR(approach.head<2>().normalized().dot(d.head<2>()), 1.0, 1e-12);
   EXPECT_NEAR((T.linear().transpose() * T.linear() - Mat3::Identity()).norm(), 0.0, 1e-12);
   EXPECT_NEAR(T.linear().determinant(), 1.0, 1e-12);
+}
+
+// The reach bound holds at every sampled configuration of each push arm, and is not loose:
+// straightening the arm comes within a few percent of it.
+TEST(PushArm, ReachBoundHoldsAtRandomConfigurations) {
+  Rng rng(7);
+  for (const TaskContext::PushArm& arm : context().pushArms()) {
+    const RobotModel& m = arm.model;
+    const double bound = armReachBound(m, arm.home);
+    ASSERT_TRUE(std::isfinite(bound));
+    // The same from any configuration: the distances are constant.
+    EXPECT_NEAR(armReachBound(m, VecX::Zero(m.dof()).cwiseMax(m.lowerLimits())), bound, 1e-9);
+    KinematicsData data(m);
+    double farthest = 0.0;
+    for (int i = 0; i < 20000; ++i) {
+      VecX q(m.dof());
+      for (int k = 0; k < m.dof(); ++k) q[k] = rng.uniform(m.lowerLimits()[k], m.upperLimits()[k]);
+      forwardKinematics(m, data, q);
+      const double r =
+          (linkPose(m, data, m.tipLink()).translation() - data.origins_world[0]).norm();
+      ASSERT_LE(r, bound + 1e-9) << arm.tip_link;
+      farthest = std::max(farthest, r);
+    }
+    EXPECT_GT(farthest, 0.85 * bound) << arm.tip_link;
+  }
 }
 
 TEST(Transport, ProblemFreesTheStartOnlyWithASurface) {
