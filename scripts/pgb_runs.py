@@ -32,12 +32,16 @@ PROTOCOLS = ("single", "time_matched", "alpha_sweep", "equal_iterations")
 STATUSES = ("ok", "collision", "joint_limits", "constraint", "goal", "unreachable",
             "push_arm", "torque", "numerical", "timeout", "error")
 # Known algorithms in the order tables and figures list them; others follow by name.
-ALGORITHM_ORDER = ("reconfiguration_chomp", "pregrasp_chomp", "startset_chomp", "best_of")
+ALGORITHM_ORDER = ("reconfiguration_chomp", "pregrasp_chomp", "startset_chomp", "best_of",
+                   "pregrasp_rrtconnect", "startset_rrtconnect", "pregrasp_rrtstar")
 ALGORITHM_LABELS = {
     "reconfiguration_chomp": "Reconfiguration CHOMP",
     "pregrasp_chomp": "Pre-Grasp CHOMP",
     "startset_chomp": "Start-Set CHOMP",
     "best_of": "best of Pre-Grasp/Start-Set",
+    "pregrasp_rrtconnect": "Pre-Grasp RRT-Connect (OMPL)",
+    "startset_rrtconnect": "Start-Set RRT-Connect (OMPL)",
+    "pregrasp_rrtstar": "Pre-Grasp RRT* (OMPL)",
 }
 REFERENCE_ALGORITHM = "reconfiguration_chomp"
 DEFAULT_BASELINE = "startset_chomp"

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "bench/ompl_baselines.h"
 #include "chomp/joint_limits.h"
 #include "chomp/optimizer.h"
 #include "chomp/start_projection.h"
@@ -323,15 +324,139 @@ void runChomp(SceneSetup& setup, const Seed& seed, const std::string& start_key,
   finish();
 }
 
+// One run of an OMPL baseline (lib/bench/ompl_baselines.h) from `seed`, scored and validated
+// as runChomp's: the same validate(), the cost by transportCosts() (the terms CHOMP reports;
+// waypoint 0 charged as its CHOMP counterpart charges it), the same time accounting.
+//   pregrasp_rrtconnect, pregrasp_rrtstar: the start is Pre-Grasp CHOMP's (the IK solution at
+//     o* = argmin u_R*, informedStart), one start state.
+//   startset_rrtconnect: the seed's start (in alpha_sweep the informed start) plus
+//     ompl.start_states - 1 starts drawn uniformly on the surface
+//     (Rng(deriveSeed(master_seed, "<key>/starts/<start_key>"))); each is put on its
+//     constraint piece by Newton steps and kept when collision-free with o_tau reachable by
+//     pushing. The start the planner reached is charged alpha s u_R(o_tau).
+// The planner draws from deriveSeed(master_seed, "<key>/plan/<start_key>").
+void runBaseline(SceneSetup& setup, const Seed& seed, const std::string& start_key,
+                 const std::string& algorithm, Protocol protocol, const RunnerOptions& options,
+                 bool charge_cost_map, RunRecord& r) {
+  const TaskContext& ctx = setup.context();
+  const VecX& goal = setup.seeds().goal;
+  const ChompOptions chomp = options.chompFor(protocol);
+  double prepare_s = 0.0;  // argmin, IK and the start states
+  r.time.cost_map_s = 0.0;
+  const bool startset = algorithm == "startset_rrtconnect";
+  const bool informed = !startset || protocol == Protocol::AlphaSweep;
+  const Reconfiguration& rec = setup.reconfiguration();
+  if (informed) setup.argmin();
+  const auto t_run = Clock::now();
+  const double limit = options.run_time_limit_s;
+  const auto finish = [&] {
+    const auto part = [](double v) { return std::isfinite(v) ? v : 0.0; };
+    r.time_s =
+        part(r.time.cost_map_s) + prepare_s + part(r.time.optimize_s) + part(r.time.validate_s);
+    const double own_s = since(t_run);
+    if (limit > 0 && own_s > limit && r.status != RunStatus::Numerical &&
+        r.status != RunStatus::Timeout)
+      fail(r, RunStatus::Timeout,
+           "the run took " + formatNumber(own_s) + " s, over run_time_limit_s " +
+               formatNumber(limit));
+  };
+  // Both kinds use the cost map: Pre-Grasp for o*, Start-Set to keep reachable starts.
+  if (charge_cost_map) r.time.cost_map_s = rec.buildTime();
+  std::vector<VecX> starts;
+  std::vector<int> surfaces;
+  KinematicsData data(ctx.model());
+  if (informed) {
+    const auto s =
+        informedStart(setup, start_key, seed, options, chomp, charge_cost_map, r, prepare_s);
+    if (!s) return finish();
+    starts.push_back(s->q.row(0).transpose());
+    surfaces.push_back(s->best->point.surface);
+  }
+  if (startset) {
+    const auto t0 = Clock::now();
+    // A start on its piece of the surface (Newton steps of eq. 11c), collision-free, with
+    // o_tau reachable by pushing.
+    const auto add = [&](const VecX& q, int surface) {
+      MatX row = q.transpose();
+      correctOffset(ctx.model(), data, startConstraint(ctx, surface), VecX::Ones(1), row,
+                    chomp.constraint_tolerance, 10);
+      const VecX p = row.row(0).transpose();
+      if (ctx.checker().check(p, data).collision) return;
+      if (!rec.costMap().reachable(planarOf(ctx.objectPose(p, data)))) return;
+      starts.push_back(p);
+      surfaces.push_back(surface);
+    };
+    if (!informed) add(seed.start, seed.point.surface);
+    Rng rng(deriveSeed(options.master_seed, r.key + "/starts/" + start_key));
+    const VecX home =
+        ctx.scene().robot.home ? *ctx.scene().robot.home : VecX::Zero(ctx.model().dof());
+    for (int k = 1; k < options.ompl.start_states; ++k) {
+      const std::optional<Seed> s = sampleSeed(ctx, rng, home, data, options.ompl.start_draws);
+      if (s) add(s->start, s->point.surface);
+    }
+    prepare_s += since(t0);
+    if (starts.empty()) {
+      fail(r, RunStatus::Unreachable,
+           "no collision-free start with o_tau reachable by pushing among " +
+               std::to_string(options.ompl.start_states) + " drawn");
+      return finish();
+    }
+  }
+  r.grasp_pose = planarOf(ctx.objectPose(starts.front(), data));
+  double left = 1e300;
+  if (limit > 0) {
+    left = limit - since(t_run);
+    if (!(left > 0)) {
+      fail(r, RunStatus::Timeout,
+           "run_time_limit_s " + formatNumber(limit) + " reached before planning");
+      return finish();
+    }
+  }
+  const OmplPlanner planner =
+      algorithm == "pregrasp_rrtstar" ? OmplPlanner::RrtStar : OmplPlanner::RrtConnect;
+  const OmplPlanResult plan =
+      planOmpl(ctx, starts, goal, planner, options.ompl, chomp.n_points, options.check_step_rad,
+               left, deriveSeed(options.master_seed, r.key + "/plan/" + start_key));
+  r.time.optimize_s = plan.plan_s + plan.simplify_s;
+  r.iterations = plan.iterations;
+  r.options["ompl_run"] = {{"starts", starts.size()},
+                           {"start_reached", plan.start_index},
+                           {"raw_states", plan.raw_states},
+                           {"simplified_states", plan.simplified_states}};
+  if (!plan.found) {
+    // Out of iterations or time: timeout; a path lost by the resampling: collision.
+    fail(r, plan.raw_states > 0 ? RunStatus::Collision : RunStatus::Timeout, plan.message);
+    return finish();
+  }
+  const int surface = surfaces.at(static_cast<size_t>(plan.start_index));
+  ChompResult res;
+  res.status = ChompStatus::Converged;
+  res.trajectory = plan.trajectory;
+  res.iterations = plan.iterations;
+  res.costs = transportCosts(ctx, chomp, plan.trajectory, startset ? surface : -1);
+  validate(setup, res, surface, options, r);
+  finish();
+}
+
+// runChomp or runBaseline, by the algorithm's name.
+void runOne(SceneSetup& setup, const Seed& seed, const std::string& start_key,
+            const std::string& algorithm, Protocol protocol, const RunnerOptions& options,
+            bool charge_cost_map, RunRecord& r) {
+  if (isOmplBaseline(algorithm))
+    runBaseline(setup, seed, start_key, algorithm, protocol, options, charge_cost_map, r);
+  else
+    runChomp(setup, seed, start_key, algorithm, protocol, options, charge_cost_map, r);
+}
+
 }  // namespace
 
 RunRecord runAlgorithm(SceneSetup& setup, int seed, const std::string& algorithm, Protocol protocol,
                        const RunnerOptions& options) {
   RunRecord r = newRecord(setup, seed, algorithm, protocol, options);
   try {
-    runChomp(setup, setup.seeds().seeds.at(static_cast<size_t>(seed)),
-             setup.context().scene().name + "/" + std::to_string(seed), algorithm, protocol,
-             options, true, r);
+    runOne(setup, setup.seeds().seeds.at(static_cast<size_t>(seed)),
+           setup.context().scene().name + "/" + std::to_string(seed), algorithm, protocol, options,
+           true, r);
   } catch (const std::exception& e) {
     fail(r, RunStatus::Error, e.what());
   }
@@ -362,8 +487,8 @@ RunRecord runTimeMatched(SceneSetup& setup, int seed, const std::string& algorit
       const std::optional<Seed> start = sampleSeed(ctx, rng, home, data);
       if (!start) throw std::runtime_error("no collision-free start found on the surface");
       const double sample_s = since(t0);
-      runChomp(setup, *start, first.key + "/" + std::to_string(restarts), algorithm,
-               Protocol::TimeMatched, options, false, r);
+      runOne(setup, *start, first.key + "/" + std::to_string(restarts), algorithm,
+             Protocol::TimeMatched, options, false, r);
       r.time_s += sample_s;
     } catch (const std::exception& e) {
       fail(r, RunStatus::Error, e.what());

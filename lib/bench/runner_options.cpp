@@ -8,16 +8,37 @@
 
 namespace pgb::bench {
 
-const std::vector<std::string>& knownAlgorithms() {
+const std::vector<std::string>& defaultAlgorithms() {
   static const std::vector<std::string> names = {"reconfiguration_chomp", "pregrasp_chomp",
                                                  "startset_chomp", "best_of"};
   return names;
 }
 
+const std::vector<std::string>& omplBaselines() {
+  static const std::vector<std::string> names = {"pregrasp_rrtconnect", "startset_rrtconnect",
+                                                 "pregrasp_rrtstar"};
+  return names;
+}
+
+const std::vector<std::string>& knownAlgorithms() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> all = defaultAlgorithms();
+    for (const std::string& b : omplBaselines()) all.push_back(b);
+    return all;
+  }();
+  return names;
+}
+
+bool isOmplBaseline(const std::string& algorithm) {
+  const auto& b = omplBaselines();
+  return std::find(b.begin(), b.end(), algorithm) != b.end();
+}
+
 namespace {
 
 constexpr const char* kAlgorithmChoice =
-    "one of reconfiguration_chomp, pregrasp_chomp, startset_chomp, best_of";
+    "one of reconfiguration_chomp, pregrasp_chomp, startset_chomp, best_of, "
+    "pregrasp_rrtconnect, startset_rrtconnect, pregrasp_rrtstar";
 
 bool isKnownAlgorithm(const std::string& name) {
   const auto& k = knownAlgorithms();
@@ -48,6 +69,10 @@ const std::vector<std::string> kChompKeys = {"n_points",
                                              "max_limit_corrections",
                                              "object_sphere_tolerance_m"};
 
+const std::vector<std::string> kOmplKeys = {"max_iterations", "rrtstar_iterations", "time_limit_s",
+                                            "start_states",   "start_draws",        "range_rad",
+                                            "simplify"};
+
 const std::vector<std::string> kTopKeys = {"chomp",
                                            "alpha",
                                            "cost_scale_per_m",
@@ -61,7 +86,8 @@ const std::vector<std::string> kTopKeys = {"chomp",
                                            "check_step_rad",
                                            "joint_tolerance_rad",
                                            "constraint_tolerance",
-                                           "run_time_limit_s"};
+                                           "run_time_limit_s",
+                                           "ompl"};
 
 // "ChompOptions.lambda: ..." or "RunnerOptions.alpha: ..." -> the field's name.
 std::string fieldOf(const std::string& message) {
@@ -73,8 +99,25 @@ std::string fieldOf(const std::string& message) {
 
 }  // namespace
 
+void OmplOptions::validate() const {
+  const auto need = [](bool ok, const std::string& field, double value, const char* rule) {
+    if (!ok)
+      throw InputError("OmplOptions." + field + ": expected " + rule + ", got " +
+                       formatNumber(value));
+  };
+  need(max_iterations >= 1, "max_iterations", max_iterations, ">= 1");
+  need(rrtstar_iterations >= 1, "rrtstar_iterations", rrtstar_iterations, ">= 1");
+  need(std::isfinite(time_limit_s) && time_limit_s > 0, "time_limit_s", time_limit_s,
+       "a finite number > 0");
+  need(start_states >= 1, "start_states", start_states, ">= 1");
+  need(start_draws >= 1, "start_draws", start_draws, ">= 1");
+  need(std::isfinite(range_rad) && range_rad >= 0, "range_rad", range_rad,
+       ">= 0 (0 = OMPL's default)");
+}
+
 void RunnerOptions::validate() const {
   chomp.validate();
+  ompl.validate();
   require(std::isfinite(alpha) && alpha >= 0 && alpha <= 1, "alpha", alpha, "a number in [0, 1]");
   require(std::isfinite(cost_scale_per_m) && cost_scale_per_m > 0, "cost_scale_per_m",
           cost_scale_per_m, "> 0");
@@ -122,6 +165,7 @@ ChompOptions RunnerOptions::chompFor(Protocol protocol) const {
 
 const std::vector<std::string>& runnerOptionKeys() { return kTopKeys; }
 const std::vector<std::string>& chompOptionKeys() { return kChompKeys; }
+const std::vector<std::string>& omplOptionKeys() { return kOmplKeys; }
 
 RunnerOptions runnerOptionsFromYaml(const YamlNode& root) {
   return runnerOptionsFromYaml(root, RunnerOptions{});
@@ -176,6 +220,20 @@ RunnerOptions runnerOptionsFromYaml(const YamlNode& root, const RunnerOptions& b
   // RunnerOptions complaint names the top-level key.
   std::map<std::string, YamlNode> chomp_where;
   chomp_where.swap(where);
+  if (auto c = root.find("ompl")) {
+    if (!c->isMap()) c->fail("a map of OMPL baseline options");
+    c->checkKeys(kOmplKeys);
+    OmplOptions& k = o.ompl;
+    integer(*c, "max_iterations", k.max_iterations);
+    integer(*c, "rrtstar_iterations", k.rrtstar_iterations);
+    num(*c, "time_limit_s", k.time_limit_s);
+    integer(*c, "start_states", k.start_states);
+    integer(*c, "start_draws", k.start_draws);
+    num(*c, "range_rad", k.range_rad);
+    if (auto n = c->find("simplify")) k.simplify = n->boolean();
+  }
+  std::map<std::string, YamlNode> ompl_where;
+  ompl_where.swap(where);
   num(root, "alpha", o.alpha);
   num(root, "cost_scale_per_m", o.cost_scale_per_m);
   if (auto a = root.find("algorithms")) {
@@ -216,7 +274,8 @@ RunnerOptions runnerOptionsFromYaml(const YamlNode& root, const RunnerOptions& b
   } catch (const InputError& e) {
     const std::string msg = e.message();
     const bool chomp_field = msg.rfind("ChompOptions.", 0) == 0;
-    const auto& table = chomp_field ? chomp_where : where;
+    const bool ompl_field = msg.rfind("OmplOptions.", 0) == 0;
+    const auto& table = chomp_field ? chomp_where : ompl_field ? ompl_where : where;
     const auto it = table.find(fieldOf(msg));
     if (it != table.end()) it->second.error(msg.substr(msg.find(':') + 2));
     root.error(msg);
@@ -249,6 +308,16 @@ nlohmann::json toJson(const ChompOptions& o) {
           {"object_sphere_tolerance_m", o.object_sphere_tolerance_m}};
 }
 
+nlohmann::json toJson(const OmplOptions& o) {
+  return {{"max_iterations", o.max_iterations},
+          {"rrtstar_iterations", o.rrtstar_iterations},
+          {"time_limit_s", o.time_limit_s},
+          {"start_states", o.start_states},
+          {"start_draws", o.start_draws},
+          {"range_rad", o.range_rad},
+          {"simplify", o.simplify}};
+}
+
 nlohmann::json toJson(const RunnerOptions& o) {
   nlohmann::json j = {{"chomp", toJson(o.chomp)},
                       {"alpha", o.alpha},
@@ -265,6 +334,9 @@ nlohmann::json toJson(const RunnerOptions& o) {
                       {"constraint_tolerance", o.constraint_tolerance}};
   // Only when set: runs without a limit keep the keys they had before the option existed.
   if (o.run_time_limit_s > 0) j["run_time_limit_s"] = o.run_time_limit_s;
+  // Only with a baseline: the CHOMP runs keep their keys.
+  if (std::any_of(o.algorithms.begin(), o.algorithms.end(), isOmplBaseline))
+    j["ompl"] = toJson(o.ompl);
   return j;
 }
 

@@ -14,8 +14,42 @@
 
 namespace pgb::bench {
 
-/// The algorithms of paper §VI-A, by their record names.
+/// Every algorithm `run` knows, by its record name: the CHOMP variants of paper §VI-A and
+/// best_of (defaultAlgorithms()), then the OMPL baselines (omplBaselines()).
 const std::vector<std::string>& knownAlgorithms();
+/// The algorithms of paper §VI-A: reconfiguration_chomp, pregrasp_chomp, startset_chomp,
+/// best_of (RunnerOptions' default list).
+const std::vector<std::string>& defaultAlgorithms();
+/// The OMPL baselines (lib/bench/ompl_baselines.h): pregrasp_rrtconnect,
+/// startset_rrtconnect, pregrasp_rrtstar.
+const std::vector<std::string>& omplBaselines();
+bool isOmplBaseline(const std::string& algorithm);
+
+/// Settings of the OMPL baselines (`ompl:` in a config). Echoed in a record's options only
+/// for the baselines, so the keys of the CHOMP runs do not depend on them.
+struct OmplOptions {
+  /// Iterations (calls of the termination condition) of RRT-Connect before it gives up;
+  /// the planner stops at the first solution, so a success does not depend on the clock.
+  int max_iterations = 20000;
+  /// Iterations of RRT* (which does not stop at its first solution): a fixed count, so the
+  /// result does not depend on the machine's speed.
+  int rrtstar_iterations = 1500;
+  /// Wall-clock backstop of one planner call, s (a run that reaches it depends on speed).
+  double time_limit_s = 60.0;
+  /// Start states of startset_rrtconnect: the seed's start plus start_states - 1 drawn
+  /// uniformly on the constraint surface (collision-free, o_tau reachable by pushing).
+  int start_states = 8;
+  /// Surface draws tried per extra start state.
+  int start_draws = 20;
+  /// Largest extension of a tree, rad (L2 in joint space); 0 = OMPL's default (0.2 times the
+  /// joint box's diagonal).
+  double range_rad = 0.0;
+  /// Run OMPL's PathSimplifier (simplifyMax: shortcutting, B-spline smoothing, vertex
+  /// reduction) on the solution.
+  bool simplify = true;
+  /// Throws InputError naming the first field that breaks its rule.
+  void validate() const;
+};
 
 struct RunnerOptions {
   ChompOptions chomp;
@@ -25,8 +59,10 @@ struct RunnerOptions {
   /// 100 puts s u_R (a push of 0.1-0.5 m) and U_T on the same order on the bundled book
   /// scenes (configs/book.yaml states the measurement).
   double cost_scale_per_m = 100.0;
-  /// Algorithms run on every case, in this order (knownAlgorithms()).
-  std::vector<std::string> algorithms = knownAlgorithms();
+  /// Algorithms run on every case, in this order (names from knownAlgorithms()).
+  std::vector<std::string> algorithms = defaultAlgorithms();
+  /// The OMPL baselines' settings.
+  OmplOptions ompl;
   /// Master seed: each run draws from Rng(deriveSeed(master_seed, run key)).
   std::uint64_t master_seed = 1;
   /// Seeds per scene (the first ones of the seed file); 0 = all.
@@ -68,13 +104,16 @@ struct RunnerOptions {
 RunnerOptions runnerOptionsFromYaml(const YamlNode& root);
 /// The same, starting from `base` instead of the defaults: the keys present override it.
 RunnerOptions runnerOptionsFromYaml(const YamlNode& root, const RunnerOptions& base);
-/// The keys of a config map, and of its `chomp` map.
+/// The keys of a config map, of its `chomp` map and of its `ompl` map.
 const std::vector<std::string>& runnerOptionKeys();
 const std::vector<std::string>& chompOptionKeys();
+const std::vector<std::string>& omplOptionKeys();
 RunnerOptions loadRunnerOptions(const std::string& path);
 
 /// Every field, as the records echo it.
 nlohmann::json toJson(const ChompOptions& o);
+nlohmann::json toJson(const OmplOptions& o);
+/// The `ompl` field only when o.algorithms names a baseline.
 nlohmann::json toJson(const RunnerOptions& o);
 
 }  // namespace pgb::bench

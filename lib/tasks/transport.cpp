@@ -1,5 +1,7 @@
 #include "tasks/transport.h"
 
+#include "chomp/chomp_workspace.h"
+
 namespace pgb {
 
 StartConstraint startConstraint(const TaskContext& ctx, int surface) {
@@ -32,6 +34,17 @@ ChompProblem transportProblem(const TaskContext& ctx, int surface, const StartCo
     p.start_cost = start_cost;
   }
   return p;
+}
+
+ChompCosts transportCosts(const TaskContext& ctx, const ChompOptions& options, const MatX& xi,
+                          int surface) {
+  ChompOptions o = options;
+  o.n_points = static_cast<int>(xi.rows());
+  const ChompProblem problem = transportProblem(ctx, surface, nullptr);
+  ChompWorkspace ws(problem, o);
+  ChompCosts c = ws.evaluate(xi, nullptr);
+  c.start = 0.0;
+  return c;
 }
 
 }  // namespace pgb

@@ -3,6 +3,7 @@
 // reconfiguration cost as the start cost (eq. 12).
 #pragma once
 
+#include "chomp/chomp_options.h"
 #include "chomp/chomp_problem.h"
 #include "chomp/start_cost.h"
 #include "push/start_cost_map.h"
@@ -24,6 +25,15 @@ class PushStartCost : public StartCost {
 /// otherwise the start is constrained to scene.constraint[surface], with start_cost
 /// (may be null) on it.
 ChompProblem transportProblem(const TaskContext& ctx, int surface, const StartCost* start_cost);
+
+/// The transport cost U_T of a trajectory (N x dof, N >= 3): CHOMP's smoothness, obstacle and
+/// self-collision terms with the weights of `options` (n_points is taken from the
+/// trajectory), evaluated on transportProblem(ctx, surface, nullptr); the start term is 0.
+/// surface < 0: the start is fixed and waypoint 0 is not charged (as Pre-Grasp CHOMP reports
+/// it); otherwise the start is a variable on that piece and is charged (as Start-Set and
+/// Reconfiguration CHOMP report it). Every result is scored with this function.
+ChompCosts transportCosts(const TaskContext& ctx, const ChompOptions& options, const MatX& xi,
+                          int surface);
 
 /// StartConstraint of one piece of the scene's constraint surface.
 StartConstraint startConstraint(const TaskContext& ctx, int surface);

@@ -203,7 +203,7 @@ class LogReader {
 std::vector<RunRecord> bookRecords(const std::string& scene = "book_03", double alpha = 0.5) {
   std::vector<RunRecord> out;
   for (int seed = 0; seed < 2; ++seed) {
-    for (const std::string& a : knownAlgorithms()) {
+    for (const std::string& a : defaultAlgorithms()) {
       RunRecord r = (a == "pregrasp_chomp" && seed == 1) ? testing::failedRecord(scene, seed, a)
                                                          : testing::sampleRecord(scene, seed, a);
       r.protocol = Protocol::Single;
@@ -277,7 +277,7 @@ TEST(OmplExport, WritesTheDocumentedGrammar) {
   ASSERT_EQ(log.planners.size(), 4u);
   for (std::size_t p = 0; p < 4; ++p) {
     const ParsedPlanner& planner = log.planners[p];
-    EXPECT_EQ(planner.name, knownAlgorithms()[p]);
+    EXPECT_EQ(planner.name, defaultAlgorithms()[p]);
     ASSERT_EQ(planner.runs.size(), 2u);
     // Options that differ between runs (the run key here) are not common properties.
     EXPECT_EQ(planner.common.at("chomp.lambda"), "100.0");

@@ -62,11 +62,11 @@ const BadCase kCases[] = {
     {"time_limit_infinite.yaml",
      "time_limit_infinite.yaml:13:17: chomp.time_limit_s: expected a finite number, got .inf"},
     {"unknown_algorithm.yaml",
-     "unknown_algorithm.yaml:23:37: algorithms[1]: expected one of reconfiguration_chomp, pregrasp_chomp, startset_chomp, best_of, got rrt_connect"},
+     "unknown_algorithm.yaml:23:37: algorithms[1]: expected one of reconfiguration_chomp, pregrasp_chomp, startset_chomp, best_of, pregrasp_rrtconnect, startset_rrtconnect, pregrasp_rrtstar, got rrt_connect"},
     {"unknown_chomp_key.yaml",
      "unknown_chomp_key.yaml:5:3: chomp.lamda: expected one of the keys {n_points, smoothness, lambda, epsilon_m, obstacle_weight, self_epsilon_m, self_weight, max_joint_step_rad, max_iterations, relative_tolerance, time_limit_s, collision_check_every, constraint_tolerance, max_newton_steps, support_release_waypoints, max_limit_corrections, object_sphere_tolerance_m}, got unknown key lamda"},
     {"unknown_top_key.yaml",
-     "unknown_top_key.yaml:16:1: alhpa: expected one of the keys {chomp, alpha, cost_scale_per_m, algorithms, master_seed, max_seeds, alphas, equal_iterations, grasp_attempts, arm_aware_push, check_step_rad, joint_tolerance_rad, constraint_tolerance, run_time_limit_s}, got unknown key alhpa"},
+     "unknown_top_key.yaml:16:1: alhpa: expected one of the keys {chomp, alpha, cost_scale_per_m, algorithms, master_seed, max_seeds, alphas, equal_iterations, grasp_attempts, arm_aware_push, check_step_rad, joint_tolerance_rad, constraint_tolerance, run_time_limit_s, ompl}, got unknown key alhpa"},
     {"yaml_syntax_error.yaml",
      "yaml_syntax_error.yaml:23:11: expected valid YAML, got a syntax error: end of sequence flow not found"},
 };

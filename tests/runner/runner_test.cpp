@@ -44,7 +44,7 @@ const std::vector<RunRecord>& batch() {
 
 TEST(Runner, RecordsHaveTheSchemaAndConsistentStatus) {
   const auto& rs = batch();
-  ASSERT_EQ(rs.size(), 2u * knownAlgorithms().size());
+  ASSERT_EQ(rs.size(), 2u * defaultAlgorithms().size());
   for (const RunRecord& r : rs) {
     SCOPED_TRACE(r.algorithm + " seed " + std::to_string(r.seed));
     EXPECT_EQ(r.success, r.status == RunStatus::Ok);
