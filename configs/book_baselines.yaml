@@ -26,8 +26,11 @@ alpha: 0.5
 cost_scale_per_m: 100.0
 # Weightings of --protocol alpha_sweep (paper Fig. 8).
 alphas: [0.0, 0.25, 0.5, 0.75, 1.0]
+# pregrasp_rrtstar is selectable too but not run here: on the book scenes it takes 10-20 s a
+# run at 3000 iterations and still finds no path in about one case in five
+# (results/README.md "OMPL baselines").
 algorithms: [reconfiguration_chomp, pregrasp_chomp, startset_chomp, best_of,
-             pregrasp_rrtconnect, startset_rrtconnect, pregrasp_rrtstar]
+             pregrasp_rrtconnect, startset_rrtconnect]
 # The OMPL baselines (lib/bench/README.md "OMPL baselines"): RRT-Connect stops at its first
 # solution (at most max_iterations), RRT* runs rrtstar_iterations; time_limit_s is a
 # wall-clock backstop only. startset_rrtconnect plans from start_states starts at once.

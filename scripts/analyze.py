@@ -278,6 +278,82 @@ def alpha_table(runs, task: str) -> Table:
     return t
 
 
+# The CHOMP variant each OMPL baseline stands in for (same start rule).
+COUNTERPARTS = {
+    "pregrasp_rrtconnect": "pregrasp_chomp",
+    "startset_rrtconnect": "startset_chomp",
+    "pregrasp_rrtstar": "pregrasp_chomp",
+}
+
+
+def common_cost_table(best, algorithms, ref: str) -> Table:
+    """Cost of every algorithm on the cases where all of them succeed, as a ratio to ref."""
+    cs = pr.common_successes(best, algorithms)
+    t = Table("common_cost", f"Cost on the {len(cs)} cases where every algorithm succeeds",
+              ["algorithm", "n", "cost_mean", "cost_sd", "transport_mean", "reconfiguration_mean",
+               "ratio_to_reference", "time_mean_s"])
+    ref_mean = pr.mean_sd([best[ref][c].cost_total for c in cs])[0] if ref in best else math.nan
+    for a in algorithms:
+        costs = [best[a][c].cost_total for c in cs]
+        m, sd = pr.mean_sd(costs)
+        tr = pr.mean_sd([best[a][c].cost_transport for c in cs])[0]
+        rc = pr.mean_sd([best[a][c].cost_reconfiguration for c in cs])[0]
+        tm = pr.mean_sd([best[a][c].time_s for c in cs])[0]
+        ratio = m / ref_mean if cs and ref_mean and math.isfinite(ref_mean) else math.nan
+        t.add([a, len(cs), m, sd, tr, rc, ratio, tm],
+              [a, str(len(cs)), f"{fnum(m)} ± {fnum(sd)}", "", fnum(tr), fnum(rc),
+               fnum(ratio, 3), fnum(tm)])
+    t.md_columns = ["algorithm", "n", "cost mean ± sd", "transport", "reconfiguration",
+                    f"cost / {ref}", "time_s mean"]
+    t.md_rows = [[r[0], r[1], r[2], r[4], r[5], r[6], r[7]] for r in t.md_rows]
+    t.notes.append("Means over the same cases for every row (the best run of each case); "
+                   "transport and reconfiguration are the unweighted parts, "
+                   "total = alpha reconfiguration + (1 - alpha) transport.")
+    return t
+
+
+def counterpart_table(best, algorithms) -> Table:
+    """Each OMPL baseline against the CHOMP variant with the same start rule."""
+    t = Table("baselines", "OMPL baselines against their CHOMP counterparts (paired by case)",
+              ["baseline", "chomp", "n_pairs", "baseline_rate", "chomp_rate", "mcnemar_p",
+               "n_common", "baseline_cost_mean", "chomp_cost_mean", "cost_ratio", "cost_t",
+               "cost_df", "cost_p", "baseline_time_mean_s", "chomp_time_mean_s", "time_ratio",
+               "time_t", "time_p"])
+    for b in algorithms:
+        c = COUNTERPARTS.get(b)
+        if c is None or c not in best or b not in best:
+            continue
+        cmp = comparison(best, b, c)
+        k, n = cmp["counts"], cmp["paired_cases"]
+        br = (k["both"] + k["ref_only"]) / n if n else math.nan
+        cr = (k["both"] + k["other_only"]) / n if n else math.nan
+        cs = cmp["common"]
+        bm, cm = pr.mean_sd(cmp["ref_cost"])[0], pr.mean_sd(cmp["other_cost"])[0]
+        ct = pr.paired_t(cmp["ref_cost"], cmp["other_cost"])  # baseline - chomp
+        bt = [best[b][x].time_s for x in cs]
+        chomp_t = [best[c][x].time_s for x in cs]
+        btm, ctm = pr.mean_sd(bt)[0], pr.mean_sd(chomp_t)[0]
+        tt = pr.paired_t(bt, chomp_t)
+        cost_ratio = bm / cm if cs and cm else math.nan
+        time_ratio = btm / ctm if cs and ctm else math.nan
+        t.add([b, c, n, br, cr, cmp["mcnemar_p"], len(cs), bm, cm, cost_ratio, ct.t, ct.df, ct.p,
+               btm, ctm, time_ratio, tt.t, tt.p],
+              [b, c, str(n), fpct(100 * br), fpct(100 * cr), pr.format_p(cmp["mcnemar_p"]),
+               str(len(cs)), fnum(bm), fnum(cm), fnum(cost_ratio, 3), ct.report(), "", "",
+               fnum(btm), fnum(ctm), fnum(time_ratio, 3), tt.report(), ""])
+    t.md_columns = ["baseline", "chomp", "cases", "baseline success", "chomp success", "McNemar",
+                    "common successes", "baseline cost", "chomp cost", "cost ratio",
+                    "cost paired t (baseline - chomp)", "baseline time_s", "chomp time_s",
+                    "time ratio", "time paired t"]
+    t.md_rows = [[r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8], r[9], r[10], r[13], r[14],
+                  r[15], r[16]] for r in t.md_rows]
+    t.notes.append("Counterparts share the start rule: Pre-Grasp = o_tau fixed at argmin u_R*, "
+                   "Start-Set = start on the surface. Cost and time on the cases where both succeed; "
+                   "ratio = baseline mean / CHOMP mean; paired t-test (scipy.stats.ttest_rel) of "
+                   "baseline - CHOMP; McNemar exact on the paired successes.")
+    return t
+
+
 # --------------------------------------------------------------------------- driver
 
 def group_tables(key: pr.GroupKey, runs, baseline: str) -> List[Table]:
@@ -287,6 +363,9 @@ def group_tables(key: pr.GroupKey, runs, baseline: str) -> List[Table]:
     tables = [success_table(best, algorithms)]
     if ref in best:
         tables += [cost_table(best, algorithms, ref), paired_success_table(best, algorithms, ref)]
+    if any(a in COUNTERPARTS for a in algorithms):
+        tables += [common_cost_table(best, algorithms, ref if ref in best else algorithms[0]),
+                   counterpart_table(best, algorithms)]
     tables += [time_table(best, algorithms, key.protocol), time_test_table(best, algorithms, baseline)]
     if key.protocol == "time_matched":
         tables.append(budget_table(best, algorithms))
