@@ -374,13 +374,18 @@ void runBaseline(SceneSetup& setup, const Seed& seed, const std::string& start_k
   }
   if (startset) {
     const auto t0 = Clock::now();
-    // A start on its piece of the surface (Newton steps of eq. 11c), collision-free, with
-    // o_tau reachable by pushing.
+    // A start on its piece of the surface (Newton steps of eq. 11c) and within the joint
+    // limits (the steps may leave them: clamped, then the residual checked again),
+    // collision-free, with o_tau reachable by pushing.
+    const RobotModel& model = ctx.model();
     const auto add = [&](const VecX& q, int surface) {
       MatX row = q.transpose();
-      correctOffset(ctx.model(), data, startConstraint(ctx, surface), VecX::Ones(1), row,
-                    chomp.constraint_tolerance, 10);
-      const VecX p = row.row(0).transpose();
+      const StartConstraint constraint = startConstraint(ctx, surface);
+      correctOffset(model, data, constraint, VecX::Ones(1), row, chomp.constraint_tolerance, 10);
+      const VecX p =
+          row.row(0).transpose().cwiseMax(model.lowerLimits()).cwiseMin(model.upperLimits());
+      forwardKinematics(model, data, p);
+      if (!(constraintResidual(model, data, constraint) <= options.constraint_tolerance)) return;
       if (ctx.checker().check(p, data).collision) return;
       if (!rec.costMap().reachable(planarOf(ctx.objectPose(p, data)))) return;
       starts.push_back(p);

@@ -24,6 +24,7 @@ RunnerOptions baselineOptions() {
   o.max_seeds = 2;
   o.algorithms = {"pregrasp_rrtconnect", "startset_rrtconnect", "pregrasp_rrtstar"};
   o.ompl.start_states = 4;
+  o.ompl.rrtstar_iterations = 600;
   return o;
 }
 
@@ -43,11 +44,9 @@ const RunRecord& record(const std::string& algorithm) {
   return it->second;
 }
 
-class EveryBaseline : public ::testing::TestWithParam<std::string> {};
-
-TEST_P(EveryBaseline, PathIsCollisionFreeWithinLimitsAndEndsAtTheGoal) {
-  const RunRecord& r = record(GetParam());
-  ASSERT_TRUE(r.success) << toString(r.status) << ": " << r.message;
+// The path of a successful record: free of collision by the exact checker, within the joint
+// limits, CHOMP's waypoint count, at the goal.
+void expectValidPath(const RunRecord& r) {
   const TaskContext& ctx = setup().context();
   const RobotModel& model = ctx.model();
   ASSERT_EQ(r.trajectory.rows(), baselineOptions().chomp.n_points);
@@ -69,17 +68,13 @@ TEST_P(EveryBaseline, PathIsCollisionFreeWithinLimitsAndEndsAtTheGoal) {
   EXPECT_GT(r.push_path.size(), 0u);
 }
 
-TEST_P(EveryBaseline, ReportedCostIsTheSharedCostOfItsTrajectory) {
-  const RunRecord& r = record(GetParam());
-  ASSERT_TRUE(r.success) << toString(r.status) << ": " << r.message;
+// The costs of a successful record, recomputed from its trajectory by the shared functions.
+// surface < 0: the start is fixed (the Pre-Grasp baselines, charged as Pre-Grasp CHOMP).
+void expectSharedCost(const RunRecord& r, int surface) {
   const TaskContext& ctx = setup().context();
   const RunnerOptions o = baselineOptions();
   KinematicsData data(ctx.model());
   const VecX q0 = r.trajectory.row(0).transpose();
-  // Start-Set RRT-Connect is charged waypoint 0 as Start-Set CHOMP is; the Pre-Grasp
-  // baselines, whose start is fixed, as Pre-Grasp CHOMP is.
-  const int surface =
-      GetParam() == "startset_rrtconnect" ? setup().seeds().seeds.at(0).point.surface : -1;
   const ChompCosts u = transportCosts(ctx, o.chomp, r.trajectory, surface);
   EXPECT_NEAR(r.cost.transport, u.smoothness + u.obstacle + u.self,
               1e-12 * std::abs(r.cost.transport));
@@ -95,9 +90,44 @@ TEST_P(EveryBaseline, ReportedCostIsTheSharedCostOfItsTrajectory) {
               1e-9 * std::abs(r.cost.total));
 }
 
-INSTANTIATE_TEST_SUITE_P(Baselines, EveryBaseline,
-                         ::testing::Values("pregrasp_rrtconnect", "startset_rrtconnect",
-                                           "pregrasp_rrtstar"));
+class EveryRrtConnect : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryRrtConnect, PathIsCollisionFreeWithinLimitsAndEndsAtTheGoal) {
+  const RunRecord& r = record(GetParam());
+  ASSERT_TRUE(r.success) << toString(r.status) << ": " << r.message;
+  expectValidPath(r);
+}
+
+TEST_P(EveryRrtConnect, ReportedCostIsTheSharedCostOfItsTrajectory) {
+  const RunRecord& r = record(GetParam());
+  ASSERT_TRUE(r.success) << toString(r.status) << ": " << r.message;
+  // Start-Set RRT-Connect is charged waypoint 0 as Start-Set CHOMP is; Pre-Grasp
+  // RRT-Connect, whose start is fixed, as Pre-Grasp CHOMP is.
+  const int surface =
+      GetParam() == "startset_rrtconnect" ? setup().seeds().seeds.at(0).point.surface : -1;
+  expectSharedCost(r, surface);
+}
+
+INSTANTIATE_TEST_SUITE_P(Baselines, EveryRrtConnect,
+                         ::testing::Values("pregrasp_rrtconnect", "startset_rrtconnect"));
+
+// RRT* runs a fixed number of iterations and need not have reached the goal by then: a
+// success is checked as the others, a failure must be the planner's timeout.
+TEST(Baselines, RrtStarIsScoredAsTheOthersOrTimesOut) {
+  const RunRecord& r = record("pregrasp_rrtstar");
+  EXPECT_EQ(r.iterations, baselineOptions().ompl.rrtstar_iterations);
+  if (r.success) {
+    expectValidPath(r);
+    expectSharedCost(r, -1);
+    // From the same IK solution at o* as Pre-Grasp RRT-Connect.
+    EXPECT_EQ(VecX(r.trajectory.row(0).transpose()),
+              VecX(record("pregrasp_rrtconnect").trajectory.row(0).transpose()));
+  } else {
+    EXPECT_EQ(r.status, RunStatus::Timeout);
+    EXPECT_NE(r.message.find("RRT* found no path"), std::string::npos) << r.message;
+    EXPECT_EQ(r.trajectory.rows(), 0);
+  }
+}
 
 TEST(Baselines, PregraspStartsAtTheArgminAndStartSetAtOneOfItsStarts) {
   const RunRecord& pre = record("pregrasp_rrtconnect");
@@ -213,9 +243,12 @@ TEST(Baselines, SelectableByNameInAConfigAndBadNamesRejected) {
   EXPECT_NE(errorOf("ompl: {start_states: 0}\n").find("c.yaml:1:22: ompl.start_states"),
             std::string::npos)
       << errorOf("ompl: {start_states: 0}\n");
+  // The baseline config: every CHOMP variant, then the RRT-Connect baselines.
   const RunnerOptions book =
       loadRunnerOptions(std::string(PGB_SOURCE_DIR) + "/configs/book_baselines.yaml");
-  EXPECT_EQ(book.algorithms, knownAlgorithms());
+  std::vector<std::string> expected = defaultAlgorithms();
+  expected.insert(expected.end(), {"pregrasp_rrtconnect", "startset_rrtconnect"});
+  EXPECT_EQ(book.algorithms, expected);
 }
 
 }  // namespace
