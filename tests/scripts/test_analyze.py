@@ -138,6 +138,49 @@ class BaselineOptionTest(unittest.TestCase):
             self.assertIn("baseline algorithm nope has no runs", res.stderr)
 
 
+class OmplBaselineTablesTest(unittest.TestCase):
+    """The baselines table pairs each OMPL baseline with its CHOMP counterpart; the common-cost
+    table uses the cases where every algorithm succeeds."""
+
+    def test_counterparts_and_common_cost(self):
+        recs = []
+        # 6 cases; pregrasp_chomp succeeds on all, pregrasp_rrtconnect on 0-4 at twice the
+        # cost plus i, reconfiguration_chomp on 1-5.
+        for i in range(6):
+            scene, seed = "book_01", i
+            recs.append(synth.record(scene, seed, "pregrasp_chomp", "single", 0.5, True,
+                                     10.0 + i, 1.0 + 0.1 * i, transport=12.0, reconfiguration=8.0))
+            recs.append(synth.record(scene, seed, "pregrasp_rrtconnect", "single", 0.5, i <= 4,
+                                     2 * (10.0 + i) + i, 0.5, transport=30.0, reconfiguration=8.0,
+                                     status=None if i <= 4 else "timeout"))
+            recs.append(synth.record(scene, seed, REF, "single", 0.5, i >= 1, 9.0 + i, 2.0,
+                                     transport=11.0, reconfiguration=7.0))
+        with tempfile.TemporaryDirectory() as d:
+            synth.write_dir(d, recs)
+            out = os.path.join(d, "t")
+            res = support.run_script("analyze.py", d, "--out", out)
+            self.assertEqual(res.returncode, 0, res.stderr)
+            (row,) = read_csv(os.path.join(out, "book_single_baselines.csv"))
+            self.assertEqual((row["baseline"], row["chomp"]), ("pregrasp_rrtconnect", "pregrasp_chomp"))
+            self.assertEqual(row["n_pairs"], "6")
+            self.assertAlmostEqual(float(row["baseline_rate"]), 5 / 6)
+            self.assertAlmostEqual(float(row["chomp_rate"]), 1.0)
+            self.assertEqual(row["n_common"], "5")
+            b = np.array([2 * (10.0 + i) + i for i in range(5)])
+            c = np.array([10.0 + i for i in range(5)])
+            self.assertAlmostEqual(float(row["cost_ratio"]), b.mean() / c.mean(), places=12)
+            t = stats.ttest_rel(b, c)
+            self.assertAlmostEqual(float(row["cost_t"]), t.statistic, places=9)
+            self.assertAlmostEqual(float(row["cost_p"]), t.pvalue, places=9)
+            self.assertAlmostEqual(float(row["time_ratio"]), 0.5 / np.mean([1.0 + 0.1 * i for i in range(5)]),
+                                   places=12)
+            common = {r["algorithm"]: r for r in read_csv(os.path.join(out, "book_single_common_cost.csv"))}
+            self.assertEqual(common[REF]["n"], "4")  # cases 1-4
+            self.assertAlmostEqual(float(common["pregrasp_rrtconnect"]["ratio_to_reference"]),
+                                   np.mean([3 * i + 20.0 for i in range(1, 5)]) / np.mean([9.0 + i for i in range(1, 5)]),
+                                   places=12)
+
+
 class RandomDataTest(unittest.TestCase):
     """Synthetic data with all protocols: every pairwise number against numpy/scipy."""
 
