@@ -140,10 +140,14 @@ TEST(Baselines, PregraspStartsAtTheArgminAndStartSetAtOneOfItsStarts) {
   EXPECT_EQ(pre.options["ompl_run"]["starts"].get<int>(), 1);
   const RunRecord& ss = record("startset_rrtconnect");
   ASSERT_TRUE(ss.success) << ss.message;
-  EXPECT_EQ(ss.options["ompl_run"]["starts"].get<int>(), 4);
+  // Of the 4 starts drawn, those on the surface within the limits, collision-free and with a
+  // reachable o_tau are planned from.
+  const int starts = ss.options["ompl_run"]["starts"].get<int>();
+  EXPECT_GE(starts, 2);
+  EXPECT_LE(starts, 4);
   const int reached = ss.options["ompl_run"]["start_reached"].get<int>();
   EXPECT_GE(reached, 0);
-  EXPECT_LT(reached, 4);
+  EXPECT_LT(reached, starts);
   // Start-Set's start is not Pre-Grasp's: it is charged another reconfiguration cost.
   EXPECT_NE(ss.cost.reconfiguration, pre.cost.reconfiguration);
 }
