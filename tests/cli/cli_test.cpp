@@ -47,7 +47,7 @@ struct Misuse {
 const Misuse kMisuses[] = {
     {"no_command", "", "A subcommand is required"},
     {"unknown_command", "frobnicate scenes/book_01.yaml",
-     "error: unknown command 'frobnicate' (commands: check, drill, export-ompl, merge, optimize, push, robot, run, seeds, sweep, validate)"},
+     "error: unknown command 'frobnicate' (commands: check, drill, export-ompl, geometry, merge, optimize, push, robot, run, seeds, sweep, validate)"},
     {"unknown_flag", "run scenes/book_01.yaml --bogus --out {OUT}",
      "The following argument was not expected: --bogus"},
     {"missing_scene_argument", "run --out {OUT}", "scenes is required"},
@@ -74,6 +74,20 @@ const Misuse kMisuses[] = {
     {"export_ompl_without_out", "export-ompl {OUT}", "--out is required"},
     {"export_ompl_nonexistent_dir", "export-ompl {OUT} --out {OUT}/bench.log",
      "error: {OUT}/runs.jsonl: cannot read the run log"},
+    {"geometry_nonexistent_scene", "geometry scenes/book_99.yaml --out {OUT}/g.json",
+     "error: scenes/book_99.yaml: expected a scene file, got nothing"},
+    {"geometry_run_without_key", "geometry scenes/book_01.yaml --run {OUT} --out {OUT}/g.json",
+     "error: --run and --key go together (the run directory and the record's key)"},
+    {"geometry_nonexistent_run", "geometry scenes/book_01.yaml --run {OUT} --key 0123456789abcdef --out {OUT}/g.json",
+     "error: {OUT}/runs.jsonl: expected a run directory with runs.jsonl, got nothing"},
+    {"geometry_run_and_trajectory", "geometry scenes/book_01.yaml --run {OUT} --key 0123456789abcdef --trajectory {OUT}/t.json --out {OUT}/g.json",
+     "error: --trajectory: give either a run (--run, --key) or a trajectory file"},
+    {"geometry_no_snapshots", "geometry scenes/book_01.yaml --snapshots 0 --out {OUT}/g.json",
+     "error: --snapshots: expected at least 1"},
+    {"geometry_map_of_drill", "geometry scenes/drill_01.yaml --map --out {OUT}/g.json",
+     "error: scenes/drill_01.yaml: task: --map: a drill scene has no pushing lattice"},
+    {"geometry_nonexistent_trajectory", "geometry scenes/book_01.yaml --trajectory {OUT}/t.json --out {OUT}/g.json",
+     "error: {OUT}/t.json: cannot read the file"},
 };
 // clang-format on
 
