@@ -43,11 +43,11 @@ SIZES = {
     "scene": (6.0, 6.0),       # one scene; a grid of n scenes is cols * 4 x rows * 4
     "scene_cell": (4.0, 4.0),
     "push": (8.0, 6.0),
-    "grasps": (8.0, 6.0),
+    "grasps": (12.0, 6.0),
     "costmap": (7.0, 5.6),     # one scene; a grid: cols * 3.6 x rows * 4
     "costmap_cell": (3.6, 4.0),
     "arm": (12.0, 6.0),
-    "drill": (12.0, 4.6),
+    "drill": (12.0, 4.5),
 }
 ALGORITHM_COLORS = {
     "reconfiguration_chomp": "#1b7837",
@@ -62,6 +62,7 @@ ALGORITHM_LABELS = {
     "best_of": "best of PG / SS",
 }
 ALGORITHM_ORDER = list(ALGORITHM_COLORS)
+MARKERS = ["o", "s", "^", "D", "v", "P"]
 SIDE_COLORS = {"+x": "#d95f02", "+y": "#7570b3", "-x": "#e7298a", "-y": "#1b9e77"}
 TABLE_COLOR = "#e8d8b8"
 OBSTACLE_COLOR = "#7f7f7f"
@@ -390,12 +391,15 @@ def draw_push(ax, g, push):
     xs = [s["object"][0] for s in samples]
     ys = [s["object"][1] for s in samples]
     ax.plot(xs, ys, color="black", lw=1.0, zorder=9, label="object centre")
-    # Object outlines along the path, every ~4 cm of travel, in the colour of the pushed side, with
+    # Object outlines along the path, at most 15 and at least 4 cm apart, in the colour of the pushed side, with
     # the contact (the face opposite to the motion) as a thick line and the hand's box behind it.
+    length = sum(math.hypot(b["object"][0] - a["object"][0], b["object"][1] - a["object"][1])
+                 for a, b in zip(samples, samples[1:]))
+    spacing = max(0.04, length / 14)
     last = None
     for s in samples:
         p = s["object"]
-        if last is not None and math.hypot(p[0] - last[0], p[1] - last[1]) < 0.04 and s is not samples[-1]:
+        if last is not None and math.hypot(p[0] - last[0], p[1] - last[1]) < spacing and s is not samples[-1]:
             continue
         last = p
         c = SIDE_COLORS.get(s["side"], "k")
@@ -434,40 +438,59 @@ def fig_push(g, out, dpi):
 
 
 def fig_grasps(g, case, out, dpi):
-    """Fig. 7: the grasp pose each algorithm chose for one case, on the cost map."""
-    fig, ax = plt.subplots(figsize=SIZES["grasps"])
-    draw_scene_top(ax, g, goal=False, zoom=table_zoom(g), legend=False)
-    im = draw_map(ax, g["map"], alpha=0.75)
-    fig.colorbar(im, ax=ax, shrink=0.8, label="u_R*, least over headings (m of pushing)")
+    """Fig. 7: the grasp pose each algorithm chose for one case: on the cost map with the push
+    paths (left), and enlarged at the constraint surface (right)."""
+    fig, (ax, zx) = plt.subplots(1, 2, figsize=SIZES["grasps"], gridspec_kw={"width_ratios": [1.0, 1.25]})
     size = g["object"]["size"]
     order = {a: i for i, a in enumerate(ALGORITHM_ORDER)}
     case = sorted(case, key=lambda r: order.get(r["algorithm"], 99))
-    for i, r in enumerate(case):
-        gp = r.get("grasp_pose") or {}
-        if not all(isinstance(gp.get(k), (int, float)) for k in ("x", "y", "theta")):
-            continue
-        c = ALGORITHM_COLORS.get(r["algorithm"], f"C{i % 10}")
-        pp = r.get("push_path") or []
-        if len(pp) > 1 and r["algorithm"] != "best_of":
-            ax.plot([p[0] for p in pp], [p[1] for p in pp], color=c, lw=1.2, alpha=0.9, zorder=9)
-        cost = (r.get("cost") or {}).get("total")
-        lab = f"{ALGORITHM_LABELS.get(r['algorithm'], r['algorithm'])}: {r['status']}"
-        if isinstance(cost, (int, float)):
-            lab += f", cost {cost:.1f}"
-        if r["algorithm"] == "best_of":  # repeats one of its parts: dashed and a little larger
-            draw_object(ax, (gp["x"], gp["y"], gp["theta"]), [v * 1.08 for v in size], c, fill_alpha=0.0, lw=1.4,
-                        ls="--", heading=False, label=lab, zorder=11)
-        else:
-            draw_object(ax, (gp["x"], gp["y"], gp["theta"]), size, c, fill_alpha=0.15, lw=1.6,
-                        ls="-" if r.get("success") else ":", label=lab, zorder=10)
     am = g["map"].get("argmin")
-    if am:
-        ax.plot(am["pose"][0], am["pose"][1], "*", color="gold", mec="k", ms=12, zorder=12,
-                label=f"o* = argmin of u_R* on the surface ({am['cost_m']:.2f} m)")
+    zoom_pts = []
+    for panel in (ax, zx):
+        draw_scene_top(panel, g, goal=False, robot=False, start=False, zoom=table_zoom(g), legend=False)
+        im = draw_map(panel, g["map"], alpha=0.75)
+        draw_object(panel, g["object"]["start"], size, "#303030", fill_alpha=0.08, lw=1.2, ls="-.", zorder=8,
+                    label=f"{g['object']['name']} start o_s")
+        for i, r in enumerate(case):
+            gp = r.get("grasp_pose") or {}
+            if not all(isinstance(gp.get(k), (int, float)) for k in ("x", "y", "theta")):
+                continue
+            c = ALGORITHM_COLORS.get(r["algorithm"], f"C{i % 10}")
+            pp = r.get("push_path") or []
+            if len(pp) > 1 and r["algorithm"] != "best_of":
+                panel.plot([p[0] for p in pp], [p[1] for p in pp], color=c, lw=1.2, alpha=0.9, zorder=9)
+            cost = (r.get("cost") or {}).get("total")
+            lab = f"{ALGORITHM_LABELS.get(r['algorithm'], r['algorithm'])}: {r['status']}"
+            if isinstance(cost, (int, float)):
+                lab += f", total cost {cost:.1f}"
+            # Outlines a little larger per algorithm, so that equal poses stay visible side by side.
+            grow = 1.0 + 0.05 * i
+            draw_object(panel, (gp["x"], gp["y"], gp["theta"]), [v * grow for v in size], c, fill_alpha=0.0,
+                        lw=1.6, ls="--" if r["algorithm"] == "best_of" else ("-" if r.get("success") else ":"),
+                        heading=False, zorder=10 + 0.1 * i)
+            panel.plot(gp["x"], gp["y"], MARKERS[i % len(MARKERS)], color=c, mec="k", mew=0.5, ms=7, zorder=11,
+                       ls="none", label=lab)
+            if panel is zx:
+                zoom_pts += rect_points((gp["x"], gp["y"], gp["theta"]), [v * grow for v in size])
+        if am:
+            panel.plot(am["pose"][0], am["pose"][1], "*", color="gold", mec="k", ms=10, zorder=9.5, ls="none",
+                       label=f"o* = argmin of u_R* on the surface ({am['cost_m']:.2f} m)")
+    if zoom_pts:
+        arr = np.array(zoom_pts)
+        lo, hi = arr.min(axis=0) - 0.04, arr.max(axis=0) + 0.04
+        half = max(0.5 * (hi[1] - lo[1]), 0.35 * (hi[0] - lo[0]))
+        mid = 0.5 * (lo[1] + hi[1])
+        zx.set_xlim(lo[0], hi[0])
+        zx.set_ylim(mid - half, mid + half)
+    zx.set_title("enlarged: the grasp poses at the edge", fontsize=9)
+    fig.colorbar(im, ax=zx, shrink=0.8, label="u_R*, least over headings (m of pushing)")
     seed = case[0]["seed"] if case else "?"
-    ax.set_title(f"{g['scene']}, seed {seed}: the grasp pose o_τ of each algorithm", fontsize=10)
-    dedup_legend(ax, loc="upper left", fontsize=7, bbox_to_anchor=(0.0, -0.1), ncol=2)
-    fig.tight_layout()
+    ax.set_title(f"{g['scene']}, seed {seed}: push paths and grasp poses o_τ", fontsize=9)
+    handles, labels = zx.get_legend_handles_labels()
+    keep = OrderedDict((lab, h) for h, lab in zip(handles, labels)
+                       if lab and lab not in ("table", "obstacles"))
+    fig.subplots_adjust(left=0.06, right=0.97, bottom=0.2, top=0.93, wspace=0.18)
+    fig.legend(list(keep.values()), list(keep.keys()), loc="lower center", ncol=3, fontsize=8, frameon=False)
     return save(fig, out, dpi)
 
 
@@ -555,7 +578,7 @@ def fig_arm(g, out, dpi):
                 draw_shape(ax, s, axs, facecolor=face, edgecolor="#808080", lw=0.4, zorder=1, alpha=0.8)
         for s in g["robot"]["static"]:
             pts.extend(draw_shape(ax, s, axs, facecolor=ROBOT_COLOR, edgecolor="#6c7a91", lw=0.3, zorder=2,
-                                  alpha=0.7).tolist())
+                                  alpha=0.7 if axs == (0, 1) else 0.35).tolist())
         for k, snap in enumerate(t["snapshots"]):
             c = cmap(0.3 + 0.65 * k / max(1, n - 1))
             for s in snap["links"]:
@@ -624,9 +647,14 @@ def fig_drill(traces, geos, title, out, dpi, max_cases=6):
         if g is None:
             ax.text(0.5, 0.5, f"{name}: scene file not found", ha="center", transform=ax.transAxes)
             continue
-        draw_scene_top(ax, g, goal=False, start=False, zoom=table_zoom(g, 0.05), legend=False, surface=False)
-        size = g["object"]["size"]
+        (x0, x1), (y0, y1) = table_zoom(g, 0.05)
         ts = [t for t in traces if t["scene"] == name]
+        bases = [t["arm_base"] for t in ts if "arm_base" in t]
+        if bases:  # the arm's base in view too
+            x0, x1 = min(x0, bases[0][0] - 0.05), max(x1, bases[0][0] + 0.05)
+            y0, y1 = min(y0, bases[0][1] - 0.05), max(y1, bases[0][1] + 0.05)
+        draw_scene_top(ax, g, goal=False, start=False, zoom=((x0, x1), (y0, y1)), legend=False, surface=False)
+        size = g["object"]["size"]
         seeds = sorted({t["seed"] for t in ts})[:max_cases]
         for s in seeds:
             case = [t for t in ts if t["seed"] == s]
@@ -771,12 +799,16 @@ def render_run(binary, run_dir, out_dir, dpi, scenes_dir=None, max_scenes=3, pla
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    # The common options go before or after the kind; after it they override.
     common = argparse.ArgumentParser(add_help=False)
-    common.add_argument("--bin", help="pregrasp-bench binary (default $PGB_BIN, else build/pregrasp-bench)")
-    common.add_argument("--dpi", type=float, default=100.0, help="pixels per inch (default 100)")
-    common.add_argument("--plain-lattice", action="store_true",
-                        help="cost maps and pushes on the lattice not restricted to the arms' reach (default: "
-                             "as the run was made, else restricted, as configs/book.yaml)")
+    for parser, default in ((ap, None), (common, argparse.SUPPRESS)):
+        parser.add_argument("--bin", default=default,
+                            help="pregrasp-bench binary (default $PGB_BIN, else build/pregrasp-bench)")
+        parser.add_argument("--dpi", type=float, default=100.0 if default is None else default,
+                            help="pixels per inch (default 100)")
+        parser.add_argument("--plain-lattice", action="store_true", default=False if default is None else default,
+                            help="cost maps and pushes on the lattice not restricted to the arms' reach "
+                                 "(default: as the run was made, else restricted, as configs/book.yaml)")
     sub = ap.add_subparsers(dest="kind", required=True)
 
     def add(name, help_text):

@@ -239,11 +239,14 @@ def main(argv=None):
                     scene_files = [render.scene_file(n, a.scenes_dir, d) for n in names]
                     scene_files = [f for f in scene_files if f]
                     book = [f for f, n in zip(scene_files, names) if n.startswith("book")]
-                    if scene_files:
-                        with redirect_stdout(buf_out), redirect_stderr(buf_err):
-                            render.fig_scene(binary, scene_files, os.path.join(figs, "scenes.png"), a.dpi)
-                            if book:
-                                render.fig_costmap(binary, book, os.path.join(figs, "cost_maps.png"), a.dpi)
+                    plain = render.manifest_plain_lattice(d)
+                    if book:
+                        geos = render.geometry(binary, book, "--map", plain_lattice=plain)
+                        render.fig_scene(geos, os.path.join(figs, "scenes.png"), a.dpi)
+                        render.fig_costmap(geos, os.path.join(figs, "cost_maps.png"), a.dpi)
+                    elif scene_files:
+                        render.fig_scene(render.geometry(binary, scene_files), os.path.join(figs, "scenes.png"),
+                                         a.dpi)
             except (render.InputError, render.ToolError) as e:
                 notes.append(f"render.py: {e}")
 

@@ -17,7 +17,6 @@ import matplotlib.image as mpimg  # noqa: E402
 import numpy as np  # noqa: E402
 
 import support
-import synth
 
 BIN = os.environ.get("PGB_BIN") or os.path.join(support.ROOT, "build", "pregrasp-bench")
 SMALL_CONFIG = os.path.join(support.ROOT, "tests", "scripts", "small_book.yaml")
@@ -91,9 +90,10 @@ class RenderTest(unittest.TestCase):
         path = self.out("grasps.png")
         res = self.render("grasps", BOOK_01, "--run", self.run_dir, "--seed", "0", "--out", path)
         self.assertEqual(res.returncode, 0, res.stderr)
-        self.check_png(path, (800, 600))
+        self.check_png(path, (1200, 600))
         path = self.out("costmap.png")
-        res = self.render("costmap", BOOK_01, "--out", path)
+        # the lattice of the small run: not restricted to the arms' reach (that map takes 30 s)
+        res = self.render("costmap", BOOK_01, "--plain-lattice", "--out", path)
         self.assertEqual(res.returncode, 0, res.stderr)
         self.check_png(path, (700, 560))
 
@@ -172,14 +172,21 @@ class RenderTest(unittest.TestCase):
         self.assertIn("| reconfiguration_chomp |", text)
 
     def test_report_failed_only_and_missing_scene(self):
+        """The small run's records turned into failures, plus runs of a scene without a file."""
         d = os.path.join(self.tmp.name, "failed")
-        recs = synth.generate(rng_seed=3, scenes=1, seeds=2, protocols=("single",),
-                              success_p={a: 0.0 for a in synth.ALGORITHMS})
-        recs += [dict(r, scene="nowhere", key=r["key"][:-1] + "x") for r in recs[:2]]
-        synth.write_dir(d, recs)
-        text, _ = self.check_report(d, "--max-scenes", "1")
+        os.makedirs(d)
+        shutil.copy(os.path.join(self.run_dir, "manifest.json"), d)
+        with open(os.path.join(d, "runs.jsonl"), "w", encoding="utf-8") as f:
+            for r in self.records:
+                r = dict(r, success=False, status="collision", message="collision (test)")
+                r["cost"] = dict(r["cost"], total=None)
+                f.write(json.dumps(r) + "\n")
+                f.write(json.dumps(dict(r, scene="nowhere", key=r["key"][:-2] + "ff")) + "\n")
+        text, links = self.check_report(d, "--max-scenes", "2")
         self.assertIn("no run succeeded", text)
         self.assertIn("nowhere: scene file not found", text)
+        self.assertIn("figures/grasps_book_01.png", links)
+        self.assertIn("figures/arm_book_01.png", links)
 
     def test_report_without_records_and_of_the_drill(self):
         d = os.path.join(self.tmp.name, "committed")
@@ -196,7 +203,7 @@ class RenderTest(unittest.TestCase):
             shutil.copy(os.path.join(support.ROOT, "results", "drill", "beta_d", f), d)
         text, links = self.check_report(d)
         self.assertIn("figures/drill_sweep.png", links)
-        self.check_png(os.path.join(d, "figures", "drill_sweep.png"), (1200, 460))
+        self.check_png(os.path.join(d, "figures", "drill_sweep.png"), (1200, 450))
         self.assertIn("Drill sweep", text)
 
     def test_report_bad_usage(self):
