@@ -218,7 +218,8 @@ def draw_scene_top(ax, g, robot=True, goal=True, start=True, surface=True, zoom=
     size = g["object"]["size"]
     if goal:
         gp = {"type": "box", "size": size, **g["goal"]["object"]}
-        draw_shape(ax, gp, facecolor=GOAL_COLOR, alpha=0.6, edgecolor=GOAL_COLOR, zorder=7, label="goal")
+        pts.extend(draw_shape(ax, gp, facecolor=GOAL_COLOR, alpha=0.6, edgecolor=GOAL_COLOR, zorder=7,
+                              label="goal").tolist())
     if start:
         draw_object(ax, g["object"]["start"], size, START_COLOR, label=f"{g['object']['name']} start", zorder=8)
     ax.set_aspect("equal")
@@ -263,6 +264,9 @@ def save(fig, path, dpi):
         fd, tmp = tempfile.mkstemp(prefix=".render-", suffix=".png", dir=d)
         os.close(fd)
         fig.savefig(tmp, dpi=dpi, format="png")
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)  # mkstemp's file is private
         os.replace(tmp, path)
     except OSError as e:
         raise ToolError(f"{path}: cannot write ({e})") from None
