@@ -124,12 +124,19 @@ def status_table(rows):
 
 
 def demote(md, levels=1):
-    """Markdown with its headings one level deeper, the first H1 dropped."""
-    out, dropped = [], False
+    """Markdown with its headings one level deeper, the first H1 dropped, and a manifest table
+    (the page has its own) left out."""
+    out, dropped, in_manifest = [], False, False
     for line in md.splitlines():
         if line.startswith("# ") and not dropped:
             dropped = True
             continue
+        if line.startswith("| manifest |"):
+            in_manifest = True
+        if in_manifest:
+            in_manifest = line.startswith("|")
+            if in_manifest:
+                continue
         if line.startswith("#"):
             line = "#" * levels + line
         out.append(line)
@@ -198,17 +205,21 @@ def main(argv=None):
         rows = []
     protocols = sorted({str(r["protocol"]) for r in rows if r.get("protocol")})
     if has["runs.jsonl"]:
-        rc, out = run_script("analyze.py", d, "--out", os.path.join(d, "tables"))
+        # H1 (the paper comparison, Fig. 6) from time_matched runs, else from the first protocol there is.
+        h1 = "time_matched" if "time_matched" in protocols else (protocols[0] if protocols else "time_matched")
+        rc, out = run_script("analyze.py", d, "--out", os.path.join(d, "tables"), "--h1-protocol", h1)
         steps.append(("analyze.py", rc))
         if rc != 0:
             notes.append(f"analyze.py failed (exit {rc}): {out.splitlines()[-1] if out else ''}")
-        h1 = "time_matched" if "time_matched" in protocols else (protocols[0] if protocols else "time_matched")
         rc, out = run_script("plot.py", d, "--out", figs, "--h1-protocol", h1, "--dpi", a.dpi)
         steps.append(("plot.py", rc))
         if rc != 0:
             notes.append(f"plot.py failed (exit {rc}): {out.splitlines()[-1] if out else ''}")
         else:
             notes += [line for line in out.splitlines() if line.startswith("skipping")]
+    elif has["drill.jsonl"]:
+        notes.append("no runs.jsonl: the drill's tables and figures come from drill.jsonl; the arm pictures, "
+                     "which need the records' trajectories, are left out")
     elif has["runs.csv"] or has["summary.json"]:
         notes.append("no runs.jsonl: the tables and Fig. 6 / Fig. 8 are the ones committed with the directory "
                      "(if any), and the pictures that need run records (push paths, grasp poses, arm motion) "
