@@ -9,9 +9,9 @@
     python3 scripts/render.py drill   DIR                            [--out FILE.png]
     python3 scripts/render.py run     DIR [--out OUTDIR] [--scenes-dir scenes] [--max-scenes N]
 
-Everything geometric (world poses of the obstacles and of the robot's links along a trajectory,
-the object's pose per waypoint, the start-cost map, the push path with its pushed sides and the
-hand's positions) comes from `pregrasp-bench geometry` (path: --bin, else $PGB_BIN, else
+Common options, before or after the kind: --bin, --dpi, --plain-lattice. Everything geometric
+(world poses of the obstacles and of the robot's links along a trajectory, the object's pose per
+waypoint, the start-cost map, the push path with its pushed sides and the hand's positions) comes from `pregrasp-bench geometry` (path: --bin, else $PGB_BIN, else
 build/pregrasp-bench); this script only draws. Images are PNG of a fixed size (the figure size
 in inches times --dpi, default 100), written to a temporary file and renamed. See scripts/README.md.
 
@@ -181,12 +181,6 @@ def draw_object(ax, pose, size, color, fill_alpha=0.35, lw=1.5, ls="-", heading=
                 color=color, lw=lw, zorder=zorder + 0.1)
 
 
-def object_pose2(iso):
-    """(x, y, heading of the object's x axis) of a world pose {position, rotation}."""
-    R = iso["rotation"]
-    return iso["position"][0], iso["position"][1], math.atan2(R[1][0], R[0][0])
-
-
 def draw_scene_top(ax, g, robot=True, goal=True, start=True, surface=True, zoom=None, legend=True):
     """Table, obstacles, static robot parts, constraint surface, start and goal, seen from above."""
     sup = g["support"]
@@ -351,10 +345,6 @@ def scene_file(name, scenes_dir=None, run_dir=None):
         if os.path.isfile(c):
             return c
     return None
-
-
-def alg_color(a, i=0):
-    return ALGORITHM_COLORS.get(a.split("/")[0] if "/" not in a else a, f"C{i % 10}")
 
 
 # --------------------------------------------------------------------------- figures

@@ -196,7 +196,6 @@ def main(argv=None):
     page_dir = os.path.dirname(page)
     figs = os.path.join(d, "figures")
     notes = []
-    steps = []
 
     # --- tables and the statistics figures
     rows, source = run_rows(d)
@@ -208,11 +207,9 @@ def main(argv=None):
         # H1 (the paper comparison, Fig. 6) from time_matched runs, else from the first protocol there is.
         h1 = "time_matched" if "time_matched" in protocols else (protocols[0] if protocols else "time_matched")
         rc, out = run_script("analyze.py", d, "--out", os.path.join(d, "tables"), "--h1-protocol", h1)
-        steps.append(("analyze.py", rc))
         if rc != 0:
             notes.append(f"analyze.py failed (exit {rc}): {out.splitlines()[-1] if out else ''}")
         rc, out = run_script("plot.py", d, "--out", figs, "--h1-protocol", h1, "--dpi", a.dpi)
-        steps.append(("plot.py", rc))
         if rc != 0:
             notes.append(f"plot.py failed (exit {rc}): {out.splitlines()[-1] if out else ''}")
         else:
@@ -227,11 +224,8 @@ def main(argv=None):
     if has["drill.jsonl"]:
         drill_out = d if any(n.startswith("fig9_") for n in os.listdir(d)) else figs
         rc, out = run_script("plot_drill.py", d, "--out", drill_out)
-        steps.append(("plot_drill.py", rc))
         if rc != 0:
             notes.append(f"plot_drill.py failed (exit {rc}): {out.splitlines()[-1] if out else ''}")
-        if drill_out != d and os.path.isfile(os.path.join(drill_out, "drill_sweep.md")):
-            pass
 
     # --- pictures
     if not a.no_render:
