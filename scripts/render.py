@@ -462,12 +462,13 @@ def fig_grasps(g, case, out, dpi):
             draw_object(panel, (gp["x"], gp["y"], gp["theta"]), [v * grow for v in size], c, fill_alpha=0.0,
                         lw=1.6, ls="--" if r["algorithm"] == "best_of" else ("-" if r.get("success") else ":"),
                         heading=False, zorder=10 + 0.1 * i)
-            panel.plot(gp["x"], gp["y"], MARKERS[i % len(MARKERS)], color=c, mec="k", mew=0.5, ms=7, zorder=11,
-                       ls="none", label=lab)
+            # Smaller markers later: equal poses show as concentric markers.
+            panel.plot(gp["x"], gp["y"], MARKERS[i % len(MARKERS)], color=c, mec="k", mew=0.5,
+                       ms=max(4.0, 11.0 - 2.0 * i), zorder=11 + 0.1 * i, ls="none", label=lab)
             if panel is zx:
                 zoom_pts += rect_points((gp["x"], gp["y"], gp["theta"]), [v * grow for v in size])
         if am:
-            panel.plot(am["pose"][0], am["pose"][1], "*", color="gold", mec="k", ms=10, zorder=9.5, ls="none",
+            panel.plot(am["pose"][0], am["pose"][1], "*", color="gold", mec="k", ms=16, zorder=9.5, ls="none",
                        label=f"o* = argmin of u_R* on the surface ({am['cost_m']:.2f} m)")
     if zoom_pts:
         arr = np.array(zoom_pts)
