@@ -19,7 +19,7 @@
 
 #include "app/command.h"
 #include "app/json_output.h"
-#include "bench/drill.h"
+#include "bench/algorithms.h"
 #include "bench/record.h"
 #include "bench/run_log.h"
 #include "core/error.h"
@@ -322,7 +322,8 @@ MatX readTrajectoryFile(const std::string& file, int dof) {
 json sceneGeometry(Scene scene, const bench::RunRecord* record, const GeometryArgs& a,
                    bool arm_aware, std::uint64_t master_seed, int& exit_code) {
   const bool drill = scene.task == TaskType::Drill;
-  const TaskContext ctx(std::move(scene), drill ? bench::drillContextOptions() : ContextOptions{});
+  const ContextOptions context = bench::contextOptionsFor(scene.task);  // as the runs
+  const TaskContext ctx(std::move(scene), context);
   MatX traj;
   std::string source;
   if (!a.trajectory.empty()) {

@@ -1,9 +1,11 @@
-# The drill runs the committed arm pictures show (results/figures/, results/README.md
+# The drill runs the committed arm picture shows (results/figures/, results/README.md
 # "Pictures"): configs/drill_beta_f.yaml with one seed and one weighting.
-# Read by `pregrasp-bench drill` (lib/bench/drill.h, DrillOptions); unknown keys are errors.
-runner:
-  # RunnerOptions as in configs/book.yaml; only chomp, master_seed, max_seeds,
-  # check_step_rad and the tolerances are used.
+#   pregrasp-bench run scenes/drill_*.yaml --config configs/drill_pictures.yaml --out DIR
+# A runner config (keys as in configs/book.yaml; unknown keys are errors).
+master_seed: 1
+max_seeds: 1   # the first seed of every scene
+drill:
+  # The CHOMP options of the drill runs (default: those of configs/book.yaml, lambda 1000).
   chomp:
     n_points: 101
     smoothness: velocity
@@ -20,10 +22,10 @@ runner:
     relative_tolerance: 1.0e-5
     time_limit_s: 60.0
     collision_check_every: 10
-  master_seed: 1
-  max_seeds: 1   # the first seed of every scene
-sweep: beta_f
-# Share of the URDF effort limits a lift may use.
-torque_limit_fraction: 1.0
-weights:
-  - {beta_f: 0.3, beta_d: 20.0}
+  # A label of the weightings, echoed in the records.
+  sweep: beta_f
+  # One run per weighting beta_f x beta_d and case.
+  beta_f: [0.3]
+  beta_d: 20.0
+  # Share of the URDF effort limits a lift may use.
+  torque_limit_fraction: 1.0

@@ -610,7 +610,7 @@ def fig_arm(g, out, dpi):
 def load_drill_traces(run_dir):
     path = os.path.join(run_dir, "drill.jsonl")
     if not os.path.isfile(path):
-        raise InputError(f"{path}: no such file (a run directory of `pregrasp-bench drill`)")
+        raise InputError(f"{path}: no such file (a run directory of `pregrasp-bench run` with drill scenes)")
     traces = OrderedDict()
     with open(path, encoding="utf-8") as f:
         for n, line in enumerate(f, 1):
@@ -828,7 +828,7 @@ def main(argv=None):
     p.add_argument("--run", required=True, help="run directory (runs.jsonl)")
     p.add_argument("--seed", type=int, help="the case's seed (default the smallest)")
     p = add("drill", "the drill sweep on the scenes: o_s and o_τ of every weighting")
-    p.add_argument("dir", help="run directory of `pregrasp-bench drill` (drill.jsonl)")
+    p.add_argument("dir", help="run directory of drill runs (drill.jsonl)")
     p.add_argument("--scenes-dir", help="where SCENE.yaml files are (default: the manifest's, then scenes/)")
     p.add_argument("--cases", type=int, default=6, help="cases per scene (default 6)")
     p = sub.add_parser("run", help="every picture of a run directory", parents=[common])

@@ -10,8 +10,8 @@ the drill sweep tables and Fig. 9 of plot_drill.py when it holds drill.jsonl; th
 render.py (scenes, cost maps, push paths, grasp poses, arm motion; DIR/figures); and tables and
 figures already in the directory (a committed result without runs.jsonl). What cannot be made
 (no runs.jsonl, no successful run, no scene file, no binary) gets a note in the page instead.
-Works for any run directory: `run` (every protocol), `drill`, `merge`, a shard, an interrupted
-run, a directory whose runs all failed. See scripts/README.md.
+Works for any run directory: `run` (every protocol, book and drill scenes), `merge`, a shard,
+an interrupted run, a directory whose runs all failed. See scripts/README.md.
 
 Exit codes: 0 a page was written (notes included), 1 it could not be written, 2 bad usage
 (DIR is not a directory, or holds none of runs.jsonl, runs.csv, summary.json, drill.jsonl).
