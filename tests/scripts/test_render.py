@@ -1,6 +1,7 @@
 """render.py and report.py on a small real run: PNGs of the expected pixel size that are not
 blank, a report page whose figure links resolve, the geometry JSON's push sides, and graceful
-notes for directories without records, with failed runs only, and of the drill."""
+notes for directories without records, with failed runs only, of the drill, and of book and
+drill runs together."""
 
 import json
 import os
@@ -204,6 +205,20 @@ class RenderTest(unittest.TestCase):
         text, links = self.check_report(d)
         self.assertIn("figures/drill_sweep.png", links)
         self.check_png(os.path.join(d, "figures", "drill_sweep.png"), (1200, 450))
+        self.assertIn("Drill sweep", text)
+
+    def test_report_of_book_and_drill_runs(self):
+        """One directory with book and drill runs (drill.jsonl beside runs.jsonl)."""
+        d = os.path.join(self.tmp.name, "mixed")
+        res = subprocess.run([BIN, "run", BOOK_01, os.path.join(support.ROOT, "scenes", "drill_01.yaml"),
+                              "--config", SMALL_CONFIG, "--protocol", "equal_iterations", "--out", d, "--quiet"],
+                             capture_output=True, text=True, cwd=support.ROOT, timeout=300)
+        self.assertEqual(res.returncode, 0, res.stderr)
+        text, links = self.check_report(d)
+        for name in ("scenes.png", "cost_maps.png", "drill_sweep.png", "arm_book_01.png", "arm_drill_01.png"):
+            self.assertIn(f"figures/{name}", links)
+        self.check_png(os.path.join(d, "figures", "scenes.png"), (800, 400))
+        self.check_png(os.path.join(d, "figures", "arm_drill_01.png"), (1200, 600))
         self.assertIn("Drill sweep", text)
 
     def test_report_bad_usage(self):
