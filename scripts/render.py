@@ -558,7 +558,7 @@ def fig_arm(g, out, dpi):
     span = obj_path.max(axis=0) - obj_path.min(axis=0)
     side_axis = 1 if span[1] >= span[0] else 0  # the side view shows the larger horizontal motion
     views = [((0, 1), "from above", "x (m)", "y (m)"),
-             ((side_axis, 2), "from the side (looking along " + ("+x" if side_axis == 1 else "-y") + ")",
+             ((side_axis, 2), "from the side (looking along " + ("-x" if side_axis == 1 else "+y") + ")",
               "xy"[side_axis] + " (m)", "z (m)")]
     fig, axes = plt.subplots(1, 2, figsize=SIZES["arm"])
     cmap = plt.get_cmap("Blues")
