@@ -93,7 +93,7 @@ class RenderTest(unittest.TestCase):
         self.assertEqual(res.returncode, 0, res.stderr)
         self.check_png(path, (1200, 600))
         path = self.out("costmap.png")
-        # the lattice of the small run: not restricted to the arms' reach (that map takes 30 s)
+        # the lattice of the small run: not restricted to the arms' reach (that map takes about 10 s)
         res = self.render("costmap", BOOK_01, "--plain-lattice", "--out", path)
         self.assertEqual(res.returncode, 0, res.stderr)
         self.check_png(path, (700, 560))
