@@ -8,7 +8,8 @@
 # Left out by default (each takes 25-140 s under the sanitizers against 0.3-3 s in Release,
 # and runs code the other tests run too: CHOMP and the runner on the HERB book scene):
 # Transport.StartSetChompOnTheBookSeedsStaysOnTheSurface, Runner.* and Jobs.* (the batch
-# runner on book scenes, each building the arm's reach map), DrillRun.* (drill runs), cli_*
+# runner on book scenes, each building the arm's reach map), DrillRun.* (drill runs),
+# Baselines.* and */EveryRrtConnect.* (the OMPL baselines on a book scene), cli_*
 # (whole batches through the binary; they run in Release in scripts/test.sh),
 # Seeds.SampledStartsHoldTheObjectOnTheSurfaceAndRoundTrip and
 # BadSeedsTable.CommittedSeedFilesLoad (nine scene contexts).
@@ -26,6 +27,6 @@ export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:dete
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$SUPP/ubsan.supp"
 export LSAN_OPTIONS="suppressions=$SUPP/lsan.supp:print_suppressions=0"
 EXCLUDE=()
-SLOW='^(Transport\.StartSetChompOnTheBookSeedsStaysOnTheSurface|Runner\..*|Jobs\..*|DrillRun\..*|cli_.*|Seeds\.SampledStartsHoldTheObjectOnTheSurfaceAndRoundTrip|BadSeedsTable\.CommittedSeedFilesLoad)$'
+SLOW='^(Transport\.StartSetChompOnTheBookSeedsStaysOnTheSurface|Runner\..*|Jobs\..*|DrillRun\..*|Baselines\..*|.*EveryRrtConnect\..*|cli_.*|Seeds\.SampledStartsHoldTheObjectOnTheSurfaceAndRoundTrip|BadSeedsTable\.CommittedSeedFilesLoad)$'
 if [[ "${PGB_SANITIZE_ALL:-0}" != "1" ]]; then EXCLUDE=(-E "$SLOW"); fi
 (cd "$BUILD" && ctest --output-on-failure -j"$JOBS" "${EXCLUDE[@]}")
