@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <map>
 #include <mutex>
@@ -225,8 +226,9 @@ ReachMap buildReachMap(const TaskContext& ctx, const PushProblem& pb, const Push
   IkOptions ik = ctx.options().ik;
   ik.free_axis = Vec3::UnitZ();
   ik.restarts = 4;
-  // Seeded by the cache key, not the scene: the map is shared by every scene of the same key,
-  // whichever of them (in whatever order or shard) builds it.
+  // Seeded by what the map depends on (restrictToArmReach), not by the scene: the map is
+  // shared by every scene of the same key, whichever of them (in whatever order or shard, and
+  // wherever the files are) builds it.
   Rng rng(deriveSeed(1, "reach/" + key));
   const double z = sup.top_z + 0.5 * pb.objectSize().z();
   std::vector<double> tilts{o.tilt_rad};
@@ -293,24 +295,28 @@ double restrictToArmReach(const TaskContext& ctx, PushProblem& pb, const PushArm
   // options, not on the obstacles: cache it for every scene that shares them.
   static std::mutex mutex;
   static std::map<std::string, std::shared_ptr<const ReachMap>> cache;
-  std::ostringstream key;
-  key.precision(17);
-  key << ctx.scene().robot.urdf << '|';
-  for (const auto& arm : ctx.pushArms()) key << arm.tip_link << '|';
-  key << ctx.model().basePose().matrix() << '|' << pb.support().top_z << '|'
-      << pb.support().min.transpose() << pb.support().max.transpose() << '|'
-      << pb.objectSize().transpose() << '|' << pb.numHeadings() << '|' << options.tilt_rad << '|'
-      << options.tilt_alternatives_rad.size() << '|' << options.tool_offset_m << '|'
-      << resolution_m;
+  // `what`: everything the map depends on but the URDF's location, which seeds the IK
+  // restarts, so that the map does not depend on where the files are; the cache key adds
+  // the URDF's path.
+  std::ostringstream what;
+  what.precision(17);
+  what << std::filesystem::path(ctx.scene().robot.urdf).filename().string() << '|';
+  for (const auto& arm : ctx.pushArms()) what << arm.tip_link << '|';
+  what << ctx.model().basePose().matrix() << '|' << pb.support().top_z << '|'
+       << pb.support().min.transpose() << pb.support().max.transpose() << '|'
+       << pb.objectSize().transpose() << '|' << pb.numHeadings() << '|' << options.tilt_rad << '|'
+       << options.tilt_alternatives_rad.size() << '|' << options.tool_offset_m << '|'
+       << resolution_m;
+  const std::string key = ctx.scene().robot.urdf + '|' + what.str();
   std::shared_ptr<const ReachMap> map;
   const auto t0 = std::chrono::steady_clock::now();
   {
     std::lock_guard<std::mutex> lock(mutex);
-    auto it = cache.find(key.str());
+    auto it = cache.find(key);
     if (it == cache.end())
       it = cache
-               .emplace(key.str(), std::make_shared<const ReachMap>(
-                                       buildReachMap(ctx, pb, options, resolution_m, key.str())))
+               .emplace(key, std::make_shared<const ReachMap>(
+                                 buildReachMap(ctx, pb, options, resolution_m, what.str())))
                .first;
     map = it->second;
   }
