@@ -129,6 +129,21 @@ void fail(RunRecord& r, RunStatus s, const std::string& message) {
   r.message = message;
 }
 
+// The end of a run: time_s is the sum of its parts (prepare_s: what came before the
+// optimiser or planner); a run over its limit times out, whatever it found (but a numerical
+// failure, which says more); CHOMP and the planners themselves stop at the time left.
+void finishRun(RunRecord& r, double prepare_s, Clock::time_point t_run, double limit) {
+  const auto part = [](double v) { return std::isfinite(v) ? v : 0.0; };
+  r.time_s =
+      part(r.time.cost_map_s) + prepare_s + part(r.time.optimize_s) + part(r.time.validate_s);
+  const double own_s = since(t_run);
+  if (limit > 0 && own_s > limit && r.status != RunStatus::Numerical &&
+      r.status != RunStatus::Timeout)
+    fail(
+        r, RunStatus::Timeout,
+        "the run took " + formatNumber(own_s) + " s, over run_time_limit_s " + formatNumber(limit));
+}
+
 std::vector<Pose2> pathPoses(const PushProblem& pb, const PushPath& path) {
   std::vector<Pose2> out;
   for (size_t i = 0; i < path.segments.size(); ++i) {
@@ -298,19 +313,7 @@ void runChomp(SceneSetup& setup, const Seed& seed, const std::string& start_key,
     r.time.optimize_s = res.time_total_s;
     validate(setup, res, surface, options, r);
   };
-  const auto finish = [&] {
-    const auto part = [](double v) { return std::isfinite(v) ? v : 0.0; };
-    r.time_s =
-        part(r.time.cost_map_s) + prepare_s + part(r.time.optimize_s) + part(r.time.validate_s);
-    // A run over its limit times out, whatever it found (but a numerical failure, which says
-    // more); CHOMP itself stops at the time left.
-    const double own_s = since(t_run);
-    if (limit > 0 && own_s > limit && r.status != RunStatus::Numerical &&
-        r.status != RunStatus::Timeout)
-      fail(r, RunStatus::Timeout,
-           "the run took " + formatNumber(own_s) + " s, over run_time_limit_s " +
-               formatNumber(limit));
-  };
+  const auto finish = [&] { finishRun(r, prepare_s, t_run, limit); };
   VecX start = seed.start;
   int surface = seed.point.surface;
   const Reconfiguration& rec = setup.reconfiguration();
@@ -363,17 +366,7 @@ void runBaseline(SceneSetup& setup, const Seed& seed, const std::string& start_k
   if (informed) setup.argmin();
   const auto t_run = Clock::now();
   const double limit = options.run_time_limit_s;
-  const auto finish = [&] {
-    const auto part = [](double v) { return std::isfinite(v) ? v : 0.0; };
-    r.time_s =
-        part(r.time.cost_map_s) + prepare_s + part(r.time.optimize_s) + part(r.time.validate_s);
-    const double own_s = since(t_run);
-    if (limit > 0 && own_s > limit && r.status != RunStatus::Numerical &&
-        r.status != RunStatus::Timeout)
-      fail(r, RunStatus::Timeout,
-           "the run took " + formatNumber(own_s) + " s, over run_time_limit_s " +
-               formatNumber(limit));
-  };
+  const auto finish = [&] { finishRun(r, prepare_s, t_run, limit); };
   // Both kinds use the cost map: Pre-Grasp for o*, Start-Set to keep reachable starts.
   if (charge_cost_map) r.time.cost_map_s = rec.buildTime();
   std::vector<VecX> starts;
