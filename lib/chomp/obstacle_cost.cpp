@@ -35,7 +35,9 @@ double ObstacleCost::evaluate(const TrajectoryKinematics& kin, int first_free, M
         if (!field) continue;
       }
       Vec3 g;
-      const double d = field->distance(kin.center(t, u), &g) - s.radius;
+      // Beyond radius + eps the penalty and its slope are zero: no exact fallback needed
+      // (the nanometre keeps d - radius >= eps through rounding).
+      const double d = field->distanceBelow(kin.center(t, u), s.radius + eps + 1e-9, &g) - s.radius;
       double slope = 0.0;
       const double c = chompPenalty(d, eps, &slope);
       vel_[k] = t == 0 ? (kin.center(1, u) - kin.center(0, u)) / dt

@@ -18,6 +18,8 @@ constexpr long long kMaxVoxels = 1LL << 26;
 constexpr int kBrick = 8;
 // Step of the central-difference gradient of the outside-grid fallback, m.
 constexpr double kFallbackStep = 1e-5;
+// Growth of each shape's bounding box before it bounds the distance from below, m.
+constexpr double kBoxSlack = 1e-9;
 
 [[noreturn]] void fail(const std::string& field, double value, const std::string& rule) {
   std::ostringstream os;
@@ -108,7 +110,14 @@ DistanceField DistanceField::build(const std::vector<CollisionObject>& objects,
   f.res_ = options.resolution_m;
   f.inv_res_ = 1.0 / options.resolution_m;
   for (const auto& o : objects)
-    for (const auto& s : o.shapes) f.shapes_.push_back(s);
+    for (const auto& s : o.shapes) {
+      f.shapes_.push_back(s);
+      // Padded so that rounding in the box can never make its bound exceed the distance.
+      Eigen::AlignedBox3d b = shapeBounds(s);
+      b.min().array() -= kBoxSlack;
+      b.max().array() += kBoxSlack;
+      f.shape_boxes_.push_back(b);
+    }
 
   Eigen::AlignedBox3d box = options.bounds;
   if (box.isEmpty()) {
@@ -183,16 +192,46 @@ double DistanceField::voxel(int i, int j, int k) const {
 
 double DistanceField::exactDistance(const Vec3& p) const {
   double d = kInf;
-  for (const auto& s : shapes_) d = std::min(d, signedDistance(s, p));
+  for (size_t s = 0; s < shapes_.size(); ++s) {
+    // Outside its box a shape is at least the box's distance away (a shape's signed
+    // distance is then positive); such a shape cannot lower d. Inside, always evaluate.
+    const Eigen::AlignedBox3d& b = shape_boxes_[s];
+    if (!b.contains(p) && b.exteriorDistance(p) >= d) continue;
+    d = std::min(d, signedDistance(shapes_[s], p));
+  }
   return d;
+}
+
+double DistanceField::boxLowerBound(const Vec3& p) const {
+  double lb = kInf;
+  for (const Eigen::AlignedBox3d& b : shape_boxes_) {
+    if (b.contains(p)) return -kInf;
+    lb = std::min(lb, b.exteriorDistance(p));
+  }
+  return lb;
+}
+
+double DistanceField::distanceBelow(const Vec3& p, double cutoff, Vec3* gradient) const {
+  if (!insideGrid(p)) {
+    const double lb = boxLowerBound(p);
+    if (lb >= cutoff) {
+      if (gradient) gradient->setZero();
+      return lb;
+    }
+  }
+  return distance(p, gradient);
+}
+
+bool DistanceField::insideGrid(const Vec3& p) const {
+  const Vec3 g = (p - bounds_.min()) * inv_res_;
+  return n_.x() > 0 && g.x() >= 0.0 && g.y() >= 0.0 && g.z() >= 0.0 && g.x() <= n_.x() - 1 &&
+         g.y() <= n_.y() - 1 && g.z() <= n_.z() - 1;
 }
 
 double DistanceField::distance(const Vec3& p, Vec3* gradient) const {
   // Grid coordinates: voxel centre (i, j, k) sits at g = (i, j, k).
   const Vec3 g = (p - bounds_.min()) * inv_res_;
-  const bool inside = n_.x() > 0 && g.x() >= 0.0 && g.y() >= 0.0 && g.z() >= 0.0 &&
-                      g.x() <= n_.x() - 1 && g.y() <= n_.y() - 1 && g.z() <= n_.z() - 1;
-  if (!inside) {
+  if (!insideGrid(p)) {
     const double d = exactDistance(p);
     if (gradient) {
       if (!std::isfinite(d)) {

@@ -2,7 +2,8 @@
 // distance to the scene's primitives, read by trilinear interpolation with its
 // analytic gradient. Outside the grid the field falls back to the exact
 // distance to the primitives (continuous at the grid boundary up to the
-// interpolation error) with a central-difference gradient.
+// interpolation error) with a central-difference gradient; distanceBelow() lets a
+// caller with a cutoff (CHOMP's obstacle margin) skip that fallback far from every shape.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -30,8 +31,18 @@ class DistanceField {
 
   /// Interpolated signed distance at p (m); gradient (unit-ish, m/m) when non-null.
   double distance(const Vec3& p, Vec3* gradient = nullptr) const;
+  /// As distance(), for a caller that needs the value only below `cutoff` (m): outside
+  /// the grid, where a lower bound from the shapes' boxes already reaches the cutoff,
+  /// returns that bound (>= cutoff, <= the distance) and a zero gradient without the
+  /// exact evaluation. Elsewhere identical to distance(p, gradient).
+  double distanceBelow(const Vec3& p, double cutoff, Vec3* gradient) const;
   /// Exact signed distance to the primitives (slow path; also the outside-grid fallback).
+  /// Shapes whose bounding box is farther than the nearest shape so far are skipped,
+  /// which leaves the minimum unchanged.
   double exactDistance(const Vec3& p) const;
+  /// A lower bound of exactDistance(p) from the shapes' bounding boxes: -infinity inside
+  /// any box, else the distance to the nearest box.
+  double boxLowerBound(const Vec3& p) const;
 
   const Eigen::AlignedBox3d& bounds() const { return bounds_; }
   double resolution() const { return res_; }
@@ -40,8 +51,10 @@ class DistanceField {
 
  private:
   double voxel(int i, int j, int k) const;
+  bool insideGrid(const Vec3& p) const;
   std::vector<Shape> shapes_;
-  Eigen::AlignedBox3d bounds_;  ///< bounds_.min() is the centre of voxel (0,0,0)
+  std::vector<Eigen::AlignedBox3d> shape_boxes_;  ///< world-aligned box of each shape, padded
+  Eigen::AlignedBox3d bounds_;                    ///< bounds_.min() is the centre of voxel (0,0,0)
   double res_ = 0.02;
   double inv_res_ = 50.0;
   Eigen::Vector3i n_ = Eigen::Vector3i::Zero();

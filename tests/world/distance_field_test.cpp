@@ -222,6 +222,49 @@ TEST(DistanceField, FallbackIsContinuousAcrossTheGridBoundary) {
   EXPECT_NEAR(g.z(), -1.0, 1e-6);
 }
 
+// The box culling of exactDistance() must leave the minimum exactly as the plain min over
+// every shape's signed distance; the box bound must never exceed it; and distanceBelow()
+// must answer as distance() wherever the distance is below its cutoff.
+TEST(DistanceField, BoxCullingKeepsTheExactMinimum) {
+  const auto w = multiPrimitiveScene();
+  const DistanceField f = DistanceField::build(w, SdfOptions());
+  Eigen::AlignedBox3d wide = f.bounds();
+  wide.min().array() -= 1.0;
+  wide.max().array() += 1.0;
+  Rng rng(11);
+  int outside = 0, cut = 0;
+  for (int n = 0; n < 20000; ++n) {
+    const Vec3 p = randomPointIn(rng, wide);
+    double plain = std::numeric_limits<double>::infinity();
+    for (const auto& o : w)
+      for (const auto& s : o.shapes) plain = std::min(plain, signedDistance(s, p));
+    const double exact = f.exactDistance(p);
+    ASSERT_EQ(exact, plain) << p.transpose();
+    ASSERT_LE(f.boxLowerBound(p), exact) << p.transpose();
+    const double cutoff = 0.1 + 0.3 * rng.uniform();
+    Vec3 g_full, g_below;
+    const double full = f.distance(p, &g_full);
+    const double below = f.distanceBelow(p, cutoff, &g_below);
+    if (f.bounds().contains(p)) {
+      ASSERT_EQ(below, full);
+      ASSERT_EQ(g_below, g_full);
+      continue;
+    }
+    ++outside;
+    ASSERT_EQ(full, exact);
+    if (below == full) {
+      ASSERT_EQ(g_below, g_full);
+    } else {
+      ++cut;
+      ASSERT_GE(below, cutoff) << p.transpose();
+      ASSERT_LE(below, exact) << p.transpose();
+      ASSERT_EQ(g_below, Vec3::Zero());
+    }
+  }
+  EXPECT_GT(outside, 1000);
+  EXPECT_GT(cut, 500);
+}
+
 TEST(DistanceField, EmptySceneIsFarEverywhere) {
   const DistanceField f = DistanceField::build({}, SdfOptions());
   Vec3 g;
