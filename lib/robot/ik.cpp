@@ -39,10 +39,17 @@ PoseError poseError(const Iso3& current, const Iso3& target, const Vec3& a) {
   return pe;
 }
 
+// Buffers of one descent, sized once per solve so that its iterations do not allocate.
+struct DescentBuffers {
+  explicit DescentBuffers(int dof) : J(6, dof), dq(dof) {}
+  Eigen::Matrix<double, 6, Eigen::Dynamic> J;
+  VecX dq;
+};
+
 // One damped-least-squares descent from q; returns the final error.
 PoseError descend(const RobotModel& model, KinematicsData& data, int link, const Iso3& offset,
-                  const Iso3& target, VecX& q, const IkOptions& opt, const VecX& lo,
-                  const VecX& hi) {
+                  const Iso3& target, VecX& q, const IkOptions& opt, const VecX& lo, const VecX& hi,
+                  DescentBuffers& buf) {
   const Vec3 a =
       opt.free_axis.norm() > 0 ? Vec3(target.linear() * opt.free_axis.normalized()) : Vec3::Zero();
   const Mat3 P = Mat3::Identity() - a * a.transpose();
@@ -51,11 +58,13 @@ PoseError descend(const RobotModel& model, KinematicsData& data, int link, const
   const double lambda2 = opt.damping * opt.damping;
   for (int it = 0; it < opt.max_iterations; ++it) {
     if (err.pos <= opt.position_tolerance_m && err.rot <= opt.orientation_tolerance_rad) break;
-    auto J = frameJacobian(model, data, link, offset);
+    auto& J = buf.J;
+    frameJacobian(model, data, link, offset, J);
     J.bottomRows<3>() = P * J.bottomRows<3>();
     const Eigen::Matrix<double, 6, 6> JJt =
         J * J.transpose() + lambda2 * Eigen::Matrix<double, 6, 6>::Identity();
-    VecX dq = J.transpose() * JJt.ldlt().solve(err.e);
+    VecX& dq = buf.dq;
+    dq = J.transpose() * JJt.ldlt().solve(err.e);
     const double step = dq.cwiseAbs().maxCoeff();
     if (step > opt.max_step_rad) dq *= opt.max_step_rad / step;
     q = (q + dq).cwiseMax(lo).cwiseMin(hi);
@@ -71,6 +80,7 @@ IkResult solveIk(const RobotModel& model, KinematicsData& data, int link, const 
                  const Iso3& target, const VecX& q_seed, const IkOptions& options, Rng& rng) {
   const VecX lo = model.lowerLimits(), hi = model.upperLimits();
   IkResult best;
+  DescentBuffers buf(model.dof());
   best.position_error_m = best.orientation_error_rad = std::numeric_limits<double>::infinity();
   for (int attempt = 0; attempt <= options.restarts; ++attempt) {
     VecX q(model.dof());
@@ -79,7 +89,7 @@ IkResult solveIk(const RobotModel& model, KinematicsData& data, int link, const 
     } else {
       for (int i = 0; i < model.dof(); ++i) q[i] = rng.uniform(lo[i], hi[i]);
     }
-    const PoseError err = descend(model, data, link, offset, target, q, options, lo, hi);
+    const PoseError err = descend(model, data, link, offset, target, q, options, lo, hi, buf);
     best.attempts = attempt + 1;
     const bool ok =
         err.pos <= options.position_tolerance_m && err.rot <= options.orientation_tolerance_rad;

@@ -17,14 +17,16 @@ void forwardKinematics(const RobotModel& model, KinematicsData& data, const VecX
     const Iso3 T = data.frames[k] * j.origin;
     data.axes_world[k] = T.linear() * j.axis;
     data.origins_world[k] = T.translation();
-    Iso3 motion = Iso3::Identity();
     const double qk = q[static_cast<Eigen::Index>(k)];
+    Iso3& next = data.frames[k + 1];
     if (j.type == JointInfo::Type::Revolute) {
-      motion.linear() = Eigen::AngleAxisd(qk, j.axis).toRotationMatrix();
+      // T * (rotation about the axis): the translation is T's.
+      next.linear() = T.linear() * Eigen::AngleAxisd(qk, j.axis).toRotationMatrix();
+      next.translation() = T.translation();
     } else {
-      motion.translation() = qk * j.axis;
+      next.linear() = T.linear();
+      next.translation() = T.linear() * (qk * j.axis) + T.translation();
     }
-    data.frames[k + 1] = T * motion;
   }
 }
 
@@ -52,10 +54,18 @@ void pointJacobian(const RobotModel& model, const KinematicsData& data, int fram
 Eigen::Matrix<double, 6, Eigen::Dynamic> frameJacobian(const RobotModel& model,
                                                        const KinematicsData& data, int link,
                                                        const Iso3& offset) {
+  Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, model.dof());
+  frameJacobian(model, data, link, offset, J);
+  return J;
+}
+
+void frameJacobian(const RobotModel& model, const KinematicsData& data, int link,
+                   const Iso3& offset, Eigen::Matrix<double, 6, Eigen::Dynamic>& J) {
   const int n = model.dof();
   const int frame = model.link(link).frame;
   const Vec3 p = (linkPose(model, data, link) * offset).translation();
-  Eigen::Matrix<double, 6, Eigen::Dynamic> J = Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, n);
+  if (J.cols() != n) J.resize(6, n);
+  J.setZero();
   const auto& joints = model.joints();
   for (int k = 0; k < frame; ++k) {
     const auto ks = static_cast<size_t>(k);
@@ -66,7 +76,6 @@ Eigen::Matrix<double, 6, Eigen::Dynamic> frameJacobian(const RobotModel& model,
       J.block<3, 1>(0, k) = data.axes_world[ks];
     }
   }
-  return J;
 }
 
 VecX gravityTorques(const RobotModel& model, const KinematicsData& data, double payload_kg,

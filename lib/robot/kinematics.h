@@ -30,6 +30,9 @@ Iso3 linkPose(const RobotModel& model, const KinematicsData& data, int link);
 Eigen::Matrix<double, 6, Eigen::Dynamic> frameJacobian(const RobotModel& model,
                                                        const KinematicsData& data, int link,
                                                        const Iso3& offset = Iso3::Identity());
+/// The same into J (resized as needed), without allocating when J has the right size.
+void frameJacobian(const RobotModel& model, const KinematicsData& data, int link,
+                   const Iso3& offset, Eigen::Matrix<double, 6, Eigen::Dynamic>& J);
 
 /// 3 x dof Jacobian of a world point rigidly attached to frame `frame` (0..dof).
 /// Writes into J (resized as needed) without allocating when J has the right size.

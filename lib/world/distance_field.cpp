@@ -212,26 +212,23 @@ double DistanceField::boxLowerBound(const Vec3& p) const {
 }
 
 double DistanceField::distanceBelow(const Vec3& p, double cutoff, Vec3* gradient) const {
-  if (!insideGrid(p)) {
+  const Vec3 g = gridCoordinates(p);
+  if (!insideGrid(g)) {
     const double lb = boxLowerBound(p);
     if (lb >= cutoff) {
       if (gradient) gradient->setZero();
       return lb;
     }
   }
-  return distance(p, gradient);
-}
-
-bool DistanceField::insideGrid(const Vec3& p) const {
-  const Vec3 g = (p - bounds_.min()) * inv_res_;
-  return n_.x() > 0 && g.x() >= 0.0 && g.y() >= 0.0 && g.z() >= 0.0 && g.x() <= n_.x() - 1 &&
-         g.y() <= n_.y() - 1 && g.z() <= n_.z() - 1;
+  return distanceAt(p, g, gradient);
 }
 
 double DistanceField::distance(const Vec3& p, Vec3* gradient) const {
-  // Grid coordinates: voxel centre (i, j, k) sits at g = (i, j, k).
-  const Vec3 g = (p - bounds_.min()) * inv_res_;
-  if (!insideGrid(p)) {
+  return distanceAt(p, gridCoordinates(p), gradient);
+}
+
+double DistanceField::distanceAt(const Vec3& p, const Vec3& g, Vec3* gradient) const {
+  if (!insideGrid(g)) {
     const double d = exactDistance(p);
     if (gradient) {
       if (!std::isfinite(d)) {

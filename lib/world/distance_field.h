@@ -51,7 +51,14 @@ class DistanceField {
 
  private:
   double voxel(int i, int j, int k) const;
-  bool insideGrid(const Vec3& p) const;
+  /// Grid coordinates of p: voxel centre (i, j, k) sits at (i, j, k).
+  Vec3 gridCoordinates(const Vec3& p) const { return (p - bounds_.min()) * inv_res_; }
+  bool insideGrid(const Vec3& g) const {
+    return n_.x() > 0 && g.x() >= 0.0 && g.y() >= 0.0 && g.z() >= 0.0 && g.x() <= n_.x() - 1 &&
+           g.y() <= n_.y() - 1 && g.z() <= n_.z() - 1;
+  }
+  /// distance() with p's grid coordinates g already computed.
+  double distanceAt(const Vec3& p, const Vec3& g, Vec3* gradient) const;
   std::vector<Shape> shapes_;
   std::vector<Eigen::AlignedBox3d> shape_boxes_;  ///< world-aligned box of each shape, padded
   Eigen::AlignedBox3d bounds_;                    ///< bounds_.min() is the centre of voxel (0,0,0)

@@ -3,6 +3,7 @@
 
 #include "../robot/test_urdfs.h"
 #include "core/rng.h"
+#include "robot/ik.h"
 #include "robot/spheres.h"
 
 namespace pgb {
@@ -31,6 +32,52 @@ void BM_FkSpheresJacobians(benchmark::State& state) {
   state.counters["spheres"] = static_cast<double>(spheres.size());
 }
 BENCHMARK(BM_FkSpheresJacobians);
+
+void BM_ForwardKinematics(benchmark::State& state) {
+  const RobotModel model =
+      RobotModel::fromUrdfString(testing::dhArmUrdf(testing::wamDh()), "mount", "flange");
+  KinematicsData data(model);
+  Rng rng(1);
+  VecX q(model.dof());
+  for (int i = 0; i < model.dof(); ++i) q[i] = rng.uniform(-1, 1);
+  for (auto _ : state) {
+    q[0] += 1e-9;
+    forwardKinematics(model, data, q);
+    benchmark::DoNotOptimize(data.frames.back().data());
+  }
+}
+BENCHMARK(BM_ForwardKinematics);
+
+// One IK solve as the push-arm planner makes them: a 5-D target (roll free), seeded at a
+// configuration near the answer (reached: state.range(0) = 1) or at one from which the
+// descent fails (an out-of-reach target: every iteration runs, range 0).
+void BM_SolveIk(benchmark::State& state) {
+  const RobotModel model =
+      RobotModel::fromUrdfString(testing::dhArmUrdf(testing::wamDh()), "mount", "flange");
+  KinematicsData data(model);
+  Rng rng(2);
+  VecX q_goal(model.dof()), q_seed(model.dof());
+  for (int i = 0; i < model.dof(); ++i) {
+    q_goal[i] = rng.uniform(-1, 1);
+    q_seed[i] = q_goal[i] + rng.uniform(-0.2, 0.2);
+  }
+  forwardKinematics(model, data, q_goal);
+  Iso3 target = linkPose(model, data, model.tipLink());
+  if (state.range(0) == 0) target.translation() *= 5.0;
+  IkOptions opt;
+  opt.restarts = 0;
+  opt.free_axis = Vec3::UnitZ();
+  Rng unused(0);
+  int iterations_ok = 0;
+  for (auto _ : state) {
+    const IkResult r =
+        solveIk(model, data, model.tipLink(), Iso3::Identity(), target, q_seed, opt, unused);
+    iterations_ok += r.success;
+    benchmark::DoNotOptimize(r.q.data());
+  }
+  state.counters["success"] = static_cast<double>(iterations_ok) / state.iterations();
+}
+BENCHMARK(BM_SolveIk)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace pgb
