@@ -25,7 +25,7 @@ pgb_library(world DEPS pgb_robot pgb_core fcl)
 pgb_library(scene DEPS pgb_world pgb_robot pgb_core yaml-cpp urdfdom::urdfdom_model)
 pgb_library(push DEPS pgb_scene pgb_robot pgb_core)
 pgb_library(chomp DEPS pgb_world pgb_robot pgb_core)
-pgb_library(tasks DEPS pgb_scene pgb_push pgb_chomp)
+pgb_library(tasks DEPS pgb_scene pgb_push pgb_chomp Threads::Threads)
 pgb_library(bench DEPS pgb_tasks nlohmann_json::nlohmann_json Threads::Threads)
 # The OMPL baselines (bench/ompl_baselines.cpp): Debian's libompl-dev.
 find_package(ompl REQUIRED PATHS /usr/share/ompl/cmake)

@@ -65,7 +65,8 @@ const Reconfiguration& SceneSetup::reconfiguration() {
   // checked afterwards along the push. (A throwing build leaves the flag unset: the next
   // caller tries again.)
   std::call_once(rec_once_, [&] {
-    const PushArmOptions arm;
+    PushArmOptions arm;
+    arm.threads = precompute_threads_;
     rec_ = std::make_unique<Reconfiguration>(*ctx_, PushOptions{}, arm_aware_ ? &arm : nullptr);
   });
   return *rec_;

@@ -17,6 +17,7 @@
 // smoothness term still regularises the trajectory.
 #pragma once
 
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -52,6 +53,10 @@ class SceneSetup {
   SeedSet& seeds() { return seeds_; }
   const SeedSet& seeds() const { return seeds_; }
 
+  /// Threads that may build the per-robot precomputation (the arm-aware lattice's reach
+  /// map) when reconfiguration() needs it; results do not depend on it. Default 1.
+  void setPrecomputeThreads(int threads) { precompute_threads_ = std::max(1, threads); }
+
   /// The pushing lattice and cost map, built on first use (once, whichever thread asks).
   const Reconfiguration& reconfiguration();
   /// argmin of u_R* on the surface (Pre-Grasp CHOMP's o_tau), computed on first use with
@@ -72,6 +77,7 @@ class SceneSetup {
   std::string scene_file_, seeds_file_;
   std::uint64_t master_seed_;
   bool arm_aware_ = false;
+  int precompute_threads_ = 1;
   std::unique_ptr<TaskContext> ctx_;
   SeedSet seeds_;
   std::once_flag rec_once_, argmin_once_;

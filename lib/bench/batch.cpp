@@ -297,6 +297,9 @@ BatchResult runBatch(const std::vector<SceneSetup*>& scenes, const RunnerOptions
     }
   };
   const int jobs = std::max(1, std::min<int>(batch.jobs, static_cast<int>(cases.size())));
+  // The first case of a scene may build the per-robot reach map while the other workers
+  // wait for it: let it use their threads.
+  for (SceneSetup* s : scenes) s->setPrecomputeThreads(batch.jobs);
   if (jobs == 1) {
     worker();
   } else {

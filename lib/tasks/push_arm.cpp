@@ -1,12 +1,15 @@
 #include "tasks/push_arm.h"
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <filesystem>
 #include <limits>
 #include <map>
 #include <mutex>
 #include <sstream>
+#include <thread>
 
 #include "core/error.h"
 #include "push/push_model.h"
@@ -26,6 +29,7 @@ void PushArmOptions::validate() const {
   if (max_replans < 0) fail("max_replans", "an integer >= 0", max_replans);
   if (first_attempts < 1) fail("first_attempts", "an integer >= 1", first_attempts);
   if (block_radius_cells < 0) fail("block_radius_cells", "an integer >= 0", block_radius_cells);
+  if (threads < 1) fail("threads", "an integer >= 1", threads);
 }
 
 Iso3 pushToolPoseAt(const Vec3& contact, const Vec3& d, const PushArmOptions& o) {
@@ -226,42 +230,67 @@ ReachMap buildReachMap(const TaskContext& ctx, const PushProblem& pb, const Push
   IkOptions ik = ctx.options().ik;
   ik.free_axis = Vec3::UnitZ();
   ik.restarts = 4;
-  // Seeded by what the map depends on (restrictToArmReach), not by the scene: the map is
-  // shared by every scene of the same key, whichever of them (in whatever order or shard, and
-  // wherever the files are) builds it.
-  Rng rng(deriveSeed(1, "reach/" + key));
   const double z = sup.top_z + 0.5 * pb.objectSize().z();
   std::vector<double> tilts{o.tilt_rad};
   tilts.insert(tilts.end(), o.tilt_alternatives_rad.begin(), o.tilt_alternatives_rad.end());
-  for (const TaskContext::PushArm& arm : ctx.pushArms()) {
-    KinematicsData data(arm.model);
-    // IK's restarts are not spent on targets beyond the arm's reach (armReachBound).
-    forwardKinematics(arm.model, data, arm.home);
-    const Vec3 base = data.origins_world[0];
-    const double reach = armReachBound(arm.model, arm.home);
-    for (double tilt : tilts) {
-      PushArmOptions at_tilt = o;
-      at_tilt.tilt_rad = tilt;
-      for (int k = 0; k < K; ++k) {
-        const double ang = m.angles[static_cast<size_t>(k)];
-        const Vec3 d(std::cos(ang), std::sin(ang), 0.0);
+  // Heading k's cells, reached by any arm at any tilt. Its own generator, seeded by what the
+  // map depends on (restrictToArmReach) and by k, not by the scene: the map is shared by
+  // every scene of the same key, whichever of them (in whatever order or shard, and wherever
+  // the files are) builds it, and does not depend on how the headings are spread over threads.
+  const auto build_heading = [&](int k) {
+    std::vector<std::uint8_t> reached(m.bits.size(), 0);
+    Rng rng(deriveSeed(1, "reach/" + key + "/" + std::to_string(k)));
+    const double ang = m.angles[static_cast<size_t>(k)];
+    const Vec3 d(std::cos(ang), std::sin(ang), 0.0);
+    for (const TaskContext::PushArm& arm : ctx.pushArms()) {
+      KinematicsData data(arm.model);
+      // IK's restarts are not spent on targets beyond the arm's reach (armReachBound).
+      forwardKinematics(arm.model, data, arm.home);
+      const Vec3 base = data.origins_world[0];
+      const double reach = armReachBound(arm.model, arm.home);
+      for (double tilt : tilts) {
+        PushArmOptions at_tilt = o;
+        at_tilt.tilt_rad = tilt;
         VecX q = arm.home;
         for (int iy = 0; iy < m.ny; ++iy)
           for (int j = 0; j < m.nx; ++j) {
             const int ix = iy % 2 ? m.nx - 1 - j : j;  // serpentine: each seed is a neighbour
-            std::uint32_t& bits = m.bits[static_cast<size_t>(iy * m.nx + ix)];
-            if ((bits >> k) & 1) continue;
+            std::uint8_t& cell = reached[static_cast<size_t>(iy * m.nx + ix)];
+            if (cell) continue;
             const Iso3 T = pushToolPoseAt(Vec3(m.x0 + ix * res, m.y0 + iy * res, z), d, at_tilt);
             if ((T.translation() - base).norm() > reach + 1e-6) continue;
             const IkResult r =
                 solveIk(arm.model, data, arm.model.tipLink(), Iso3::Identity(), T, q, ik, rng);
             if (!r.success) continue;
             q = r.q;
-            bits |= 1u << k;
+            cell = 1;
           }
       }
     }
-  }
+    return reached;
+  };
+  std::vector<std::vector<std::uint8_t>> per_heading(static_cast<size_t>(K));
+  std::atomic<int> next{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  const auto worker = [&] {
+    for (int k = next++; k < K; k = next++) {
+      try {
+        per_heading[static_cast<size_t>(k)] = build_heading(k);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> helpers;
+  for (int t = 1; t < std::min(o.threads, K); ++t) helpers.emplace_back(worker);
+  worker();
+  for (std::thread& t : helpers) t.join();
+  if (failure) std::rethrow_exception(failure);
+  for (int k = 0; k < K; ++k)
+    for (size_t c = 0; c < m.bits.size(); ++c)
+      if (per_heading[static_cast<size_t>(k)][c]) m.bits[c] |= 1u << k;
   // Erode by one cell: a contact position is trusted only when its four neighbours are
   // reachable too, since lookups round to the nearest cell and reach changes sharply at
   // the workspace boundary.
@@ -277,6 +306,33 @@ ReachMap buildReachMap(const TaskContext& ctx, const PushProblem& pb, const Push
 }
 
 }  // namespace
+
+namespace {
+
+// Everything the reach map depends on but the URDF's location, which seeds the IK restarts,
+// so that the map does not depend on where the files are (the cache key adds the path).
+std::string reachMapKey(const TaskContext& ctx, const PushProblem& pb,
+                        const PushArmOptions& options, double resolution_m) {
+  std::ostringstream what;
+  what.precision(17);
+  what << std::filesystem::path(ctx.scene().robot.urdf).filename().string() << '|';
+  for (const auto& arm : ctx.pushArms()) what << arm.tip_link << '|';
+  what << ctx.model().basePose().matrix() << '|' << pb.support().top_z << '|'
+       << pb.support().min.transpose() << pb.support().max.transpose() << '|'
+       << pb.objectSize().transpose() << '|' << pb.numHeadings() << '|' << options.tilt_rad << '|';
+  for (double t : options.tilt_alternatives_rad) what << t << ',';
+  what << '|' << options.tool_offset_m << '|' << resolution_m;
+  return what.str();
+}
+
+}  // namespace
+
+std::vector<std::uint32_t> buildReachMapBits(const TaskContext& ctx, const PushProblem& pb,
+                                             const PushArmOptions& options, double resolution_m) {
+  options.validate();
+  return buildReachMap(ctx, pb, options, resolution_m, reachMapKey(ctx, pb, options, resolution_m))
+      .bits;
+}
 
 double armReachBound(const RobotModel& model, const VecX& q) {
   for (const auto& j : model.joints())
@@ -295,19 +351,8 @@ double restrictToArmReach(const TaskContext& ctx, PushProblem& pb, const PushArm
   // options, not on the obstacles: cache it for every scene that shares them.
   static std::mutex mutex;
   static std::map<std::string, std::shared_ptr<const ReachMap>> cache;
-  // `what`: everything the map depends on but the URDF's location, which seeds the IK
-  // restarts, so that the map does not depend on where the files are; the cache key adds
-  // the URDF's path.
-  std::ostringstream what;
-  what.precision(17);
-  what << std::filesystem::path(ctx.scene().robot.urdf).filename().string() << '|';
-  for (const auto& arm : ctx.pushArms()) what << arm.tip_link << '|';
-  what << ctx.model().basePose().matrix() << '|' << pb.support().top_z << '|'
-       << pb.support().min.transpose() << pb.support().max.transpose() << '|'
-       << pb.objectSize().transpose() << '|' << pb.numHeadings() << '|' << options.tilt_rad << '|'
-       << options.tilt_alternatives_rad.size() << '|' << options.tool_offset_m << '|'
-       << resolution_m;
-  const std::string key = ctx.scene().robot.urdf + '|' + what.str();
+  const std::string what = reachMapKey(ctx, pb, options, resolution_m);
+  const std::string key = ctx.scene().robot.urdf + '|' + what;
   std::shared_ptr<const ReachMap> map;
   const auto t0 = std::chrono::steady_clock::now();
   {
@@ -316,7 +361,7 @@ double restrictToArmReach(const TaskContext& ctx, PushProblem& pb, const PushArm
     if (it == cache.end())
       it = cache
                .emplace(key, std::make_shared<const ReachMap>(
-                                 buildReachMap(ctx, pb, options, resolution_m, what.str())))
+                                 buildReachMap(ctx, pb, options, resolution_m, what)))
                .first;
     map = it->second;
   }

@@ -4,6 +4,7 @@
 // arm collides, or jumps), the offending lattice edge is removed and the push re-planned.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "push/cost_to_come.h"
@@ -31,6 +32,9 @@ struct PushArmOptions {
   int block_radius_cells = 2;
   /// IK attempts (restarts) for the first sample of a path.
   int first_attempts = 40;
+  /// Threads that build the reach map (restrictToArmReach), one heading at a time. The map
+  /// does not depend on it.
+  int threads = 1;
   void validate() const;
 };
 
@@ -63,11 +67,20 @@ double armReachBound(const RobotModel& model, const VecX& q);
 /// Restricts the lattice to the sides the arm can push (PushProblem::setSideMask): the
 /// hand pose of every (state, side) is looked up in a reach map of the tool over contact
 /// positions (cells of `resolution_m`) and the lattice's push directions, built by IK
-/// once and cached for the same robot, support height and options. Kinematic reach only:
+/// once and cached for the same robot, support height and options. Each heading is built
+/// from its own generator (seeded by the map's key and the heading), on up to
+/// options.threads threads: the map is the same for any thread count. Kinematic reach only:
 /// collisions are checked while following the path. Returns the time spent obtaining the
 /// reach map (building it, or waiting for another thread to build it; ~0 when cached), s.
 double restrictToArmReach(const TaskContext& ctx, PushProblem& pb, const PushArmOptions& options,
                           double resolution_m = 0.05);
+
+/// The reach map restrictToArmReach() looks up, built afresh (not cached): per contact cell
+/// (row-major, resolution_m), bit k set when some arm reaches the hand pose pushing along
+/// the lattice's heading k. For checks of the map itself.
+std::vector<std::uint32_t> buildReachMapBits(const TaskContext& ctx, const PushProblem& pb,
+                                             const PushArmOptions& options,
+                                             double resolution_m = 0.05);
 
 /// Follows the lattice path to `goal` with the arm, re-planning around edges the arm
 /// cannot follow. `ctc` is the unblocked search from o_s (reused when nothing fails).

@@ -205,6 +205,25 @@ TEST(Transport, StartSetChompOnTheBookSeedsStaysOnTheSurface) {
 namespace pgb {
 namespace {
 
+// The reach map is built one heading at a time, each from its own generator: the same map
+// from one thread as from three. (A coarse map keeps the test short.)
+TEST(PushArm, ReachMapDoesNotDependOnTheThreadCount) {
+  const TaskContext& ctx = context();
+  const Reconfiguration rec(ctx, PushOptions{});
+  PushArmOptions one, three;
+  three.threads = 3;
+  const auto a = buildReachMapBits(ctx, rec.problem(), one, 0.1);
+  const auto b = buildReachMapBits(ctx, rec.problem(), three, 0.1);
+  ASSERT_EQ(a, b);
+  size_t reached = 0;
+  for (std::uint32_t bits : a) reached += bits != 0;
+  EXPECT_GT(reached, 0u);
+  EXPECT_LT(reached, a.size());  // the table is wider than the arms reach
+  PushArmOptions bad;
+  bad.threads = 0;
+  EXPECT_THROW(buildReachMapBits(ctx, rec.problem(), bad, 0.1), InputError);
+}
+
 // The arm's path along a push on a bundled scene, checked independently of the planner:
 // FK puts the fingertips on the pushed face at every sample, within the joint limits,
 // free of collision, and continuous along each segment.
