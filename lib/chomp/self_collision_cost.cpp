@@ -79,9 +79,20 @@ SelfCollisionCost::SelfCollisionCost(const RobotModel& model,
                    [&](const auto& x, const auto& y) { return key(x) < key(y); });
   for (size_t k = 0; k < pairs_.size(); ++k) {
     const auto g = key(pairs_[k]);
-    if (blocks_.empty() || blocks_.back().ga != g.first || blocks_.back().gb != g.second)
-      blocks_.push_back({g.first, g.second, static_cast<int>(k), static_cast<int>(k)});
-    blocks_.back().end = static_cast<int>(k) + 1;
+    const int kk = static_cast<int>(k);
+    if (blocks_.empty() || blocks_.back().ga != g.first || blocks_.back().gb != g.second) {
+      const int r = static_cast<int>(runs_.size());
+      blocks_.push_back({g.first, g.second, kk, kk, r, r});
+    }
+    Block& blk = blocks_.back();
+    blk.end = kk + 1;
+    const int first = pairs_[k].first;
+    if (blk.run_end == blk.run_begin || runs_.back().sphere != first) {
+      const int own = group_of[static_cast<size_t>(first)];
+      runs_.push_back({first, own == blk.ga ? blk.gb : blk.ga, kk, kk});
+      blk.run_end = static_cast<int>(runs_.size());
+    }
+    runs_.back().end = kk + 1;
   }
   group_world_.assign(groups_.size(), Vec3::Zero());
 }
@@ -100,24 +111,36 @@ double SelfCollisionCost::evaluate(const TrajectoryKinematics& kin, int first_fr
       if ((group_world_[static_cast<size_t>(blk.ga)] - group_world_[static_cast<size_t>(blk.gb)])
               .squaredNorm() >= reach_g * reach_g)
         continue;
-      for (int k = blk.begin; k < blk.end; ++k) {
-        const auto [i, j] = pairs_[static_cast<size_t>(k)];
-        const BodySphere &a = spheres_[static_cast<size_t>(i)],
-                         &b = spheres_[static_cast<size_t>(j)];
-        const Vec3 diff = kin.center(t, i) - kin.center(t, j);
-        const double reach = a.radius + b.radius + eps_;
-        const double sq = diff.squaredNorm();
-        if (sq >= reach * reach) continue;  // cheap rejection: most pairs are far apart
-        const double dist = std::sqrt(sq);
-        double slope = 0.0;
-        f += chompPenalty(dist - a.radius - b.radius, eps_, &slope) * dt;
-        if (!grad || dist < 1e-12) continue;
-        // d(dist)/dx_i = n, d(dist)/dx_j = -n.
-        const Vec3 g = (weight_ * slope * dt / dist) * diff;
-        pointJacobian(model_, data, a.frame, kin.center(t, i), J_);
-        addJacobianTranspose(J_, g, *grad, t);
-        pointJacobian(model_, data, b.frame, kin.center(t, j), J_);
-        addJacobianTranspose(J_, -g, *grad, t);
+      for (int r = blk.run_begin; r < blk.run_end; ++r) {
+        const Run& run = runs_[static_cast<size_t>(r)];
+        // |x_i - x_j| >= |x_i - C| - (R - r_j) for every j of the group (centre C, radius
+        // R >= |x_j - C| + r_j): beyond r_i + R + eps (and a nanometre against rounding)
+        // every pair of the run is out of reach.
+        const Group& other = groups_[static_cast<size_t>(run.other_group)];
+        const double reach_s =
+            spheres_[static_cast<size_t>(run.sphere)].radius + other.radius + eps_ + 1e-9;
+        if ((kin.center(t, run.sphere) - group_world_[static_cast<size_t>(run.other_group)])
+                .squaredNorm() >= reach_s * reach_s)
+          continue;
+        for (int k = run.begin; k < run.end; ++k) {
+          const auto [i, j] = pairs_[static_cast<size_t>(k)];
+          const BodySphere &a = spheres_[static_cast<size_t>(i)],
+                           &b = spheres_[static_cast<size_t>(j)];
+          const Vec3 diff = kin.center(t, i) - kin.center(t, j);
+          const double reach = a.radius + b.radius + eps_;
+          const double sq = diff.squaredNorm();
+          if (sq >= reach * reach) continue;  // cheap rejection: most pairs are far apart
+          const double dist = std::sqrt(sq);
+          double slope = 0.0;
+          f += chompPenalty(dist - a.radius - b.radius, eps_, &slope) * dt;
+          if (!grad || dist < 1e-12) continue;
+          // d(dist)/dx_i = n, d(dist)/dx_j = -n.
+          const Vec3 g = (weight_ * slope * dt / dist) * diff;
+          pointJacobian(model_, data, a.frame, kin.center(t, i), J_);
+          addJacobianTranspose(J_, g, *grad, t);
+          pointJacobian(model_, data, b.frame, kin.center(t, j), J_);
+          addJacobianTranspose(J_, -g, *grad, t);
+        }
       }
     }
   }

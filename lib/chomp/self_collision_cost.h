@@ -40,10 +40,17 @@ class SelfCollisionCost {
   };
   struct Block {
     int ga, gb, begin, end;
+    int run_begin, run_end;  ///< its runs in runs_
+  };
+  // Consecutive pairs of a block that share their first sphere: that sphere against the
+  // other group's bounding sphere rejects the whole run (narrow phase unchanged, in order).
+  struct Run {
+    int sphere, other_group, begin, end;
   };
   std::vector<std::pair<int, int>> pairs_;
   std::vector<Group> groups_;
   std::vector<Block> blocks_;
+  std::vector<Run> runs_;
   std::vector<Vec3> group_world_;  ///< scratch: world centres of the groups
   double eps_, weight_;
   Eigen::Matrix3Xd J_;
