@@ -42,6 +42,17 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+# OMPL (Debian's libompl-dev): the baselines and the lattice's reference lengths.
+find_package(ompl REQUIRED PATHS /usr/share/ompl/cmake)
+# Debian's config also lists Boost development libraries that need not be installed;
+# libompl.so records its own runtime dependencies, so link what exists.
+add_library(pgb_ompl INTERFACE)
+target_include_directories(pgb_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+foreach(_lib ${OMPL_LIBRARIES})
+  if(NOT IS_ABSOLUTE "${_lib}" OR EXISTS "${_lib}")
+    target_link_libraries(pgb_ompl INTERFACE "${_lib}")
+  endif()
+endforeach()
 
 # The git revision is recorded in every run manifest.
 execute_process(COMMAND git rev-parse --short=12 HEAD

@@ -27,18 +27,8 @@ pgb_library(push DEPS pgb_scene pgb_robot pgb_core)
 pgb_library(chomp DEPS pgb_world pgb_robot pgb_core)
 pgb_library(tasks DEPS pgb_scene pgb_push pgb_chomp Threads::Threads)
 pgb_library(bench DEPS pgb_tasks nlohmann_json::nlohmann_json Threads::Threads)
-# The OMPL baselines (bench/ompl_baselines.cpp): Debian's libompl-dev.
-find_package(ompl REQUIRED PATHS /usr/share/ompl/cmake)
-target_include_directories(pgb_bench SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
-# Debian's config also lists Boost development libraries that need not be installed;
-# libompl.so records its own runtime dependencies, so link what exists.
-set(PGB_OMPL_LIBS "")
-foreach(_lib ${OMPL_LIBRARIES})
-  if(NOT IS_ABSOLUTE "${_lib}" OR EXISTS "${_lib}")
-    list(APPEND PGB_OMPL_LIBS "${_lib}")
-  endif()
-endforeach()
-target_link_libraries(pgb_bench PUBLIC ${PGB_OMPL_LIBS})
+# The OMPL baselines (bench/ompl_baselines.cpp).
+target_link_libraries(pgb_bench PUBLIC pgb_ompl)
 
 # Everything, for the app and the tests.
 add_library(pregrasp INTERFACE)

@@ -227,6 +227,47 @@ def load_runs(run_dir: str, warn_fn=warn) -> List[Run]:
     return sorted(by_key.values(), key=lambda r: r.line)
 
 
+# The fields every drill trace (drill.jsonl) has; readers may ask for more.
+DRILL_TRACE_FIELDS = ("key", "scene", "seed", "beta_f", "beta_d", "start", "grasp", "success")
+
+
+def load_drill_traces(run_dir: str, fields: Sequence[str] = DRILL_TRACE_FIELDS,
+                      hint: str = "a run directory of `pregrasp-bench run` with drill scenes") -> List[dict]:
+    """The drill traces of a run directory (drill.jsonl), in file order.
+
+    Blank lines are ignored; a repeated key keeps the last trace in the first one's
+    place. Invalid JSON or a missing field raises InputError naming ``file:line``
+    (and the field); so does a missing file (with ``hint``) or one without traces.
+    """
+    path = os.path.join(run_dir, "drill.jsonl")
+    if not os.path.isfile(path):
+        raise InputError(f"{path}: no such file ({hint})")
+    traces: Dict[str, dict] = {}
+    try:
+        with open(path, encoding="utf-8") as f:
+            lines = f.read().split("\n")
+    except OSError as e:
+        raise InputError(f"{path}: cannot read: {e.strerror or e}") from e
+    except UnicodeDecodeError as e:
+        raise InputError(f"{path}: not UTF-8 text: {e}") from e
+    for n, line in enumerate(lines, 1):
+        if not line.strip():
+            continue
+        try:
+            t = json.loads(line)
+        except json.JSONDecodeError as e:
+            raise InputError(f"{path}:{n}: invalid JSON ({e})") from None
+        if not isinstance(t, dict):
+            raise InputError(f"{path}:{n}: expected a JSON object")
+        for k in fields:
+            if k not in t:
+                raise InputError(f"{path}:{n}: {k}: missing field")
+        traces[t["key"]] = t
+    if not traces:
+        raise InputError(f"{path}: no traces")
+    return list(traces.values())
+
+
 def load_manifest(run_dir: str, warn_fn=warn) -> Optional[dict]:
     """manifest.json of a run directory, or None when absent or unreadable (warning)."""
     if os.path.isfile(run_dir):

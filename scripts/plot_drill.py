@@ -35,12 +35,12 @@ from collections import OrderedDict
 
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import pgb_runs  # noqa: E402
+from pgb_runs import InputError  # noqa: E402
+
 EXIT_OK = 0
 EXIT_BAD_INPUT = 2
-
-
-class InputError(Exception):
-    pass
 
 
 def wrap(a):
@@ -48,26 +48,10 @@ def wrap(a):
 
 
 def load_traces(directory):
-    path = os.path.join(directory, "drill.jsonl")
-    if not os.path.isfile(path):
-        raise InputError(f"{path}: no such file (run `pregrasp-bench run scenes/drill_*.yaml --config configs/drill_beta_f.yaml --out {directory}`)")
-    traces = OrderedDict()
-    with open(path, encoding="utf-8") as f:
-        for n, line in enumerate(f, 1):
-            if not line.strip():
-                continue
-            try:
-                t = json.loads(line)
-            except json.JSONDecodeError as e:
-                raise InputError(f"{path}:{n}: invalid JSON ({e})") from None
-            for k in ("key", "scene", "seed", "beta_f", "beta_d", "start", "grasp", "steps",
-                      "seed_parts", "parts", "torque", "arm_base", "success", "status"):
-                if k not in t:
-                    raise InputError(f"{path}:{n}: {k}: missing field")
-            traces[t["key"]] = t  # a repeated key keeps the last trace
-    if not traces:
-        raise InputError(f"{path}: no traces")
-    return list(traces.values())
+    return pgb_runs.load_drill_traces(
+        directory,
+        fields=pgb_runs.DRILL_TRACE_FIELDS + ("steps", "seed_parts", "parts", "torque", "arm_base", "status"),
+        hint=f"run `pregrasp-bench run scenes/drill_*.yaml --config configs/drill_beta_f.yaml --out {directory}`")
 
 
 def load_scenes(directory):

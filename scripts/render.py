@@ -35,6 +35,10 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.patches import Polygon, Rectangle  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import pgb_runs  # noqa: E402
+from pgb_runs import InputError  # noqa: E402
+
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -70,10 +74,6 @@ ROBOT_COLOR = "#b8c4d6"
 START_COLOR = "#2ca02c"
 GOAL_COLOR = "#9467bd"
 SURFACE_COLOR = "#d62728"
-
-
-class InputError(Exception):
-    pass
 
 
 class ToolError(Exception):
@@ -608,25 +608,7 @@ def fig_arm(g, out, dpi):
 
 
 def load_drill_traces(run_dir):
-    path = os.path.join(run_dir, "drill.jsonl")
-    if not os.path.isfile(path):
-        raise InputError(f"{path}: no such file (a run directory of `pregrasp-bench run` with drill scenes)")
-    traces = OrderedDict()
-    with open(path, encoding="utf-8") as f:
-        for n, line in enumerate(f, 1):
-            if not line.strip():
-                continue
-            try:
-                t = json.loads(line)
-            except json.JSONDecodeError as e:
-                raise InputError(f"{path}:{n}: invalid JSON ({e})") from None
-            for k in ("key", "scene", "seed", "beta_f", "beta_d", "start", "grasp", "success"):
-                if k not in t:
-                    raise InputError(f"{path}:{n}: {k}: missing field")
-            traces[t["key"]] = t
-    if not traces:
-        raise InputError(f"{path}: no traces")
-    return list(traces.values())
+    return pgb_runs.load_drill_traces(run_dir)
 
 
 def fig_drill(traces, geos, title, out, dpi, max_cases=6):

@@ -15,17 +15,7 @@ foreach(dir ${_dirs})
     if(name STREQUAL "push")
       # Independent references for the lattice: OMPL's Dubins / Reeds-Shepp lengths and
       # FCL's exact collision test.
-      find_package(ompl REQUIRED PATHS /usr/share/ompl/cmake)
-      target_include_directories(test_${name} SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
-      # Debian's config also lists Boost development libraries that need not be installed;
-      # libompl.so records its own runtime dependencies, so link what exists.
-      set(_ompl_libs "")
-      foreach(_lib ${OMPL_LIBRARIES})
-        if(NOT IS_ABSOLUTE "${_lib}" OR EXISTS "${_lib}")
-          list(APPEND _ompl_libs "${_lib}")
-        endif()
-      endforeach()
-      target_link_libraries(test_${name} PRIVATE ${_ompl_libs} fcl)
+      target_link_libraries(test_${name} PRIVATE pgb_ompl fcl)
     endif()
     if(name STREQUAL "cli")
       # Runs the real binary.

@@ -122,28 +122,26 @@ RunRecord newRecord(const SceneSetup& setup, int seed, const std::string& algori
   return r;
 }
 
-namespace {
-
-void fail(RunRecord& r, RunStatus s, const std::string& message) {
+void failRun(RunRecord& r, RunStatus s, const std::string& message) {
   r.success = false;
   r.status = s;
   r.message = message;
 }
 
-// The end of a run: time_s is the sum of its parts (prepare_s: what came before the
-// optimiser or planner); a run over its limit times out, whatever it found (but a numerical
-// failure, which says more); CHOMP and the planners themselves stop at the time left.
-void finishRun(RunRecord& r, double prepare_s, Clock::time_point t_run, double limit) {
+void finishRun(RunRecord& r, double prepare_s, std::chrono::steady_clock::time_point t_run,
+               double limit_s) {
   const auto part = [](double v) { return std::isfinite(v) ? v : 0.0; };
   r.time_s =
       part(r.time.cost_map_s) + prepare_s + part(r.time.optimize_s) + part(r.time.validate_s);
   const double own_s = since(t_run);
-  if (limit > 0 && own_s > limit && r.status != RunStatus::Numerical &&
+  if (limit_s > 0 && own_s > limit_s && r.status != RunStatus::Numerical &&
       r.status != RunStatus::Timeout)
-    fail(
-        r, RunStatus::Timeout,
-        "the run took " + formatNumber(own_s) + " s, over run_time_limit_s " + formatNumber(limit));
+    failRun(r, RunStatus::Timeout,
+            "the run took " + formatNumber(own_s) + " s, over run_time_limit_s " +
+                formatNumber(limit_s));
 }
+
+namespace {
 
 std::vector<Pose2> pathPoses(const PushProblem& pb, const PushPath& path) {
   std::vector<Pose2> out;
@@ -170,8 +168,8 @@ void validate(SceneSetup& setup, const ChompResult& res, int surface, const Runn
       !std::isfinite(transport)) {
     // A non-finite trajectory cannot be written (records hold finite numbers only).
     r.trajectory = MatX();
-    fail(r, RunStatus::Numerical,
-         res.message.empty() ? "non-finite trajectory or cost" : res.message);
+    failRun(r, RunStatus::Numerical,
+            res.message.empty() ? "non-finite trajectory or cost" : res.message);
     return finish();
   }
   KinematicsData data(ctx.model());
@@ -183,51 +181,51 @@ void validate(SceneSetup& setup, const ChompResult& res, int surface, const Runn
   r.cost.total = options.alpha * r.cost.reconfiguration + (1.0 - options.alpha) * r.cost.transport;
 
   if (res.status == ChompStatus::Timeout) {
-    fail(r, RunStatus::Timeout, res.message);
+    failRun(r, RunStatus::Timeout, res.message);
     return finish();
   }
   int segment = -1;
   const CollisionReport coll =
       ctx.checker().checkTrajectory(res.trajectory, data, options.check_step_rad, &segment);
   if (coll.collision) {
-    fail(r, RunStatus::Collision,
-         "collision " + coll.pair + " on segment " + std::to_string(segment));
+    failRun(r, RunStatus::Collision,
+            "collision " + coll.pair + " on segment " + std::to_string(segment));
     return finish();
   }
   const double limits =
       maxLimitViolation(res.trajectory, ctx.model().lowerLimits(), ctx.model().upperLimits(), 0);
   if (limits > options.joint_tolerance_rad) {
-    fail(r, RunStatus::JointLimits, "joint limit violated by " + formatNumber(limits) + " rad");
+    failRun(r, RunStatus::JointLimits, "joint limit violated by " + formatNumber(limits) + " rad");
     return finish();
   }
   forwardKinematics(ctx.model(), data, q0);
   const double residual = constraintResidual(ctx.model(), data, startConstraint(ctx, surface));
   if (!(residual <= options.constraint_tolerance)) {
-    fail(r, RunStatus::Constraint, "start constraint residual " + formatNumber(residual));
+    failRun(r, RunStatus::Constraint, "start constraint residual " + formatNumber(residual));
     return finish();
   }
   const VecX& goal = ctx.goal().q;
   const double goal_err =
       (res.trajectory.row(res.trajectory.rows() - 1).transpose() - goal).cwiseAbs().maxCoeff();
   if (goal_err > options.joint_tolerance_rad) {
-    fail(r, RunStatus::Goal, "last waypoint is " + formatNumber(goal_err) + " rad off the goal");
+    failRun(r, RunStatus::Goal, "last waypoint is " + formatNumber(goal_err) + " rad off the goal");
     return finish();
   }
   if (!ctx.insertion().feasible) {
-    fail(r, RunStatus::Goal, "insertion: " + ctx.insertion().message);
+    failRun(r, RunStatus::Goal, "insertion: " + ctx.insertion().message);
     return finish();
   }
   const PushProblem& pb = rec.problem();
   const StateId state = pb.nearestState(r.grasp_pose);
   if (!rec.costMap().reachable(r.grasp_pose)) {
-    fail(r, RunStatus::Unreachable, "o_tau is not reachable by pushing");
+    failRun(r, RunStatus::Unreachable, "o_tau is not reachable by pushing");
     return finish();
   }
   const PushArmResult& arm = setup.pushArm(state);
   push_arm_s = arm.time_s;
   r.push_path = pathPoses(pb, arm.path.found ? arm.path : extractPath(pb, rec.costToCome(), state));
   if (!arm.feasible) {
-    fail(r, RunStatus::PushArm, "push arm: " + arm.message);
+    failRun(r, RunStatus::PushArm, "push arm: " + arm.message);
     return finish();
   }
   r.success = true;
@@ -255,7 +253,7 @@ std::optional<InformedStart> informedStart(SceneSetup& setup, const std::string&
   const auto& best = setup.argmin();
   if (charge_argmin) prepare_s += setup.argminTime();
   if (!best) {
-    fail(r, RunStatus::Unreachable, "no graspable pose on the surface is reachable by pushing");
+    failRun(r, RunStatus::Unreachable, "no graspable pose on the surface is reachable by pushing");
     return std::nullopt;
   }
   r.grasp_pose = planarOf(best->pose);
@@ -265,8 +263,8 @@ std::optional<InformedStart> informedStart(SceneSetup& setup, const std::string&
   const GoalSolution g = ctx.solveGrasp(best->pose, seed.start, rng, data, options.grasp_attempts);
   if (!g.collision_free) {
     prepare_s += since(t0);
-    fail(r, g.reachable ? RunStatus::Collision : RunStatus::Unreachable,
-         "no collision-free grasp at o_tau: " + g.message);
+    failRun(r, g.reachable ? RunStatus::Collision : RunStatus::Unreachable,
+            "no collision-free grasp at o_tau: " + g.message);
     return std::nullopt;
   }
   // IK meets o_tau to its own tolerance (0.1 mm); Newton steps of eq. 11c on q_tau alone
@@ -306,8 +304,8 @@ void runChomp(SceneSetup& setup, const Seed& seed, const std::string& start_key,
     if (limit > 0) {
       const double left = limit - since(t_run);
       if (!(left > 0))
-        return fail(r, RunStatus::Timeout,
-                    "run_time_limit_s " + formatNumber(limit) + " reached before CHOMP");
+        return failRun(r, RunStatus::Timeout,
+                       "run_time_limit_s " + formatNumber(limit) + " reached before CHOMP");
       chomp.time_limit_s = std::min(chomp.time_limit_s, left);
     }
     const ChompResult res = optimizeTrajectory(problem, chomp, xi0);
@@ -409,9 +407,9 @@ void runBaseline(SceneSetup& setup, const Seed& seed, const std::string& start_k
     }
     prepare_s += since(t0);
     if (starts.empty()) {
-      fail(r, RunStatus::Unreachable,
-           "no collision-free start with o_tau reachable by pushing among " +
-               std::to_string(options.ompl.start_states) + " drawn");
+      failRun(r, RunStatus::Unreachable,
+              "no collision-free start with o_tau reachable by pushing among " +
+                  std::to_string(options.ompl.start_states) + " drawn");
       return finish();
     }
   }
@@ -420,8 +418,8 @@ void runBaseline(SceneSetup& setup, const Seed& seed, const std::string& start_k
   if (limit > 0) {
     left = limit - since(t_run);
     if (!(left > 0)) {
-      fail(r, RunStatus::Timeout,
-           "run_time_limit_s " + formatNumber(limit) + " reached before planning");
+      failRun(r, RunStatus::Timeout,
+              "run_time_limit_s " + formatNumber(limit) + " reached before planning");
       return finish();
     }
   }
@@ -438,7 +436,7 @@ void runBaseline(SceneSetup& setup, const Seed& seed, const std::string& start_k
                            {"simplified_states", plan.simplified_states}};
   if (!plan.found) {
     // Out of iterations or time: timeout; a path lost by the resampling: collision.
-    fail(r, plan.raw_states > 0 ? RunStatus::Collision : RunStatus::Timeout, plan.message);
+    failRun(r, plan.raw_states > 0 ? RunStatus::Collision : RunStatus::Timeout, plan.message);
     return finish();
   }
   const int surface = surfaces.at(static_cast<size_t>(plan.start_index));
@@ -471,7 +469,7 @@ RunRecord runAlgorithm(SceneSetup& setup, int seed, const std::string& algorithm
            setup.context().scene().name + "/" + std::to_string(seed), algorithm, protocol, options,
            true, r);
   } catch (const std::exception& e) {
-    fail(r, RunStatus::Error, e.what());
+    failRun(r, RunStatus::Error, e.what());
   }
   return r;
 }
@@ -504,7 +502,7 @@ RunRecord runTimeMatched(SceneSetup& setup, int seed, const std::string& algorit
              Protocol::TimeMatched, options, false, r);
       r.time_s += sample_s;
     } catch (const std::exception& e) {
-      fail(r, RunStatus::Error, e.what());
+      failRun(r, RunStatus::Error, e.what());
       r.time_s = since(t0);
     }
     used += r.time_s;

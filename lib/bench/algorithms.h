@@ -18,6 +18,7 @@
 #pragma once
 
 #include <algorithm>
+#include <chrono>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -113,6 +114,15 @@ bool betterRun(const RunRecord& a, const RunRecord& b);
 /// success of lower total cost (ties: pregrasp); time_s and iterations are their sums.
 RunRecord bestOf(const SceneSetup& setup, int seed, Protocol protocol, const RunnerOptions& options,
                  const RunRecord& pregrasp, const RunRecord& startset);
+
+/// Marks r failed with status s and the message.
+void failRun(RunRecord& r, RunStatus s, const std::string& message);
+/// The end of a run: time_s = cost_map_s + prepare_s (what came before the optimiser or
+/// planner) + optimize_s + validate_s, non-finite parts counted as 0. A run whose own wall
+/// time since t_run is over limit_s (> 0) times out, whatever it found, unless it already
+/// failed numerically (which says more) or timed out.
+void finishRun(RunRecord& r, double prepare_s, std::chrono::steady_clock::time_point t_run,
+               double limit_s);
 
 /// Start-cost weight of Reconfiguration CHOMP for alpha and s (header comment).
 double startCostWeight(double alpha, double scale);

@@ -27,12 +27,6 @@ nlohmann::json partsJson(const DrillCostParts& p) {
   return {{"u_f", p.u_f}, {"u_d", p.u_d}, {"total", p.total}};
 }
 
-void fail(RunRecord& r, RunStatus s, const std::string& message) {
-  r.success = false;
-  r.status = s;
-  r.message = message;
-}
-
 }  // namespace
 
 DrillCostParams drillCostParams(const TaskContext& ctx, const DrillWeights& w, const Pose2& start,
@@ -134,8 +128,8 @@ void runOne(SceneSetup& setup, int seed_index, const DrillWeights& w, const Runn
   const double transport = res.costs.smoothness + res.costs.obstacle + res.costs.self;
   if (res.status == ChompStatus::Numerical || !res.trajectory.allFinite() ||
       !std::isfinite(transport)) {
-    fail(r, RunStatus::Numerical,
-         res.message.empty() ? "non-finite trajectory or cost" : res.message);
+    failRun(r, RunStatus::Numerical,
+            res.message.empty() ? "non-finite trajectory or cost" : res.message);
     return finish();
   }
   r.trajectory = res.trajectory;
@@ -155,42 +149,42 @@ void runOne(SceneSetup& setup, int seed_index, const DrillWeights& w, const Runn
 
   const RunnerOptions& ro = options;
   if (res.status == ChompStatus::Timeout) {
-    fail(r, RunStatus::Timeout, res.message);
+    failRun(r, RunStatus::Timeout, res.message);
     return finish();
   }
   int segment = -1;
   const CollisionReport coll =
       ctx.checker().checkTrajectory(res.trajectory, data, ro.check_step_rad, &segment);
   if (coll.collision) {
-    fail(r, RunStatus::Collision,
-         "collision " + coll.pair + " on segment " + std::to_string(segment));
+    failRun(r, RunStatus::Collision,
+            "collision " + coll.pair + " on segment " + std::to_string(segment));
     return finish();
   }
   const double limits =
       maxLimitViolation(res.trajectory, model.lowerLimits(), model.upperLimits(), 0);
   if (limits > ro.joint_tolerance_rad) {
-    fail(r, RunStatus::JointLimits, "joint limit violated by " + formatNumber(limits) + " rad");
+    failRun(r, RunStatus::JointLimits, "joint limit violated by " + formatNumber(limits) + " rad");
     return finish();
   }
   forwardKinematics(model, data, q0);
   const double residual = constraintResidual(model, data, startConstraint(ctx, seed.point.surface));
   if (!(residual <= ro.constraint_tolerance)) {
-    fail(r, RunStatus::Constraint, "start constraint residual " + formatNumber(residual));
+    failRun(r, RunStatus::Constraint, "start constraint residual " + formatNumber(residual));
     return finish();
   }
   const double goal_err = (res.trajectory.row(res.trajectory.rows() - 1).transpose() - ctx.goal().q)
                               .cwiseAbs()
                               .maxCoeff();
   if (goal_err > ro.joint_tolerance_rad) {
-    fail(r, RunStatus::Goal, "last waypoint is " + formatNumber(goal_err) + " rad off the goal");
+    failRun(r, RunStatus::Goal, "last waypoint is " + formatNumber(goal_err) + " rad off the goal");
     return finish();
   }
   if (!tr.torque.feasible) {
-    fail(r, RunStatus::Torque,
-         "joint " + std::to_string(tr.torque.joint + 1) + " needs " +
-             formatNumber(tr.torque.torque) + " N m at waypoint " +
-             std::to_string(tr.torque.waypoint) + ", limit " + formatNumber(tr.torque.limit) +
-             " N m");
+    failRun(r, RunStatus::Torque,
+            "joint " + std::to_string(tr.torque.joint + 1) + " needs " +
+                formatNumber(tr.torque.torque) + " N m at waypoint " +
+                std::to_string(tr.torque.waypoint) + ", limit " + formatNumber(tr.torque.limit) +
+                " N m");
     return finish();
   }
   r.success = true;
@@ -244,19 +238,13 @@ DrillRun runDrill(SceneSetup& setup, int seed, const DrillWeights& w, const Runn
   out.trace.scene = r.scene;
   out.trace.seed = seed;
   out.trace.weights = w;
+  const auto t_run = Clock::now();
   try {
     runOne(setup, seed, w, options, protocol, out);
   } catch (const std::exception& e) {
-    fail(r, RunStatus::Error, e.what());
+    failRun(r, RunStatus::Error, e.what());
   }
-  const auto part = [](double v) { return std::isfinite(v) ? v : 0.0; };
-  r.time_s = part(r.time.optimize_s) + part(r.time.validate_s);
-  const double limit = options.run_time_limit_s;
-  if (limit > 0 && r.time_s > limit && r.status != RunStatus::Numerical &&
-      r.status != RunStatus::Timeout)
-    fail(r, RunStatus::Timeout,
-         "the run took " + formatNumber(r.time_s) + " s, over run_time_limit_s " +
-             formatNumber(limit));
+  finishRun(r, 0.0, t_run, options.run_time_limit_s);
   out.trace.success = r.success;
   out.trace.status = toString(r.status);
   r.drill = toJson(out.trace);
