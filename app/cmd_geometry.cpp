@@ -16,6 +16,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <thread>
 
 #include "app/command.h"
 #include "app/json_output.h"
@@ -351,7 +352,9 @@ json sceneGeometry(Scene scene, const bench::RunRecord* record, const GeometryAr
     j["record"]["push_path"] = pp;
   }
   if ((a.push || a.map) && !drill) {
-    const PushArmOptions arm_options;
+    PushArmOptions arm_options;
+    // The reach map is the same for any thread count: use every core.
+    arm_options.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     const Reconfiguration rec(ctx, PushOptions{}, arm_aware ? &arm_options : nullptr);
     j["lattice"] = {{"arm_aware", arm_aware}, {"build_time_s", rec.buildTime()}};
     if (a.map) j["map"] = mapJson(ctx, rec, master_seed);

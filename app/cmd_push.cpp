@@ -1,9 +1,11 @@
 // `pregrasp-bench push SCENE [--to x,y,theta] [--out FILE.json]`: builds the scene's
 // pushing cost map, extracts the push to a pose (default: the least-cost graspable pose
 // on the constraint surface), checks that the arm can follow it, writes JSON.
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "app/command.h"
 #include "app/json_output.h"
@@ -27,7 +29,9 @@ struct PushArgs {
 
 int runPush(const PushArgs& a) {
   const TaskContext ctx(loadScene(a.scene), ContextOptions{});
-  const PushArmOptions arm_options;
+  PushArmOptions arm_options;
+  // The reach map is the same for any thread count: use every core.
+  arm_options.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   // As the paper: the lattice knows nothing of the arm, the arm's motion is found after
   // and failing edges are removed. --arm-aware restricts the lattice beforehand.
   const Reconfiguration rec(ctx, PushOptions{}, a.arm_aware ? &arm_options : nullptr);
