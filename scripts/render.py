@@ -350,18 +350,31 @@ def scene_file(name, scenes_dir=None, run_dir=None):
 # --------------------------------------------------------------------------- figures
 
 
+def scene_axes(n, size):
+    """A figure for n scenes: one axes of SIZES[size], or a grid of SIZES[size + "_cell"] cells
+    (the unused ones hidden)."""
+    if n == 1:
+        fig, ax = plt.subplots(figsize=SIZES[size])
+        return fig, [ax]
+    cols, rows = grid_shape(n)
+    w, h = SIZES[size + "_cell"]
+    fig, axs = plt.subplots(rows, cols, figsize=(w * cols, h * rows), squeeze=False)
+    axes = list(axs.flat)
+    for ax in axes[n:]:
+        ax.axis("off")
+    return fig, axes
+
+
+def small_labels(ax):
+    """Tick and axis labels small enough for a grid cell."""
+    ax.tick_params(labelsize=7)
+    ax.xaxis.label.set_size(8)
+    ax.yaxis.label.set_size(8)
+
+
 def fig_scene(geos, out, dpi):
     """Fig. 4: every scene from above (a grid when more than one)."""
-    if len(geos) == 1:
-        fig, ax = plt.subplots(figsize=SIZES["scene"])
-        axes = [ax]
-    else:
-        cols, rows = grid_shape(len(geos))
-        w, h = SIZES["scene_cell"]
-        fig, axs = plt.subplots(rows, cols, figsize=(w * cols, h * rows), squeeze=False)
-        axes = list(axs.flat)
-        for ax in axes[len(geos):]:
-            ax.axis("off")
+    fig, axes = scene_axes(len(geos), "scene")
     for i, (ax, g) in enumerate(zip(axes, geos)):
         draw_scene_top(ax, g, legend=(i == 0))
         ax.set_title(g["scene"], fontsize=10)
@@ -371,9 +384,7 @@ def fig_scene(geos, out, dpi):
         for ax in axes[:len(geos)]:
             ax.set_xlim(lims[:, 0].min(), lims[:, 1].max())
             ax.set_ylim(lims[:, 2].min(), lims[:, 3].max())
-            ax.tick_params(labelsize=7)
-            ax.xaxis.label.set_size(8)
-            ax.yaxis.label.set_size(8)
+            small_labels(ax)
     fig.tight_layout()
     return save(fig, out, dpi)
 
@@ -511,16 +522,7 @@ def draw_map(ax, m, alpha=1.0, cmap="viridis"):
 
 def fig_costmap(geos, out, dpi):
     """u_R*, least over headings, as a heat map; grey: not reachable by pushing; black: obstacles."""
-    if len(geos) == 1:
-        fig, ax = plt.subplots(figsize=SIZES["costmap"])
-        axes = [ax]
-    else:
-        cols, rows = grid_shape(len(geos))
-        w, h = SIZES["costmap_cell"]
-        fig, axs = plt.subplots(rows, cols, figsize=(w * cols, h * rows), squeeze=False)
-        axes = list(axs.flat)
-        for ax in axes[len(geos):]:
-            ax.axis("off")
+    fig, axes = scene_axes(len(geos), "costmap")
     vmax = max(g["map"]["max_cost_m"] for g in geos) or 1.0
     im = None
     for ax, g in zip(axes, geos):
@@ -532,9 +534,7 @@ def fig_costmap(geos, out, dpi):
             ax.plot(am["pose"][0], am["pose"][1], "*", color="gold", mec="k", ms=11, zorder=12)
         reach = g["map"]["reachable_cells"] / max(1, g["map"]["nx"] * g["map"]["ny"])
         ax.set_title(f"{g['scene']}: {100 * reach:.0f} % of the cells reachable", fontsize=9)
-        ax.tick_params(labelsize=7)
-        ax.xaxis.label.set_size(8)
-        ax.yaxis.label.set_size(8)
+        small_labels(ax)
     label = ("u_R*, least over headings (m of pushing); grey: not reachable; black: obstacle cells; "
              "star: o*; green: the start")
     if len(geos) > 1:
