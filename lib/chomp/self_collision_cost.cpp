@@ -82,14 +82,22 @@ SelfCollisionCost::SelfCollisionCost(const RobotModel& model,
     const int kk = static_cast<int>(k);
     if (blocks_.empty() || blocks_.back().ga != g.first || blocks_.back().gb != g.second) {
       const int r = static_cast<int>(runs_.size());
-      blocks_.push_back({g.first, g.second, kk, kk, r, r});
+      const double reach = groups_[static_cast<size_t>(g.first)].radius +
+                           groups_[static_cast<size_t>(g.second)].radius + eps_;
+      blocks_.push_back({g.first, g.second, kk, kk, r, r, reach * reach});
     }
     Block& blk = blocks_.back();
     blk.end = kk + 1;
     const int first = pairs_[k].first;
     if (blk.run_end == blk.run_begin || runs_.back().sphere != first) {
       const int own = group_of[static_cast<size_t>(first)];
-      runs_.push_back({first, own == blk.ga ? blk.gb : blk.ga, kk, kk});
+      const int other = own == blk.ga ? blk.gb : blk.ga;
+      // |x_i - x_j| >= |x_i - C| - (R - r_j) for every j of the other group (centre C, radius
+      // R >= |x_j - C| + r_j): beyond r_i + R + eps (and a nanometre against rounding) every
+      // pair of the run is out of reach.
+      const double reach = spheres_[static_cast<size_t>(first)].radius +
+                           groups_[static_cast<size_t>(other)].radius + eps_ + 1e-9;
+      runs_.push_back({first, other, kk, kk, reach * reach});
       blk.run_end = static_cast<int>(runs_.size());
     }
     runs_.back().end = kk + 1;
@@ -106,21 +114,13 @@ double SelfCollisionCost::evaluate(const TrajectoryKinematics& kin, int first_fr
     for (size_t g = 0; g < groups_.size(); ++g)
       group_world_[g] = data.frames[static_cast<size_t>(groups_[g].frame)] * groups_[g].center;
     for (const Block& blk : blocks_) {
-      const double reach_g = groups_[static_cast<size_t>(blk.ga)].radius +
-                             groups_[static_cast<size_t>(blk.gb)].radius + eps_;
       if ((group_world_[static_cast<size_t>(blk.ga)] - group_world_[static_cast<size_t>(blk.gb)])
-              .squaredNorm() >= reach_g * reach_g)
+              .squaredNorm() >= blk.reach_sq)
         continue;
       for (int r = blk.run_begin; r < blk.run_end; ++r) {
         const Run& run = runs_[static_cast<size_t>(r)];
-        // |x_i - x_j| >= |x_i - C| - (R - r_j) for every j of the group (centre C, radius
-        // R >= |x_j - C| + r_j): beyond r_i + R + eps (and a nanometre against rounding)
-        // every pair of the run is out of reach.
-        const Group& other = groups_[static_cast<size_t>(run.other_group)];
-        const double reach_s =
-            spheres_[static_cast<size_t>(run.sphere)].radius + other.radius + eps_ + 1e-9;
         if ((kin.center(t, run.sphere) - group_world_[static_cast<size_t>(run.other_group)])
-                .squaredNorm() >= reach_s * reach_s)
+                .squaredNorm() >= run.reach_sq)
           continue;
         for (int k = run.begin; k < run.end; ++k) {
           const auto [i, j] = pairs_[static_cast<size_t>(k)];

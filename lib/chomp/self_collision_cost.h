@@ -41,11 +41,13 @@ class SelfCollisionCost {
   struct Block {
     int ga, gb, begin, end;
     int run_begin, run_end;  ///< its runs in runs_
+    double reach_sq;         ///< (R_a + R_b + eps)^2: farther groups cannot interact
   };
   // Consecutive pairs of a block that share their first sphere: that sphere against the
   // other group's bounding sphere rejects the whole run (narrow phase unchanged, in order).
   struct Run {
     int sphere, other_group, begin, end;
+    double reach_sq;  ///< (r_i + R + eps + 1 nm)^2
   };
   std::vector<std::pair<int, int>> pairs_;
   std::vector<Group> groups_;

@@ -9,18 +9,28 @@
 namespace pgb {
 namespace {
 
+// The WAM chain of the kinematics tests.
+RobotModel wamArm() {
+  return RobotModel::fromUrdfString(testing::dhArmUrdf(testing::wamDh()), "mount", "flange");
+}
+
+// Joint angles uniform in [-1, 1) rad from Rng(seed).
+VecX randomConfiguration(const RobotModel& model, std::uint64_t seed) {
+  Rng rng(seed);
+  VecX q(model.dof());
+  for (int i = 0; i < model.dof(); ++i) q[i] = rng.uniform(-1, 1);
+  return q;
+}
+
 // FK plus every body sphere's world position and 3 x 7 Jacobian: what CHOMP needs
 // per waypoint.
 void BM_FkSpheresJacobians(benchmark::State& state) {
-  const RobotModel model =
-      RobotModel::fromUrdfString(testing::dhArmUrdf(testing::wamDh()), "mount", "flange");
+  const RobotModel model = wamArm();
   KinematicsData data(model);
   const auto spheres = generateBodySpheres(model, SphereOptions{});
   std::vector<Vec3> centers;
   std::vector<Eigen::Matrix3Xd> jac(spheres.size(), Eigen::Matrix3Xd(3, model.dof()));
-  Rng rng(1);
-  VecX q(model.dof());
-  for (int i = 0; i < model.dof(); ++i) q[i] = rng.uniform(-1, 1);
+  VecX q = randomConfiguration(model, 1);
   for (auto _ : state) {
     q[0] += 1e-9;
     forwardKinematics(model, data, q);
@@ -34,12 +44,9 @@ void BM_FkSpheresJacobians(benchmark::State& state) {
 BENCHMARK(BM_FkSpheresJacobians);
 
 void BM_ForwardKinematics(benchmark::State& state) {
-  const RobotModel model =
-      RobotModel::fromUrdfString(testing::dhArmUrdf(testing::wamDh()), "mount", "flange");
+  const RobotModel model = wamArm();
   KinematicsData data(model);
-  Rng rng(1);
-  VecX q(model.dof());
-  for (int i = 0; i < model.dof(); ++i) q[i] = rng.uniform(-1, 1);
+  VecX q = randomConfiguration(model, 1);
   for (auto _ : state) {
     q[0] += 1e-9;
     forwardKinematics(model, data, q);
@@ -52,8 +59,7 @@ BENCHMARK(BM_ForwardKinematics);
 // configuration near the answer (reached: state.range(0) = 1) or at one from which the
 // descent fails (an out-of-reach target: every iteration runs, range 0).
 void BM_SolveIk(benchmark::State& state) {
-  const RobotModel model =
-      RobotModel::fromUrdfString(testing::dhArmUrdf(testing::wamDh()), "mount", "flange");
+  const RobotModel model = wamArm();
   KinematicsData data(model);
   Rng rng(2);
   VecX q_goal(model.dof()), q_seed(model.dof());
