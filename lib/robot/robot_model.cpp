@@ -4,11 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include "core/error.h"
+#include "core/input_file.h"
 
 namespace pgb {
 namespace {
@@ -52,11 +51,7 @@ std::vector<Shape> collisionShapes(const urdf::Link& link, const std::string& so
 
 RobotModel RobotModel::fromUrdfFile(const std::string& path, const std::string& base_link,
                                     const std::string& tip_link) {
-  std::ifstream in(path);
-  if (!in) throw InputError(SourceLocation{path, 0, 0, ""}, "cannot read the URDF file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return fromUrdfString(ss.str(), base_link, tip_link, path);
+  return fromUrdfString(readInputFile(path), base_link, tip_link, path);
 }
 
 RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string& base_link,

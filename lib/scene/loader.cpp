@@ -4,10 +4,10 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 
+#include "core/input_file.h"
+#include "core/rng.h"
 #include "scene/loader_parts.h"
 #include "scene/yaml_geometry.h"
 
@@ -25,9 +25,18 @@ UrdfChain urdfChain(const std::string& urdf_path, const std::string& base_link,
         (fs::exists(urdf_path, ec) ? "not a regular file: " : "no such file: ") + urdf_path;
     return out;
   }
+  std::string xml;
+  try {
+    xml = readInputFile(urdf_path);  // a regular file within the size bound
+  } catch (const InputError& e) {
+    out.status = UrdfChain::Status::Unreadable;
+    out.message = e.message();
+    return out;
+  }
+  out.hash = stableHash(xml);
   urdf::ModelInterfaceSharedPtr model;
   try {
-    model = urdf::parseURDFFile(urdf_path);
+    model = urdf::parseURDF(xml);
   } catch (const std::exception& e) {
     model.reset();
   }
@@ -181,7 +190,7 @@ ObjectSpec readObject(const YamlNode& o) {
   obj.start.theta = start.getNumber("theta", 0.0);
   obj.grasp = readPose(o.get("grasp", "a pose"));
   if (auto s = o.find("symmetry")) {
-    const std::string v = s->isScalar() && s->raw().Tag() != "!" ? s->string() : "";
+    const std::string v = s->isScalar() && s->tag() != "!" ? s->string() : "";
     if (v != "1" && v != "2" && v != "4") s->fail("1, 2 or 4");
     obj.symmetry = std::stoi(v);
   }
@@ -226,8 +235,11 @@ std::vector<std::pair<std::string, std::string>> readAllowedCollisions(const Yam
   names.insert(s.object.name);
   for (const auto& c : s.world) names.insert(c.id);
   if (!n.isSequence()) n.fail("a list of pairs [name, name]");
+  // A pair given again adds nothing (the pairs are a set): kept once, in the first one's place.
   std::vector<std::pair<std::string, std::string>> out;
-  for (const YamlNode& pair : n.items()) {
+  std::set<std::pair<std::string, std::string>> seen;
+  for (std::size_t k = 0; k < n.size(); ++k) {
+    const YamlNode pair = n.at(k);
     if (!pair.isSequence() || pair.size() != 2) pair.fail("a pair [name, name]");
     std::string ab[2];
     for (std::size_t i = 0; i < 2; ++i) {
@@ -237,28 +249,35 @@ std::vector<std::pair<std::string, std::string>> readAllowedCollisions(const Yam
         e.fail("the id of a collision object, the object's name or a robot link name");
       }
     }
-    out.emplace_back(ab[0], ab[1]);
+    if (seen.emplace(ab[0], ab[1]).second) out.emplace_back(ab[0], ab[1]);
   }
   return out;
 }
 
 }  // namespace
 
-Scene parseScene(const std::string& yaml, const std::string& file_for_messages,
+Scene parseScene(std::string yaml, const std::string& file_for_messages,
                  const std::string& base_dir) {
-  const YamlNode root = YamlNode::parse(yaml, file_for_messages);
+  const std::uint64_t file_hash = stableHash(yaml);
+  const YamlNode root = YamlNode::parse(std::move(yaml), file_for_messages);
   if (!root.isMap()) root.fail("a scene (a map of task, robot, world, ...)");
   root.checkKeys({"name", "task", "robot", "world", "support", "object", "goal", "constraint",
                   "allowed_collisions"});
   Scene s;
   s.file = file_for_messages;
+  s.file_hash = file_hash;
   if (auto n = root.find("name")) {
     s.name = nonEmptyString(*n, "a non-empty name");
+    // The name names files (seeds/<name>.yaml): no directories, nothing unprintable.
+    for (const char c : s.name)
+      if (c == '/' || static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+        n->fail("a name without '/' or control characters (it names files: seeds/<name>.yaml)");
   } else {
     s.name = fs::path(file_for_messages).stem().string();
   }
   s.task = readTask(root.get("task", "one of book, drill"));
   const UrdfChain chain = readRobot(root.get("robot", "a map"), base_dir, &s.robot);
+  s.urdf_hash = chain.hash;
   s.world = scene_detail::readWorld(root.get("world", "a map"));
   s.support = scene_detail::readSupport(root.get("support", "a collision object id"), s.world);
   const YamlNode object = root.get("object", "a map");
@@ -273,12 +292,9 @@ Scene parseScene(const std::string& yaml, const std::string& file_for_messages,
 }
 
 Scene loadScene(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(SourceLocation{path, 0, 0, ""}, "cannot open scene file for reading");
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  std::string text = readInputFile(path);
   const fs::path dir = fs::path(path).parent_path();
-  return parseScene(ss.str(), path, dir.empty() ? std::string(".") : dir.string());
+  return parseScene(std::move(text), path, dir.empty() ? std::string(".") : dir.string());
 }
 
 }  // namespace pgb

@@ -1,6 +1,7 @@
 // Loading and validating scene files (format: scenes/README.md) into a Scene.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -18,7 +19,7 @@ Scene loadScene(const std::string& path);
 /// As loadScene, from YAML text. `file_for_messages` is used in messages and as
 /// Scene::file (its stem is the default name); relative paths resolve against
 /// `base_dir`.
-Scene parseScene(const std::string& yaml, const std::string& file_for_messages,
+Scene parseScene(std::string yaml, const std::string& file_for_messages,
                  const std::string& base_dir);
 
 /// The kinematic chain base_link -> tip_link of a URDF, as urdfChain() finds it.
@@ -35,6 +36,7 @@ struct UrdfChain {
   std::string message;              ///< what went wrong; empty when Ok
   std::vector<std::string> joints;  ///< movable (revolute, continuous, prismatic), base to tip
   std::vector<std::string> links;   ///< every link of the model, sorted
+  std::uint64_t hash = 0;           ///< stableHash of the URDF file's bytes (when readable)
 };
 
 /// Parses the URDF at `urdf_path` with urdfdom and finds the movable joints from

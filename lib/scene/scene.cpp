@@ -1,6 +1,22 @@
 #include "scene/scene.h"
 
+#include <cstdio>
+
+#include "core/rng.h"
+
 namespace pgb {
+
+namespace {
+std::string hex16(std::uint64_t v) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
+  return buf;
+}
+}  // namespace
+
+std::string Scene::contentHash() const {
+  return hex16(stableHash("pgb-scene-v1\x1f" + hex16(file_hash) + "\x1f" + hex16(urdf_hash)));
+}
 
 const char* toString(TaskType t) {
   switch (t) {

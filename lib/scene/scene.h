@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -80,8 +81,16 @@ struct GoalSpec {
 };
 
 struct Scene {
+  /// Names files (seeds/<name>.yaml, pictures): never holds '/' or control characters.
   std::string name;
   std::string file;  ///< the YAML file it came from
+  /// stableHash (core/rng.h) of the scene file's bytes and of its URDF file's bytes.
+  std::uint64_t file_hash = 0;
+  std::uint64_t urdf_hash = 0;
+  /// The run keys' scene hash: 16 hex digits of stableHash over "pgb-scene-v1", file_hash and
+  /// urdf_hash (each as 16 hex digits) joined with '\x1f'. Any edit of the scene file or its
+  /// URDF changes it.
+  std::string contentHash() const;
   TaskType task = TaskType::Book;
   RobotSpec robot;
   std::vector<CollisionObject> world;

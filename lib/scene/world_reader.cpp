@@ -59,7 +59,7 @@ void checkHeader(const YamlNode& h) {
 
 void checkOperation(const YamlNode& op) {
   const std::string v = op.isScalar() ? op.string() : "";
-  const bool plain = op.raw().Tag() != "!";
+  const bool plain = op.tag() != "!";
   if (v != "add" && !(v == "0" && plain)) op.fail("add (or MoveIt's 0)");
 }
 

@@ -25,14 +25,22 @@ namespace pgb {
 /// the keys allowed by checkKeys(), and so on.
 class YamlNode {
  public:
+  /// The parsed document behind the nodes (internal to yaml_reader.cpp).
+  struct Doc;
+
   /// Parses YAML text; a syntax error becomes an InputError at the parser's mark.
   /// `file` is only used in messages.
-  static YamlNode parse(const std::string& text, const std::string& file);
-  /// Reads and parses a file; an unreadable file is an InputError naming it.
+  static YamlNode parse(std::string text, const std::string& file);
+  /// Reads (core/input_file.h: a regular file within the size bound) and parses a file; an
+  /// unreadable file is an InputError naming it.
   static YamlNode load(const std::string& path);
 
-  const YAML::Node& raw() const { return node_; }
-  const std::string& path() const { return path_; }
+  /// The node as a yaml-cpp node (built on demand; for emitting it and for its tag).
+  YAML::Node raw() const;
+  /// The node's tag: "?" for a plain scalar or a collection without one, "!" for a quoted
+  /// scalar, "" for null, else the tag written.
+  const std::string& tag() const;
+  std::string path() const;
   const std::string& file() const;
   int line() const { return line_; }      ///< 1-based; 0 if unknown
   int column() const { return column_; }  ///< 1-based; 0 if unknown
@@ -46,10 +54,10 @@ class YamlNode {
   /// "quoted", null; "nothing" for a missing key. At most about 60 characters.
   std::string describe() const;
 
-  bool isNull() const { return node_.IsNull(); }
-  bool isScalar() const { return node_.IsScalar(); }
-  bool isSequence() const { return node_.IsSequence(); }
-  bool isMap() const { return node_.IsMap(); }
+  bool isNull() const;
+  bool isScalar() const;
+  bool isSequence() const;
+  bool isMap() const;
 
   // Scalars. Each fails unless the node has exactly that form.
   double number() const;  ///< finite; YAML 1.2 core float/int syntax; .nan/.inf rejected
@@ -90,15 +98,28 @@ class YamlNode {
   std::vector<double> getNumbers(const std::string& key, std::size_t n) const;
 
  private:
-  struct Doc;  // source text and file name shared by all nodes of one document
-  YamlNode(YAML::Node node, std::string path, std::shared_ptr<const Doc> doc, int line, int column);
-  YamlNode child(const YAML::Node& node, std::string path, const YAML::Mark* fallback) const;
+  // Doc: source text, file name and the parsed nodes, shared by all YamlNodes of a
+  // document. The nodes are kept in flat arrays (about 28 bytes each, scalars in one buffer)
+  // rather than yaml-cpp's node graph, which takes some 80 bytes of memory per byte of
+  // input.
+  enum class Step : std::uint8_t { Root, Index, Key };
+  YamlNode(std::shared_ptr<const Doc> doc, std::uint32_t index, int line, int column);
+  /// A child: node `index`, reached from this node by `step` (the index in a sequence or the
+  /// key's node), placed as parse() places nodes; `key_node` is the key of a map value (its
+  /// mark places an implicit null) or kNone.
+  YamlNode child(std::uint32_t index, std::shared_ptr<const std::string> parent_path, Step step,
+                 std::uint32_t step_value, std::uint32_t key_node) const;
+  std::shared_ptr<const std::string> pathPointer() const;
   void requireMap() const;
   void requireSequence() const;
 
-  YAML::Node node_;
-  std::string path_;
   std::shared_ptr<const Doc> doc_;
+  std::uint32_t index_ = 0;  ///< the node in doc_; Doc::kNone for a missing one
+  /// The parent's key path (null at the root) and the step from it, so that a list's items
+  /// share their parent's path instead of holding one string each.
+  std::shared_ptr<const std::string> parent_path_;
+  Step step_ = Step::Root;
+  std::uint32_t step_value_ = 0;
   int line_ = 0;
   int column_ = 0;
 };

@@ -21,6 +21,9 @@ using BadCase = test::BadFile;
 const BadCase kCases[] = {
     {"algorithms_not_a_list.yaml",
      "algorithms_not_a_list.yaml:23:13: algorithms: expected a list of 1 or more algorithms, got best_of"},
+    // 40000 digits: the number check once recursed per character and overflowed the stack.
+    {"alpha_long_number.yaml",
+     "alpha_long_number.yaml:16:8: alpha: expected a finite number, got 111111111111111111111111111111111111111111111111111111111111..."},
     {"alpha_out_of_range.yaml",
      "alpha_out_of_range.yaml:16:8: alpha: expected a number in [0, 1], got 1.5"},
     {"alpha_quoted.yaml",

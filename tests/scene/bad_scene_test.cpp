@@ -67,6 +67,9 @@ const BadCase kCases[] = {
      "home_wrong_length.yaml:8:9: robot.home: expected a list of 3 joint values (rad), one per movable joint from base_link to tip_link, got [0.1, -0.2]"},
     {"inf_value.yaml",
      "inf_value.yaml:36:28: world.collision_objects[2].primitive_poses[0].position[1]: expected a finite number, got -.inf"},
+    // 40000 digits: the number check once recursed per character and overflowed the stack.
+    {"long_number.yaml",
+     "long_number.yaml:41:9: object.mass: expected a finite number, got 111111111111111111111111111111111111111111111111111111111111..."},
     {"mass_not_number.yaml",
      "mass_not_number.yaml:41:9: object.mass: expected a number, got heavy"},
     {"mass_quoted.yaml",
@@ -79,6 +82,9 @@ const BadCase kCases[] = {
      "missing_urdf.yaml:4:9: robot.urdf: expected a readable URDF file, got robots/missing.urdf (no such file: {DIR}robots/missing.urdf)"},
     {"nan_value.yaml",
      "nan_value.yaml:41:9: object.mass: expected a finite number, got .nan"},
+    // The name names files (seeds/<name>.yaml): seeds without --out wrote outside seeds/.
+    {"name_with_slash.yaml",
+     "name_with_slash.yaml:1:7: name: expected a name without '/' or control characters (it names files: seeds/<name>.yaml), got ../../x"},
     {"negative_clearance.yaml",
      "negative_clearance.yaml:50:14: constraint.clearance: expected a non-negative number (m), got -0.002"},
     {"negative_dimension.yaml",

@@ -1,9 +1,9 @@
 // Hand-made hard inputs for the scene loader (tests/scene/hard_inputs/): deep nesting,
-// alias fan-out, aliases and collections as keys, merge keys, tags, a NUL byte, a byte
-// order mark, two documents, a device file or a directory as the URDF. Each must load or
-// fail with an InputError naming the file, line and column; nothing else may happen
-// (the fuzz target in tests/fuzz/ holds the loader to the same rule). Inputs the fuzzer
-// once found go here too, once fixed.
+// alias fan-out, a node that holds itself, aliases and collections as keys, merge keys, tags,
+// a NUL byte, a byte order mark, two documents, a device file or a directory as the URDF. Each must
+// load or fail with an InputError naming the file, line and column; nothing else may happen (the
+// fuzz target in tests/fuzz/ holds the loader to the same rule). Inputs the fuzzer once found go
+// here too, once fixed.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -35,6 +35,20 @@ TEST(HardInputs, LoadOrFailWithAnInputErrorNamingTheLine) {
     }
   }
   EXPECT_GE(files, 10);
+}
+
+// A node that holds itself (an alias of its own anchor) is described, not followed forever.
+TEST(HardInputs, SelfAliasIsDescribedShortly) {
+  try {
+    loadScene(kDir + "self_alias.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              kDir +
+                  "self_alias.yaml:13:18: world.collision_objects[0].operation: expected add (or "
+                  "MoveIt's 0), got " +
+                  std::string(60, '[') + "...");
+  }
 }
 
 TEST(HardInputs, DeviceFileAsUrdfIsNamedAsSuch) {

@@ -3,9 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "core/error.h"
+#include "core/rng.h"
 
 namespace pgb {
 namespace {
@@ -208,13 +212,76 @@ TEST(UrdfChain, CountsMovableJointsBetweenLinks) {
   EXPECT_THROW(urdfChainJointNames(urdf, "base", "nope"), InputError);
 }
 
+// The run keys' scene hash covers the scene file's and the URDF's bytes: an edit of either
+// (a moved start, a changed link) gives another hash, the same bytes the same one.
+TEST(LoadScene, ContentHashOfSceneAndUrdf) {
+  const std::string dir = ::testing::TempDir() + "pgb_loader_content_hash";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto copy = [&](const std::string& from, const std::string& to,
+                        const std::string& find = "", const std::string& replace = "") {
+    std::ifstream in(from, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    std::string t = text.str();
+    if (!find.empty()) {
+      ASSERT_NE(t.find(find), std::string::npos) << find;
+      t.replace(t.find(find), find.size(), replace);
+    }
+    std::ofstream(dir + "/" + to, std::ios::binary) << t;
+  };
+  copy(kDir + "good/book.yaml", "book.yaml");
+  copy(kDir + "good/tiny_arm.urdf", "tiny_arm.urdf");
+  const Scene a = loadScene(dir + "/book.yaml");
+  EXPECT_EQ(a.file_hash, loadScene(kDir + "good/book.yaml").file_hash);
+  EXPECT_EQ(a.contentHash(), loadScene(kDir + "good/book.yaml").contentHash());
+  EXPECT_EQ(a.contentHash().size(), 16u);
+  std::ifstream urdf(kDir + "good/tiny_arm.urdf", std::ios::binary);
+  std::ostringstream urdf_text;
+  urdf_text << urdf.rdbuf();
+  EXPECT_EQ(a.urdf_hash, stableHash(urdf_text.str()));
+
+  copy(kDir + "good/book.yaml", "book.yaml", "start: {x: 0.7", "start: {x: 0.71");
+  const Scene moved = loadScene(dir + "/book.yaml");
+  EXPECT_NE(moved.file_hash, a.file_hash);
+  EXPECT_EQ(moved.urdf_hash, a.urdf_hash);
+  EXPECT_NE(moved.contentHash(), a.contentHash());
+
+  copy(kDir + "good/book.yaml", "book.yaml");
+  copy(kDir + "good/tiny_arm.urdf", "tiny_arm.urdf", "<robot", "<!-- edited -->\n<robot");
+  const Scene edited_urdf = loadScene(dir + "/book.yaml");
+  EXPECT_EQ(edited_urdf.file_hash, a.file_hash);
+  EXPECT_NE(edited_urdf.urdf_hash, a.urdf_hash);
+  EXPECT_NE(edited_urdf.contentHash(), a.contentHash());
+  std::filesystem::remove_all(dir);
+}
+
+// A pair given again adds nothing: kept once, where it first appears (a long list of repeats
+// costs no memory beyond the file's).
+TEST(LoadScene, RepeatedAllowedPairsAreKeptOnce) {
+  std::ifstream in(kDir + "good/book.yaml", std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  std::string t = text.str();
+  const std::string list = "allowed_collisions: [[book, table], [hand, book]]";
+  ASSERT_NE(t.find(list), std::string::npos);
+  std::string many = "allowed_collisions:\n";
+  for (int i = 0; i < 1000; ++i) many += "  - [hand, book]\n  - [book, table]\n  - [table, book]\n";
+  t.replace(t.find(list), list.size(), many);
+  const Scene s = parseScene(t, "many.yaml", kDir + "good");
+  using P = std::pair<std::string, std::string>;
+  EXPECT_EQ(s.allowed_collisions,
+            (std::vector<P>{P("hand", "book"), P("book", "table"), P("table", "book")}));
+}
+
 TEST(LoadScene, MissingFile) {
   try {
     loadScene(kDir + "no_such_scene.yaml");
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(),
-                 (kDir + "no_such_scene.yaml: cannot open scene file for reading").c_str());
+    EXPECT_STREQ(e.what(), (kDir + "no_such_scene.yaml: expected a regular file, got nothing (no "
+                                   "such file)")
+                               .c_str());
   }
 }
 

@@ -2,9 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
+#include "core/input_file.h"
+#include "core/rng.h"
 #include "scene/yaml_geometry.h"
 
 namespace pgb {
@@ -97,7 +102,83 @@ TEST(YamlReader, ParseErrorsAndFiles) {
   EXPECT_EQ(errorOf([] { YamlNode::parse("a: [1, 2\nb: 3\n", "p.yaml"); }),
             "p.yaml:2:2: expected valid YAML, got a syntax error: end of sequence flow not found");
   EXPECT_EQ(errorOf([] { YamlNode::load("/nonexistent/x.yaml"); }),
-            "/nonexistent/x.yaml: cannot open file for reading");
+            "/nonexistent/x.yaml: expected a regular file, got nothing (no such file)");
+}
+
+// Input files are regular files within the size bound, read once: a directory, a device
+// (/dev/zero once grew the process to 4 GB) and a file over the bound are refused by name.
+TEST(YamlReader, InputFilesMustBeRegularAndWithinTheBound) {
+  const std::string dir = ::testing::TempDir() + "pgb_yaml_reader_input_files";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  EXPECT_EQ(errorOf([&] { YamlNode::load(dir); }),
+            dir + ": expected a regular file, got a directory");
+  EXPECT_EQ(errorOf([] { YamlNode::load("/dev/zero"); }),
+            "/dev/zero: expected a regular file, got a character device");
+  const std::string big = dir + "/big.yaml";
+  std::ofstream(big) << "a: [" << std::string(3000, '1') << "]\n";
+  const std::size_t before = maxInputBytes();
+  setMaxInputBytes(2000);
+  const std::string error = errorOf([&] { YamlNode::load(big); });
+  setMaxInputBytes(before);
+  EXPECT_EQ(error, big +
+                       ": expected an input file of at most 2000 bytes, got 3006 bytes "
+                       "(--max-input-mb raises the bound)");
+  EXPECT_EQ(YamlNode::load(big).get("a").size(), 1u);
+  EXPECT_EQ(inputFileHash(big), stableHash("a: [" + std::string(3000, '1') + "]\n"));
+  std::filesystem::remove_all(dir);
+}
+
+// The number syntax is scanned by hand: std::regex recursed once per character and overflowed
+// the stack at about 35 000 digits.
+TEST(YamlReader, NumberSyntaxWithoutRecursion) {
+  for (const char* ok :
+       {"1", "-1", "+1", "1.", "1.5", ".5", "-.5", "1e5", "1E-5", "1.5e+3", "007", "0.0"}) {
+    const YamlNode n = YamlNode::parse(std::string("v: ") + ok + "\n", "n.yaml");
+    EXPECT_EQ(errorOf([&] { n.getNumber("v"); }), "") << ok;
+  }
+  for (const char* bad : {"1e", "e5", ".", "+", "1.2.3", "--1", "0x10", "1_000", "1e5.0", "+-1",
+                          ".e5", "1 e5", "inf", "nan"}) {
+    const YamlNode n = YamlNode::parse(std::string("v: '") + bad + "'\n", "n.yaml");
+    // Quoted scalars are never numbers; the plain form must be refused as well.
+    const YamlNode plain = YamlNode::parse(std::string("v: ") + bad + "\n", "n.yaml");
+    EXPECT_NE(errorOf([&] { plain.getNumber("v"); }), "") << bad;
+    EXPECT_NE(errorOf([&] { n.getNumber("v"); }), "") << bad;
+  }
+  for (const char* non_finite : {".inf", "-.Inf", "+.INF", ".nan", ".NaN", ".NAN"}) {
+    const YamlNode n = YamlNode::parse(std::string("v: ") + non_finite + "\n", "n.yaml");
+    EXPECT_EQ(errorOf([&] { n.getNumber("v"); }),
+              std::string("n.yaml:1:4: v: expected a finite number, got ") + non_finite);
+  }
+  const std::string digits(2000000, '7');
+  const YamlNode n = YamlNode::parse(
+      "a: 0." + digits + "\nb: " + digits + "\nc: -" + digits + "\nd: +" + digits + "\n",
+      "long.yaml");
+  EXPECT_NEAR(n.getNumber("a"), 0.7777777777777778, 1e-15);
+  EXPECT_EQ(errorOf([&] { n.getNumber("b"); }),
+            "long.yaml:2:4: b: expected a finite number, got " + std::string(60, '7') + "...");
+  EXPECT_EQ(errorOf([&] { n.getInt("c"); }),
+            "long.yaml:3:4: c: expected an integer within int range, got -" + std::string(59, '7') +
+                "...");
+  EXPECT_EQ(errorOf([&] { n.get("d").unsignedInteger(); }),
+            "long.yaml:4:4: d: expected a non-negative integer below 2^64, got +" +
+                std::string(59, '7') + "...");
+}
+
+// Placing the entries of a long list is linear in the file's length: 100 000 empty entries
+// (each placed at its dash) once took 29 s.
+TEST(YamlReader, LongListsOfEmptyEntriesAreLinear) {
+  std::string text = "list:\n";
+  for (int i = 0; i < 100000; ++i) text += "  -\n";
+  text += "end: 1\n";
+  const auto t0 = std::chrono::steady_clock::now();
+  const YamlNode n = YamlNode::parse(text, "l.yaml");
+  const std::vector<YamlNode> items = n.get("list").items();
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_EQ(items.size(), 100000u);
+  EXPECT_EQ(items[99999].line(), 100001);
+  EXPECT_EQ(items[99999].column(), 3);
+  EXPECT_LT(s, 3.0);
 }
 
 TEST(YamlReader, DescribeTruncatesLongValues) {
