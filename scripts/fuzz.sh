@@ -1,23 +1,41 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer target of the scene loader (tests/fuzz/, clang, ASan + UBSan) in
-# build-fuzz/ and runs it for a bounded time on a seed corpus made of the bundled scenes,
-# the bad-scene test files and the hard inputs of tests/scene/hard_inputs/.
-#   scripts/fuzz.sh            60 s
-#   scripts/fuzz.sh SECONDS    another time limit
+# Builds the libFuzzer targets (tests/fuzz/, clang, ASan + UBSan) in build-fuzz/ and runs
+# each for a bounded time: the scene loader on a seed corpus made of the bundled scenes, the
+# bad-scene test files and the hard inputs of tests/scene/hard_inputs/; the JSON readers
+# (summary.json, runs.jsonl) on the committed summaries and tests/fuzz/run_records.jsonl.
+#   scripts/fuzz.sh                  60 s each
+#   scripts/fuzz.sh SECONDS          another time limit
+#   scripts/fuzz.sh SECONDS TARGET   one target: scene_loader_fuzz or json_readers_fuzz
 # A finding (crash, sanitizer report, an exception other than InputError, an InputError
 # without file:line:column, a hang) stops the run with a non-zero exit code and leaves the
-# input in build-fuzz/artifacts/; once fixed, add it to tests/scene/hard_inputs/.
-# The growing corpus stays in build-fuzz/corpus/ between runs.
+# input in build-fuzz/artifacts/; once fixed, add it to tests/scene/hard_inputs/ (a scene) or
+# to the tests of the reader (tests/bench_lib/).
+# The growing corpora stay in build-fuzz/corpus/ and build-fuzz/corpus-json/ between runs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 TIME="${1:-60}"
+ONLY="${2:-}"
 JOBS="${PGB_JOBS:-$(nproc 2>/dev/null || echo 2)}"
 BUILD=build-fuzz
 
 cmake -S . -B "$BUILD" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DPGB_FUZZ=ON -DPGB_BUILD_TESTS=OFF \
   -DPGB_BUILD_BENCHMARKS=OFF >/dev/null
-cmake --build "$BUILD" -j"$JOBS" --target scene_loader_fuzz
+cmake --build "$BUILD" -j"$JOBS" --target ${ONLY:-scene_loader_fuzz json_readers_fuzz}
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1}"
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+
+if [[ -z "$ONLY" || "$ONLY" == json_readers_fuzz ]]; then
+  JSEEDS="$BUILD/seeds-json"
+  rm -rf "$JSEEDS"
+  mkdir -p "$JSEEDS" "$BUILD/corpus-json" "$BUILD/artifacts"
+  for f in results/*/summary.json; do cp "$f" "$JSEEDS/summary_$(basename "$(dirname "$f")").json"; done
+  cp tests/fuzz/run_records.jsonl "$JSEEDS/"
+  "$BUILD/json_readers_fuzz" -max_total_time="$TIME" -timeout=25 -rss_limit_mb=2048 \
+    -max_len=65536 -artifact_prefix="$BUILD/artifacts/" -print_final_stats=1 \
+    "$BUILD/corpus-json" "$JSEEDS"
+fi
+[[ -z "$ONLY" || "$ONLY" == scene_loader_fuzz ]] || exit 0
 
 # Seeds. The fuzz target resolves relative URDF paths against tests/scene/bad/, where
 # the bad-scene files work as they are; the other scenes get their URDF paths rewritten.
@@ -33,8 +51,6 @@ if compgen -G "tests/scene/hard_inputs/*.yaml" >/dev/null; then
   cp tests/scene/hard_inputs/*.yaml "$SEEDS/"
 fi
 
-export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1}"
-export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 "$BUILD/scene_loader_fuzz" -max_total_time="$TIME" -timeout=25 -rss_limit_mb=2048 \
   -max_len=8192 -dict=tests/fuzz/scene.dict -artifact_prefix="$BUILD/artifacts/" \
   -print_final_stats=1 "$BUILD/corpus" "$SEEDS"

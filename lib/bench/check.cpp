@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <ostream>
 #include <set>
-#include <sstream>
 
+#include "bench/json_input.h"
 #include "bench/record.h"
 #include "core/error.h"
+#include "core/input_file.h"
 #include "scene/yaml_reader.h"
 
 namespace pgb::bench {
@@ -71,17 +71,10 @@ CheckTolerances loadTolerances(const std::string& path) {
   return t;
 }
 
-json loadSummary(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) bad(path, "", "cannot read the summary");
-  std::ostringstream text;
-  text << in.rdbuf();
-  json j;
-  try {
-    j = json::parse(text.str());
-  } catch (const json::parse_error& e) {
-    bad(path, "", std::string("invalid JSON: ") + e.what());
-  }
+json loadSummary(const std::string& path) { return parseSummary(readInputFile(path), path); }
+
+json parseSummary(std::string_view text, const std::string& path) {
+  const json j = parseJsonFile(text, path);
   if (!j.is_object()) bad(path, "", "expected a JSON object, got " + describe(j));
   if (!j.contains("schema") || j["schema"] != json(kSchemaVersion)) {
     bad(path, "schema",

@@ -6,6 +6,7 @@
 #include <iosfwd>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace pgb::bench {
@@ -28,6 +29,9 @@ CheckTolerances loadTolerances(const std::string& path);
 /// Reads a summary.json and checks its shape (schema 1, "groups" and "comparisons" objects
 /// whose entries hold the compared statistics as numbers or null). InputError otherwise.
 nlohmann::json loadSummary(const std::string& path);
+/// As loadSummary, of a summary's text; `path` goes into messages only. Nesting deeper than
+/// kMaxJsonDepth (bench/json_input.h) is an InputError too.
+nlohmann::json parseSummary(std::string_view text, const std::string& path);
 
 struct CheckReport {
   int compared = 0;                     ///< statistics compared

@@ -4,12 +4,12 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
 #include <utility>
 
+#include "bench/json_input.h"
 #include "bench/outputs.h"
 #include "bench/run_log.h"
 #include "core/error.h"
@@ -309,17 +309,7 @@ std::vector<std::string> exportOmpl(const std::string& dir, const std::string& o
     throw InputError(SourceLocation{log_file, 0, 0, ""},
                      "expected at least one run record, got none");
   }
-  std::ifstream in(manifest_file, std::ios::binary);
-  if (!in) throw InputError(SourceLocation{manifest_file, 0, 0, ""}, "cannot read the manifest");
-  std::ostringstream text;
-  text << in.rdbuf();
-  json manifest;
-  try {
-    manifest = json::parse(text.str());
-  } catch (const json::parse_error& e) {
-    throw InputError(SourceLocation{manifest_file, 0, 0, ""},
-                     std::string("expected valid JSON, got a syntax error: ") + e.what());
-  }
+  const json manifest = loadJsonFile(manifest_file);
   const std::vector<OmplLog> logs = omplLogs(contents.records, manifest, manifest_file);
   const std::vector<std::string> files = omplLogFiles(logs, out);
   for (std::size_t i = 0; i < logs.size(); ++i) {

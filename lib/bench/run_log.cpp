@@ -8,27 +8,21 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
+#include <optional>
 #include <stdexcept>
 
+#include "bench/json_input.h"
 #include "core/error.h"
+#include "core/input_file.h"
 
 namespace pgb::bench {
 
 namespace {
 
-struct Line {
-  int number = 0;         // 1-based
-  std::size_t begin = 0;  // byte offset of the first character
-  std::size_t end = 0;    // offset one past the last character (before any newline)
-  bool has_newline = false;
-};
-
-bool isBlank(const std::string& text, const Line& l) {
-  for (std::size_t i = l.begin; i < l.end; ++i) {
-    if (!std::isspace(static_cast<unsigned char>(text[i]))) return false;
+bool isBlank(std::string_view line) {
+  for (const char c : line) {
+    if (!std::isspace(static_cast<unsigned char>(c))) return false;
   }
   return true;
 }
@@ -53,80 +47,100 @@ void writeAll(int fd, const std::string& data, const std::string& path) {
 
 }  // namespace
 
-RunLogContents readRunLog(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(SourceLocation{path, 0, 0, ""}, "cannot read the run log");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+namespace {
 
-  std::vector<Line> lines;
-  for (std::size_t pos = 0; pos < text.size();) {
-    const std::size_t nl = text.find('\n', pos);
-    Line l;
-    l.number = static_cast<int>(lines.size()) + 1;
-    l.begin = pos;
-    l.end = nl == std::string::npos ? text.size() : nl;
-    l.has_newline = nl != std::string::npos;
-    lines.push_back(l);
-    pos = l.end + 1;
-  }
-  std::size_t last = lines.size();  // index of the last non-blank line
-  for (std::size_t i = lines.size(); i-- > 0;) {
-    if (!isBlank(text, lines[i])) {
-      last = i;
-      break;
-    }
-  }
+// The lines of a run log, one at a time, in order.
+class LogReader {
+ public:
+  explicit LogReader(const std::string& path) : path_(path) {}
 
-  RunLogContents out;
-  out.complete_bytes = text.size();
-  std::map<std::string, std::size_t> index_of_key;
-  std::vector<bool> keep;
-  for (std::size_t i = 0; i < lines.size(); ++i) {
-    const Line& l = lines[i];
-    if (isBlank(text, l)) continue;
-    const std::string where = path + ":" + std::to_string(l.number);
+  void line(int number, std::size_t offset, std::string_view line, bool has_newline) {
+    if (isBlank(line)) return;
+    if (invalid_)
+      throw InputError(SourceLocation{path_, invalid_->number, 0, ""},
+                       "invalid JSON: " + invalid_->message);
+    // Deep nesting is no torn write (a record nests 4 deep): an error on any line.
+    requireJsonDepth(line, path_, number);
     nlohmann::json j;
     try {
-      j = nlohmann::json::parse(text.begin() + static_cast<std::ptrdiff_t>(l.begin),
-                                text.begin() + static_cast<std::ptrdiff_t>(l.end));
+      j = nlohmann::json::parse(line.begin(), line.end());
     } catch (const nlohmann::json::parse_error& e) {
-      if (i == last) {
-        out.torn_last_line = true;
-        out.complete_bytes = l.begin;
-        out.warnings.push_back(where + ": dropping a torn last line (" +
-                               std::to_string(l.end - l.begin) + " bytes of invalid JSON)");
-        continue;
-      }
-      throw InputError(SourceLocation{path, l.number, 0, ""},
-                       std::string("invalid JSON: ") + e.what());
+      invalid_ = Invalid{number, offset, line.size(), e.what()};
+      return;
     }
-    RunRecord r = recordFromJson(j, path, l.number);
-    const auto found = index_of_key.find(r.key);
-    if (found != index_of_key.end()) {
-      out.warnings.push_back(where + ": key " + r.key + " repeats line " +
-                             std::to_string(out.lines[found->second]) + "; keeping this one");
-      keep[found->second] = false;
+    RunRecord r = recordFromJson(j, path_, number);
+    const auto found = index_of_key_.find(r.key);
+    if (found != index_of_key_.end()) {
+      out_.warnings.push_back(path_ + ":" + std::to_string(number) + ": key " + r.key +
+                              " repeats line " + std::to_string(out_.lines[found->second]) +
+                              "; keeping this one");
+      keep_[found->second] = false;
     }
-    index_of_key[r.key] = out.records.size();
-    out.records.push_back(std::move(r));
-    out.lines.push_back(l.number);
-    keep.push_back(true);
-    if (i == last && !l.has_newline) out.missing_final_newline = true;
+    index_of_key_[r.key] = out_.records.size();
+    out_.records.push_back(std::move(r));
+    out_.lines.push_back(number);
+    keep_.push_back(true);
+    // Only the file's last line lacks a newline.
+    out_.missing_final_newline = !has_newline;
   }
-  if (std::find(keep.begin(), keep.end(), false) != keep.end()) {
-    RunLogContents kept = out;
+
+  RunLogContents finish(std::size_t bytes) {
+    out_.complete_bytes = bytes;
+    if (invalid_) {
+      out_.torn_last_line = true;
+      out_.complete_bytes = invalid_->offset;
+      out_.warnings.push_back(path_ + ":" + std::to_string(invalid_->number) +
+                              ": dropping a torn last line (" + std::to_string(invalid_->bytes) +
+                              " bytes of invalid JSON)");
+    }
+    if (std::find(keep_.begin(), keep_.end(), false) == keep_.end()) return std::move(out_);
+    RunLogContents kept = out_;
     kept.records.clear();
     kept.lines.clear();
-    for (std::size_t i = 0; i < keep.size(); ++i) {
-      if (!keep[i]) continue;
-      kept.records.push_back(std::move(out.records[i]));
-      kept.lines.push_back(out.lines[i]);
+    for (std::size_t i = 0; i < keep_.size(); ++i) {
+      if (!keep_[i]) continue;
+      kept.records.push_back(std::move(out_.records[i]));
+      kept.lines.push_back(out_.lines[i]);
     }
     return kept;
   }
-  return out;
+
+ private:
+  // Invalid JSON on the last non-blank line seen so far: a torn write if no line follows.
+  struct Invalid {
+    int number = 0;
+    std::size_t offset = 0, bytes = 0;
+    std::string message;
+  };
+  std::string path_;
+  RunLogContents out_;
+  std::map<std::string, std::size_t> index_of_key_;
+  std::vector<bool> keep_;
+  std::optional<Invalid> invalid_;
+};
+
+}  // namespace
+
+RunLogContents readRunLog(const std::string& path) {
+  LogReader reader(path);
+  // Line by line: the log's size is not bounded, only each line's.
+  const std::size_t bytes = readInputLines(
+      path, [&](int number, std::size_t offset, std::string_view line, bool has_newline) {
+        reader.line(number, offset, line, has_newline);
+      });
+  return reader.finish(bytes);
+}
+
+RunLogContents parseRunLog(std::string_view text, const std::string& path) {
+  LogReader reader(path);
+  int number = 0;
+  for (std::size_t pos = 0; pos < text.size();) {
+    const std::size_t nl = text.find('\n', pos);
+    const std::size_t end = nl == std::string_view::npos ? text.size() : nl;
+    reader.line(++number, pos, text.substr(pos, end - pos), nl != std::string_view::npos);
+    pos = end + 1;
+  }
+  return reader.finish(text.size());
 }
 
 RunLog::RunLog(const std::string& dir)

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <mutex>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "bench/record.h"
@@ -28,9 +29,14 @@ struct RunLogContents {
 
 /// Reads and checks runs.jsonl. Blank lines are skipped. A last line that is not valid JSON
 /// (a write cut short) is dropped with a warning; invalid JSON on any other line, or a record
-/// that fails recordFromJson(), is an InputError naming "<path>:<line>". A missing or
-/// unreadable file is an InputError.
+/// that fails recordFromJson(), is an InputError naming "<path>:<line>"; so is a line nested
+/// deeper than kMaxJsonDepth (bench/json_input.h) or longer than maxInputBytes()
+/// (core/input_file.h). The file is read line by line (its size is not bounded). A missing,
+/// unreadable or non-regular file (a directory) is an InputError.
 RunLogContents readRunLog(const std::string& path);
+
+/// As readRunLog, of the text of a log; `path` goes into messages only.
+RunLogContents parseRunLog(std::string_view text, const std::string& path);
 
 /// Appends records to DIR/runs.jsonl. Thread-safe: each append() writes one whole line with a
 /// single write(2) under a mutex and then fsync(2)s, so lines never interleave.

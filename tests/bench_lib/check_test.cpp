@@ -121,6 +121,24 @@ TEST(Check, MalformedFilesExitTwo) {
   EXPECT_NE(err.find("success_rate"), std::string::npos) << err;
 }
 
+// '[' * 10^6 + ']' * 10^6 as a summary once overflowed the stack; a directory as a summary is
+// named as one.
+TEST(Check, DeeplyNestedOrNonRegularSummaryExitsTwo) {
+  Files f(summaryJson(8), summaryJson(8));
+  std::string out, err;
+  writeFile(f.summary, "{\"schema\": 1,\n \"groups\": " + std::string(1000000, '[') +
+                           std::string(1000000, ']') + "}");
+  EXPECT_EQ(check(f, "", &out, &err), kExitBadInput);
+  EXPECT_EQ(err, "error: " + f.summary +
+                     ":2:75: expected JSON nested at most 64 levels deep, got deeper nesting\n");
+  EXPECT_EQ(out, "");
+  std::filesystem::remove(f.summary);
+  std::filesystem::create_directories(f.summary);
+  EXPECT_EQ(check(f, "", &out, &err), kExitBadInput);
+  EXPECT_EQ(err, "error: " + f.summary + ": expected a regular file, got a directory\n");
+  EXPECT_EQ(parseSummary(summaryJson(8).dump(), "s.json"), summaryJson(8));
+}
+
 TEST(Check, GroupMissingFromOneSideExitsTwoAndSaysWhich) {
   json got = summaryJson(8);
   got["groups"].erase(kGroup);

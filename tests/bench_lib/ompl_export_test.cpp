@@ -329,7 +329,8 @@ TEST(OmplExport, MissingInputsAreInputErrors) {
     exportOmpl(dir.str(), dir.file("x.log"));
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), dir.file("manifest.json") + ": cannot read the manifest");
+    EXPECT_EQ(std::string(e.what()),
+              dir.file("manifest.json") + ": expected a regular file, got nothing (no such file)");
   }
   testing::writeFile(dir.file("manifest.json"), R"({"tool_version": "0.1.0"})");
   try {

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "core/error.h"
+#include "core/input_file.h"
 #include "fixtures.h"
 
 namespace pgb::bench {
@@ -144,6 +145,87 @@ TEST(RunLog, RepeatedKeyKeepsTheLastRecord) {
   EXPECT_EQ(c.lines, (std::vector<int>{2, 3}));
   ASSERT_EQ(c.warnings.size(), 1u);
   EXPECT_EQ(c.warnings[0], path + ":3: key " + second.key + " repeats line 1; keeping this one");
+}
+
+// '[' * 10^6 + ']' * 10^6 as a line once overflowed the stack (merge, run --resume); deep
+// nesting is an error on any line, the last one too (it is no torn write).
+TEST(RunLog, DeeplyNestedLineIsAnErrorNamingLineAndColumn) {
+  ScratchDir dir;
+  const std::string path = dir.file("runs.jsonl");
+  const std::string deep = std::string(1000000, '[') + std::string(1000000, ']');
+  for (const bool last : {false, true}) {
+    writeFile(path, line(sampleRecord("a", 1)) + deep + "\n" +
+                        (last ? std::string() : line(sampleRecord("b", 2))));
+    try {
+      readRunLog(path);
+      FAIL() << "no error";
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()),
+                path + ":2:65: expected JSON nested at most 64 levels deep, got deeper nesting");
+    }
+    EXPECT_THROW(RunLog{dir.str()}, InputError);
+    EXPECT_NE(readFile(path).find(deep), std::string::npos);  // nothing truncated
+  }
+  // Strings do not nest; 64 levels do.
+  const std::string brackets = "[\"" + std::string(100, '[') + "\"]";
+  nlohmann::json options = nlohmann::json::array();
+  for (int i = 0; i < 61; ++i) options = nlohmann::json::array({options});  // 64 levels in all
+  RunRecord r = sampleRecord("c", 3);
+  r.message = brackets;
+  r.options = {{"deep", options}};
+  writeFile(path, line(r));
+  EXPECT_EQ(readRunLog(path).records.at(0).message, brackets);
+}
+
+// The log is read line by line: its size is not bounded, each line's is; a directory named
+// runs.jsonl is an error, not an empty log.
+TEST(RunLog, SizeBoundIsPerLineAndTheLogMustBeAFile) {
+  ScratchDir dir;
+  const std::string path = dir.file("runs.jsonl");
+  std::string text;
+  for (int i = 0; i < 20; ++i) text += line(sampleRecord("a", i));
+  writeFile(path, text);
+  const std::size_t before = maxInputBytes();
+  setMaxInputBytes(line(sampleRecord("a", 10)).size() + 10);
+  const RunLogContents c = readRunLog(path);
+  writeFile(path, text + std::string(2 * maxInputBytes(), ' ') + "x\n");
+  std::string error;
+  try {
+    readRunLog(path);
+  } catch (const InputError& e) {
+    error = e.what();
+  }
+  const std::size_t bound = maxInputBytes();
+  setMaxInputBytes(before);
+  EXPECT_EQ(c.records.size(), 20u);
+  EXPECT_GT(text.size(), bound);
+  EXPECT_EQ(error, path + ":21: expected a line of at most " + std::to_string(bound) +
+                       " bytes, got a longer one (--max-input-mb raises the bound)");
+  std::filesystem::remove(path);
+  std::filesystem::create_directories(path);
+  try {
+    readRunLog(path);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), path + ": expected a regular file, got a directory");
+  }
+}
+
+// parseRunLog (the fuzz target's entry) reads text as readRunLog reads the file.
+TEST(RunLog, ParseRunLogOfTextAsOfTheFile) {
+  ScratchDir dir;
+  const std::string path = dir.file("runs.jsonl");
+  const std::string text = line(sampleRecord("a", 1)) + "\n" + line(sampleRecord("b", 2)) +
+                           line(sampleRecord("c", 3)).substr(0, 40);
+  writeFile(path, text);
+  const RunLogContents a = readRunLog(path), b = parseRunLog(text, path);
+  ASSERT_EQ(a.records.size(), 2u);
+  ASSERT_EQ(b.records.size(), 2u);
+  EXPECT_EQ(toJson(a.records[1]), toJson(b.records[1]));
+  EXPECT_EQ(a.lines, b.lines);
+  EXPECT_EQ(a.warnings, b.warnings);
+  EXPECT_EQ(a.complete_bytes, b.complete_bytes);
+  EXPECT_TRUE(b.torn_last_line);
 }
 
 TEST(RunLog, MissingFileIsAnInputErrorButOpeningCreatesIt) {
