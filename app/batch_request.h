@@ -1,10 +1,13 @@
 // What `run` (and `sweep`, once per grid point) hands to the batch runner: the scenes, the
 // options, the protocol and the run directory, with the batch flags. executeBatch() reads
-// every scene before writing anything, runs the batch, writes runs.csv, summary.json and
-// manifest.json, and returns the exit code (0 done, 130 interrupted by SIGINT/SIGTERM).
+// every scene before writing anything, locks the run directory (a second process exits 2),
+// refuses to resume a directory made by other inputs, writes manifest.json, runs the batch,
+// writes runs.csv, summary.json and manifest.json again, and returns the exit code (0 done,
+// 130 interrupted by SIGINT/SIGTERM).
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,15 +27,18 @@ struct BatchRequest {
   int jobs = 1;
   bench::Shard shard;
   bool resume = false, quiet = false;
+  /// --resume into a directory made by another build (tool_version, git_sha): allowed, and
+  /// the earlier builds listed in the manifest (`earlier_builds`).
+  bool allow_version_change = false;
   std::vector<std::string> argv;  ///< the command line, for the manifest
   nlohmann::json manifest_extra;  ///< more manifest fields (e.g. the sweep point)
 };
 
 int executeBatch(const BatchRequest& request);
 
-/// The worker threads of a --jobs value: N >= 1 itself, 0 (not given) the number of cores;
-/// InputError for N < 0.
-int jobsFromFlag(int jobs);
+/// The worker threads of a --jobs value: N >= 1 itself, not given the number of cores;
+/// InputError for N < 1.
+int jobsFromFlag(std::optional<int> jobs);
 /// The shard of a --shard value ("I/N", I from 0); an empty value is the whole batch.
 /// InputError when malformed.
 bench::Shard shardFromFlag(const std::string& text);

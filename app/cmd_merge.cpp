@@ -9,6 +9,7 @@
 
 #include "app/command.h"
 #include "bench/merge.h"
+#include "bench/run_dir.h"
 #include "core/error.h"
 
 namespace pgb::app {
@@ -26,6 +27,7 @@ int runMerge(const MergeArgs& a) {
   for (const std::string& d : a.dirs) {
     if (d == a.out) throw InputError("merge: --out " + a.out + " is one of the inputs");
   }
+  bench::requireOutputDir(a.out, "--out");
   if (std::filesystem::exists(std::filesystem::path(a.out) / "runs.jsonl"))
     throw InputError(a.out + " already holds runs.jsonl: merge writes a new run directory");
   const bench::MergeResult merged = bench::mergeRunDirs(a.dirs, argv, std::cerr);

@@ -1,16 +1,21 @@
-// `pregrasp-bench sweep SWEEP.yaml [--out DIR] [--jobs N] [--shard I/N] [--resume]
-//  [--quiet]`: every point of the sweep file's grid (lib/bench/sweep.h) run as a batch of its
+// `pregrasp-bench sweep SWEEP.yaml [--out DIR] [--jobs N] [--shard I/N] [--resume
+//  [--allow-version-change]] [--quiet]`: every point of the sweep file's grid (lib/bench/sweep.h)
+//  run as a batch of its
 // own in DIR/<point>/ (runs.jsonl, runs.csv, summary.json, manifest.json with the point's
 // overrides), and DIR/sweep.json, the index of the points. The whole file is read and checked
-// before anything runs. Exit 0 when every point completed, 2 on bad input, 130 when
-// interrupted (the points so far are written; --resume continues).
+// before anything runs; a sweep that fails before a point wrote anything leaves no --out
+// directory behind. Two sweeps never share a directory (it is locked). Exit 0 when every point
+// completed, 2 on bad input, 130 when interrupted (the points so far are written; --resume
+// continues).
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "app/batch_request.h"
 #include "app/command.h"
 #include "app/json_output.h"
 #include "bench/outputs.h"
+#include "bench/run_dir.h"
 #include "bench/sweep.h"
 #include "core/error.h"
 
@@ -20,16 +25,34 @@ namespace {
 struct SweepArgs {
   std::string file, out, shard;
   int jobs = 0;
-  bool resume = false, quiet = false;
+  bool jobs_given = false;
+  bool resume = false, quiet = false, allow_version_change = false;
 };
+
+int sweepPoints(const SweepArgs& a, const bench::SweepSpec& spec, int jobs,
+                const bench::Shard& shard, const std::string& dir);
 
 int runSweep(const SweepArgs& a) {
   using namespace bench;
   const SweepSpec spec = loadSweep(a.file);
-  const int jobs = jobsFromFlag(a.jobs);
+  const int jobs = jobsFromFlag(a.jobs_given ? std::optional<int>(a.jobs) : std::nullopt);
   const Shard shard = shardFromFlag(a.shard);
   const std::string dir = a.out.empty() ? utcNow("out/sweep-%Y%m%dT%H%M%SZ") : a.out;
-  std::filesystem::create_directories(dir);
+  // A sweep that fails before its first point wrote anything leaves no directory behind.
+  const bool created = createOutputDir(dir, "--out");
+  try {
+    const DirLock lock(dir);
+    return sweepPoints(a, spec, jobs, shard, dir);
+  } catch (const InputError&) {
+    std::error_code ec;
+    if (created && std::filesystem::is_empty(dir, ec)) std::filesystem::remove(dir, ec);
+    throw;
+  }
+}
+
+int sweepPoints(const SweepArgs& a, const bench::SweepSpec& spec, int jobs,
+                const bench::Shard& shard, const std::string& dir) {
+  using namespace bench;
   nlohmann::json index = {{"sweep_file", spec.file},
                           {"scenes", spec.scenes},
                           {"config_file", spec.config},
@@ -49,6 +72,7 @@ int runSweep(const SweepArgs& a) {
     req.jobs = jobs;
     req.shard = shard;
     req.resume = a.resume;
+    req.allow_version_change = a.allow_version_change;
     req.quiet = a.quiet;
     req.argv = {"pregrasp-bench", "sweep", a.file, "--out", dir};
     nlohmann::json overrides = nlohmann::json::object();
@@ -73,11 +97,17 @@ const CommandRegistrar kRegistrar(
                      "sweep file (lib/bench/sweep.h; e.g. configs/sweep_example.yaml)")
           ->required();
       sub.add_option("--out", a->out, "sweep directory (default out/sweep-<UTC timestamp>)");
-      sub.add_option("--jobs,-j", a->jobs, "cases run in parallel (default: the number of cores)");
+      CLI::Option* jobs = sub.add_option("--jobs,-j", a->jobs,
+                                         "cases run in parallel (default: the number of cores)");
       sub.add_option("--shard", a->shard, "run only shard I of N of every point (I from 0)");
       sub.add_flag("--resume", a->resume, "continue the sweep in --out DIR");
+      sub.add_flag("--allow-version-change", a->allow_version_change,
+                   "with --resume: continue points whose runs another build made");
       sub.add_flag("--quiet,-q", a->quiet, "no progress on stderr");
-      return [a] { return runSweep(*a); };
+      return [a, jobs] {
+        a->jobs_given = jobs->count() > 0;
+        return runSweep(*a);
+      };
     });
 
 }  // namespace

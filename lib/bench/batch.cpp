@@ -105,6 +105,22 @@ void requireProtocolFits(const std::vector<SceneSetup*>& scenes, Protocol protoc
                            "equal_iterations");
 }
 
+std::string recordKey(const SceneSetup& setup, int seed, const std::string& algorithm,
+                      Protocol protocol, const RunnerOptions& options) {
+  const RunRecord base = newRecord(setup, seed, algorithm, protocol, options);
+  return runKey(base.scene, seed, algorithm, protocol, base.alpha, configHash(base.options),
+                setup.context().scene().contentHash());
+}
+
+namespace {
+
+RunRecord keyed(RunRecord r, const std::string& key) {
+  r.key = key;
+  return r;
+}
+
+}  // namespace
+
 std::vector<CaseRun> runCase(SceneSetup& setup, int seed, const RunnerOptions& options,
                              Protocol protocol, const std::map<std::string, RunRecord>& done,
                              const std::function<void(const CaseRun&)>& on_finished) {
@@ -143,7 +159,7 @@ std::vector<CaseRun> runCase(SceneSetup& setup, int seed, const RunnerOptions& o
         if (std::find(base.begin(), base.end(), a) == base.end()) base.emplace_back(a);
     bool all_done = true;
     for (const std::string& a : options.algorithms)
-      all_done = all_done && done.count(newRecord(setup, seed, a, protocol, options).key) > 0;
+      all_done = all_done && done.count(recordKey(setup, seed, a, protocol, options)) > 0;
     std::map<std::string, RunRecord> tm;
     if (!all_done) {
       std::map<std::string, RunRecord> first;
@@ -152,15 +168,18 @@ std::vector<CaseRun> runCase(SceneSetup& setup, int seed, const RunnerOptions& o
         first[a] = runAlgorithm(setup, seed, a, protocol, options);
         budget = std::max(budget, first[a].time_s);
       }
+      // The restarts draw from the first runs' keys (newRecord's); the records get theirs.
       for (const std::string& a : base)
-        tm[a] = runTimeMatched(setup, seed, a, options, first[a], budget);
+        tm[a] = keyed(runTimeMatched(setup, seed, a, options, first[a], budget),
+                      recordKey(setup, seed, a, protocol, options));
       if (asked("best_of"))
-        tm["best_of"] =
-            bestOf(setup, seed, protocol, options, tm["pregrasp_chomp"], tm["startset_chomp"]);
+        tm["best_of"] = keyed(
+            bestOf(setup, seed, protocol, options, tm["pregrasp_chomp"], tm["startset_chomp"]),
+            recordKey(setup, seed, "best_of", protocol, options));
     }
     for (const std::string& a : options.algorithms) {
       CaseRun c;
-      const auto found = done.find(newRecord(setup, seed, a, protocol, options).key);
+      const auto found = done.find(recordKey(setup, seed, a, protocol, options));
       if (found != done.end()) {
         c.record = found->second;
         c.fresh = false;
@@ -176,8 +195,8 @@ std::vector<CaseRun> runCase(SceneSetup& setup, int seed, const RunnerOptions& o
       [&](const std::string& algorithm) -> const CaseRun& {
     auto it = of_case.find(algorithm);
     if (it != of_case.end()) return it->second;
-    const RunRecord base = newRecord(setup, seed, algorithm, protocol, options);
-    const auto found = done.find(base.key);
+    const std::string key = recordKey(setup, seed, algorithm, protocol, options);
+    const auto found = done.find(key);
     CaseRun c;
     if (found != done.end()) {
       c.record = found->second;
@@ -185,9 +204,9 @@ std::vector<CaseRun> runCase(SceneSetup& setup, int seed, const RunnerOptions& o
     } else if (algorithm == "best_of") {
       const RunRecord& pregrasp = get("pregrasp_chomp").record;
       const RunRecord& startset = get("startset_chomp").record;
-      c.record = bestOf(setup, seed, protocol, options, pregrasp, startset);
+      c.record = keyed(bestOf(setup, seed, protocol, options, pregrasp, startset), key);
     } else {
-      c.record = runAlgorithm(setup, seed, algorithm, protocol, options);
+      c.record = keyed(runAlgorithm(setup, seed, algorithm, protocol, options), key);
     }
     // best_of's parts are passed on only when they were asked for.
     if (asked(algorithm)) {
@@ -213,8 +232,54 @@ std::vector<std::string> caseRunKeys(const SceneSetup& setup, int seed,
     return keys;
   }
   for (const std::string& a : options.algorithms)
-    keys.push_back(newRecord(setup, seed, a, protocol, options).key);
+    keys.push_back(recordKey(setup, seed, a, protocol, options));
   return keys;
+}
+
+namespace {
+
+// The options of each alpha of the batch.
+std::vector<RunnerOptions> optionsPerAlpha(const RunnerOptions& options,
+                                           const BatchOptions& batch) {
+  std::vector<RunnerOptions> per_alpha;
+  for (double alpha : batch.alphas.empty() ? std::vector<double>{options.alpha} : batch.alphas) {
+    per_alpha.push_back(options);
+    per_alpha.back().alpha = alpha;
+  }
+  return per_alpha;
+}
+
+// Calls fn(setup, seed, options, keys) for every case of the shard, in the order scene, seed
+// within each alpha; counts the runs of every shard in *batch_runs.
+template <typename F>
+void forEachCase(const std::vector<SceneSetup*>& scenes,
+                 const std::vector<RunnerOptions>& per_alpha, Protocol protocol, const Shard& shard,
+                 int* batch_runs, F fn) {
+  for (const RunnerOptions& o : per_alpha) {
+    for (SceneSetup* setup : scenes) {
+      const double alpha = caseAlpha(*setup, o);
+      for (int seed = 0; seed < static_cast<int>(setup->seeds().seeds.size()); ++seed) {
+        std::vector<std::string> keys = caseRunKeys(*setup, seed, o, protocol);
+        *batch_runs += static_cast<int>(keys.size());
+        if (!shard.contains(caseKey(setup->context().scene().name, seed, protocol, alpha)))
+          continue;
+        fn(*setup, seed, o,
+           ExpectedCase{setup->context().scene().name, seed, alpha, std::move(keys)});
+      }
+    }
+  }
+}
+
+}  // namespace
+
+BatchPlan planBatch(const std::vector<SceneSetup*>& scenes, const RunnerOptions& options,
+                    Protocol protocol, const BatchOptions& batch) {
+  BatchPlan plan;
+  forEachCase(scenes, optionsPerAlpha(options, batch), protocol, batch.shard, &plan.batch_runs,
+              [&](SceneSetup&, int, const RunnerOptions&, ExpectedCase c) {
+                plan.expected_cases.push_back(std::move(c));
+              });
+  return plan;
 }
 
 BatchResult runBatch(const std::vector<SceneSetup*>& scenes, const RunnerOptions& options,
@@ -225,11 +290,7 @@ BatchResult runBatch(const std::vector<SceneSetup*>& scenes, const RunnerOptions
   for (const RunRecord& r : log.existing().records) done.emplace(r.key, r);
 
   // The cases of this shard, in the order scene, seed within each alpha.
-  std::vector<RunnerOptions> per_alpha;
-  for (double alpha : batch.alphas.empty() ? std::vector<double>{options.alpha} : batch.alphas) {
-    per_alpha.push_back(options);
-    per_alpha.back().alpha = alpha;
-  }
+  const std::vector<RunnerOptions> per_alpha = optionsPerAlpha(options, batch);
   struct Case {
     SceneSetup* setup;
     int seed;
@@ -238,21 +299,12 @@ BatchResult runBatch(const std::vector<SceneSetup*>& scenes, const RunnerOptions
   std::vector<Case> cases;
   BatchResult result;
   int runs_total = 0;
-  for (const RunnerOptions& o : per_alpha) {
-    for (SceneSetup* setup : scenes) {
-      const double alpha = caseAlpha(*setup, o);
-      for (int seed = 0; seed < static_cast<int>(setup->seeds().seeds.size()); ++seed) {
-        std::vector<std::string> keys = caseRunKeys(*setup, seed, o, protocol);
-        result.batch_runs += static_cast<int>(keys.size());
-        if (!batch.shard.contains(caseKey(setup->context().scene().name, seed, protocol, alpha)))
-          continue;
-        cases.push_back({setup, seed, &o});
-        result.expected_cases.push_back(
-            {setup->context().scene().name, seed, alpha, std::move(keys)});
-        runs_total += static_cast<int>(result.expected_cases.back().keys.size());
-      }
-    }
-  }
+  forEachCase(scenes, per_alpha, protocol, batch.shard, &result.batch_runs,
+              [&](SceneSetup& setup, int seed, const RunnerOptions& o, ExpectedCase c) {
+                cases.push_back({&setup, seed, &o});
+                runs_total += static_cast<int>(c.keys.size());
+                result.expected_cases.push_back(std::move(c));
+              });
   result.cases_total = static_cast<int>(cases.size());
 
   std::mutex progress_mutex;

@@ -50,6 +50,13 @@ double caseAlpha(const SceneSetup& setup, const RunnerOptions& options);
 /// file otherwise.
 void requireProtocolFits(const std::vector<SceneSetup*>& scenes, Protocol protocol);
 
+/// The key a book record of the batch is logged under (lib/bench/README.md "Run key"):
+/// runKey() of newRecord()'s fields with the scene's content hash (Scene::contentHash()).
+/// newRecord()'s own key, without it, seeds the run's draws, so that an edit of the scene file
+/// that leaves the scene as it was (a comment) changes the key but no draw.
+std::string recordKey(const SceneSetup& setup, int seed, const std::string& algorithm,
+                      Protocol protocol, const RunnerOptions& options);
+
 /// A record of a case, and whether it was run now (false: taken from the log).
 struct CaseRun {
   RunRecord record;
@@ -112,6 +119,15 @@ struct BatchResult {
   int cases_done = 0;   ///< cases whose every run is recorded
   bool interrupted = false;
 };
+
+/// The cases of a batch (this shard) with their run keys, and the runs of every shard: what
+/// runBatch() will run, known before it starts (the manifest written before the first run).
+struct BatchPlan {
+  std::vector<ExpectedCase> expected_cases;
+  int batch_runs = 0;
+};
+BatchPlan planBatch(const std::vector<SceneSetup*>& scenes, const RunnerOptions& options,
+                    Protocol protocol, const BatchOptions& batch);
 
 /// Runs the batch (module comment).
 BatchResult runBatch(const std::vector<SceneSetup*>& scenes, const RunnerOptions& options,

@@ -219,7 +219,8 @@ RunRecord newDrillRecord(const SceneSetup& setup, int seed, const DrillWeights& 
   r.algorithm = algorithm;
   r.protocol = protocol;
   r.alpha = kDrillRecordAlpha;
-  r.key = runKey(r.scene, seed, algorithm, r.protocol, r.alpha, configHash(r.options));
+  r.key = runKey(r.scene, seed, algorithm, r.protocol, r.alpha, configHash(r.options),
+                 setup.context().scene().contentHash());
   return r;
 }
 
@@ -241,6 +242,8 @@ DrillRun runDrill(SceneSetup& setup, int seed, const DrillWeights& w, const Runn
   const auto t_run = Clock::now();
   try {
     runOne(setup, seed, w, options, protocol, out);
+  } catch (const std::logic_error&) {
+    throw;  // a bug: it stops the batch, it is no run's result
   } catch (const std::exception& e) {
     failRun(r, RunStatus::Error, e.what());
   }

@@ -84,7 +84,8 @@ std::vector<std::string> drillAlgorithms(const RunnerOptions& options);
 /// One run on seed `seed` of the scene, with options.drill's CHOMP options (max_iterations
 /// fixed and the early stop disabled under equal_iterations, as for the book). The record's
 /// `drill` field holds the trace. Never throws for a failed run: an exception becomes status
-/// error with its message.
+/// error with its message, but a std::logic_error (a bug, e.g. a seed index out of range) is
+/// thrown on and stops the batch.
 DrillRun runDrill(SceneSetup& setup, int seed, const DrillWeights& w, const RunnerOptions& options,
                   Protocol protocol = Protocol::Single);
 

@@ -1,13 +1,13 @@
 #include "bench/merge.h"
 
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <set>
-#include <sstream>
 
 #include "bench/batch.h"
+#include "bench/json_input.h"
 #include "bench/outputs.h"
+#include "bench/run_dir.h"
 #include "bench/run_log.h"
 #include "bench/summary.h"
 #include "core/error.h"
@@ -25,19 +25,12 @@ struct Part {
 };
 
 json readManifest(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
+  if (!std::filesystem::exists(path))
     throw InputError(SourceLocation{path, 0, 0, ""},
                      "cannot read the manifest (merge needs the manifest.json of each directory)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  try {
-    json m = json::parse(text.str());
-    if (!m.is_object()) throw InputError(SourceLocation{path, 0, 0, ""}, "expected a JSON object");
-    return m;
-  } catch (const json::parse_error& e) {
-    throw InputError(SourceLocation{path, 0, 0, ""}, std::string("invalid JSON: ") + e.what());
-  }
+  json m = loadJsonFile(path);
+  if (!m.is_object()) throw InputError(SourceLocation{path, 0, 0, ""}, "expected a JSON object");
+  return m;
 }
 
 std::string fieldText(const json& m, const char* field) {
@@ -81,7 +74,7 @@ MergeResult mergeRunDirs(const std::vector<std::string>& dirs,
     for (const std::string& w : p.log.warnings) report << "warning: " << w << "\n";
     parts.push_back(std::move(p));
   }
-  // One configuration, one build.
+  // One configuration, one build, the same scenes.
   const Part& first = parts.front();
   for (const Part& p : parts) {
     for (const char* field : {"tool", "schema", "tool_version", "git_sha", "config_hash"}) {
@@ -91,6 +84,15 @@ MergeResult mergeRunDirs(const std::vector<std::string>& dirs,
                            fieldText(first.manifest, field) + " in " + first.manifest_path +
                            ": runs of different configurations or builds cannot be merged");
     }
+    if (!first.manifest.contains("scene_files") && !p.manifest.contains("scene_files")) continue;
+    const std::vector<std::string> scenes = sceneDifferences(first.manifest, p.manifest);
+    if (!scenes.empty() || !first.manifest.contains("scene_files") ||
+        !p.manifest.contains("scene_files"))
+      throw InputError(SourceLocation{p.manifest_path, 0, 0, "scene_files"},
+                       "the scenes differ from those of " + first.manifest_path +
+                           (scenes.empty() ? std::string(" (one manifest does not list them)")
+                                           : ": " + scenes[0]) +
+                           ": runs of different scenes cannot be merged");
   }
 
   MergeResult out;
@@ -255,9 +257,7 @@ void writeMerged(const std::string& dir, const MergeResult& merged) {
   if (std::filesystem::exists(log_path))
     throw InputError(SourceLocation{log_path.string(), 0, 0, ""},
                      "already exists: merge writes a new run directory");
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw std::runtime_error("cannot create " + dir + ": " + ec.message());
+  createOutputDir(dir, "--out");
   std::string lines;
   for (const RunRecord& r : merged.records)
     lines += toJson(r).dump(-1, ' ', false, json::error_handler_t::replace) + "\n";

@@ -26,8 +26,9 @@ struct MergeResult {
 /// Reads DIR/manifest.json and DIR/runs.jsonl of every directory and merges them, writing a
 /// report (per directory: shard, runs, expected; duplicates; missing runs and shards) to
 /// `report`. Throws InputError when a directory lacks either file, when a file is malformed,
-/// or when the manifests differ in tool, tool_version, git_sha, schema or config_hash (runs of
-/// different configurations or builds cannot be merged). `command_line` goes into the merged
+/// or when the manifests differ in tool, tool_version, git_sha, schema, config_hash or the
+/// content hashes of their scene_files (runs of different configurations, builds or scenes
+/// cannot be merged). `command_line` goes into the merged
 /// manifest.
 MergeResult mergeRunDirs(const std::vector<std::string>& dirs,
                          const std::vector<std::string>& command_line, std::ostream& report);

@@ -10,10 +10,11 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+#include <optional>
 #include <stdexcept>
 
 #include "core/error.h"
+#include "core/input_file.h"
 #include "core/rng.h"
 #include "core/version.h"
 
@@ -157,13 +158,24 @@ std::string runsCsv(const std::vector<RunRecord>& records) {
 }
 
 json makeManifest(const ManifestInput& in) {
+  // The content as it was read, if it was: the hash of what the runs used.
+  const auto fileHash = [](const std::string& path) {
+    const std::optional<std::uint64_t> h = inputFileHash(path);
+    return hex64(h ? *h : stableHash(readInputFile(path)));
+  };
   json seeds = json::array();
-  for (const std::string& path : in.seed_files) {
-    std::ifstream f(path, std::ios::binary);
-    if (!f) throw InputError(SourceLocation{path, 0, 0, ""}, "cannot read the seed file");
-    std::ostringstream bytes;
-    bytes << f.rdbuf();
-    seeds.push_back({{"path", path}, {"hash", hex64(stableHash(bytes.str()))}});
+  for (const std::string& path : in.seed_files)
+    seeds.push_back({{"path", path}, {"hash", fileHash(path)}});
+  json scenes = json::array();
+  for (const ManifestScene& sc : in.scenes) {
+    scenes.push_back({{"name", sc.name},
+                      {"path", sc.path},
+                      {"hash", hex64(sc.hash)},
+                      {"urdf", sc.urdf},
+                      {"urdf_hash", hex64(sc.urdf_hash)},
+                      {"content_hash", sc.content_hash},
+                      {"seeds", sc.seeds},
+                      {"seeds_hash", sc.seeds.empty() ? "" : fileHash(sc.seeds)}});
   }
   std::string joined;
   for (const std::string& a : in.command_line) joined += (joined.empty() ? "" : " ") + a;
@@ -180,6 +192,7 @@ json makeManifest(const ManifestInput& in) {
       {"config", in.config},
       {"config_hash", configHash(in.config)},
       {"seed_files", std::move(seeds)},
+      {"scene_files", std::move(scenes)},
   };
   if (!in.extra.is_object()) throw std::invalid_argument("makeManifest: extra must be an object");
   for (const auto& item : in.extra.items()) {

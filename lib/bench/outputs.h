@@ -3,6 +3,7 @@
 // over FILE, so a crash leaves either the old file or the new one, never half of one.
 #pragma once
 
+#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -27,18 +28,31 @@ std::string csvRow(const RunRecord& r);
 /// Header line and one row per record, in the given order.
 std::string runsCsv(const std::vector<RunRecord>& records);
 
+/// A scene of the batch, for the manifest's `scene_files`.
+struct ManifestScene {
+  std::string name, path;
+  std::uint64_t hash = 0;  ///< stableHash of the scene file's bytes (Scene::file_hash)
+  std::string urdf;
+  std::uint64_t urdf_hash = 0;  ///< of the URDF's bytes (Scene::urdf_hash)
+  std::string content_hash;     ///< Scene::contentHash(), the run keys' scene hash
+  std::string seeds;            ///< its seed file, hashed by content as seed_files
+};
+
 /// What the manifest records about the invocation besides the build and the machine.
 struct ManifestInput {
   std::vector<std::string> command_line;             ///< argv
   nlohmann::json config = nlohmann::json::object();  ///< the configuration the runs used
   std::vector<std::string> seed_files;  ///< hashed by content (missing file: InputError)
+  std::vector<ManifestScene> scenes;    ///< `scene_files`
   /// Extra top-level fields (e.g. "master_seed", "shard"); may not replace a standard one.
   nlohmann::json extra = nlohmann::json::object();
 };
 
 /// The manifest: tool, tool_version, git_sha (core/version.h), schema, date (UTC,
 /// ISO 8601), host, command_line, config, config_hash (configHash()), seed_files
-/// [{path, hash}] with hash = hex of stableHash of the file's bytes, and the extra fields.
+/// [{path, hash}] with hash = hex of stableHash of the file's bytes, scene_files [{name, path,
+/// hash, urdf, urdf_hash, content_hash, seeds, seeds_hash}], and the extra fields. A file
+/// that readInputFile() has read is hashed as it was read (inputFileHash()), not read again.
 nlohmann::json makeManifest(const ManifestInput& in);
 
 /// DIR/runs.csv, DIR/summary.json (toJson(summarize(records))) and DIR/manifest.json.

@@ -178,6 +178,8 @@ RunRecord recordFromJson(const json& j, const std::string& file, int line) {
   RunRecord r;
   r.key = in.string(j["key"], "key", false);
   r.scene = in.string(j["scene"], "scene", false);
+  if (r.scene.find('/') != std::string::npos)
+    in.expected("scene", "a scene name without '/' (it names files)", j["scene"]);
   const auto task = taskFromString(in.string(j["task"], "task", false));
   if (!task) in.expected("task", "\"book\" or \"drill\"", j["task"]);
   r.task = *task;
@@ -273,7 +275,8 @@ std::string hex64(std::uint64_t v) {
 }
 
 std::string runKey(const std::string& scene, int seed, const std::string& algorithm,
-                   Protocol protocol, double alpha, const std::string& config_hash) {
+                   Protocol protocol, double alpha, const std::string& config_hash,
+                   const std::string& scene_hash) {
   // The unit separator cannot appear in names, so distinct fields never concatenate to the
   // same text; +0.0 folds -0 into 0.
   const char sep = '\x1f';
@@ -283,6 +286,10 @@ std::string runKey(const std::string& scene, int seed, const std::string& algori
         json(alpha + 0.0).dump(), config_hash}) {
     text += sep;
     text += part;
+  }
+  if (!scene_hash.empty()) {
+    text += sep;
+    text += scene_hash;
   }
   return hex64(stableHash(text));
 }

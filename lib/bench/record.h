@@ -98,8 +98,11 @@ std::string hex64(std::uint64_t v);
 
 /// Stable run key: hex of stableHash over the fields joined with a separator (alpha in its
 /// shortest round-trip decimal form). Independent of order, threads and platform.
+/// `scene_hash` (Scene::contentHash(): the scene file's and its URDF's bytes) is appended
+/// when not empty, so that an edited scene gives other keys.
 std::string runKey(const std::string& scene, int seed, const std::string& algorithm,
-                   Protocol protocol, double alpha, const std::string& config_hash);
+                   Protocol protocol, double alpha, const std::string& config_hash,
+                   const std::string& scene_hash = "");
 
 /// Hash of a configuration: hex of stableHash over its compact dump (keys sorted).
 std::string configHash(const nlohmann::json& config);

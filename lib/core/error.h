@@ -40,4 +40,19 @@ class InputError : public std::runtime_error {
   std::string message_;
 };
 
+/// Runs f() and returns what it returns. An InputError that names a key but no file (one
+/// about a section of a scene, found after loading, e.g. the distance field's of
+/// world.collision_objects) is thrown again naming `file`.
+template <typename F>
+decltype(auto) namingFile(const std::string& file, F&& f) {
+  try {
+    return f();
+  } catch (const InputError& e) {
+    if (!e.where().file.empty() || e.where().key.empty()) throw;
+    SourceLocation where = e.where();
+    where.file = file;
+    throw InputError(where, e.message());
+  }
+}
+
 }  // namespace pgb

@@ -7,6 +7,7 @@
 
 #include "bench/run_log.h"
 #include "core/error.h"
+#include "core/input_file.h"
 #include "core/rng.h"
 #include "core/version.h"
 #include "fixtures.h"
@@ -102,6 +103,32 @@ TEST(Outputs, RunDirectoryFiles) {
   ASSERT_EQ(m["seed_files"].size(), 1u);
   EXPECT_EQ(m["seed_files"][0]["path"], seeds);
   EXPECT_EQ(m["seed_files"][0]["hash"], hex64(stableHash("seeds:\n  - [0.1, 0.2]\n")));
+}
+
+// scene_files names each scene's file, URDF and seed file with their content hashes; a file
+// read for the runs is hashed as it was read, not read again (an edit in between would
+// otherwise make the manifest name content that no run used).
+TEST(Outputs, ManifestHashesTheInputsAsTheyWereRead) {
+  ScratchDir dir;
+  const std::string seeds = dir.file("seeds.yaml");
+  writeFile(seeds, "seeds: [1]\n");
+  EXPECT_EQ(readInputFile(seeds), "seeds: [1]\n");
+  writeFile(seeds, "seeds: [2]\n");
+  ManifestInput in;
+  in.seed_files = {seeds};
+  in.scenes.push_back({"book_03", "scenes/book_03.yaml", 0x12ULL, "robots/herb.urdf", 0x34ULL,
+                       "00000000000000ab", seeds});
+  const json m = makeManifest(in);
+  EXPECT_EQ(m["seed_files"][0]["hash"], hex64(stableHash("seeds: [1]\n")));
+  ASSERT_EQ(m["scene_files"].size(), 1u);
+  EXPECT_EQ(m["scene_files"][0], json({{"name", "book_03"},
+                                       {"path", "scenes/book_03.yaml"},
+                                       {"hash", "0000000000000012"},
+                                       {"urdf", "robots/herb.urdf"},
+                                       {"urdf_hash", "0000000000000034"},
+                                       {"content_hash", "00000000000000ab"},
+                                       {"seeds", seeds},
+                                       {"seeds_hash", hex64(stableHash("seeds: [1]\n"))}}));
 }
 
 TEST(Outputs, ManifestRefusesMissingSeedFilesAndClashingExtras) {

@@ -201,6 +201,33 @@ TEST(RunKey, StableAcrossCallsAndThreads) {
             runKey("s", 1, "a", Protocol::Single, 0.0, "c"));
 }
 
+// The scene's content hash is the seventh field: an edited scene gives other keys; without
+// one the keys are those of earlier versions.
+TEST(RunKey, SceneHashIsPartOfTheKey) {
+  const std::string with = runKey("book_03", 7, "reconfiguration_chomp", Protocol::TimeMatched, 0.5,
+                                  "00ff00ff00ff00ff", "0123456789abcdef");
+  // Pinned as above (FNV-1a 64 of the joined text with the scene hash appended).
+  EXPECT_EQ(with, "0546558993ec42cd");
+  EXPECT_NE(with, runKey("book_03", 7, "reconfiguration_chomp", Protocol::TimeMatched, 0.5,
+                         "00ff00ff00ff00ff", "0123456789abcdee"));
+  EXPECT_EQ(runKey("book_03", 7, "reconfiguration_chomp", Protocol::TimeMatched, 0.5,
+                   "00ff00ff00ff00ff", ""),
+            "10f40d8d9bcc3d68");
+}
+
+TEST(RecordRead, SceneNamesWithASlashAreRefused) {
+  json j = toJson(sampleRecord());
+  j["scene"] = "../../x";
+  try {
+    recordFromJson(j, "runs.jsonl", 4);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "runs.jsonl:4: scene: expected a scene name without '/' (it names files), got "
+              "\"../../x\"");
+  }
+}
+
 TEST(RunKey, DistinctForEveryField) {
   std::set<std::string> keys;
   const std::vector<std::string> scenes = {"book_01", "book_02", "book_1", "drill_01"};

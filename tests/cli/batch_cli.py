@@ -11,7 +11,13 @@ compares its records with those of an uninterrupted run, timings aside:
                   shard and a shard of another configuration
   jobs            --jobs 1 and --jobs 2 write the same runs.csv and summary.json
   time_limit      --time-limit 1e-6: every run times out and the batch completes
-  usage           a directory that holds runs needs --resume; bad --jobs, --shard
+  usage           a directory that holds runs needs --resume; bad --jobs, --shard; --out a
+                  file; a runs.jsonl that is a directory or holds deeply nested JSON
+  resume_guard    --resume refuses a directory made with another config, an edited scene,
+                  an edited seed file or another build (unless --allow-version-change), and
+                  writes nothing then
+  lock            a second run into the --out of a running one exits 2 at once
+  input_memory    validate of a large legal scene stays within 20 times its size in memory
   sweep           a 2 x 2 grid: one run directory per point, each point's options in its
                   records and manifest, sweep.json; a bad grid value exits 2, runs nothing
   time_matched    every algorithm of a case restarts until the slowest first run's time
@@ -272,6 +278,17 @@ def test_shards_merge():
     p = merge(shards[0], shards[1], other, out=bad, expect=2)
     check("config_hash" in p.stderr and "cannot be merged" in p.stderr, p.stderr)
     check(not os.path.exists(bad), "a refused merge wrote its output")
+    # Another content of a scene (a shard run after an edit): refused, nothing written.
+    edited = os.path.join(TMP, "edited_shard")
+    shutil.copytree(shards[2], edited)
+    m = manifest(edited)
+    m["scene_files"][0]["hash"] = "0123456789abcdef"
+    with open(os.path.join(edited, "manifest.json"), "w") as f:
+        json.dump(m, f)
+    p = merge(shards[0], shards[1], edited, out=bad, expect=2)
+    check("scene_files: the scenes differ" in p.stderr and "0123456789abcdef" in p.stderr,
+          p.stderr)
+    check(not os.path.exists(bad), "a refused merge wrote its output")
     # Into a directory that holds runs: refused.
     p = merge(shards[0], out=merged, expect=2)
     print(f"ok: shards of {counts} runs merged to the unsharded records")
@@ -299,15 +316,189 @@ def test_time_limit():
 
 def test_usage():
     out = os.path.join(TMP, "usage")
-    for bad, what in ((["--jobs", "-1"], "--jobs"), (["--shard", "3/3"], "--shard"),
-                      (["--shard", "x"], "--shard"), (["--time-limit", "-1"], "--time-limit")):
+    for bad, what in ((["--jobs", "-1"], "--jobs: expected a number >= 1, got -1"),
+                      (["--jobs", "0"], "--jobs: expected a number >= 1, got 0"),
+                      (["--shard", "3/3"], "--shard"), (["--shard", "x"], "--shard"),
+                      (["--time-limit", "-1"], "--time-limit"),
+                      (["--time-limit", "nan"],
+                       "--time-limit: expected seconds >= 0 (0 = no limit), got nan")):
         p = run(out, *bad, expect=2)
         check(what in p.stderr, f"{bad}: {p.stderr}")
-        check(not os.path.exists(os.path.join(out, "runs.jsonl")), f"{bad}: wrote runs")
+        check(not os.path.exists(out), f"{bad}: created {out}")
     p = subprocess.run([BIN, "merge", os.path.join(TMP, "nothing"), "--out",
                         os.path.join(TMP, "m")], capture_output=True, text=True)
     check(p.returncode == 2 and "manifest" in p.stderr, f"merge of nothing: {p.stderr}")
+    # --out naming a regular file: bad usage (exit 2), the file untouched.
+    afile = os.path.join(TMP, "afile")
+    with open(afile, "w") as f:
+        f.write("x")
+    p = run(afile, expect=2)
+    check(f"{afile}: --out: expected a directory, got a regular file" in p.stderr, p.stderr)
+    p = subprocess.run([BIN, "merge", os.path.join(TMP, "nothing"), "--out", afile],
+                       capture_output=True, text=True)
+    check(p.returncode == 2 and "--out: expected a directory" in p.stderr, f"merge: {p.stderr}")
+    with open(afile) as f:
+        check(f.read() == "x", "--out file was changed")
+    # A run directory whose runs.jsonl is a directory is no empty log; one whose runs.jsonl
+    # holds deeply nested JSON is refused naming the line (it once overflowed the stack).
+    ref = os.path.join(TMP, "ref")
+    run(ref, "--quiet")
+    for name, make in (("log_is_dir", lambda path: os.mkdir(path)),
+                       ("log_is_deep", lambda path: open(path, "a").write(
+                           "[" * 1000000 + "]" * 1000000 + "\n"))):
+        d = os.path.join(TMP, name)
+        shutil.copytree(ref, d)
+        log = os.path.join(d, "runs.jsonl")
+        if name == "log_is_dir":
+            os.remove(log)
+        make(log)
+        expected = (f"{log}: expected a regular file, got a directory" if name == "log_is_dir"
+                    else f"{log}:{RUNS + 1}:65: expected JSON nested at most 64 levels deep")
+        p = merge(d, out=os.path.join(TMP, name + "_merged"), expect=2)
+        check(expected in p.stderr, f"merge {name}: {p.stderr}")
+        check(not os.path.exists(os.path.join(TMP, name + "_merged")), f"merge {name} wrote")
+        if name == "log_is_deep":
+            before = open(log).read()
+            p = run(d, "--resume", "--quiet", expect=2)
+            check(expected in p.stderr, f"resume {name}: {p.stderr}")
+            check(open(log).read() == before, f"resume {name} changed runs.jsonl")
+            check(not os.path.exists(os.path.join(d, ".lock")), "the lock file was left")
     print("ok: bad usage exits 2 and writes nothing")
+
+
+def test_resume_guard():
+    # A copy of the scenes, so that one can be edited.
+    scenes_dir = os.path.join(TMP, "scenes")
+    shutil.copytree("scenes", scenes_dir)
+    scenes = [os.path.join(scenes_dir, os.path.basename(s)) for s in SCENES]
+
+    def go(out, *extra, expect=0):
+        args = [BIN, "run", *scenes, "--config", config_file(), "--out", out, "--quiet", *extra]
+        p = subprocess.run(args, capture_output=True, text=True)
+        if p.returncode != expect:
+            fail(f"{' '.join(args)}: exit {p.returncode}, expected {expect}\n{p.stderr}")
+        return p
+
+    out = os.path.join(TMP, "guarded")
+    go(out)
+    files = {f: open(os.path.join(out, f), "rb").read()
+             for f in ("runs.jsonl", "runs.csv", "summary.json", "manifest.json")}
+    m = manifest(out)
+    check([s["name"] for s in m["scene_files"]] == ["book_01", "book_02"], f"{m['scene_files']}")
+    for s in m["scene_files"]:
+        check(all(len(s[k]) == 16 for k in ("hash", "urdf_hash", "seeds_hash", "content_hash")),
+              f"scene_files: {s}")
+
+    def unchanged(what):
+        for f, data in files.items():
+            check(open(os.path.join(out, f), "rb").read() == data, f"{what}: {f} changed")
+        check(not os.path.exists(os.path.join(out, ".lock")), f"{what}: the lock file was left")
+
+    # The same inputs: nothing new to run.
+    go(out, "--resume")
+    check(len(log_lines(out)) == RUNS, "a resume of a complete batch added runs")
+    files["manifest.json"] = open(os.path.join(out, "manifest.json"), "rb").read()
+    files["runs.csv"] = open(os.path.join(out, "runs.csv"), "rb").read()
+    files["summary.json"] = open(os.path.join(out, "summary.json"), "rb").read()
+    # Another configuration: refused, the differing field named.
+    p = go(out, "--resume", "--alpha", "0.3", expect=2)
+    check("config_hash:" in p.stderr and "config.alpha: 0.5 there, 0.3 now" in p.stderr,
+          p.stderr)
+    unchanged("another config")
+    # The book's start moved in a scene: refused, the scene named.
+    scene = scenes[0]
+    text = open(scene).read()
+    with open(scene, "w") as f:
+        f.write(text.replace("start: {x: 0.8,", "start: {x: 0.81,"))
+    check(open(scene).read() != text, "the scene was not edited")
+    p = go(out, "--resume", expect=2)
+    check(f"scene book_01: scene file {scene}: content hash" in p.stderr, p.stderr)
+    unchanged("an edited scene")
+    # The edited scene's runs get other keys.
+    other = os.path.join(TMP, "edited")
+    go(other)
+    check(not set(records(other)) & {k for k, r in records(out).items()
+                                     if r["scene"] == "book_01"},
+          "an edited scene kept the keys of its runs")
+    with open(scene, "w") as f:
+        f.write(text)
+    # An edited seed file: refused.
+    seeds = os.path.join(scenes_dir, "seeds", "book_02.yaml")
+    seeds_text = open(seeds).read()
+    with open(seeds, "w") as f:
+        f.write(seeds_text + "\n# edited\n")
+    p = go(out, "--resume", expect=2)
+    check(f"scene book_02: seed file {seeds}: content hash" in p.stderr, p.stderr)
+    unchanged("an edited seed file")
+    with open(seeds, "w") as f:
+        f.write(seeds_text)
+    # Another build: refused unless --allow-version-change, which lists the earlier build.
+    m = manifest(out)
+    m["git_sha"] = "0123456789ab"
+    with open(os.path.join(out, "manifest.json"), "w") as f:
+        json.dump(m, f)
+    files["manifest.json"] = open(os.path.join(out, "manifest.json"), "rb").read()
+    p = go(out, "--resume", expect=2)
+    check("git_sha: 0123456789ab there," in p.stderr and "--allow-version-change" in p.stderr,
+          p.stderr)
+    unchanged("another build")
+    p = go(out, "--resume", "--allow-version-change")
+    check("warning:" in p.stderr and "0123456789ab" in p.stderr, p.stderr)
+    m = manifest(out)
+    check([b["git_sha"] for b in m.get("earlier_builds", [])] == ["0123456789ab"],
+          f"earlier_builds: {m.get('earlier_builds')}")
+    check(m["git_sha"] != "0123456789ab", "the manifest kept the old build")
+    # Runs but no manifest: what made them cannot be told.
+    os.remove(os.path.join(out, "manifest.json"))
+    p = go(out, "--resume", expect=2)
+    check("manifest.json: --resume: expected the manifest of the runs" in p.stderr, p.stderr)
+    print("ok: --resume refused another config, an edited scene and seed file, another build")
+
+
+def test_lock():
+    out = os.path.join(TMP, "locked")
+    first = start_and_wait(out, 1, "--jobs", "1", "--quiet")
+    t0 = time.time()
+    p = subprocess.run(run_args(out, "--resume", "--quiet"), capture_output=True, text=True)
+    took = time.time() - t0
+    check(p.returncode == 2, f"second run: exit {p.returncode}\n{p.stderr}")
+    check(f"{out}: in use by another pregrasp-bench process (pid {first.pid} on " in p.stderr,
+          p.stderr)
+    check(took < 60, f"the second run took {took:.0f} s to give up")
+    _, err = first.communicate(timeout=600)
+    check(first.returncode == 0, f"first run: exit {first.returncode}\n{err}")
+    recs = records(out)  # every key once
+    check(len(recs) == RUNS, f"{len(recs)} runs, expected {RUNS}")
+    check(not os.path.exists(os.path.join(out, ".lock")), "the lock file was left")
+    print(f"ok: the second run exited 2 after {took:.1f} s; {RUNS} runs, each key once")
+
+
+def test_input_memory():
+    # A large legal scene: the book_01 scene with many allowed collision pairs.
+    text = open("scenes/book_01.yaml").read().replace("urdf: robots/",
+                                                      "urdf: " + os.path.abspath("scenes/robots") + "/")
+    check("allowed_collisions:" not in text, "book_01 already has allowed_collisions")
+    pair = "  - [book, table]\n"
+    scene = os.path.join(TMP, "big.yaml")
+    with open(scene, "w") as f:
+        f.write(text + "allowed_collisions:\n" + pair * (8_000_000 // len(pair)))
+    size = os.path.getsize(scene)
+    # Measured in a child of its own, so that nothing else counts.
+    code = ("import resource, subprocess, sys; "
+            "p = subprocess.run(sys.argv[1:], capture_output=True); "
+            "print(p.returncode, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)")
+    p = subprocess.run([sys.executable, "-c", code, BIN, "validate", scene], capture_output=True,
+                       text=True)
+    rc, kib = (int(x) for x in p.stdout.split())
+    check(rc in (0, 1), f"validate: exit {rc}")
+    ratio = kib * 1024 / size
+    check(ratio <= 20, f"validate of {size} bytes peaked at {kib} KiB: {ratio:.1f} times the size")
+    # Over the bound: refused before it is parsed, naming the file.
+    p = subprocess.run([BIN, "--max-input-mb", "4", "validate", scene], capture_output=True,
+                       text=True)
+    check(p.returncode == 2 and f"{scene}: expected an input file of at most 4 MiB, got {size} "
+          "bytes" in p.stderr, f"{p.returncode} {p.stderr}")
+    print(f"ok: validate of {size / 1e6:.1f} MB peaked at {kib / 1024:.0f} MiB ({ratio:.1f}x)")
 
 
 def test_sweep():
@@ -455,6 +646,9 @@ TESTS = {
     "jobs": test_jobs,
     "time_limit": test_time_limit,
     "usage": test_usage,
+    "resume_guard": test_resume_guard,
+    "lock": test_lock,
+    "input_memory": test_input_memory,
     "sweep": test_sweep,
     "time_matched": test_time_matched,
     "drill": test_drill,

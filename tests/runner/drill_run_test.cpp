@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "bench/drill.h"
 #include "core/error.h"
@@ -27,6 +28,22 @@ RunnerOptions smallOptions() {
 SceneSetup& setup() {
   static SceneSetup s(kScene, smallOptions());
   return s;
+}
+
+// A broken invariant (here a seed index out of range) is a bug: it is thrown on to stop the
+// batch, not recorded as a run with status error. Other exceptions still become records.
+TEST(DrillRun, LogicErrorsAreThrownOnNotRecorded) {
+  const RunnerOptions o = smallOptions();
+  EXPECT_THROW(runDrill(setup(), 99, o.drill.weights()[0], o), std::out_of_range);
+}
+
+// The key holds the scene's content hash.
+TEST(DrillRun, KeyHoldsTheSceneContentHash) {
+  const RunnerOptions o = smallOptions();
+  const RunRecord r = newDrillRecord(setup(), 0, o.drill.weights()[0], o);
+  EXPECT_EQ(r.key, runKey(r.scene, 0, r.algorithm, r.protocol, r.alpha, configHash(r.options),
+                          setup().context().scene().contentHash()));
+  EXPECT_NE(r.key, runKey(r.scene, 0, r.algorithm, r.protocol, r.alpha, configHash(r.options)));
 }
 
 TEST(DrillRun, RecordTraceAndTorqueCost) {

@@ -114,6 +114,29 @@ TEST(Runner, BestOfKeepsTheCheaperSuccess) {
   }
 }
 
+// Records are logged under recordKey(), which holds the scene's content hash; the runs draw
+// from newRecord()'s key, which does not, so a comment added to the scene file changes keys
+// but no draw. best_of names its parts by their logged keys.
+TEST(Runner, RecordKeysHoldTheSceneHash) {
+  const RunnerOptions o = smallOptions();
+  for (const RunRecord& r : batch()) {
+    SCOPED_TRACE(r.algorithm + " seed " + std::to_string(r.seed));
+    EXPECT_EQ(r.key, recordKey(setup(), r.seed, r.algorithm, r.protocol, o));
+    EXPECT_NE(r.key, newRecord(setup(), r.seed, r.algorithm, r.protocol, o).key);
+    if (r.algorithm == "best_of") {
+      EXPECT_EQ(r.options["best_of"]["of"],
+                nlohmann::json({recordKey(setup(), r.seed, "pregrasp_chomp", r.protocol, o),
+                                recordKey(setup(), r.seed, "startset_chomp", r.protocol, o)}));
+    }
+  }
+  const RunRecord direct = runAlgorithm(setup(), 1, "startset_chomp", Protocol::EqualIterations, o);
+  for (const RunRecord& r : batch()) {
+    if (r.seed != 1 || r.algorithm != "startset_chomp") continue;
+    EXPECT_EQ(r.trajectory, direct.trajectory);
+    EXPECT_EQ(r.iterations, direct.iterations);
+  }
+}
+
 TEST(Runner, AFailingCaseIsRecordedAndTheBatchGoesOn) {
   RunnerOptions o = smallOptions();
   o.algorithms = {"startset_chomp", "reconfiguration_chomp"};
