@@ -12,15 +12,16 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <thread>
 
+#include "app/cli_checks.h"
 #include "app/command.h"
 #include "app/json_output.h"
 #include "bench/algorithms.h"
+#include "bench/json_input.h"
 #include "bench/record.h"
 #include "bench/run_log.h"
 #include "core/error.h"
@@ -289,15 +290,8 @@ json trajectoryJson(const TaskContext& ctx, const MatX& traj, int snapshots,
   return j;
 }
 
-MatX readTrajectoryFile(const std::string& file, int dof) {
-  std::ifstream in(file);
-  if (!in) throw InputError(SourceLocation{file, 0, 0, ""}, "cannot read the file");
-  json j;
-  try {
-    in >> j;
-  } catch (const json::exception& e) {
-    throw InputError(SourceLocation{file, 0, 0, ""}, std::string("invalid JSON: ") + e.what());
-  }
+// The trajectory of a --trajectory file's JSON (read once, before the scenes).
+MatX trajectoryOf(const json& j, const std::string& file, int dof) {
   const json& t = j.is_object() && j.contains("trajectory") ? j["trajectory"] : j;
   if (!t.is_array() || t.empty())
     throw InputError(SourceLocation{file, 0, 0, "trajectory"},
@@ -320,15 +314,17 @@ MatX readTrajectoryFile(const std::string& file, int dof) {
 }
 
 // One scene's JSON; `record` (may be null) gives the push target and the trajectory.
-json sceneGeometry(Scene scene, const bench::RunRecord* record, const GeometryArgs& a,
-                   bool arm_aware, std::uint64_t master_seed, int& exit_code) {
+json sceneGeometry(Scene scene, const bench::RunRecord* record, const json& trajectory,
+                   const GeometryArgs& a, bool arm_aware, std::uint64_t master_seed,
+                   int& exit_code) {
   const bool drill = scene.task == TaskType::Drill;
   const ContextOptions context = bench::contextOptionsFor(scene.task);  // as the runs
-  const TaskContext ctx(std::move(scene), context);
+  const std::string file = scene.file;
+  const TaskContext ctx = namingFile(file, [&] { return TaskContext(std::move(scene), context); });
   MatX traj;
   std::string source;
   if (!a.trajectory.empty()) {
-    traj = readTrajectoryFile(a.trajectory, ctx.model().dof());
+    traj = trajectoryOf(trajectory, a.trajectory, ctx.model().dof());
     source = a.trajectory;
   } else if (record) {
     traj = record->trajectory;
@@ -398,8 +394,7 @@ int runGeometry(const GeometryArgs& a) {
     throw InputError(std::string(a.to.empty() ? "--trajectory" : "--to") +
                      ": takes one scene, got " + std::to_string(a.scenes.size()));
   if (a.snapshots < 1) throw InputError("--snapshots: expected at least 1");
-  if (!a.trajectory.empty() && !std::filesystem::is_regular_file(a.trajectory))
-    throw InputError(SourceLocation{a.trajectory, 0, 0, ""}, "cannot read the file");
+  const json trajectory = a.trajectory.empty() ? json() : bench::loadJsonFile(a.trajectory);
   for (const std::string& f : a.scenes)
     if (!std::filesystem::is_regular_file(f))
       throw InputError(SourceLocation{f, 0, 0, ""}, "expected a scene file, got nothing");
@@ -451,12 +446,13 @@ int runGeometry(const GeometryArgs& a) {
   int exit_code = kExitOk;
   json out;
   if (scenes.size() == 1) {
-    out = sceneGeometry(std::move(scenes[0]), of_scene[0], a, arm_aware, master_seed, exit_code);
+    out = sceneGeometry(std::move(scenes[0]), of_scene[0], trajectory, a, arm_aware, master_seed,
+                        exit_code);
   } else {
     out["scenes"] = json::array();
     for (size_t i = 0; i < scenes.size(); ++i)
-      out["scenes"].push_back(
-          sceneGeometry(std::move(scenes[i]), of_scene[i], a, arm_aware, master_seed, exit_code));
+      out["scenes"].push_back(sceneGeometry(std::move(scenes[i]), of_scene[i], trajectory, a,
+                                            arm_aware, master_seed, exit_code));
   }
   writeJson(out, a.out);
   return exit_code;
@@ -483,7 +479,8 @@ const CommandRegistrar kRegistrar(
                    "least-cost graspable pose");
       sub.add_flag("--map", a->map, "the start-cost map u_R* as a grid");
       sub.add_option("--to", a->to, "push target x,y,theta (m, m, rad); one scene only")
-          ->delimiter(',');
+          ->delimiter(',')
+          ->check(finiteNumber());
       sub.add_option("--snapshots", a->snapshots,
                      "waypoints at which the robot's primitives are written (default 5)");
       sub.add_flag("--plain-lattice", a->plain_lattice,

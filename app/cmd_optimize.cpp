@@ -35,7 +35,8 @@ std::vector<std::vector<double>> rows(const MatX& m) {
 int runOptimize(const OptimizeArgs& a) {
   if (a.mode != "start-set" && a.mode != "reconfiguration" && a.mode != "plain")
     throw InputError("--mode: expected start-set, reconfiguration or plain, got '" + a.mode + "'");
-  const TaskContext ctx(loadScene(a.scene), ContextOptions{});
+  const TaskContext ctx =
+      namingFile(a.scene, [&] { return TaskContext(loadScene(a.scene), ContextOptions{}); });
   const std::string seeds_file =
       a.seeds.empty()
           ? (std::filesystem::path(a.scene).parent_path() / "seeds" / (ctx.scene().name + ".yaml"))

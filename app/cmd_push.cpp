@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "app/cli_checks.h"
 #include "app/command.h"
 #include "app/json_output.h"
 #include "core/error.h"
@@ -28,7 +29,8 @@ struct PushArgs {
 };
 
 int runPush(const PushArgs& a) {
-  const TaskContext ctx(loadScene(a.scene), ContextOptions{});
+  const TaskContext ctx =
+      namingFile(a.scene, [&] { return TaskContext(loadScene(a.scene), ContextOptions{}); });
   PushArmOptions arm_options;
   // The reach map is the same for any thread count: use every core.
   arm_options.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -104,9 +106,11 @@ const CommandRegistrar kRegistrar(
       sub.add_option("--to", a->to,
                      "target object pose x,y,theta (m, m, rad); default: the "
                      "least-cost graspable pose on the constraint surface")
-          ->delimiter(',');
+          ->delimiter(',')
+          ->check(finiteNumber());
       sub.add_option("--out", a->out, "write the JSON here instead of stdout");
-      sub.add_option("--rng-seed", a->rng_seed, "seed of the IK restarts");
+      sub.add_option("--rng-seed", a->rng_seed, "seed of the IK restarts")
+          ->check(nonNegativeInteger());
       sub.add_flag("--arm-aware", a->arm_aware,
                    "restrict the lattice to sides the arm can push (tool reach map)");
       return [a] { return runPush(*a); };

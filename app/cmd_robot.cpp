@@ -3,6 +3,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "app/cli_checks.h"
 #include "app/command.h"
 #include "core/error.h"
 #include "robot/kinematics.h"
@@ -59,7 +60,8 @@ const CommandRegistrar kRegistrar(
       sub.add_option("--base", args->base, "chain base link")->required();
       sub.add_option("--tip", args->tip, "chain tip link")->required();
       sub.add_option("--q", args->q, "joint values, rad (comma separated; default all 0)")
-          ->delimiter(',');
+          ->delimiter(',')
+          ->check(finiteNumber());
       return [args] { return runRobot(*args); };
     });
 

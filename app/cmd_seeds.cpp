@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "app/cli_checks.h"
 #include "app/command.h"
 #include "core/error.h"
 #include "scene/loader.h"
@@ -21,7 +22,8 @@ struct SeedsArgs {
 int runSeeds(const SeedsArgs& a) {
   if (a.count < 1)
     throw InputError("--count: expected an integer >= 1, got " + std::to_string(a.count));
-  const TaskContext ctx(loadScene(a.scene), ContextOptions{});
+  const TaskContext ctx =
+      namingFile(a.scene, [&] { return TaskContext(loadScene(a.scene), ContextOptions{}); });
   const SeedSet set = sampleSeeds(ctx, a.count, a.rng_seed);
   const std::filesystem::path out = a.out.empty() ? std::filesystem::path(a.scene).parent_path() /
                                                         "seeds" / (ctx.scene().name + ".yaml")
@@ -42,7 +44,8 @@ const CommandRegistrar kRegistrar(
       auto a = std::make_shared<SeedsArgs>();
       sub.add_option("scene", a->scene, "scene YAML file")->required();
       sub.add_option("--count", a->count, "number of seeds (default 14)");
-      sub.add_option("--rng-seed", a->rng_seed, "master seed (default 1)");
+      sub.add_option("--rng-seed", a->rng_seed, "master seed (default 1)")
+          ->check(nonNegativeInteger());
       sub.add_option("--out", a->out, "output file (default: scenes/seeds/<scene>.yaml)");
       return [a] { return runSeeds(*a); };
     });

@@ -17,7 +17,8 @@ int runValidate(const std::vector<std::string>& files) {
   int rc = kExitOk;
   for (const std::string& file : files) {
     try {
-      const TaskContext ctx(loadScene(file), ContextOptions{});
+      const TaskContext ctx =
+          namingFile(file, [&] { return TaskContext(loadScene(file), ContextOptions{}); });
       const Scene& s = ctx.scene();
       const GoalSolution& g = ctx.goal();
       std::cout << file << ": " << toString(s.task) << " scene '" << s.name << "', robot "

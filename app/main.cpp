@@ -1,12 +1,15 @@
 // pregrasp-bench: command-line entry point. Sub-commands live in app/cmd_*.cpp
-// and register themselves (app/command.h). Exit codes: core/error.h.
+// and register themselves (app/command.h). Exit codes: core/error.h; a std::logic_error (a
+// bug) aborts with a message.
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cstdlib>
 #include <iostream>
 #include <string>
 
 #include "app/command.h"
 #include "core/error.h"
+#include "core/input_file.h"
 #include "core/version.h"
 
 namespace pgb::app {
@@ -21,6 +24,13 @@ int main(int argc, char** argv) {
   CLI::App cli{"pregrasp-bench: pregrasp manipulation as trajectory optimisation"};
   cli.set_version_flag("--version", std::string(toolVersion()) + " (" + gitSha() + ")");
   cli.require_subcommand(1);
+  // Options of every command, given before or after the command's name.
+  cli.fallthrough();
+  int max_input_mb = static_cast<int>(kDefaultMaxInputBytes >> 20);
+  cli.add_option("--max-input-mb", max_input_mb,
+                 "largest input file read (scene, seeds, config, sweep, summary, manifest, "
+                 "URDF; each line of runs.jsonl), MiB (default 16)")
+      ->check(CLI::Range(1, 1 << 20));
   auto& registry = app::commandRegistry();
   std::sort(registry.begin(), registry.end(),
             [](const auto& a, const auto& b) { return a.name < b.name; });
@@ -50,6 +60,7 @@ int main(int argc, char** argv) {
     const int rc = cli.exit(e);
     return rc == 0 ? kExitOk : kExitBadInput;
   }
+  setMaxInputBytes(static_cast<std::size_t>(max_input_mb) << 20);
   for (auto& [sub, action] : actions) {
     if (!sub->parsed()) continue;
     try {
@@ -57,6 +68,11 @@ int main(int argc, char** argv) {
     } catch (const InputError& e) {
       std::cerr << "error: " << e.what() << "\n";
       return kExitBadInput;
+    } catch (const std::logic_error& e) {
+      // A broken invariant is a bug, never a result: stop at once (a batch's records so far
+      // are in runs.jsonl) instead of going on.
+      std::cerr << "internal error: " << e.what() << " (a bug, not bad input)\n";
+      std::abort();
     } catch (const std::exception& e) {
       std::cerr << "error: " << e.what() << "\n";
       return kExitCheckFailed;

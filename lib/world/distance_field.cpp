@@ -127,13 +127,23 @@ DistanceField DistanceField::build(const std::vector<CollisionObject>& objects,
     box.max().array() += options.padding_m;
   }
   long long total = 1;
+  double voxels = 1.0;  // of the whole grid, not cut short, for the message
   for (int i = 0; i < 3; ++i) {
     const double cells = std::ceil(box.sizes()[i] * f.inv_res_ - 1e-9);
     f.n_[i] = std::max(2, static_cast<int>(std::min(cells, 1e9)) + 1);
-    total *= f.n_[i];
-    if (total > kMaxVoxels)
-      fail("resolution_m", options.resolution_m,
-           "grid over the bounds would exceed " + std::to_string(kMaxVoxels) + " voxels");
+    voxels *= std::max(2.0, cells + 1.0);
+    if (total <= kMaxVoxels) total *= f.n_[i];
+  }
+  if (total > kMaxVoxels) {
+    std::ostringstream os;
+    os << "expected objects whose distance field has at most " << kMaxVoxels
+       << " voxels, got a bounding box of " << box.sizes().x() << " x " << box.sizes().y() << " x "
+       << box.sizes().z() << " m";
+    if (options.bounds.isEmpty()) os << " (padding " << options.padding_m << " m included)";
+    os << ", " << voxels << " voxels at SdfOptions.resolution_m " << options.resolution_m
+       << " (an object too large or too far away?)";
+    // The key of the scene section these objects come from; the caller adds the file.
+    throw InputError(SourceLocation{"", 0, 0, "world.collision_objects"}, os.str());
   }
   f.bounds_ = Eigen::AlignedBox3d(
       box.min(), box.min() + (f.n_ - Eigen::Vector3i::Ones()).cast<double>() * f.res_);

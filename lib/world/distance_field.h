@@ -25,7 +25,9 @@ struct SdfOptions {
 class DistanceField {
  public:
   DistanceField() = default;
-  /// Exact signed distance at every voxel centre: min over the shapes of all objects.
+  /// Exact signed distance at every voxel centre: min over the shapes of all objects. A grid
+  /// of more than 2^26 voxels is an InputError with key world.collision_objects (no file: the
+  /// caller that knows the scene file names it, core/error.h namingFile()).
   static DistanceField build(const std::vector<CollisionObject>& objects,
                              const SdfOptions& options);
 

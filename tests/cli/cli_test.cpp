@@ -62,18 +62,18 @@ const Misuse kMisuses[] = {
     {"alpha_not_a_number", "run scenes/book_01.yaml --alpha half --out {OUT}",
      "Could not convert: --alpha = half"},
     {"nonexistent_scene", "run scenes/book_99.yaml --out {OUT}",
-     "error: scenes/book_99.yaml: expected a scene file, got nothing"},
+     "error: scenes/book_99.yaml: expected a regular file, got nothing (no such file)"},
     {"nonexistent_config", "run scenes/book_01.yaml --config configs/missing.yaml --out {OUT}",
-     "error: configs/missing.yaml: cannot open file for reading"},
+     "error: configs/missing.yaml: expected a regular file, got nothing (no such file)"},
     {"bad_config", "run scenes/book_01.yaml --config tests/bench/bad_configs/alpha_out_of_range.yaml --out {OUT}",
      "error: tests/bench/bad_configs/alpha_out_of_range.yaml:16:8: alpha: expected a number in [0, 1], got 1.5"},
     {"validate_nonexistent_scene", "validate scenes/book_99.yaml",
-     "error: scenes/book_99.yaml: cannot open scene file for reading"},
+     "error: scenes/book_99.yaml: expected a regular file, got nothing (no such file)"},
     {"validate_bad_scene", "validate tests/scene/bad/bad_task.yaml",
      "error: tests/scene/bad/bad_task.yaml:2:7: task: expected one of book, drill, got shelf"},
     {"export_ompl_without_out", "export-ompl {OUT}", "--out is required"},
     {"export_ompl_nonexistent_dir", "export-ompl {OUT} --out {OUT}/bench.log",
-     "error: {OUT}/runs.jsonl: cannot read the run log"},
+     "error: {OUT}/runs.jsonl: expected a regular file, got nothing (no such file)"},
     {"geometry_nonexistent_scene", "geometry scenes/book_99.yaml --out {OUT}/g.json",
      "error: scenes/book_99.yaml: expected a scene file, got nothing"},
     {"geometry_run_without_key", "geometry scenes/book_01.yaml --run {OUT} --out {OUT}/g.json",
@@ -87,7 +87,50 @@ const Misuse kMisuses[] = {
     {"geometry_map_of_drill", "geometry scenes/drill_01.yaml --map --out {OUT}/g.json",
      "error: scenes/drill_01.yaml: task: --map: a drill scene has no pushing lattice"},
     {"geometry_nonexistent_trajectory", "geometry scenes/book_01.yaml --trajectory {OUT}/t.json --out {OUT}/g.json",
-     "error: {OUT}/t.json: cannot read the file"},
+     "error: {OUT}/t.json: expected a regular file, got nothing (no such file)"},
+    // Numbers must be finite, seeds non-negative, --jobs at least 1.
+    {"run_time_limit_nan", "run scenes/book_01.yaml --time-limit nan --out {OUT}",
+     "error: --time-limit: expected seconds >= 0 (0 = no limit), got nan"},
+    {"run_jobs_zero", "run scenes/book_01.yaml --jobs 0 --out {OUT}",
+     "error: --jobs: expected a number >= 1, got 0"},
+    {"sweep_jobs_zero", "sweep configs/sweep_example.yaml --jobs 0 --out {OUT}",
+     "error: --jobs: expected a number >= 1, got 0"},
+    {"push_to_nan", "push scenes/book_01.yaml --to nan,0,0 --out {OUT}/p.json",
+     "--to: expected a finite number, got nan"},
+    {"push_to_inf", "push scenes/book_01.yaml --to 0.8,inf,0 --out {OUT}/p.json",
+     "--to: expected a finite number, got inf"},
+    {"push_negative_rng_seed", "push scenes/book_01.yaml --rng-seed -1 --out {OUT}/p.json",
+     "--rng-seed: expected a non-negative integer, got -1"},
+    {"geometry_to_nan", "geometry scenes/book_01.yaml --push --to 0.8,0.2,-nan --out {OUT}/g.json",
+     "--to: expected a finite number, got -nan"},
+    {"robot_q_nan", "robot tests/scene/good/tiny_arm.urdf --base base --tip hand --q 0,nan,0",
+     "--q: expected a finite number, got nan"},
+    {"robot_q_overflow", "robot tests/scene/good/tiny_arm.urdf --base base --tip hand --q 0,1e999,0",
+     "--q: expected a finite number, got 1e999"},
+    {"seeds_negative_rng_seed", "seeds scenes/book_01.yaml --rng-seed -1 --out {OUT}/s.yaml",
+     "--rng-seed: expected a non-negative integer, got -1"},
+    // --out naming a regular file is bad usage; the file is left alone.
+    {"run_out_is_a_file", "run scenes/book_01.yaml --out tests/cli/huge_obstacle.yaml",
+     "error: tests/cli/huge_obstacle.yaml: --out: expected a directory, got a regular file"},
+    {"sweep_out_is_a_file", "sweep configs/sweep_example.yaml --out tests/cli/huge_obstacle.yaml",
+     "error: tests/cli/huge_obstacle.yaml: --out: expected a directory, got a regular file"},
+    {"merge_out_is_a_file", "merge {OUT} --out tests/cli/huge_obstacle.yaml",
+     "error: tests/cli/huge_obstacle.yaml: --out: expected a directory, got a regular file"},
+    // Input files must be regular files (a directory, /dev/zero: 4 GB, then bad_alloc).
+    {"validate_directory", "validate tests/scene",
+     "error: tests/scene: expected a regular file, got a directory"},
+    {"validate_device", "validate /dev/zero",
+     "error: /dev/zero: expected a regular file, got a character device"},
+    {"check_directory", "check tests/scene --baseline results/default/summary.json",
+     "error: tests/scene: expected a regular file, got a directory"},
+    {"max_input_mb_zero", "--max-input-mb 0 validate scenes/book_01.yaml",
+     "--max-input-mb: Value 0 not in range 1 to 1048576"},
+    // An obstacle too large for the distance field: the file and the section are named.
+    {"validate_huge_obstacle", "validate tests/cli/huge_obstacle.yaml",
+     "error: tests/cli/huge_obstacle.yaml: world.collision_objects: expected objects whose distance field has at most 67108864 voxels, got a bounding box of 1e+06 x 2.25 x 1.78 m (padding 0.3 m included), 5.13e+11 voxels at SdfOptions.resolution_m 0.02 (an object too large or too far away?)"},
+    // A sweep that fails on its scene leaves no directory.
+    {"sweep_bad_scene", "sweep tests/cli/sweep_bad_scene.yaml --out {OUT}",
+     "error: tests/scene/bad/bad_task.yaml:2:7: task: expected one of book, drill, got shelf"},
 };
 // clang-format on
 
@@ -114,6 +157,19 @@ TEST_P(CliMisuse, ExitsWithCode2AndTheMessage) {
 std::string misuseName(const ::testing::TestParamInfo<Misuse>& p) { return p.param.name; }
 
 INSTANTIATE_TEST_SUITE_P(Cli, CliMisuse, ::testing::ValuesIn(kMisuses), misuseName);
+
+TEST(Cli, ProtocolHelpNamesEveryProtocol) {
+  const std::string cmd = "'" PGB_CLI "' run --help";
+  std::FILE* p = popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  std::string out;
+  std::array<char, 4096> buf{};
+  std::size_t n = 0;
+  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
+  EXPECT_EQ(pclose(p), 0);
+  for (const char* protocol : {"single", "time_matched", "alpha_sweep", "equal_iterations"})
+    EXPECT_NE(out.find(protocol), std::string::npos) << protocol << " not in\n" << out;
+}
 
 TEST(Cli, VersionExitsWithCode0) {
   const Result r = runCli("--version");
