@@ -49,7 +49,8 @@ nlohmann::json parseJsonFile(std::string_view text, const std::string& file) {
   requireJsonDepth(text, file, 1);
   try {
     return nlohmann::json::parse(text.begin(), text.end());
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
+    // parse_error, and out_of_range for a number beyond double's range (1e999)
     throw InputError(SourceLocation{file, 0, 0, ""}, std::string("invalid JSON: ") + e.what());
   }
 }

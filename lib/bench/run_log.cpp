@@ -67,6 +67,10 @@ class LogReader {
     } catch (const nlohmann::json::parse_error& e) {
       invalid_ = Invalid{number, offset, line.size(), e.what()};
       return;
+    } catch (const nlohmann::json::exception& e) {
+      // A number beyond double's range (1e999): no write cut short gives one.
+      throw InputError(SourceLocation{path_, number, 0, ""},
+                       std::string("invalid JSON: ") + e.what());
     }
     RunRecord r = recordFromJson(j, path_, number);
     const auto found = index_of_key_.find(r.key);

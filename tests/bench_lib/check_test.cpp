@@ -137,6 +137,13 @@ TEST(Check, DeeplyNestedOrNonRegularSummaryExitsTwo) {
   EXPECT_EQ(check(f, "", &out, &err), kExitBadInput);
   EXPECT_EQ(err, "error: " + f.summary + ": expected a regular file, got a directory\n");
   EXPECT_EQ(parseSummary(summaryJson(8).dump(), "s.json"), summaryJson(8));
+  // A number beyond double's range (found by the JSON readers' fuzz target).
+  std::filesystem::remove(f.summary);
+  writeFile(f.summary, "{\"schema\": 1e999}");
+  EXPECT_EQ(check(f, "", &out, &err), kExitBadInput);
+  EXPECT_EQ(
+      err.rfind("error: " + f.summary + ": invalid JSON: [json.exception.out_of_range.406]", 0), 0u)
+      << err;
 }
 
 TEST(Check, GroupMissingFromOneSideExitsTwoAndSaysWhich) {

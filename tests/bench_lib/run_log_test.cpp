@@ -177,6 +177,25 @@ TEST(RunLog, DeeplyNestedLineIsAnErrorNamingLineAndColumn) {
   EXPECT_EQ(readRunLog(path).records.at(0).message, brackets);
 }
 
+// A number beyond double's range is no torn write (nlohmann reports it as out_of_range, not
+// as a parse error; the JSON readers' fuzz target found it): an error on any line.
+TEST(RunLog, NumberOverflowIsAnErrorNamingTheLine) {
+  ScratchDir dir;
+  const std::string path = dir.file("runs.jsonl");
+  std::string big = line(sampleRecord("b", 2));
+  big.replace(big.find("\"time_s\":3.75"), 13, "\"time_s\":1e999");
+  writeFile(path, line(sampleRecord("a", 1)) + big);
+  try {
+    readRunLog(path);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(
+                  path + ":2: invalid JSON: [json.exception.out_of_range.406]", 0),
+              0u)
+        << e.what();
+  }
+}
+
 // The log is read line by line: its size is not bounded, each line's is; a directory named
 // runs.jsonl is an error, not an empty log.
 TEST(RunLog, SizeBoundIsPerLineAndTheLogMustBeAFile) {
