@@ -13,6 +13,26 @@ ObstacleCost::ObstacleCost(const RobotModel& model, const std::vector<BodySphere
   vel_.assign(m, Vec3::Zero());
   J_.resize(3, model.dof());
   cfg_.is_object.resize(spheres.size(), 0);
+  for (size_t u = cfg_.support_radius.size(); u < spheres.size(); ++u)
+    cfg_.support_radius.push_back(spheres[u].radius);
+}
+
+double ObstacleCost::clearance(int u, const Vec3& x, Vec3* g) const {
+  const BodySphere& s = spheres_[static_cast<size_t>(u)];
+  // Beyond radius + eps the penalty and its slope are zero: no exact fallback needed
+  // (the nanometre keeps d - radius >= eps through rounding).
+  const double eps = cfg_.epsilon_m + 1e-9;
+  if (!cfg_.is_object[static_cast<size_t>(u)] || !cfg_.sdf_without_support || !cfg_.sdf_support)
+    return cfg_.sdf->distanceBelow(x, s.radius + eps, g) - s.radius;
+  const double rho = cfg_.support_radius[static_cast<size_t>(u)];
+  Vec3 g_support;
+  const double d_other = cfg_.sdf_without_support->distanceBelow(x, s.radius + eps, g) - s.radius;
+  const double d_support = cfg_.sdf_support->distanceBelow(x, rho + eps, &g_support) - rho;
+  if (d_support < d_other) {
+    *g = g_support;
+    return d_support;
+  }
+  return d_other;
 }
 
 double ObstacleCost::evaluate(const TrajectoryKinematics& kin, int first_free, MatX* grad) {
@@ -21,23 +41,15 @@ double ObstacleCost::evaluate(const TrajectoryKinematics& kin, int first_free, M
   const int last = n_ - 2;  // last charged waypoint
   double f = 0.0;
   // Pass 1: clearance, penalty and velocity of every charged (t, u).
-  for (int t = first_free; t <= last; ++t)
+  for (int t = 0; t <= last; ++t)
     for (int u = 0; u < S; ++u) {
       const size_t k = static_cast<size_t>(t * S + u);
       const BodySphere& s = spheres_[static_cast<size_t>(u)];
       cost_[k] = 0.0;
       dir_[k].setZero();
       if (s.frame == 0) continue;  // static spheres never move: constant cost
-      const DistanceField* field = cfg_.sdf;
-      if (cfg_.is_object[static_cast<size_t>(u)] && t < cfg_.support_release_waypoints) {
-        // The object rests on its support here; only the other obstacles count.
-        field = cfg_.sdf_without_support;
-        if (!field) continue;
-      }
       Vec3 g;
-      // Beyond radius + eps the penalty and its slope are zero: no exact fallback needed
-      // (the nanometre keeps d - radius >= eps through rounding).
-      const double d = field->distanceBelow(kin.center(t, u), s.radius + eps + 1e-9, &g) - s.radius;
+      const double d = clearance(u, kin.center(t, u), &g);
       double slope = 0.0;
       const double c = chompPenalty(d, eps, &slope);
       vel_[k] = t == 0 ? (kin.center(1, u) - kin.center(0, u)) / dt
@@ -82,7 +94,7 @@ double ObstacleCost::evaluate(const TrajectoryKinematics& kin, int first_free, M
           gx -= cost_[k] * unit(k);
           if (1 <= last) gx -= 0.5 * cost_[at(1)] * unit(at(1));
         } else {
-          if (t - 1 >= first_free) {
+          if (t - 1 >= 0) {
             const double w = (t - 1 == 0) ? 1.0 : 0.5;
             gx += w * cost_[at(t - 1)] * unit(at(t - 1));
           }
