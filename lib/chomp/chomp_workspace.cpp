@@ -51,6 +51,7 @@ ChompWorkspace::ChompWorkspace(const ChompProblem& p, const ChompOptions& o)
     start_link = p.constraint->tip_link;
     start_grasp = p.constraint->grasp;
   }
+  if (start_link < 0) start_link = model.tipLink();
   if (p.start_cost && !p.constraint && !p.object)
     throw InputError("ChompProblem.start_cost: needs a constraint or an object (the grasp)");
   kin = TrajectoryKinematics(model, o.n_points, static_cast<int>(spheres.size()));

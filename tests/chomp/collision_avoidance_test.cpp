@@ -137,24 +137,30 @@ TEST(SupportContact, RestingObjectHasZeroClearanceToItsSupport) {
   ChompWorkspace ws(with, o), plain(without, o);
   ws.evaluate(s.lift(), nullptr);
   ASSERT_GT(ws.spheres.size(), 4u);
-  int near_block = 0;
+  int near_block = 0, resting = 0;
   for (int u = 0; u < static_cast<int>(ws.spheres.size()); ++u) {
     const Vec3 x = ws.kin.center(0, u);
     const double r = ws.spheres[static_cast<size_t>(u)].radius;
-    // Hand computation: the spheres' centres lie in the object's mid-plane, h/2 = 2 cm
-    // above the table top, so against the table the clearance is 0...
-    ASSERT_NEAR(x.z() - s.table_top, s.size.z() / 2, 1e-9);
+    // Hand computation: at rest the centre's height above the table top is its height z_u
+    // above the object's resting face, so against the table the clearance is
+    // z_u - min(r, z_u): 0 for the spheres of the bottom layer, whose radius exceeds z_u...
+    const double height = x.z() - s.table_top;
+    ASSERT_GT(height, 0.0);
+    ASSERT_LT(height, s.size.z());
+    const double to_table = height - std::min(r, height);
+    resting += to_table == 0.0 ? 1 : 0;
     const double to_block = f_shelf.distance(x) - r;  // ...and against the block, full radius
-    EXPECT_NEAR(ws.obstacle->clearance(u, x, nullptr), std::min(0.0, to_block), 1e-4) << u;
+    EXPECT_NEAR(ws.obstacle->clearance(u, x, nullptr), std::min(to_table, to_block), 1e-4) << u;
     near_block += to_block < 0.0 ? 1 : 0;
-    // With the full radius against the table the covering sphere would report a penetration.
-    EXPECT_LT(plain.obstacle->clearance(u, x, nullptr), -(r - s.size.z() / 2) + 1e-4);
-    // Lifted by 3 cm: 3 cm clear of the table.
+    // With the full radius against the table a bottom sphere reports a penetration.
+    if (r > height) EXPECT_LT(plain.obstacle->clearance(u, x, nullptr), height - r + 1e-4);
+    // Lifted by 3 cm: 3 cm further from the table.
     const Vec3 lifted = x + Vec3(0, 0, 0.03);
     EXPECT_NEAR(ws.obstacle->clearance(u, lifted, nullptr),
-                std::min(0.03, f_shelf.distance(lifted) - r), 1e-4)
+                std::min(to_table + 0.03, f_shelf.distance(lifted) - r), 1e-4)
         << u;
   }
+  EXPECT_GE(resting, 4) << "the bottom layer of spheres rests on the table";
   EXPECT_EQ(near_block, 0) << "the block is 4 cm away: no sphere may overlap it";
 }
 

@@ -197,6 +197,7 @@ TEST(Chomp, JointLimitsHoldAtEveryIteration) {
   o.start_cost_weight = 1e3;
   o.lambda = 2;
   o.max_joint_step_rad = 0.0;  // uncapped steps, so that they overshoot the limits
+  o.max_start_step_m = 0.0;
   ChompWorkspace ws(p, o);
   // The seed bulges out of the limits in every joint.
   MatX xi = testing::curvedTrajectory(s.qs, s.goal, o.n_points, 2.0);
@@ -228,8 +229,6 @@ TEST(Chomp, NonFiniteInputGivesNumericalStatus) {
             ChompStatus::Numerical);
 }
 
-}  // namespace
-}  // namespace pgb
 
 // The book-like setting of the descent tests: the object held level on the surface at the
 // start, a table under it (its support), a block beside it, a start cost on the surface.
@@ -363,3 +362,6 @@ TEST(ChompDescent, StartStepIsCappedApartFromTheTransport) {
   const double interior0 = ws0.step.middleRows(5, 20).cwiseAbs().maxCoeff();
   EXPECT_GT(interior, 0.2 * interior0) << "the transport must not be frozen by the start cost";
 }
+
+}  // namespace
+}  // namespace pgb
