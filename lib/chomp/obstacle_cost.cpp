@@ -27,9 +27,10 @@ double ObstacleCost::clearance(int u, const Vec3& x, Vec3* g) const {
   const double rho = cfg_.support_radius[static_cast<size_t>(u)];
   Vec3 g_support;
   const double d_other = cfg_.sdf_without_support->distanceBelow(x, s.radius + eps, g) - s.radius;
-  const double d_support = cfg_.sdf_support->distanceBelow(x, rho + eps, &g_support) - rho;
+  const double d_support =
+      cfg_.sdf_support->distanceBelow(x, rho + eps, g ? &g_support : nullptr) - rho;
   if (d_support < d_other) {
-    *g = g_support;
+    if (g) *g = g_support;
     return d_support;
   }
   return d_other;
