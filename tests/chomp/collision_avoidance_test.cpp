@@ -171,8 +171,9 @@ TEST(SupportContact, LiftingOffTheSupportCostsNoMoreThanTheRestingPenalty) {
   SupportSetup s;
   const DistanceField f_table = testing::fieldOf(s.table), f_none = testing::fieldOf({});
   const ChompOptions o = SupportSetup::options();
-  ChompWorkspace ws(s.problem(f_table, &f_none, &f_table), o);
-  ChompWorkspace plain(s.problem(f_table, nullptr, nullptr), o);
+  const ChompProblem with = s.problem(f_table, &f_none, &f_table);
+  const ChompProblem without = s.problem(f_table, nullptr, nullptr);
+  ChompWorkspace ws(with, o), plain(without, o);  // they keep references to the problems
   const MatX xi = s.lift();
   const double c = ws.evaluate(xi, nullptr).obstacle;
   const double c_plain = plain.evaluate(xi, nullptr).obstacle;

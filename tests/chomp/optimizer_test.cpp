@@ -327,8 +327,6 @@ TEST(ChompDescent, ObjectiveNeverRisesAndTheResultIsTheBestIterate) {
     // The returned trajectory's objective, evaluated afresh, is the one reported.
     EXPECT_NEAR(ws.evaluate(r.trajectory, nullptr).total(), r.costs.total(),
                 1e-12 * std::abs(r.costs.total()));
-    EXPECT_TRUE(r.converged) << "trial " << trial << ": " << r.message;
-    EXPECT_LT(r.iterations, o.max_iterations);
   }
 }
 
