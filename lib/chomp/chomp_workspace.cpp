@@ -79,35 +79,49 @@ ChompWorkspace::ChompWorkspace(const ChompProblem& p, const ChompOptions& o)
   start_grad.setZero(n);
   trial.setZero(N, n);
   trial_grad.setZero(N, n);
+  dir_grad.setZero(N, n);
+  trial_dir_grad.setZero(N, n);
+  self_grad.setZero(N, n);
   step_start.setZero(N, n);
   trial_start_grad.setZero(n);
   start_term.setZero(n);
   start_jacobian.setZero(6, n);
 }
 
-ChompCosts ChompWorkspace::evaluate(const MatX& xi, MatX* g, VecX* sg) {
+ChompCosts ChompWorkspace::evaluate(const MatX& xi, MatX* g, VecX* sg, MatX* dg) {
   ChompCosts c;
   updateKinematics(model, xi, spheres, kin);
   const int f0 = metric.firstFree();
   c.smoothness = metric.value(xi);
-  if (g) {
-    metric.gradient(xi, smooth_grad);
-    *g = smooth_grad;
+  if (g || dg) metric.gradient(xi, smooth_grad);
+  if (g) *g = smooth_grad;
+  if (dg) *dg = smooth_grad;
+  if (obstacle) c.obstacle = obstacle->evaluate(kin, f0, g, dg);
+  if (self) {
+    if (dg) {
+      self_grad.setZero();
+      c.self = self->evaluate(kin, f0, &self_grad);
+      if (g) *g += self_grad;
+      *dg += self_grad;
+    } else {
+      c.self = self->evaluate(kin, f0, g);
+    }
   }
-  if (obstacle) c.obstacle = obstacle->evaluate(kin, f0, g);
-  if (self) c.self = self->evaluate(kin, f0, g);
   if (sg) sg->setZero(model.dof());
   if (problem.start_cost && options.start_cost_weight > 0.0) {
     const double w = options.start_cost_weight;
+    const bool want = g || dg;
     c.start = w * problem.start_cost->valueAtStart(model, kin.data[0], scratch, start_link,
-                                                   start_grasp, g ? &start_term : nullptr);
-    if (g) {
+                                                   start_grasp, want ? &start_term : nullptr);
+    if (want) {
       start_term *= w;
-      g->row(0).noalias() += start_term.transpose();
+      if (g) g->row(0).noalias() += start_term.transpose();
+      if (dg) dg->row(0).noalias() += start_term.transpose();
       if (sg) *sg = start_term;
     }
   }
   if (g) g->row(xi.rows() - 1).setZero();
+  if (dg) dg->row(xi.rows() - 1).setZero();
   return c;
 }
 

@@ -18,9 +18,12 @@ class ChompWorkspace {
   ChompWorkspace(const ChompProblem& problem, const ChompOptions& options);
 
   /// Costs at xi by term (weights applied): the objective U = costs.total(). The total
-  /// gradient (N x dof, fixed rows 0) into grad when non-null, and the start term's part of
-  /// its row 0 (dof) into start_grad when non-null. Updates the cached kinematics.
-  ChompCosts evaluate(const MatX& xi, MatX* grad, VecX* start_grad = nullptr);
+  /// gradient (N x dof, fixed rows 0) into grad when non-null, the start term's part of its
+  /// row 0 (dof) into start_grad when non-null, and into direction_grad the same gradient
+  /// with CHOMP's functional form of the obstacle term (optimizer.h: the search direction's).
+  /// Updates the cached kinematics.
+  ChompCosts evaluate(const MatX& xi, MatX* grad, VecX* start_grad = nullptr,
+                      MatX* direction_grad = nullptr);
   ChompWorkspace(const ChompWorkspace&) = delete;  // the cost terms point into it
   ChompWorkspace& operator=(const ChompWorkspace&) = delete;
 
@@ -36,10 +39,14 @@ class ChompWorkspace {
   VecX g0;                                  ///< A_s^-1 e_0 (start free only)
   MatX grad, step, smooth_grad, column;     ///< scratch
   VecX start_grad;                          ///< the start term's gradient at xi (weighted)
-  // The line search's trial point and the two parts of the step (transport, start cost).
+  // The functional-form gradient, the line search's trial point and the two parts of the
+  // step (transport, start cost).
+  MatX dir_grad, trial_dir_grad, self_grad;
   MatX trial, trial_grad, step_start;
   VecX trial_start_grad, start_term;
   Mat6X start_jacobian;
+  double evaluated_total = 0.0;  ///< U at the iterate whose gradients are held
+  bool functional_step = false;  ///< the last direction came from the functional gradient
   double step_fraction = 1.0;  ///< the line search's last accepted step, a fraction of D
   double start_reach_m = 0.0;  ///< half the object's diagonal in the surface plane (0: none)
   KinematicsData scratch;

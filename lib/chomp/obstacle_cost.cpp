@@ -36,7 +36,8 @@ double ObstacleCost::clearance(int u, const Vec3& x, Vec3* g) const {
   return d_other;
 }
 
-double ObstacleCost::evaluate(const TrajectoryKinematics& kin, int first_free, MatX* grad) {
+double ObstacleCost::evaluate(const TrajectoryKinematics& kin, int first_free, MatX* grad,
+                              MatX* functional_grad) {
   const int S = static_cast<int>(spheres_.size());
   const double dt = 1.0 / (n_ - 1), eps = cfg_.epsilon_m;
   const int last = n_ - 2;  // last charged waypoint
@@ -60,8 +61,11 @@ double ObstacleCost::evaluate(const TrajectoryKinematics& kin, int first_free, M
       dir_[k] = slope * g;
       f += c * vel_[k].norm() * dt;
     }
-  if (!grad) return cfg_.weight * f;
+  if (!grad && !functional_grad) return cfg_.weight * f;
   // Pass 2: gradient at every free waypoint s (rows of grad) from the terms that depend on x_s.
+  const bool want_exact = grad && cfg_.gradient == ObstacleGradient::Discrete;
+  MatX* exact_out = want_exact ? grad : nullptr;
+  MatX* functional_out = !want_exact && grad ? grad : functional_grad;
   for (int t = first_free; t <= last; ++t) {
     const KinematicsData& data = kin.data[static_cast<size_t>(t)];
     for (int u = 0; u < S; ++u) {
@@ -69,42 +73,47 @@ double ObstacleCost::evaluate(const TrajectoryKinematics& kin, int first_free, M
       if (sp.frame == 0) continue;
       const size_t k = static_cast<size_t>(t * S + u);
       auto at = [&](int tt) { return static_cast<size_t>(tt * S + u); };
-      // Exact derivative of sum_tau c_tau |v_tau| dt with respect to x_t:
-      // dt |v_t| grad c_t + sum_tau c_tau vhat_tau (dv_tau/dx_t) dt.
       auto unit = [&](size_t kk) -> Vec3 {
         const double n = vel_[kk].norm();
         return n > 1e-12 ? Vec3(vel_[kk] / n) : Vec3::Zero();
       };
-      Vec3 gx = Vec3::Zero();
-      const bool functional = cfg_.gradient == ObstacleGradient::Functional && t > 0;
-      if (functional) {
-        // Euler-Lagrange form: |v| [(I - vhat vhat^T) grad c - c kappa],
-        // kappa = |v|^-2 (I - vhat vhat^T) a, a by central second differences.
-        if (cost_[k] == 0.0 && dir_[k].isZero()) continue;
-        const double vn = vel_[k].norm();
-        if (vn < 1e-9) continue;  // |v| = 0: the cost and its gradient vanish with |v|
-        const Vec3 vh = vel_[k] / vn;
-        const Vec3 acc =
-            (kin.center(t + 1, u) - 2.0 * kin.center(t, u) + kin.center(t - 1, u)) / (dt * dt);
-        const Vec3 gperp = dir_[k] - vh * vh.dot(dir_[k]);
-        const Vec3 kappa = (acc - vh * vh.dot(acc)) / (vn * vn);
-        gx = dt * vn * (gperp - cost_[k] * kappa);
-      } else {
-        gx = dt * vel_[k].norm() * dir_[k];
+      // Exact derivative of sum_tau c_tau |v_tau| dt with respect to x_t:
+      // dt |v_t| grad c_t + sum_tau c_tau vhat_tau (dv_tau/dx_t) dt.
+      Vec3 exact = Vec3::Zero(), functional = Vec3::Zero();
+      if (exact_out || (functional_out && t == 0)) {
+        exact = dt * vel_[k].norm() * dir_[k];
         if (t == 0) {  // forward difference v_0 = (x_1 - x_0)/dt
-          gx -= cost_[k] * unit(k);
-          if (1 <= last) gx -= 0.5 * cost_[at(1)] * unit(at(1));
+          exact -= cost_[k] * unit(k);
+          if (1 <= last) exact -= 0.5 * cost_[at(1)] * unit(at(1));
         } else {
-          if (t - 1 >= 0) {
-            const double w = (t - 1 == 0) ? 1.0 : 0.5;
-            gx += w * cost_[at(t - 1)] * unit(at(t - 1));
-          }
-          if (t + 1 <= last) gx -= 0.5 * cost_[at(t + 1)] * unit(at(t + 1));
+          const double w = (t - 1 == 0) ? 1.0 : 0.5;
+          exact += w * cost_[at(t - 1)] * unit(at(t - 1));
+          if (t + 1 <= last) exact -= 0.5 * cost_[at(t + 1)] * unit(at(t + 1));
         }
-        if (gx.isZero()) continue;
       }
+      if (functional_out) {
+        if (t == 0) {
+          functional = exact;  // no second difference at the free start: the exact form
+        } else if (cost_[k] != 0.0 || !dir_[k].isZero()) {
+          // Euler-Lagrange form: |v| [(I - vhat vhat^T) grad c - c kappa],
+          // kappa = |v|^-2 (I - vhat vhat^T) a, a by central second differences.
+          const double vn = vel_[k].norm();
+          if (vn >= 1e-9) {  // |v| = 0: the cost and its gradient vanish with |v|
+            const Vec3 vh = vel_[k] / vn;
+            const Vec3 acc =
+                (kin.center(t + 1, u) - 2.0 * kin.center(t, u) + kin.center(t - 1, u)) /
+                (dt * dt);
+            const Vec3 gperp = dir_[k] - vh * vh.dot(dir_[k]);
+            const Vec3 kappa = (acc - vh * vh.dot(acc)) / (vn * vn);
+            functional = dt * vn * (gperp - cost_[k] * kappa);
+          }
+        }
+      }
+      if (exact.isZero() && functional.isZero()) continue;
       pointJacobian(model_, data, sp.frame, kin.center(t, u), J_);
-      addJacobianTranspose(J_, cfg_.weight * gx, *grad, t);
+      if (exact_out && !exact.isZero()) addJacobianTranspose(J_, cfg_.weight * exact, *exact_out, t);
+      if (functional_out && !functional.isZero())
+        addJacobianTranspose(J_, cfg_.weight * functional, *functional_out, t);
     }
   }
   return cfg_.weight * f;

@@ -55,8 +55,11 @@ class ObstacleCost {
   ObstacleCost(const RobotModel& model, const std::vector<BodySphere>& spheres,
                ObstacleTermConfig config, int n_points);
   /// Value over waypoints [0, N-2] (the goal is fixed, its term constant and left out);
-  /// adds weight * gradient into the free rows [first_free, N-2] of grad when non-null.
-  double evaluate(const TrajectoryKinematics& kin, int first_free, MatX* grad);
+  /// adds weight * gradient (of the config's form) into the free rows [first_free, N-2] of
+  /// grad when non-null, and weight * CHOMP's functional gradient into functional_grad when
+  /// non-null (both from one pass).
+  double evaluate(const TrajectoryKinematics& kin, int first_free, MatX* grad,
+                  MatX* functional_grad = nullptr);
   /// Clearance d_u of sphere u with its centre at x, m, and its gradient (header comment).
   double clearance(int u, const Vec3& x, Vec3* gradient) const;
 

@@ -88,14 +88,14 @@ double frobenius(const MatX& a, const MatX& b) { return (a.array() * b.array()).
 
 }  // namespace
 
-double searchDirection(ChompWorkspace& ws) {
-  const bool start_term = ws.metric.startFree() && ws.problem.start_cost != nullptr &&
-                          ws.options.start_cost_weight > 0.0;
-  if (ws.metric.startFree())
-    frameJacobian(ws.model, ws.kin.data[0], ws.start_link, ws.start_grasp, ws.start_jacobian);
+namespace {
+
+// The capped, projected covariant step of gradient g (start cost part in ws.start_grad) into
+// ws.step; returns <grad U, step> with the exact gradient ws.grad.
+double stepFrom(ChompWorkspace& ws, const MatX& g, bool start_term) {
   // The transport's part (every term but the start cost) and the start cost's part (row 0
   // only, so A^-1 of it is g0 times that row), each capped on its own.
-  ws.step = ws.grad;
+  ws.step = g;
   if (start_term) ws.step.row(0) -= ws.start_grad.transpose();
   covariantStep(ws, ws.step);
   const double s_transport = stepScale(ws, ws.step);
@@ -113,16 +113,40 @@ double searchDirection(ChompWorkspace& ws) {
   const double slope = frobenius(ws.grad, ws.step);
   if (slope < 0.0) return slope;
   // The two parts scaled apart can oppose each other's decrease; the whole projected
-  // covariant step under one scale cannot (A^-1 restricted to C D = 0 is positive
-  // semi-definite), so it is the fallback.
+  // covariant step under one scale cannot when g is the exact gradient (A^-1 restricted to
+  // C D = 0 is positive semi-definite).
   ws.step = s_common * (ws.trial + ws.step_start);
   return frobenius(ws.grad, ws.step);
+}
+
+}  // namespace
+
+double searchDirection(ChompWorkspace& ws) {
+  const bool start_term = ws.metric.startFree() && ws.problem.start_cost != nullptr &&
+                          ws.options.start_cost_weight > 0.0;
+  if (ws.metric.startFree())
+    frameJacobian(ws.model, ws.kin.data[0], ws.start_link, ws.start_grasp, ws.start_jacobian);
+  // CHOMP's step, from the functional form of the obstacle gradient, when it descends the
+  // reported objective to first order; else the step of the exact gradient, which does.
+  const double u = std::abs(ws.evaluated_total);
+  const double tiny = 1e-14 * std::max(1.0, u);
+  if (ws.obstacle) {
+    const double slope = stepFrom(ws, ws.dir_grad, start_term);
+    if (slope < -tiny) {
+      ws.functional_step = true;
+      return slope;
+    }
+  }
+  ws.functional_step = false;
+  return stepFrom(ws, ws.grad, start_term);
 }
 
 ChompCosts prepareIterations(ChompWorkspace& ws, MatX& xi) {
   ws.step_fraction = 1.0;
   enforceConstraints(ws, xi);
-  return ws.evaluate(xi, &ws.grad, &ws.start_grad);
+  const ChompCosts c = ws.evaluate(xi, &ws.grad, &ws.start_grad, &ws.dir_grad);
+  ws.evaluated_total = c.total();
+  return c;
 }
 
 IterationOutcome chompIteration(ChompWorkspace& ws, MatX& xi, ChompCosts& costs) {
@@ -141,15 +165,18 @@ IterationOutcome chompIteration(ChompWorkspace& ws, MatX& xi, ChompCosts& costs)
   for (int k = 0; k <= o.max_backtracks; ++k) {
     ws.trial = xi + t * ws.step;
     enforceConstraints(ws, ws.trial);
-    const ChompCosts c = ws.evaluate(ws.trial, &ws.trial_grad, &ws.trial_start_grad);
+    const ChompCosts c =
+        ws.evaluate(ws.trial, &ws.trial_grad, &ws.trial_start_grad, &ws.trial_dir_grad);
     const double v = c.total();
     const double excess = v - u - t * out.slope;  // = curvature * t^2 / 2 for a quadratic
     const double t_best = excess > 0.0 ? -out.slope * t * t / (2.0 * excess) : 2.0 * t;
     if (std::isfinite(v) && v <= u + o.sufficient_decrease * t * out.slope) {
       xi.swap(ws.trial);
       ws.grad.swap(ws.trial_grad);
+      ws.dir_grad.swap(ws.trial_dir_grad);
       ws.start_grad.swap(ws.trial_start_grad);
       costs = c;
+      ws.evaluated_total = v;
       ws.step_fraction = std::clamp(t_best, 0.5 * t, 2.0 * t);
       out.accepted = true;
       return out;
@@ -158,7 +185,7 @@ IterationOutcome chompIteration(ChompWorkspace& ws, MatX& xi, ChompCosts& costs)
     t = std::isfinite(v) ? std::clamp(t_best, 0.1 * t, 0.5 * t) : 0.1 * t;
   }
   // No step lowered U: the kinematics cache holds the last trial, not xi.
-  ws.evaluate(xi, &ws.grad, &ws.start_grad);
+  ws.evaluate(xi, &ws.grad, &ws.start_grad, &ws.dir_grad);
   return out;
 }
 

@@ -77,11 +77,14 @@ void chompIterationBench(benchmark::State& state, bool constrained) {
   // Every timed iteration starts from the same seed, so both variants see the same contacts.
   const pgb::MatX xi0 = xi, grad0 = ws.grad;
   const pgb::VecX start_grad0 = ws.start_grad;
+  const pgb::MatX dir_grad0 = ws.dir_grad;
   for (auto _ : state) {
     state.PauseTiming();
     xi = xi0;
     ws.grad = grad0;
     ws.start_grad = start_grad0;
+    ws.dir_grad = dir_grad0;
+    ws.step_fraction = 1.0;
     pgb::ChompCosts c = c0;
     state.ResumeTiming();
     benchmark::DoNotOptimize(pgb::chompIteration(ws, xi, c).backtracks);
@@ -161,11 +164,14 @@ void drillIterationBench(benchmark::State& state, bool start_cost) {
   const pgb::ChompCosts c0 = pgb::prepareIterations(ws, xi);
   const pgb::MatX xi0 = xi, grad0 = ws.grad;
   const pgb::VecX start_grad0 = ws.start_grad;
+  const pgb::MatX dir_grad0 = ws.dir_grad;
   for (auto _ : state) {
     state.PauseTiming();
     xi = xi0;
     ws.grad = grad0;
     ws.start_grad = start_grad0;
+    ws.dir_grad = dir_grad0;
+    ws.step_fraction = 1.0;
     pgb::ChompCosts c = c0;
     state.ResumeTiming();
     benchmark::DoNotOptimize(pgb::chompIteration(ws, xi, c).backtracks);
