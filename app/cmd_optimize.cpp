@@ -69,8 +69,6 @@ int runOptimize(const OptimizeArgs& a) {
   j["status"] = toString(r.status);
   j["message"] = r.message;
   j["iterations"] = r.iterations;
-  j["converged"] = r.converged;
-  j["backtracks"] = r.backtracks;
   j["time_s"] = r.time_total_s;
   j["time_per_iteration_s"] = r.time_per_iteration_s;
   j["constraint_residual"] = r.constraint_residual;

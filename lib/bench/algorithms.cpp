@@ -28,25 +28,8 @@ constexpr double kMinTransportShare = 1e-3;
 
 }  // namespace
 
-double transportShare(double alpha) { return std::max(1.0 - alpha, kMinTransportShare); }
-
-double startCostWeight(double alpha, double scale) { return alpha * scale / transportShare(alpha); }
-
-double totalCost(double alpha, double reconfiguration, double transport) {
-  return alpha * reconfiguration + transportShare(alpha) * transport;
-}
-
-OptimizerTrace traceOf(const ChompResult& res) {
-  OptimizerTrace t;
-  t.converged = res.converged;
-  t.backtracks = res.backtracks;
-  const std::vector<double>& h = res.cost_history;
-  if (h.empty()) return t;
-  t.objective_seed = h.front();
-  t.objective = h.back();
-  t.objective_min = *std::min_element(h.begin(), h.end());
-  for (size_t i = 1; i < h.size(); ++i) t.rises += h[i] > h[i - 1] ? 1 : 0;
-  return t;
+double startCostWeight(double alpha, double scale) {
+  return alpha * scale / std::max(1.0 - alpha, kMinTransportShare);
 }
 
 ContextOptions contextOptionsFor(TaskType task) {
@@ -178,12 +161,7 @@ void validate(SceneSetup& setup, const ChompResult& res, int surface, const Runn
   const Reconfiguration& rec = setup.reconfiguration();
   r.trajectory = res.trajectory;
   r.iterations = res.iterations;
-  // Every algorithm's transport is scored by the one function (tasks/transport.h), whatever
-  // its optimiser reported; for CHOMP the two agree (the optimiser's objective is it).
-  const double transport =
-      res.trajectory.rows() >= 3 && res.trajectory.allFinite()
-          ? transportCosts(ctx, options.chomp, res.trajectory).total()
-          : std::numeric_limits<double>::quiet_NaN();
+  const double transport = res.costs.smoothness + res.costs.obstacle + res.costs.self;
   double push_arm_s = 0.0;
   const auto finish = [&] { r.time.validate_s = since(t0) + push_arm_s; };
   if (res.status == ChompStatus::Numerical || !res.trajectory.allFinite() ||
@@ -200,7 +178,7 @@ void validate(SceneSetup& setup, const ChompResult& res, int surface, const Runn
   const double u = rec.costMap().value(r.grasp_pose);
   r.cost.reconfiguration = options.cost_scale_per_m * u;
   r.cost.transport = transport;
-  r.cost.total = totalCost(options.alpha, r.cost.reconfiguration, r.cost.transport);
+  r.cost.total = options.alpha * r.cost.reconfiguration + (1.0 - options.alpha) * r.cost.transport;
 
   if (res.status == ChompStatus::Timeout) {
     failRun(r, RunStatus::Timeout, res.message);
@@ -256,34 +234,6 @@ void validate(SceneSetup& setup, const ChompResult& res, int surface, const Runn
   finish();
 }
 
-// Newton steps of eq. 11c put q (1 x dof) on the constraint piece; they may leave the joint
-// limits, so the joints beyond a limit are clamped and held while the others correct the
-// offset, a few rounds (Newton's target tol). True when q ends within the limits with
-// |h| <= accept.
-bool onSurfaceWithinLimits(const RobotModel& model, KinematicsData& data,
-                           const StartConstraint& constraint, double tol, double accept, MatX& q) {
-  const VecX& lo = model.lowerLimits();
-  const VecX& hi = model.upperLimits();
-  JointMask held{};
-  correctOffset(model, data, constraint, VecX::Ones(1), q, tol, 10);
-  for (int round = 0; round < 4; ++round) {
-    bool inside = true;
-    for (int j = 0; j < model.dof(); ++j) {
-      if (q(0, j) >= lo[j] && q(0, j) <= hi[j]) continue;
-      inside = false;
-      q(0, j) = std::clamp(q(0, j), lo[j], hi[j]);
-      if (j < static_cast<int>(held.size())) held[static_cast<size_t>(j)] = true;
-    }
-    forwardKinematics(model, data, q.row(0).transpose());
-    const double residual = constraintResidual(model, data, constraint);
-    if (inside && residual <= accept) return true;
-    correctOffset(model, data, constraint, VecX::Ones(1), q, tol, 10, &held);
-  }
-  forwardKinematics(model, data, q.row(0).transpose());
-  return model.withinLimits(q.row(0).transpose(), 0.0) &&
-         constraintResidual(model, data, constraint) <= accept;
-}
-
 // The start of Pre-Grasp CHOMP, and of every algorithm in the alpha_sweep protocol (paper
 // §VI-A2, H2: the cases whose seed starts at the optimal reconfiguration pose): the hand
 // holding the object at o* = argmin u_R* on the surface, by IK seeded with the seed's start
@@ -322,14 +272,8 @@ std::optional<InformedStart> informedStart(SceneSetup& setup, const std::string&
   InformedStart out;
   out.q = g.q.transpose();
   out.best = &*best;
-  const StartConstraint constraint = startConstraint(ctx, best->point.surface);
-  if (!onSurfaceWithinLimits(ctx.model(), data, constraint, chomp.constraint_tolerance,
-                             options.constraint_tolerance, out.q)) {
-    prepare_s += since(t0);
-    failRun(r, RunStatus::Unreachable,
-            "the grasp at o_tau cannot be put on the surface within the joint limits");
-    return std::nullopt;
-  }
+  correctOffset(ctx.model(), data, startConstraint(ctx, best->point.surface), VecX::Ones(1), out.q,
+                chomp.constraint_tolerance, 10);
   prepare_s += since(t0);
   return out;
 }
@@ -366,7 +310,6 @@ void runChomp(SceneSetup& setup, const Seed& seed, const std::string& start_key,
     }
     const ChompResult res = optimizeTrajectory(problem, chomp, xi0);
     r.time.optimize_s = res.time_total_s;
-    r.optimizer = traceOf(res);
     validate(setup, res, surface, options, r);
   };
   const auto finish = [&] { finishRun(r, prepare_s, t_run, limit); };
@@ -492,13 +435,8 @@ void runBaseline(SceneSetup& setup, const Seed& seed, const std::string& start_k
                            {"raw_states", plan.raw_states},
                            {"simplified_states", plan.simplified_states}};
   if (!plan.found) {
-    // No valid start: unreachable; out of iterations or time: timeout; a path lost by the
-    // resampling: collision.
-    failRun(r,
-            plan.invalid_start    ? RunStatus::Unreachable
-            : plan.raw_states > 0 ? RunStatus::Collision
-                                  : RunStatus::Timeout,
-            plan.message);
+    // Out of iterations or time: timeout; a path lost by the resampling: collision.
+    failRun(r, plan.raw_states > 0 ? RunStatus::Collision : RunStatus::Timeout, plan.message);
     return finish();
   }
   const int surface = surfaces.at(static_cast<size_t>(plan.start_index));
@@ -506,6 +444,7 @@ void runBaseline(SceneSetup& setup, const Seed& seed, const std::string& start_k
   res.status = ChompStatus::Converged;
   res.trajectory = plan.trajectory;
   res.iterations = plan.iterations;
+  res.costs = transportCosts(ctx, chomp, plan.trajectory, startset ? surface : -1);
   validate(setup, res, surface, options, r);
   finish();
 }
@@ -594,7 +533,6 @@ RunRecord bestOf(const SceneSetup& setup, int seed, Protocol protocol, const Run
   r.grasp_pose = chosen.grasp_pose;
   r.trajectory = chosen.trajectory;
   r.push_path = chosen.push_path;
-  r.optimizer = chosen.optimizer;
   r.iterations = pregrasp.iterations + startset.iterations;
   r.time_s = pregrasp.time_s + startset.time_s;
   const auto sum = [](double a, double b) {

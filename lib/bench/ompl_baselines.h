@@ -28,7 +28,6 @@ enum class OmplPlanner { RrtConnect, RrtStar };
 struct OmplPlanResult {
   bool found = false;         ///< an exact solution, simplified and resampled
   bool timeout = false;       ///< not found: the wall-clock backstop was reached
-  bool invalid_start = false;  ///< not found: OMPL judged every start state invalid
   std::string message;        ///< why not found
   MatX trajectory;            ///< n_points x dof, row 0 one of the starts, last row the goal
   int start_index = -1;       ///< which of the starts the path leaves from

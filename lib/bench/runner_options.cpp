@@ -59,15 +59,13 @@ const std::vector<std::string> kChompKeys = {"n_points",
                                              "self_epsilon_m",
                                              "self_weight",
                                              "max_joint_step_rad",
-                                             "max_start_step_m",
                                              "max_iterations",
                                              "relative_tolerance",
-                                             "convergence_window",
-                                             "sufficient_decrease",
-                                             "max_backtracks",
                                              "time_limit_s",
+                                             "collision_check_every",
                                              "constraint_tolerance",
                                              "max_newton_steps",
+                                             "support_release_waypoints",
                                              "max_limit_corrections",
                                              "object_sphere_tolerance_m"};
 
@@ -136,15 +134,13 @@ void readChomp(const YamlNode& c, ChompOptions& k, const std::string& prefix, Wh
   num("self_epsilon_m", k.self_epsilon_m);
   num("self_weight", k.self_weight);
   num("max_joint_step_rad", k.max_joint_step_rad);
-  num("max_start_step_m", k.max_start_step_m);
   integer("max_iterations", k.max_iterations);
   num("relative_tolerance", k.relative_tolerance);
-  integer("convergence_window", k.convergence_window);
-  num("sufficient_decrease", k.sufficient_decrease);
-  integer("max_backtracks", k.max_backtracks);
   num("time_limit_s", k.time_limit_s);
+  integer("collision_check_every", k.collision_check_every);
   num("constraint_tolerance", k.constraint_tolerance);
   integer("max_newton_steps", k.max_newton_steps);
+  integer("support_release_waypoints", k.support_release_waypoints);
   integer("max_limit_corrections", k.max_limit_corrections);
   num("object_sphere_tolerance_m", k.object_sphere_tolerance_m);
 }
@@ -400,15 +396,13 @@ nlohmann::json toJson(const ChompOptions& o) {
           {"self_weight", o.self_weight},
           {"start_cost_weight", o.start_cost_weight},
           {"max_joint_step_rad", o.max_joint_step_rad},
-          {"max_start_step_m", o.max_start_step_m},
           {"max_iterations", o.max_iterations},
           {"relative_tolerance", o.relative_tolerance},
-          {"convergence_window", o.convergence_window},
-          {"sufficient_decrease", o.sufficient_decrease},
-          {"max_backtracks", o.max_backtracks},
           {"time_limit_s", o.time_limit_s},
+          {"collision_check_every", o.collision_check_every},
           {"constraint_tolerance", o.constraint_tolerance},
           {"max_newton_steps", o.max_newton_steps},
+          {"support_release_waypoints", o.support_release_waypoints},
           {"max_limit_corrections", o.max_limit_corrections},
           {"object_sphere_tolerance_m", o.object_sphere_tolerance_m}};
 }

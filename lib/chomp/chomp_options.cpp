@@ -30,20 +30,16 @@ void ChompOptions::validate() const {
           start_cost_weight, ">= 0");
   require(std::isfinite(max_joint_step_rad) && max_joint_step_rad >= 0, "max_joint_step_rad",
           max_joint_step_rad, ">= 0");
-  require(std::isfinite(max_start_step_m) && max_start_step_m >= 0, "max_start_step_m",
-          max_start_step_m, ">= 0");
   require(max_iterations >= 0, "max_iterations", max_iterations, ">= 0");
   require(std::isfinite(relative_tolerance) && relative_tolerance >= 0, "relative_tolerance",
           relative_tolerance, ">= 0");
   require(time_limit_s > 0, "time_limit_s", time_limit_s, "> 0");
-  require(convergence_window >= 1, "convergence_window", convergence_window, ">= 1");
-  require(std::isfinite(sufficient_decrease) && sufficient_decrease >= 0 &&
-              sufficient_decrease < 1,
-          "sufficient_decrease", sufficient_decrease, "in [0, 1)");
-  require(max_backtracks >= 0, "max_backtracks", max_backtracks, ">= 0");
+  require(collision_check_every >= 1, "collision_check_every", collision_check_every, ">= 1");
   require(std::isfinite(constraint_tolerance) && constraint_tolerance > 0, "constraint_tolerance",
           constraint_tolerance, "> 0");
   require(max_newton_steps >= 1, "max_newton_steps", max_newton_steps, ">= 1");
+  require(support_release_waypoints >= 0 && support_release_waypoints < n_points,
+          "support_release_waypoints", support_release_waypoints, "in [0, n_points)");
   require(max_limit_corrections >= 0, "max_limit_corrections", max_limit_corrections, ">= 0");
   require(std::isfinite(object_sphere_tolerance_m) && object_sphere_tolerance_m > 0,
           "object_sphere_tolerance_m", object_sphere_tolerance_m, "> 0");

@@ -1,7 +1,5 @@
 #include "chomp/chomp_workspace.h"
 
-#include <algorithm>
-
 #include "core/error.h"
 
 namespace pgb {
@@ -27,17 +25,13 @@ ChompWorkspace::ChompWorkspace(const ChompProblem& p, const ChompOptions& o)
       scratch(model) {
   is_object.assign(spheres.size(), 0);
   std::vector<int> touch;
-  std::vector<double> support_radius(spheres.size());
-  for (size_t u = 0; u < spheres.size(); ++u) support_radius[u] = spheres[u].radius;
   if (p.object) {
-    // The object's covering spheres, expressed in the holding link's frame; against the
-    // support each reaches down to the object's resting face only (obstacle_cost.h).
+    // The object's covering spheres, expressed in the holding link's frame.
     const int link = p.object->link >= 0 ? p.object->link : model.tipLink();
     const LinkInfo& L = model.link(link);
     for (const auto& [c, r] : coverShape(Shape::box(p.object->size), o.object_sphere_tolerance_m)) {
       spheres.push_back({link, L.frame, L.offset * (p.object->grasp * c), r});
       is_object.push_back(1);
-      support_radius.push_back(std::min(r, std::max(0.0, c.z() + 0.5 * p.object->size.z())));
     }
     touch = p.object->touch_links;
     if (touch.empty())
@@ -45,13 +39,11 @@ ChompWorkspace::ChompWorkspace(const ChompProblem& p, const ChompOptions& o)
         if (model.link(i).frame == L.frame) touch.push_back(i);
     start_link = link;
     start_grasp = p.object->grasp;
-    start_reach_m = 0.5 * p.object->size.head<2>().norm();
   }
   if (p.constraint) {
     start_link = p.constraint->tip_link;
     start_grasp = p.constraint->grasp;
   }
-  if (start_link < 0) start_link = model.tipLink();
   if (p.start_cost && !p.constraint && !p.object)
     throw InputError("ChompProblem.start_cost: needs a constraint or an object (the grasp)");
   kin = TrajectoryKinematics(model, o.n_points, static_cast<int>(spheres.size()));
@@ -59,9 +51,8 @@ ChompWorkspace::ChompWorkspace(const ChompProblem& p, const ChompOptions& o)
     ObstacleTermConfig cfg;
     cfg.sdf = p.sdf;
     cfg.sdf_without_support = p.sdf_without_support;
-    cfg.sdf_support = p.sdf_support;
     cfg.is_object = is_object;
-    cfg.support_radius = support_radius;
+    cfg.support_release_waypoints = o.support_release_waypoints;
     cfg.epsilon_m = o.epsilon_m;
     cfg.weight = o.obstacle_weight;
     obstacle = std::make_unique<ObstacleCost>(model, spheres, cfg, o.n_points);
@@ -77,51 +68,26 @@ ChompWorkspace::ChompWorkspace(const ChompProblem& p, const ChompOptions& o)
   smooth_grad.setZero(N, n);
   column.setZero(N, 1);
   start_grad.setZero(n);
-  trial.setZero(N, n);
-  trial_grad.setZero(N, n);
-  dir_grad.setZero(N, n);
-  trial_dir_grad.setZero(N, n);
-  self_grad.setZero(N, n);
-  step_start.setZero(N, n);
-  trial_start_grad.setZero(n);
-  start_term.setZero(n);
-  start_jacobian.setZero(6, n);
 }
 
-ChompCosts ChompWorkspace::evaluate(const MatX& xi, MatX* g, VecX* sg, MatX* dg) {
+ChompCosts ChompWorkspace::evaluate(const MatX& xi, MatX* g) {
   ChompCosts c;
   updateKinematics(model, xi, spheres, kin);
   const int f0 = metric.firstFree();
   c.smoothness = metric.value(xi);
-  if (g || dg) metric.gradient(xi, smooth_grad);
-  if (g) *g = smooth_grad;
-  if (dg) *dg = smooth_grad;
-  if (obstacle) c.obstacle = obstacle->evaluate(kin, f0, g, dg);
-  if (self) {
-    if (dg) {
-      self_grad.setZero();
-      c.self = self->evaluate(kin, f0, &self_grad);
-      if (g) *g += self_grad;
-      *dg += self_grad;
-    } else {
-      c.self = self->evaluate(kin, f0, g);
-    }
+  if (g) {
+    metric.gradient(xi, smooth_grad);
+    *g = smooth_grad;
   }
-  if (sg) sg->setZero(model.dof());
+  if (obstacle) c.obstacle = obstacle->evaluate(kin, f0, g);
+  if (self) c.self = self->evaluate(kin, f0, g);
   if (problem.start_cost && options.start_cost_weight > 0.0) {
-    const double w = options.start_cost_weight;
-    const bool want = g || dg;
-    c.start = w * problem.start_cost->valueAtStart(model, kin.data[0], scratch, start_link,
-                                                   start_grasp, want ? &start_term : nullptr);
-    if (want) {
-      start_term *= w;
-      if (g) g->row(0).noalias() += start_term.transpose();
-      if (dg) dg->row(0).noalias() += start_term.transpose();
-      if (sg) *sg = start_term;
-    }
+    c.start = options.start_cost_weight *
+              problem.start_cost->valueAtStart(model, kin.data[0], scratch, start_link, start_grasp,
+                                               g ? &start_grad : nullptr);
+    if (g) g->row(0).noalias() += options.start_cost_weight * start_grad.transpose();
   }
   if (g) g->row(xi.rows() - 1).setZero();
-  if (dg) dg->row(xi.rows() - 1).setZero();
   return c;
 }
 

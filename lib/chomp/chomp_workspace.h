@@ -8,7 +8,6 @@
 #include "chomp/chomp_problem.h"
 #include "chomp/obstacle_cost.h"
 #include "chomp/self_collision_cost.h"
-#include "chomp/start_constraint.h"
 
 namespace pgb {
 
@@ -17,13 +16,9 @@ class ChompWorkspace {
   /// Throws InputError for a malformed problem (missing model or spheres, wrong goal size).
   ChompWorkspace(const ChompProblem& problem, const ChompOptions& options);
 
-  /// Costs at xi by term (weights applied): the objective U = costs.total(). The total
-  /// gradient (N x dof, fixed rows 0) into grad when non-null, the start term's part of its
-  /// row 0 (dof) into start_grad when non-null, and into direction_grad the same gradient
-  /// with CHOMP's functional form of the obstacle term (optimizer.h: the search direction's).
-  /// Updates the cached kinematics.
-  ChompCosts evaluate(const MatX& xi, MatX* grad, VecX* start_grad = nullptr,
-                      MatX* direction_grad = nullptr);
+  /// Costs at xi by term (weights applied); the total gradient (N x dof, fixed rows 0)
+  /// into grad when non-null. Updates the cached kinematics.
+  ChompCosts evaluate(const MatX& xi, MatX* grad);
   ChompWorkspace(const ChompWorkspace&) = delete;  // the cost terms point into it
   ChompWorkspace& operator=(const ChompWorkspace&) = delete;
 
@@ -38,17 +33,7 @@ class ChompWorkspace {
   std::unique_ptr<SelfCollisionCost> self;  ///< null when self_weight is 0
   VecX g0;                                  ///< A_s^-1 e_0 (start free only)
   MatX grad, step, smooth_grad, column;     ///< scratch
-  VecX start_grad;                          ///< the start term's gradient at xi (weighted)
-  // The functional-form gradient, the line search's trial point and the two parts of the
-  // step (transport, start cost).
-  MatX dir_grad, trial_dir_grad, self_grad;
-  MatX trial, trial_grad, step_start;
-  VecX trial_start_grad, start_term;
-  Mat6X start_jacobian;
-  double evaluated_total = 0.0;  ///< U at the iterate whose gradients are held
-  bool functional_step = false;  ///< the last direction came from the functional gradient
-  double step_fraction = 1.0;  ///< the line search's last accepted step, a fraction of D
-  double start_reach_m = 0.0;  ///< half the object's diagonal in the surface plane (0: none)
+  VecX start_grad;
   KinematicsData scratch;
   int start_link = -1;  ///< link and grasp used by the start cost
   Iso3 start_grasp = Iso3::Identity();

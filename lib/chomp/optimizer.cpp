@@ -1,6 +1,5 @@
 #include "chomp/optimizer.h"
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -52,141 +51,24 @@ double enforceConstraints(ChompWorkspace& ws, MatX& xi) {
   return constraintResidual(ws.model, ws.scratch, *ws.problem.constraint);
 }
 
-namespace {
-
-// Largest first-order motion of the object at the start for a step d of row 0 (dof): its
-// position in the plane plus its heading change times its reach (ChompOptions).
-double startTravel(const ChompWorkspace& ws, const VecX& d) {
-  const Eigen::Matrix<double, 6, 1> v = ws.start_jacobian * d;
-  return v.head<2>().norm() + std::abs(v[5]) * ws.start_reach_m;
-}
-
-// Scale (<= 1) that keeps a step within the joint cap and, at a free start, the start cap.
-double stepScale(const ChompWorkspace& ws, const MatX& step) {
+ChompCosts chompIteration(ChompWorkspace& ws, MatX& xi) {
   const ChompOptions& o = ws.options;
-  double scale = 1.0;
-  if (o.max_joint_step_rad > 0.0) {
-    const double m = step.cwiseAbs().maxCoeff();
-    if (m > o.max_joint_step_rad) scale = o.max_joint_step_rad / m;
-  }
-  if (ws.metric.startFree() && o.max_start_step_m > 0.0) {
-    const double travel = startTravel(ws, step.row(0).transpose());
-    if (travel > o.max_start_step_m) scale = std::min(scale, o.max_start_step_m / travel);
-  }
-  return scale;
-}
-
-// Covariant step of a gradient (eq. 7) projected onto the linearised constraint (eq. 11b).
-void covariantStep(ChompWorkspace& ws, MatX& step) {
-  ws.metric.applyInverse(step);
-  step *= -1.0 / ws.options.lambda;
+  // 1. Covariant step (eq. 7).
+  ws.step = ws.grad;
+  ws.metric.applyInverse(ws.step);
+  ws.step *= -1.0 / o.lambda;
+  // 2. Projection onto C D = 0 (eq. 11b), C at the current start.
   if (ws.problem.constraint)
-    projectStep(ws.model, ws.kin.data[0], *ws.problem.constraint, ws.g0, step);
-}
-
-double frobenius(const MatX& a, const MatX& b) { return (a.array() * b.array()).sum(); }
-
-}  // namespace
-
-namespace {
-
-// The capped, projected covariant step of gradient g (start cost part in ws.start_grad) into
-// ws.step; returns <grad U, step> with the exact gradient ws.grad.
-double stepFrom(ChompWorkspace& ws, const MatX& g, bool start_term) {
-  // The transport's part (every term but the start cost) and the start cost's part (row 0
-  // only, so A^-1 of it is g0 times that row), each capped on its own.
-  ws.step = g;
-  if (start_term) ws.step.row(0) -= ws.start_grad.transpose();
-  covariantStep(ws, ws.step);
-  const double s_transport = stepScale(ws, ws.step);
-  if (!start_term) {
-    ws.step *= s_transport;
-    return frobenius(ws.grad, ws.step);
+    projectStep(ws.model, ws.kin.data[0], *ws.problem.constraint, ws.g0, ws.step);
+  // 3. Joint cap.
+  if (o.max_joint_step_rad > 0.0) {
+    const double m = ws.step.cwiseAbs().maxCoeff();
+    if (m > o.max_joint_step_rad) ws.step *= o.max_joint_step_rad / m;
   }
-  ws.step_start.setZero();
-  ws.step_start.row(0) = ws.start_grad.transpose();
-  covariantStep(ws, ws.step_start);
-  const double s_start = stepScale(ws, ws.step_start);
-  const double s_common = std::min(s_transport, s_start);
-  ws.trial = ws.step;  // unscaled transport part, for the fallback below
-  ws.step = s_transport * ws.step + s_start * ws.step_start;
-  const double slope = frobenius(ws.grad, ws.step);
-  if (slope < 0.0) return slope;
-  // The two parts scaled apart can oppose each other's decrease; the whole projected
-  // covariant step under one scale cannot when g is the exact gradient (A^-1 restricted to
-  // C D = 0 is positive semi-definite).
-  ws.step = s_common * (ws.trial + ws.step_start);
-  return frobenius(ws.grad, ws.step);
-}
-
-}  // namespace
-
-double searchDirection(ChompWorkspace& ws) {
-  const bool start_term = ws.metric.startFree() && ws.problem.start_cost != nullptr &&
-                          ws.options.start_cost_weight > 0.0;
-  if (ws.metric.startFree())
-    frameJacobian(ws.model, ws.kin.data[0], ws.start_link, ws.start_grasp, ws.start_jacobian);
-  // CHOMP's step, from the functional form of the obstacle gradient, when it descends the
-  // reported objective to first order; else the step of the exact gradient, which does.
-  const double u = std::abs(ws.evaluated_total);
-  const double tiny = 1e-14 * std::max(1.0, u);
-  if (ws.obstacle) {
-    const double slope = stepFrom(ws, ws.dir_grad, start_term);
-    if (slope < -tiny) {
-      ws.functional_step = true;
-      return slope;
-    }
-  }
-  ws.functional_step = false;
-  return stepFrom(ws, ws.grad, start_term);
-}
-
-ChompCosts prepareIterations(ChompWorkspace& ws, MatX& xi) {
-  ws.step_fraction = 1.0;
+  xi += ws.step;
+  // 4-5. Offset correction (eq. 11c, Newton) and joint limits.
   enforceConstraints(ws, xi);
-  const ChompCosts c = ws.evaluate(xi, &ws.grad, &ws.start_grad, &ws.dir_grad);
-  ws.evaluated_total = c.total();
-  return c;
-}
-
-IterationOutcome chompIteration(ChompWorkspace& ws, MatX& xi, ChompCosts& costs) {
-  const ChompOptions& o = ws.options;
-  IterationOutcome out;
-  out.slope = searchDirection(ws);
-  const double u = costs.total();
-  // A direction along which U does not fall to first order: xi is stationary (to rounding).
-  if (!(out.slope < -1e-14 * std::max(1.0, std::abs(u)))) return out;
-  // The first trial is the step the last line search predicted best (at most the full
-  // step). Each trial's value gives the curvature of U along D, and the next step is the
-  // minimiser of that quadratic, safeguarded: within [t/10, t/2] after a rejection and
-  // [t/2, 2t] for the next iteration after an acceptance. On a steady curvature the first
-  // trial is accepted and lands near the minimum along D.
-  double t = std::min(1.0, ws.step_fraction);
-  for (int k = 0; k <= o.max_backtracks; ++k) {
-    ws.trial = xi + t * ws.step;
-    enforceConstraints(ws, ws.trial);
-    const ChompCosts c =
-        ws.evaluate(ws.trial, &ws.trial_grad, &ws.trial_start_grad, &ws.trial_dir_grad);
-    const double v = c.total();
-    const double excess = v - u - t * out.slope;  // = curvature * t^2 / 2 for a quadratic
-    const double t_best = excess > 0.0 ? -out.slope * t * t / (2.0 * excess) : 2.0 * t;
-    if (std::isfinite(v) && v <= u + o.sufficient_decrease * t * out.slope) {
-      xi.swap(ws.trial);
-      ws.grad.swap(ws.trial_grad);
-      ws.dir_grad.swap(ws.trial_dir_grad);
-      ws.start_grad.swap(ws.trial_start_grad);
-      costs = c;
-      ws.evaluated_total = v;
-      ws.step_fraction = std::clamp(t_best, 0.5 * t, 2.0 * t);
-      out.accepted = true;
-      return out;
-    }
-    ++out.backtracks;
-    t = std::isfinite(v) ? std::clamp(t_best, 0.1 * t, 0.5 * t) : 0.1 * t;
-  }
-  // No step lowered U: the kinematics cache holds the last trial, not xi.
-  ws.evaluate(xi, &ws.grad, &ws.start_grad, &ws.dir_grad);
-  return out;
+  return ws.evaluate(xi, &ws.grad);
 }
 
 ChompResult optimizeTrajectory(const ChompProblem& problem, const ChompOptions& options,
@@ -222,57 +104,41 @@ ChompResult optimizeTrajectory(ChompWorkspace& ws, const MatX& seed,
     return r;
   };
   if (!allFinite(xi)) return finish(ChompStatus::Numerical, "seed or goal is not finite");
-  r.costs = prepareIterations(ws, xi);
-  if (p.constraint) {
-    forwardKinematics(ws.model, ws.scratch, xi.row(0).transpose());
-    r.constraint_residual = constraintResidual(ws.model, ws.scratch, *p.constraint);
-  }
+  r.constraint_residual = enforceConstraints(ws, xi);
+  r.costs = ws.evaluate(xi, &ws.grad);
   r.cost_history.push_back(r.costs.total());
   if (observer) observer(0, xi, r.costs);
-  if (!std::isfinite(r.costs.total()) || !allFinite(xi) || !ws.grad.allFinite())
-    return finish(ChompStatus::Numerical, "non-finite cost or gradient at the seed");
-  bool timed_out = false, stalled = false;
-  const int k = o.convergence_window;
+  bool converged = false, collision_free = p.checker == nullptr, timed_out = false;
   for (int it = 1; it <= o.max_iterations; ++it) {
-    const IterationOutcome step = chompIteration(ws, xi, r.costs);
-    r.backtracks += step.backtracks;
-    if (!step.accepted) {
-      stalled = true;
-      break;
-    }
+    const double before = r.costs.total();
+    r.costs = chompIteration(ws, xi);
     r.iterations = it;
     const double now = r.costs.total();
     r.cost_history.push_back(now);
     if (observer) observer(it, xi, r.costs);
-    if (!ws.grad.allFinite())
+    if (!std::isfinite(now) || !allFinite(xi) || !ws.grad.allFinite())
       return finish(ChompStatus::Numerical,
-                    "non-finite gradient at iteration " + std::to_string(it));
-    if (it >= k && r.cost_history[static_cast<size_t>(it - k)] - now <=
-                       o.relative_tolerance * std::abs(now)) {
-      r.converged = true;
-      break;
-    }
+                    "non-finite cost or trajectory at iteration " + std::to_string(it));
+    converged = std::abs(before - now) <= o.relative_tolerance * std::abs(now);
+    if (p.checker && it % o.collision_check_every == 0)
+      collision_free = !p.checker->checkTrajectory(xi, ws.scratch).collision;
+    if (converged && collision_free && (!p.checker || it % o.collision_check_every == 0)) break;
     if (std::chrono::duration<double>(Clock::now() - t0).count() > o.time_limit_s) {
       timed_out = true;
       break;
     }
   }
-  if (stalled) r.converged = true;
   if (p.constraint) {
     forwardKinematics(ws.model, ws.scratch, xi.row(0).transpose());
     r.constraint_residual = constraintResidual(ws.model, ws.scratch, *p.constraint);
   }
-  const bool collision_free = !p.checker || !p.checker->checkTrajectory(xi, ws.scratch).collision;
+  if (p.checker) collision_free = !p.checker->checkTrajectory(xi, ws.scratch).collision;
   if (p.constraint && r.constraint_residual > 1e-6)
     return finish(ChompStatus::ConstraintViolated,
                   "start constraint residual " + std::to_string(r.constraint_residual));
   if (!collision_free) return finish(ChompStatus::Collision, "exact checker reports a collision");
   if (timed_out) return finish(ChompStatus::Timeout, "time limit reached");
-  if (stalled)
-    return finish(ChompStatus::Converged, "no step along the descent direction lowers the cost");
-  if (r.converged)
-    return finish(ChompStatus::Converged, "relative cost decrease below tolerance over " +
-                                              std::to_string(k) + " iterations");
+  if (converged) return finish(ChompStatus::Converged, "relative cost decrease below tolerance");
   return finish(ChompStatus::MaxIterations, "iteration limit reached");
 }
 

@@ -75,7 +75,7 @@ void expectSharedCost(const RunRecord& r, int surface) {
   const RunnerOptions o = baselineOptions();
   KinematicsData data(ctx.model());
   const VecX q0 = r.trajectory.row(0).transpose();
-  const ChompCosts u = transportCosts(ctx, o.chomp, r.trajectory);
+  const ChompCosts u = transportCosts(ctx, o.chomp, r.trajectory, surface);
   EXPECT_NEAR(r.cost.transport, u.smoothness + u.obstacle + u.self,
               1e-12 * std::abs(r.cost.transport));
   // The trajectory moves: the smoothness term is not zero.
