@@ -259,7 +259,8 @@ Scene parseScene(const std::string& yaml, const std::string& file_for_messages,
   }
   s.task = readTask(root.get("task", "one of book, drill"));
   const UrdfChain chain = readRobot(root.get("robot", "a map"), base_dir, &s.robot);
-  s.world = scene_detail::readWorld(root.get("world", "a map"));
+  const scene_detail::FrameTable frames(s.robot);
+  s.world = scene_detail::readWorld(root.get("world", "a map"), {base_dir, &frames});
   s.support = scene_detail::readSupport(root.get("support", "a collision object id"), s.world);
   const YamlNode object = root.get("object", "a map");
   s.object = readObject(object);

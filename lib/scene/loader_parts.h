@@ -2,6 +2,9 @@
 // section's node and throws InputError at the offending key.
 #pragma once
 
+#include <map>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "scene/scene.h"
@@ -10,8 +13,37 @@
 namespace pgb {
 namespace scene_detail {
 
-/// world: {collision_objects: [...]}; shape poses composed into the world frame.
-std::vector<CollisionObject> readWorld(const YamlNode& world);
+/// The frames a collision object's header.frame_id may name: the world ("world" or empty)
+/// and every link of the robot's URDF joined to robot.base_link by fixed joints only (the
+/// base link itself included), placed at robot.base_pose. The URDF is read on the first
+/// link name asked for.
+class FrameTable {
+ public:
+  explicit FrameTable(const RobotSpec& robot) : robot_(robot) {}
+  /// world <- the frame named by the scalar `frame_id`; fails at it for a name that is not a
+  /// link of the URDF or a link that a movable joint separates from robot.base_link.
+  Iso3 worldFrom(const YamlNode& frame_id) const;
+
+ private:
+  struct Links {
+    std::string error;                       ///< the URDF could not be read
+    std::map<std::string, Iso3> fixed;       ///< base link <- link, for the fixed links
+    std::map<std::string, std::string> via;  ///< other links: the first movable joint between
+  };
+  const RobotSpec& robot_;
+  mutable std::shared_ptr<const Links> links_;
+};
+
+/// What the world section needs beyond its node: where relative include paths start and
+/// the frames of header.frame_id.
+struct WorldContext {
+  std::string base_dir;
+  const FrameTable* frames = nullptr;
+};
+
+/// world: {collision_objects: [...], file: PATH, offset: pose}; shape poses composed into
+/// the world frame; the objects of the included file first, ids unique across both.
+std::vector<CollisionObject> readWorld(const YamlNode& world, const WorldContext& context);
 
 /// support: the id of a single-box collision object, rotated only about z by a
 /// multiple of 90 degrees; its top face.

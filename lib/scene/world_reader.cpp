@@ -1,12 +1,19 @@
-// Sections world and support of a scene file.
+// Sections world and support of a scene file, and the world files a scene includes.
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <map>
+#include <optional>
+#include <sstream>
 
 #include "scene/loader_parts.h"
+#include "scene/moveit_scene.h"
 #include "scene/yaml_geometry.h"
 
 namespace pgb {
 namespace scene_detail {
+
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -48,13 +55,19 @@ Shape readPrimitive(const YamlNode& n, const Iso3& pose) {
   return Shape();
 }
 
-void checkHeader(const YamlNode& h) {
+// header: {frame_id, seq, stamp}; seq and stamp (ROS 1 or ROS 2 form) carry no geometry.
+// Returns world <- the header's frame.
+Iso3 readHeader(const YamlNode& h, const FrameTable& frames) {
   if (!h.isMap()) h.fail("a map {frame_id}");
-  h.checkKeys({"frame_id"});
-  if (auto f = h.find("frame_id")) {
-    const std::string id = f->isScalar() ? f->string() : "?";
-    if (id != "world" && !id.empty()) f->fail("world or an empty frame_id");
+  h.checkKeys({"frame_id", "seq", "stamp"});
+  if (auto s = h.find("seq")) s->unsignedInteger();
+  if (auto st = h.find("stamp")) {
+    if (!st->isMap()) st->fail("a time stamp {secs, nsecs} or {sec, nanosec}");
+    st->checkKeys({"secs", "nsecs", "sec", "nanosec"});
+    for (const std::string& k : st->keys()) st->get(k).integer();
   }
+  if (auto f = h.find("frame_id")) return frames.worldFrom(*f);
+  return Iso3::Identity();
 }
 
 void checkOperation(const YamlNode& op) {
@@ -63,15 +76,63 @@ void checkOperation(const YamlNode& op) {
   if (v != "add" && !(v == "0" && plain)) op.fail("add (or MoveIt's 0)");
 }
 
-CollisionObject readCollisionObject(const YamlNode& n) {
+// meshes / planes and their poses: accepted as empty lists only.
+void checkNoneOf(const YamlNode& n, const std::string& what) {
+  if (!n.isSequence() || n.size() != 0) {
+    n.fail("no " + what + " (an empty list or no key)",
+           what + " are not supported: obstacles are boxes, spheres and cylinders");
+  }
+}
+
+// MoveIt's optional fields that carry no geometry: type (object_recognition_msgs/ObjectType)
+// and the subframes.
+void checkHarmlessFields(const YamlNode& n) {
+  if (auto t = n.find("type")) {
+    if (!t->isMap()) t->fail("an object type {key, db}");
+    t->checkKeys({"key", "db"});
+    for (const std::string& k : t->keys()) t->get(k).string();
+  }
+  const auto names = n.find("subframe_names");
+  const auto poses = n.find("subframe_poses");
+  std::size_t count = 0;
+  if (names) {
+    if (!names->isSequence()) names->fail("a list of subframe names");
+    for (const YamlNode& name : names->items()) name.string();
+    count = names->size();
+  }
+  if (poses) {
+    if (!poses->isSequence() || poses->size() != count) {
+      poses->fail("a list of " + std::to_string(count) + (count == 1 ? " pose" : " poses") +
+                  ", one per subframe name");
+    }
+    for (const YamlNode& p : poses->items()) readPose(p);
+  } else if (count > 0) {
+    n.get("subframe_poses", "a list of poses, one per subframe name");
+  }
+}
+
+// `placement`: world <- the frame the object's header names is placed in (an include's
+// offset; identity otherwise).
+CollisionObject readCollisionObject(const YamlNode& n, const FrameTable& frames,
+                                    const Iso3& placement) {
   if (!n.isMap()) n.fail("a collision object {id, primitives, primitive_poses, ...}");
-  n.checkKeys({"id", "header", "operation", "pose", "primitives", "primitive_poses"});
+  n.checkKeys({"id", "header", "operation", "pose", "type", "primitives", "primitive_poses",
+               "meshes", "mesh_poses", "planes", "plane_poses", "subframe_names",
+               "subframe_poses"});
   CollisionObject obj;
   const YamlNode id = n.get("id", "a string");
   obj.id = id.string();
   if (obj.id.empty()) id.fail("a non-empty id");
-  if (auto h = n.find("header")) checkHeader(*h);
+  Iso3 frame = Iso3::Identity();
+  if (auto h = n.find("header")) frame = readHeader(*h, frames);
   if (auto op = n.find("operation")) checkOperation(*op);
+  for (const char* k : {"meshes", "mesh_poses"}) {
+    if (auto m = n.find(k)) checkNoneOf(*m, "meshes");
+  }
+  for (const char* k : {"planes", "plane_poses"}) {
+    if (auto p = n.find(k)) checkNoneOf(*p, "planes");
+  }
+  checkHarmlessFields(n);
   Iso3 pose = Iso3::Identity();
   if (auto p = n.find("pose")) pose = readPose(*p);
   const YamlNode prims = n.get("primitives", "a list of primitives");
@@ -82,28 +143,172 @@ CollisionObject readCollisionObject(const YamlNode& n) {
     poses.fail("a list of " + std::to_string(k) + (k == 1 ? " pose" : " poses") +
                ", one per primitive");
   }
+  const Iso3 object_pose = placement * frame * pose;
   for (std::size_t i = 0; i < prims.size(); ++i) {
-    const Iso3 world_pose = pose * readPose(poses.at(i));
+    const Iso3 world_pose = object_pose * readPose(poses.at(i));
     obj.shapes.push_back(readPrimitive(prims.at(i), world_pose));
   }
   return obj;
 }
 
+// The objects of world.collision_objects, each with where it came from for messages on
+// ids used twice.
+struct Read {
+  CollisionObject object;
+  std::string origin;               ///< key path, and the file for an included object
+  std::optional<YamlNode> id_node;  ///< its id in a YAML file
+};
+
+// Ids are unique from `begin` on; the second use is refused at its id.
+void checkUniqueIds(const std::vector<Read>& read, std::size_t begin) {
+  std::map<std::string, std::string> first_use;  // id -> where its object came from
+  for (std::size_t i = begin; i < read.size(); ++i) {
+    auto [it, inserted] = first_use.emplace(read[i].object.id, read[i].origin);
+    if (inserted) continue;
+    const std::string note = "already the id of " + it->second;
+    if (read[i].id_node) read[i].id_node->fail("a unique id", note);
+    throw InputError("collision object id " + read[i].object.id + " used twice (" + note + ")");
+  }
+}
+
+// Appends the list's objects, their ids unique among them; `origin_suffix` is added to their
+// origins after that check, for messages on ids that clash with objects read later.
+void readObjectList(const YamlNode& list, const FrameTable& frames, const Iso3& placement,
+                    const std::string& origin_suffix, std::vector<Read>* out) {
+  if (!list.isSequence()) list.fail("a list of collision objects");
+  const std::size_t begin = out->size();
+  for (const YamlNode& item : list.items()) {
+    out->push_back({readCollisionObject(item, frames, placement), item.path(), item.get("id")});
+  }
+  checkUniqueIds(*out, begin);
+  for (std::size_t i = begin; i < out->size(); ++i) (*out)[i].origin += origin_suffix;
+}
+
+// Top-level keys of a moveit_msgs/PlanningScene beside `world`; read, but not used (the
+// robot, its state and the allowed collisions come from the scene file).
+const std::vector<std::string> kPlanningSceneKeys = {"world",
+                                                     "name",
+                                                     "robot_model_name",
+                                                     "robot_state",
+                                                     "fixed_frame_transforms",
+                                                     "allowed_collision_matrix",
+                                                     "link_padding",
+                                                     "link_scale",
+                                                     "object_colors",
+                                                     "is_diff"};
+
+void readIncludedYaml(const std::string& path, const FrameTable& frames, const Iso3& offset,
+                      std::vector<Read>* out) {
+  const YamlNode root = YamlNode::load(path);
+  if (!root.isMap()) root.fail("a planning scene (a map with the key world)");
+  root.checkKeys(kPlanningSceneKeys);
+  if (auto rs = root.find("robot_state")) {
+    if (rs->isMap()) {
+      if (auto a = rs->find("attached_collision_objects")) {
+        if (!a->isSequence() || a->size() != 0) {
+          a->fail("no attached collision objects (an empty list or no key)",
+                  "objects attached to the robot are not supported");
+        }
+      }
+    }
+  }
+  const YamlNode world = root.get("world", "a map {collision_objects}");
+  if (!world.isMap()) world.fail("a map {collision_objects}");
+  world.checkKeys({"collision_objects", "octomap", "file"});
+  if (auto f = world.find("file")) {
+    f->fail("no file in an included world (includes do not nest)");
+  }
+  if (auto o = world.find("octomap")) {
+    if (!o->isMap()) o->fail("an octomap message without data");
+    if (auto inner = o->find("octomap")) {
+      if (inner->isMap()) {
+        if (auto data = inner->find("data")) {
+          if (!data->isSequence() || data->size() != 0) {
+            data->fail("no octomap data (an empty list)", "octomaps are not supported");
+          }
+        }
+      }
+    }
+  }
+  readObjectList(world.get("collision_objects", "a list of collision objects"), frames, offset,
+                 " in " + path, out);
+}
+
+void readIncludedScene(const std::string& path, const Iso3& offset, std::vector<Read>* out) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(SourceLocation{path, 0, 0, ""}, "cannot open file for reading");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  const MoveItScene scene = parseMoveItScene(ss.str(), path);
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const MoveItSceneObject& o = scene.objects[i];
+    CollisionObject obj;
+    obj.id = o.id;
+    for (Shape s : o.shapes) {
+      s.pose = offset * s.pose;
+      obj.shapes.push_back(s);
+    }
+    out->push_back(
+        {obj,
+         "collision_objects[" + std::to_string(i) + "] in " + path + ":" + std::to_string(o.line),
+         std::nullopt});
+  }
+}
+
+// world.file: a MotionBenchMaker-style YAML file (its world) or a MoveIt .scene file.
+void readInclude(const YamlNode& file, const std::optional<YamlNode>& offset_node,
+                 const WorldContext& context, std::vector<Read>* out) {
+  const std::string what = "a readable .yaml, .yml or .scene file";
+  const std::string name = file.isScalar() ? file.string() : "";
+  if (name.empty()) file.fail("a path to a .yaml, .yml or .scene file");
+  fs::path p = name;
+  if (p.is_relative()) p = fs::path(context.base_dir) / p;
+  const std::string path = p.lexically_normal().string();
+  const std::string ext = p.extension().string();
+  if (ext != ".yaml" && ext != ".yml" && ext != ".scene") {
+    file.fail("a .yaml, .yml (a planning scene's world) or .scene (MoveIt's text format) file");
+  }
+  std::error_code ec;
+  if (!fs::is_regular_file(p, ec)) {
+    file.fail(what, (fs::exists(p, ec) ? "not a regular file: " : "no such file: ") + path);
+  }
+  const Iso3 offset = offset_node ? readPose(*offset_node) : Iso3::Identity();
+  try {
+    if (ext == ".scene") {
+      readIncludedScene(path, offset, out);
+    } else {
+      readIncludedYaml(path, *context.frames, offset, out);
+    }
+  } catch (const InputError& e) {
+    if (e.where().file != path) throw;
+    throw InputError(e.where(),
+                     e.message() + ", in the world included at " +
+                         SourceLocation{file.file(), file.line(), file.column(), ""}.str());
+  }
+}
+
 }  // namespace
 
-std::vector<CollisionObject> readWorld(const YamlNode& world) {
-  if (!world.isMap()) world.fail("a map {collision_objects}");
-  world.checkKeys({"collision_objects"});
-  const YamlNode list = world.get("collision_objects", "a list of collision objects");
-  if (!list.isSequence()) list.fail("a list of collision objects");
-  std::vector<CollisionObject> out;
-  std::map<std::string, std::string> first_use;  // id -> key path of its object
-  for (const YamlNode& item : list.items()) {
-    out.push_back(readCollisionObject(item));
-    const std::string& id = out.back().id;
-    auto [it, inserted] = first_use.emplace(id, item.path());
-    if (!inserted) item.get("id").fail("a unique id", "already the id of " + it->second);
+std::vector<CollisionObject> readWorld(const YamlNode& world, const WorldContext& context) {
+  if (!world.isMap()) world.fail("a map {collision_objects, file}");
+  world.checkKeys({"collision_objects", "file", "offset"});
+  std::vector<Read> read;
+  const auto file = world.find("file");
+  const auto offset = world.find("offset");
+  if (offset && !file) {
+    offset->fail("an offset only beside a file (it places the included objects)");
   }
+  if (file) readInclude(*file, offset, context, &read);
+  const auto list = world.find("collision_objects");
+  if (list) {
+    readObjectList(*list, *context.frames, Iso3::Identity(), "", &read);
+  } else if (!file) {
+    world.get("collision_objects", "a list of collision objects (or a file to include)");
+  }
+  checkUniqueIds(read, 0);  // the included objects are unique among themselves, and so are
+                            // the scene's: a clash is at one of the scene's
+  std::vector<CollisionObject> out;
+  for (Read& r : read) out.push_back(std::move(r.object));
   return out;
 }
 

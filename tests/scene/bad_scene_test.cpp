@@ -1,5 +1,7 @@
 // Every file in tests/scene/bad/ has exactly one defect; loading it must fail with
 // exactly the message listed here (file:line:column: key path: expected ..., got ...).
+// tests/scene/bad/worlds/ holds the world files some of them include; a defect in one of
+// those is reported in that file.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -30,7 +32,7 @@ const BadCase kCases[] = {
     {"bad_constraint_type.yaml",
      "bad_constraint_type.yaml:49:9: constraint.type: expected one of edge, plane, got line"},
     {"bad_frame_id.yaml",
-     "bad_frame_id.yaml:12:26: world.collision_objects[0].header.frame_id: expected world or an empty frame_id, got base"},
+     "bad_frame_id.yaml:12:26: world.collision_objects[0].header.frame_id: expected world, an empty frame_id or a link of the URDF fixed to robot.base_link, got map (no link \"map\" in tiny_arm.urdf)"},
     {"bad_operation.yaml",
      "bad_operation.yaml:13:18: world.collision_objects[0].operation: expected add (or MoveIt's 0), got remove"},
     {"bad_symmetry.yaml",
@@ -61,16 +63,36 @@ const BadCase kCases[] = {
      "empty.yaml:1:1: expected a scene (a map of task, robot, world, ...), got null"},
     {"empty_collision_object.yaml",
      "empty_collision_object.yaml:32:5: world.collision_objects[2]: expected a collision object {id, primitives, primitive_poses, ...}, got null"},
+    {"frame_behind_joint.yaml",
+     "frame_behind_joint.yaml:12:26: world.collision_objects[0].header.frame_id: expected world, an empty frame_id or a link of the URDF fixed to robot.base_link, got camera (\"camera\" moves with the joint \"shoulder\" between it and \"base\")"},
     {"goal_configuration_wrong_length.yaml",
      "goal_configuration_wrong_length.yaml:47:18: goal.configuration: expected a list of 3 joint values (rad), one per movable joint from base_link to tip_link, got [1.5, 0.3, 0.1, 0.0]"},
     {"home_wrong_length.yaml",
      "home_wrong_length.yaml:8:9: robot.home: expected a list of 3 joint values (rad), one per movable joint from base_link to tip_link, got [0.1, -0.2]"},
+    {"include_bad_extension.yaml",
+     "include_bad_extension.yaml:10:9: world.file: expected a .yaml, .yml (a planning scene's world) or .scene (MoveIt's text format) file, got worlds/lamp.txt"},
+    {"include_duplicate_id.yaml",
+     "include_duplicate_id.yaml:33:11: world.collision_objects[2].id: expected a unique id, got lamp (already the id of collision_objects[0] in {DIR}worlds/lamp.scene:2)"},
+    {"include_missing_file.yaml",
+     "include_missing_file.yaml:10:9: world.file: expected a readable .yaml, .yml or .scene file, got worlds/missing.scene (no such file: {DIR}worlds/missing.scene)"},
+    {"include_nested.yaml",
+     "worlds/nested.yaml:3:9: world.file: expected no file in an included world (includes do not nest), got lamp.scene, in the world included at {DIR}include_nested.yaml:10:9"},
+    {"include_scene_error.yaml",
+     "worlds/bad_cylinder.scene:12:1: collision_objects[1].primitives[0].dimensions: expected 2 positive numbers (radius length) for a cylinder, got 0.02 0, in the world included at {DIR}include_scene_error.yaml:10:9"},
+    {"include_self.yaml",
+     "include_self.yaml:2:1: task: expected one of the keys {world, name, robot_model_name, robot_state, fixed_frame_transforms, allowed_collision_matrix, link_padding, link_scale, object_colors, is_diff}, got unknown key task, in the world included at {DIR}include_self.yaml:10:9"},
+    {"include_yaml_duplicate_id.yaml",
+     "worlds/duplicate_ids.yaml:7:11: world.collision_objects[1].id: expected a unique id, got lamp (already the id of world.collision_objects[0]), in the world included at {DIR}include_yaml_duplicate_id.yaml:10:9"},
+    {"include_yaml_error.yaml",
+     "worlds/bad_primitive.yaml:13:17: world.collision_objects[1].primitives[0].type: expected one of box, sphere, cylinder (or MoveIt's 1, 2, 3), got 4, in the world included at {DIR}include_yaml_error.yaml:10:9"},
     {"inf_value.yaml",
      "inf_value.yaml:36:28: world.collision_objects[2].primitive_poses[0].position[1]: expected a finite number, got -.inf"},
     {"mass_not_number.yaml",
      "mass_not_number.yaml:41:9: object.mass: expected a number, got heavy"},
     {"mass_quoted.yaml",
      "mass_quoted.yaml:41:9: object.mass: expected a number, got \"0.6\""},
+    {"mesh_object.yaml",
+     "mesh_object.yaml:33:15: world.collision_objects[2].meshes: expected no meshes (an empty list or no key), got [{vertices: [[0, 0, 0], [0.1, 0, 0], [0, 0.1, 0]], triangles... (meshes are not supported: obstacles are boxes, spheres and cylinders)"},
     {"missing_object_size.yaml",
      "missing_object_size.yaml:39:3: object.size: expected 3 positive numbers (required key), got nothing"},
     {"missing_tip_link.yaml",
@@ -87,10 +109,14 @@ const BadCase kCases[] = {
      "negative_mass.yaml:41:9: object.mass: expected a positive number (kg), got -0.6"},
     {"no_edges.yaml",
      "no_edges.yaml:51:10: constraint.edges: expected a list of 1 or more edges, got []"},
+    {"offset_without_file.yaml",
+     "offset_without_file.yaml:10:11: world.offset: expected an offset only beside a file (it places the included objects), got {position: [0, 0, 0.1]}"},
     {"overflow_value.yaml",
      "overflow_value.yaml:42:34: object.start.theta: expected a finite number, got 1e999"},
     {"overhang_too_large.yaml",
      "overhang_too_large.yaml:53:53: constraint.edges[1].overhang: expected an overhang in (0, object.size.y / 2 = 0.09) m, got 0.1"},
+    {"plane_object.yaml",
+     "plane_object.yaml:33:15: world.collision_objects[2].planes: expected no planes (an empty list or no key), got [{coef: [0, 0, 1, 0]}] (planes are not supported: obstacles are boxes, spheres and cylinders)"},
     {"plane_with_edges.yaml",
      "plane_with_edges.yaml:52:5: constraint.edges: expected no edges (they belong to type edge), got [{from: [0.4, 0.6], to: [1.2, 0.6], overhang: 0.04}, {from: ..."},
     {"position_map_missing_z.yaml",
@@ -155,7 +181,9 @@ TEST_P(BadScene, FailsWithExactMessage) {
     FAIL() << c.file << " loaded without error";
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()), expand(c.message));
-    EXPECT_EQ(e.where().file, kBadDir + c.file);
+    // The scene itself, or the world file it includes when the defect is there.
+    const std::string message = c.message;
+    EXPECT_EQ(e.where().file, kBadDir + message.substr(0, message.find(':')));
   }
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "core/error.h"
@@ -189,6 +190,218 @@ constraint: {type: plane}
   EXPECT_DOUBLE_EQ(s.goal.approach->distance_m, 0.1);
   expectPose(s.goal.transportPose(), Vec3(0.5, 0.06, 1.08), Mat3::Identity(), 1e-12);
   expectPose(s.goal.object_pose, Vec3(0.5, 0, 1.0), Mat3::Identity(), 1e-12);
+}
+
+// A scene for tests/scene/good/mobile_arm.urdf (root base_link; torso fixed to it, raised by
+// 0.4 and turned by 90 degrees; laser fixed to base_link; the arm behind the joint shoulder),
+// the world's objects after the support given by `world_rest` (lines of the world map).
+std::string mobileScene(const std::string& robot, const std::string& world_rest) {
+  return "task: drill\nrobot: " + robot + R"(
+world:
+)" + world_rest +
+         R"(
+support: table
+object: {size: [0.2, 0.1, 0.03], mass: 0.5, start: {x: 2, y: 2}, grasp: {}}
+goal: {object_pose: {position: [1.5, 2, 1.0]}}
+constraint: {type: plane}
+)";
+}
+
+const char* const kTable = R"(    - id: table
+      primitives: [{type: box, dimensions: [1, 1, 0.7]}]
+      primitive_poses: [{position: [2, 2, 0.35]}]
+)";
+
+// The robot at (1, 2, 0), turned by 90 degrees about z; the chain from base_link.
+const char* const kMobileRobot =
+    "{urdf: mobile_arm.urdf, base_link: base_link, tip_link: tool,\n"
+    "        base_pose: {position: [1, 2, 0], orientation: [0, 0, 0.7071068, 0.7071068]}}";
+
+const CollisionObject& objectById(const Scene& s, const std::string& id) {
+  for (const auto& c : s.world) {
+    if (c.id == id) return c;
+  }
+  throw std::runtime_error("no object " + id);
+}
+
+// An object of a MotionBenchMaker problem set pasted into a scene as it is: frame_id
+// base_link, the robot's root. MoveIt places it at base_link's pose: here the robot's base
+// pose, (1, 2, 0) turned by 90 degrees. By hand: Rz(90) (0.7, -0.2, 0.8) = (0.2, 0.7, 0.8),
+// plus (1, 2, 0): (1.2, 2.7, 0.8); orientation Rz(90) Rz(45) = Rz(135). A SolidPrimitive
+// CYLINDER's dimensions are [height, radius].
+TEST(ParseScene, MotionBenchMakerObjectInTheRobotsBaseLink) {
+  const std::string world = std::string("  collision_objects:\n") + kTable + R"(    - header:
+        seq: 0
+        stamp: {secs: 0, nsecs: 0}
+        frame_id: base_link
+      id: Can1
+      type: {key: '', db: ''}
+      primitives:
+        - type: 3
+          dimensions: [0.12, 0.04]
+      primitive_poses:
+        - position: {x: 0.7, y: -0.2, z: 0.8}
+          orientation: {x: 0, y: 0, z: 0.3826834, w: 0.9238795}
+      meshes: []
+      mesh_poses: []
+      planes: []
+      plane_poses: []
+      subframe_names: []
+      subframe_poses: []
+      operation: 0
+)";
+  const Scene s = parseScene(mobileScene(kMobileRobot, world), "mbm.yaml", kDir + "good");
+  const CollisionObject& can = objectById(s, "Can1");
+  ASSERT_EQ(can.shapes.size(), 1u);
+  EXPECT_EQ(can.shapes[0].type, Shape::Type::Cylinder);
+  EXPECT_DOUBLE_EQ(can.shapes[0].height, 0.12);
+  EXPECT_DOUBLE_EQ(can.shapes[0].radius, 0.04);
+  expectPose(can.shapes[0].pose, Vec3(1.2, 2.7, 0.8), rotZ(3 * M_PI / 4), 1e-6);
+  // The support is in the world frame, unmoved.
+  expectPose(objectById(s, "table").shapes[0].pose, Vec3(2, 2, 0.35), Mat3::Identity());
+}
+
+// The same object and one in the fixed link torso, from a MotionBenchMaker-style file beside
+// the scene's own table, then the whole file placed by an offset.
+TEST(ParseScene, IncludedPlanningSceneYaml) {
+  const std::string world =
+      "  file: worlds/clutter_mbm.yaml\n  collision_objects:\n" + std::string(kTable);
+  const Scene s = parseScene(mobileScene(kMobileRobot, world), "mbm.yaml", kDir + "good");
+  ASSERT_EQ(s.world.size(), 3u);
+  EXPECT_EQ(s.world[0].id, "Can1");  // the included objects first
+  EXPECT_EQ(s.world[1].id, "tray");
+  EXPECT_EQ(s.world[2].id, "table");
+  expectPose(s.world[0].shapes[0].pose, Vec3(1.2, 2.7, 0.8), rotZ(3 * M_PI / 4), 1e-6);
+  // torso in base_link: (0.05, 0, 0.4), Rz(90). The box at (0.1, 0.2, 0) in torso is at
+  // (0.05, 0, 0.4) + Rz(90) (0.1, 0.2, 0) = (-0.15, 0.1, 0.4) in base_link, and in the world
+  // at (1, 2, 0) + Rz(90) (-0.15, 0.1, 0.4) = (0.9, 1.85, 0.4), turned by 90 + 90 degrees.
+  const Shape& tray = s.world[1].shapes[0];
+  EXPECT_EQ(tray.type, Shape::Type::Box);
+  EXPECT_EQ(tray.box_size, Vec3(0.3, 0.2, 0.02));
+  expectPose(tray.pose, Vec3(0.9, 1.85, 0.4), rotZ(M_PI), 1e-6);
+
+  // offset (0, 0, 0.5), Rz(90): Rz(90) (1.2, 2.7, 0.8) + (0, 0, 0.5) = (-2.7, 1.2, 1.3).
+  const std::string moved =
+      "  file: worlds/clutter_mbm.yaml\n"
+      "  offset: {position: [0, 0, 0.5], orientation: [0, 0, 0.7071068, 0.7071068]}\n"
+      "  collision_objects:\n" +
+      std::string(kTable);
+  const Scene m = parseScene(mobileScene(kMobileRobot, moved), "mbm.yaml", kDir + "good");
+  expectPose(m.world[0].shapes[0].pose, Vec3(-2.7, 1.2, 1.3), rotZ(5 * M_PI / 4), 1e-6);
+  expectPose(m.world[2].shapes[0].pose, Vec3(2, 2, 0.35), Mat3::Identity());  // not moved
+}
+
+// frame_id of links reached from the chain's base (here torso) up and down through fixed
+// joints; a link behind a movable joint and an unknown link are refused, naming them.
+TEST(ParseScene, FrameIdOfLinksFixedToTheChainBase) {
+  const std::string robot = "{urdf: mobile_arm.urdf, base_link: torso, tip_link: tool}";
+  auto scene = [&](const std::string& frame) {
+    return mobileScene(robot, "  collision_objects:\n" + std::string(kTable) +
+                                  "    - id: thing\n      header: {frame_id: " + frame +
+                                  "}\n      primitives: [{type: sphere, dimensions: [0.1]}]\n"
+                                  "      primitive_poses: [{}]\n");
+  };
+  // laser in torso = (base_link <- torso)^-1 (base_link <- laser)
+  //   = Rz(-90) T(-0.05, 0, -0.4) T(0.2, 0, 0.1) Rz(180) = T(Rz(-90) (0.15, 0, -0.3)) Rz(90)
+  //   = T(0, -0.15, -0.3) Rz(90).
+  const Scene laser = parseScene(scene("laser"), "f.yaml", kDir + "good");
+  expectPose(objectById(laser, "thing").shapes[0].pose, Vec3(0, -0.15, -0.3), rotZ(M_PI / 2),
+             1e-12);
+  // base_link in torso: Rz(-90) (-0.05, 0, -0.4) = (0, 0.05, -0.4), Rz(-90).
+  const Scene root = parseScene(scene("base_link"), "f.yaml", kDir + "good");
+  expectPose(objectById(root, "thing").shapes[0].pose, Vec3(0, 0.05, -0.4), rotZ(-M_PI / 2), 1e-12);
+  const Scene self = parseScene(scene("torso"), "f.yaml", kDir + "good");
+  expectPose(objectById(self, "thing").shapes[0].pose, Vec3::Zero(), Mat3::Identity());
+
+  const std::string expected =
+      "f.yaml:9:26: world.collision_objects[1].header.frame_id: expected world, an empty "
+      "frame_id or a link of the URDF fixed to robot.base_link, got ";
+  for (const std::string link : {"upper_arm", "forearm", "tool"}) {
+    try {
+      parseScene(scene(link), "f.yaml", kDir + "good");
+      ADD_FAILURE() << link << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()), expected + link + " (\"" + link +
+                                           "\" moves with the joint \"shoulder\" between it "
+                                           "and \"torso\")");
+    }
+  }
+  try {
+    parseScene(scene("map"), "f.yaml", kDir + "good");
+    ADD_FAILURE() << "map accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), expected + "map (no link \"map\" in mobile_arm.urdf)");
+  }
+}
+
+// A MoveIt .scene file in the newer format (object poses, subframes), placed by an offset,
+// beside an inline object. By hand, file frame: the mug's cylinder at (0.5, 0.2, 0.1) +
+// Rz(90) (0, 0, 0.06) = (0.5, 0.2, 0.16), its handle at (0.5, 0.2, 0.1) + Rz(90) (0.05, 0,
+// 0.06) = (0.5, 0.25, 0.16), both Rz(90); the ball at (-0.2, 0, 0.3). Offset T(1, 0, 0.7)
+// Rz(90): (x, y, z) -> (1 - y, x, z + 0.7).
+TEST(ParseScene, IncludedMoveItSceneWithOffset) {
+  const std::string world =
+      "  file: worlds/clutter.scene\n"
+      "  offset: {position: [1, 0, 0.7], orientation: [0, 0, 0.7071068, 0.7071068]}\n"
+      "  collision_objects:\n" +
+      std::string(kTable);
+  const Scene s = parseScene(mobileScene(kMobileRobot, world), "s.yaml", kDir + "good");
+  ASSERT_EQ(s.world.size(), 3u);
+  const CollisionObject& mug = s.world[0];
+  EXPECT_EQ(mug.id, "mug");
+  ASSERT_EQ(mug.shapes.size(), 2u);
+  EXPECT_EQ(mug.shapes[0].type, Shape::Type::Cylinder);
+  EXPECT_DOUBLE_EQ(mug.shapes[0].radius, 0.04);  // the text's "radius length"
+  EXPECT_DOUBLE_EQ(mug.shapes[0].height, 0.12);
+  expectPose(mug.shapes[0].pose, Vec3(0.8, 0.5, 0.86), rotZ(M_PI), 1e-6);
+  EXPECT_EQ(mug.shapes[1].type, Shape::Type::Box);
+  EXPECT_EQ(mug.shapes[1].box_size, Vec3(0.02, 0.05, 0.08));
+  expectPose(mug.shapes[1].pose, Vec3(0.75, 0.5, 0.86), rotZ(M_PI), 1e-6);
+  const CollisionObject& ball = s.world[1];
+  EXPECT_EQ(ball.id, "ball on a stand");
+  EXPECT_EQ(ball.shapes[0].type, Shape::Type::Sphere);
+  EXPECT_DOUBLE_EQ(ball.shapes[0].radius, 0.05);
+  expectPose(ball.shapes[0].pose, Vec3(1, -0.2, 1.0), rotZ(M_PI / 2), 1e-6);
+  EXPECT_EQ(s.world[2].id, "table");
+}
+
+// The older .scene format (no object pose, no subframes): shape poses in the world.
+TEST(ParseScene, IncludedMoveItSceneOlderFormat) {
+  const std::string world =
+      "  file: worlds/clutter_old.scene\n  collision_objects:\n" + std::string(kTable);
+  const Scene s = parseScene(mobileScene(kMobileRobot, world), "s.yaml", kDir + "good");
+  ASSERT_EQ(s.world.size(), 3u);
+  EXPECT_EQ(s.world[0].id, "crate");
+  EXPECT_EQ(s.world[0].shapes[0].box_size, Vec3(0.4, 0.3, 0.2));
+  expectPose(s.world[0].shapes[0].pose, Vec3(1, -0.5, 0.1), rotZ(M_PI / 4), 1e-6);
+  EXPECT_EQ(s.world[1].id, "pipe");
+  EXPECT_DOUBLE_EQ(s.world[1].shapes[0].radius, 0.03);
+  EXPECT_DOUBLE_EQ(s.world[1].shapes[0].height, 0.5);
+  expectPose(s.world[1].shapes[0].pose, Vec3(0, 0.6, 0.25),
+             Eigen::AngleAxisd(M_PI / 2, Vec3::UnitX()).toRotationMatrix(), 1e-6);
+}
+
+// A world made of an included file alone.
+TEST(ParseScene, WorldFromAFileAlone) {
+  const std::string yaml = R"(task: drill
+robot: {urdf: tiny_arm.urdf, base_link: mount, tip_link: link3}
+world: {file: worlds/clutter_old.scene}
+support: crate
+object: {size: [0.1, 0.1, 0.1], mass: 1.0, start: {x: 1, y: -0.5}, grasp: {}}
+goal: {object_pose: {position: [0.5, 0, 1.0]}}
+constraint: {type: plane}
+)";
+  EXPECT_THROW(parseScene(yaml, "alone.yaml", kDir + "good"), InputError);  // crate is turned
+  std::string straight = yaml;
+  straight.replace(straight.find("support: crate"), 14, "support: pipe");
+  try {
+    parseScene(straight, "alone.yaml", kDir + "good");
+    FAIL() << "a cylinder as support";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "alone.yaml:4:10: support: expected the id of a collision object made of one box, "
+              "got pipe (it has a cylinder)");
+  }
 }
 
 TEST(UrdfChain, CountsMovableJointsBetweenLinks) {

@@ -9,7 +9,7 @@ robot:
 world:
   collision_objects:
     - id: table
-      header: {frame_id: base}
+      header: {frame_id: map}
       operation: add
       pose: {position: [0.8, 0, 0], orientation: [0, 0, 0, 1]}
       primitives:
