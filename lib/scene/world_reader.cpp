@@ -64,7 +64,7 @@ Iso3 readHeader(const YamlNode& h, const FrameTable& frames) {
   if (auto st = h.find("stamp")) {
     if (!st->isMap()) st->fail("a time stamp {secs, nsecs} or {sec, nanosec}");
     st->checkKeys({"secs", "nsecs", "sec", "nanosec"});
-    for (const std::string& k : st->keys()) st->get(k).integer();
+    for (const std::string& k : st->keys()) st->get(k).unsignedInteger();
   }
   if (auto f = h.find("frame_id")) return frames.worldFrom(*f);
   return Iso3::Identity();
