@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <stdexcept>
 
 #include "bench/ompl_baselines.h"
 #include "chomp/joint_limits.h"
@@ -468,6 +469,8 @@ RunRecord runAlgorithm(SceneSetup& setup, int seed, const std::string& algorithm
     runOne(setup, setup.seeds().seeds.at(static_cast<size_t>(seed)),
            setup.context().scene().name + "/" + std::to_string(seed), algorithm, protocol, options,
            true, r);
+  } catch (const std::logic_error&) {
+    throw;  // a bug: it stops the batch, it is no run's result
   } catch (const std::exception& e) {
     failRun(r, RunStatus::Error, e.what());
   }
@@ -501,6 +504,8 @@ RunRecord runTimeMatched(SceneSetup& setup, int seed, const std::string& algorit
       runOne(setup, *start, first.key + "/" + std::to_string(restarts), algorithm,
              Protocol::TimeMatched, options, false, r);
       r.time_s += sample_s;
+    } catch (const std::logic_error&) {
+      throw;  // a bug, as in runAlgorithm
     } catch (const std::exception& e) {
       failRun(r, RunStatus::Error, e.what());
       r.time_s = since(t0);

@@ -15,7 +15,9 @@ std::string hex16(std::uint64_t v) {
 }  // namespace
 
 std::string Scene::contentHash() const {
-  return hex16(stableHash("pgb-scene-v1\x1f" + hex16(file_hash) + "\x1f" + hex16(urdf_hash)));
+  std::string text = "pgb-scene-v1\x1f" + hex16(file_hash) + "\x1f" + hex16(urdf_hash);
+  if (world_hash != 0) text += "\x1f" + hex16(world_hash);
+  return hex16(stableHash(text));
 }
 
 const char* toString(TaskType t) {

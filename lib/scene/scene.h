@@ -87,9 +87,11 @@ struct Scene {
   /// stableHash (core/rng.h) of the scene file's bytes and of its URDF file's bytes.
   std::uint64_t file_hash = 0;
   std::uint64_t urdf_hash = 0;
+  /// stableHash of the world file the scene includes (world.file); 0 when it includes none.
+  std::uint64_t world_hash = 0;
   /// The run keys' scene hash: 16 hex digits of stableHash over "pgb-scene-v1", file_hash and
-  /// urdf_hash (each as 16 hex digits) joined with '\x1f'. Any edit of the scene file or its
-  /// URDF changes it.
+  /// urdf_hash (each as 16 hex digits), and world_hash when nonzero, joined with '\x1f'. Any
+  /// edit of the scene file, its URDF or its included world file changes it.
   std::string contentHash() const;
   TaskType task = TaskType::Book;
   RobotSpec robot;
