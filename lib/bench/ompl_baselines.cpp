@@ -220,6 +220,7 @@ OmplPlanResult planOmpl(const TaskContext& ctx, const std::vector<VecX>& starts,
   out.iterations = std::min(calls, max_iterations);
   if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) {
     out.timeout = timed_out;
+    out.invalid_start = status == ob::PlannerStatus::INVALID_START;
     out.message = std::string(planner == OmplPlanner::RrtConnect ? "RRT-Connect" : "RRT*") +
                   " found no path (" + status.asString() + ") in " +
                   std::to_string(out.iterations) + " iterations" +

@@ -26,14 +26,15 @@ namespace pgb::bench {
 enum class OmplPlanner { RrtConnect, RrtStar };
 
 struct OmplPlanResult {
-  bool found = false;         ///< an exact solution, simplified and resampled
-  bool timeout = false;       ///< not found: the wall-clock backstop was reached
-  std::string message;        ///< why not found
-  MatX trajectory;            ///< n_points x dof, row 0 one of the starts, last row the goal
-  int start_index = -1;       ///< which of the starts the path leaves from
-  int iterations = 0;         ///< calls of the termination condition (about one per iteration)
-  int raw_states = 0;         ///< states of the planner's path
-  int simplified_states = 0;  ///< states after simplification, before resampling
+  bool found = false;          ///< an exact solution, simplified and resampled
+  bool timeout = false;        ///< not found: the wall-clock backstop was reached
+  bool invalid_start = false;  ///< not found: OMPL judged every start state invalid
+  std::string message;         ///< why not found
+  MatX trajectory;             ///< n_points x dof, row 0 one of the starts, last row the goal
+  int start_index = -1;        ///< which of the starts the path leaves from
+  int iterations = 0;          ///< calls of the termination condition (about one per iteration)
+  int raw_states = 0;          ///< states of the planner's path
+  int simplified_states = 0;   ///< states after simplification, before resampling
   double plan_s = 0.0, simplify_s = 0.0;
 };
 

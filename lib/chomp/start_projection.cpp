@@ -1,6 +1,7 @@
 #include "chomp/start_projection.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 
 namespace pgb {
 
@@ -46,6 +47,31 @@ double correctOffset(const RobotModel& model, KinematicsData& data, const StartC
     xi.noalias() -= g * dq0.transpose();
   }
   return residual;
+}
+
+bool correctOffsetWithinLimits(const RobotModel& model, KinematicsData& data,
+                               const StartConstraint& constraint, double tol, double accept,
+                               MatX& q) {
+  const VecX& lo = model.lowerLimits();
+  const VecX& hi = model.upperLimits();
+  JointMask held{};
+  correctOffset(model, data, constraint, VecX::Ones(1), q, tol, 10);
+  for (int round = 0; round < 4; ++round) {
+    bool inside = true;
+    for (int j = 0; j < model.dof(); ++j) {
+      if (q(0, j) >= lo[j] && q(0, j) <= hi[j]) continue;
+      inside = false;
+      q(0, j) = std::clamp(q(0, j), lo[j], hi[j]);
+      if (j < static_cast<int>(held.size())) held[static_cast<size_t>(j)] = true;
+    }
+    forwardKinematics(model, data, q.row(0).transpose());
+    const double residual = constraintResidual(model, data, constraint);
+    if (inside && residual <= accept) return true;
+    correctOffset(model, data, constraint, VecX::Ones(1), q, tol, 10, &held);
+  }
+  forwardKinematics(model, data, q.row(0).transpose());
+  return model.withinLimits(q.row(0).transpose(), 0.0) &&
+         constraintResidual(model, data, constraint) <= accept;
 }
 
 }  // namespace pgb

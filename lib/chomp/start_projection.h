@@ -29,4 +29,12 @@ double correctOffset(const RobotModel& model, KinematicsData& data, const StartC
                      const VecX& g, MatX& xi, double tol, int max_steps,
                      const JointMask* frozen = nullptr);
 
+/// correctOffset on a single configuration q (1 x dof, g = 1) that also keeps it within the
+/// joint limits: the Newton steps may leave a limit, so the joints beyond one are clamped
+/// and held while the others correct the offset, up to four rounds (Newton's target tol).
+/// True when q ends within the limits with |h| <= accept.
+bool correctOffsetWithinLimits(const RobotModel& model, KinematicsData& data,
+                               const StartConstraint& constraint, double tol, double accept,
+                               MatX& q);
+
 }  // namespace pgb

@@ -3,6 +3,7 @@
 
 #include <limits>
 
+#include "chomp/start_projection.h"
 #include "chomp_fixture.h"
 #include "core/error.h"
 #include "core/rng.h"
@@ -100,6 +101,35 @@ TEST(Chomp, ProjectionReachesTheSurfaceFromRandomStarts) {
     EXPECT_LE(res, 1e-6);
     EXPECT_EQ(xi.row(o.n_points - 1), s.goal.transpose());
   }
+}
+
+// The informed start's correction (correctOffsetWithinLimits): from starts off the surface
+// with one joint at its limit, where the plain Newton correction leaves the limit in some
+// trials, it ends on the surface and within the limits, both checked afresh.
+TEST(Chomp, OffsetCorrectionWithinLimitsKeepsTheLimits) {
+  SurfaceSetup s;
+  const VecX& lo = s.model.lowerLimits();
+  const VecX& hi = s.model.upperLimits();
+  Rng rng(11);
+  int plain_outside = 0, solved = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    MatX q = s.qs.transpose();
+    for (int j = 0; j < 7; ++j) q(0, j) += rng.uniform(-0.2, 0.2);
+    const int j = trial % 7;
+    q(0, j) = trial % 2 == 0 ? hi[j] : lo[j];
+    KinematicsData d(s.model);
+    MatX plain = q;
+    correctOffset(s.model, d, s.constraint, VecX::Ones(1), plain, 1e-10, 10);
+    if (!s.model.withinLimits(plain.row(0).transpose(), 0.0)) ++plain_outside;
+    if (!correctOffsetWithinLimits(s.model, d, s.constraint, 1e-10, 1e-6, q)) continue;
+    ++solved;
+    EXPECT_TRUE(s.model.withinLimits(q.row(0).transpose(), 0.0)) << "trial " << trial;
+    KinematicsData fresh(s.model);
+    forwardKinematics(s.model, fresh, q.row(0).transpose());
+    EXPECT_LE(constraintResidual(s.model, fresh, s.constraint), 1e-6) << "trial " << trial;
+  }
+  EXPECT_GT(plain_outside, 0) << "no trial where the plain correction leaves a limit";
+  EXPECT_GE(solved, 30);
 }
 
 // Free space, velocity metric, free start on the surface: the optimum is the straight line

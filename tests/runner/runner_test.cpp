@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <stdexcept>
 
 #include "bench/batch.h"
 #include "core/error.h"
@@ -135,6 +136,13 @@ TEST(Runner, RecordKeysHoldTheSceneHash) {
     EXPECT_EQ(r.trajectory, direct.trajectory);
     EXPECT_EQ(r.iterations, direct.iterations);
   }
+}
+
+// A broken invariant (here a seed index out of range) is a bug: runAlgorithm throws it on to
+// stop the batch instead of recording a run with status error.
+TEST(Runner, LogicErrorsAreThrownOnNotRecorded) {
+  const RunnerOptions o = smallOptions();
+  EXPECT_THROW(runAlgorithm(setup(), 99, "startset_chomp", Protocol::Single, o), std::out_of_range);
 }
 
 TEST(Runner, AFailingCaseIsRecordedAndTheBatchGoesOn) {
