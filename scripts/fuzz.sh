@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (tests/fuzz/, clang, ASan + UBSan) in build-fuzz/ and runs
+# Builds the libFuzzer targets (tests/fuzz/, clang, ASan + UBSan) in build-san/ (shared with
+# scripts/sanitize.sh: scripts/san_build.sh) and runs
 # each for a bounded time: the scene loader on a seed corpus made of the bundled scenes, the
 # bad-scene test files and the hard inputs of tests/scene/hard_inputs/; the JSON readers
 # (summary.json, runs.jsonl) on the committed summaries and tests/fuzz/run_records.jsonl.
@@ -8,19 +9,17 @@
 #   scripts/fuzz.sh SECONDS TARGET   one target: scene_loader_fuzz or json_readers_fuzz
 # A finding (crash, sanitizer report, an exception other than InputError, an InputError
 # without file:line:column, a hang) stops the run with a non-zero exit code and leaves the
-# input in build-fuzz/artifacts/; once fixed, add it to tests/scene/hard_inputs/ (a scene) or
+# input in build-san/artifacts/; once fixed, add it to tests/scene/hard_inputs/ (a scene) or
 # to the tests of the reader (tests/bench_lib/).
-# The growing corpora stay in build-fuzz/corpus/ and build-fuzz/corpus-json/ between runs.
+# The growing corpora stay in build-san/corpus/ and build-san/corpus-json/ between runs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 TIME="${1:-60}"
 ONLY="${2:-}"
 JOBS="${PGB_JOBS:-$(nproc 2>/dev/null || echo 2)}"
-BUILD=build-fuzz
-
-cmake -S . -B "$BUILD" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DPGB_FUZZ=ON -DPGB_BUILD_TESTS=OFF \
-  -DPGB_BUILD_BENCHMARKS=OFF >/dev/null
+source scripts/san_build.sh
+BUILD="$SAN_BUILD"
+san_configure
 cmake --build "$BUILD" -j"$JOBS" --target ${ONLY:-scene_loader_fuzz json_readers_fuzz}
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Builds the test suite with AddressSanitizer and UndefinedBehaviorSanitizer (PGB_SANITIZE,
-# GCC, -O1 with line tables) in build-asan/ and runs it with CTest. Any report fails the
-# test that triggers it. Reports from third-party code only are suppressed by the files
+# Builds the test suite with AddressSanitizer and UndefinedBehaviorSanitizer (clang, -O1 with
+# line tables, in build-san/, which scripts/fuzz.sh shares: scripts/san_build.sh) and runs it
+# with CTest. Any report fails the test that triggers it. Reports from third-party code only are suppressed by the files
 # in scripts/sanitizers/ (each entry says why); project code is never suppressed.
 #   scripts/sanitize.sh                     every test but the slow ones below
 #   PGB_SANITIZE_ALL=1 scripts/sanitize.sh  every test
@@ -16,11 +16,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 JOBS="${PGB_JOBS:-$(nproc 2>/dev/null || echo 2)}"
-BUILD=build-asan
 SUPP="$PWD/scripts/sanitizers"
-
-cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
-  -DPGB_SANITIZE=ON -DPGB_BUILD_BENCHMARKS=OFF >/dev/null
+source scripts/san_build.sh
+BUILD="$SAN_BUILD"
+san_configure
 cmake --build "$BUILD" -j"$JOBS"
 
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1:detect_invalid_pointer_pairs=0"

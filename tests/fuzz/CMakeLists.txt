@@ -1,4 +1,4 @@
-# libFuzzer targets (PGB_FUZZ=ON, clang): scripts/fuzz.sh configures build-fuzz/ and
+# libFuzzer targets (PGB_FUZZ=ON, clang): scripts/fuzz.sh configures build-san/ and
 # runs them with a seed corpus and a time limit.
 add_executable(scene_loader_fuzz scene_loader_fuzz.cpp)
 target_link_libraries(scene_loader_fuzz PRIVATE pgb_scene)
