@@ -1,6 +1,7 @@
-// `pregrasp-bench push SCENE [--to x,y,theta] [--out FILE.json]`: builds the scene's
-// pushing cost map, extracts the push to a pose (default: the least-cost graspable pose
-// on the constraint surface), checks that the arm can follow it, writes JSON.
+// `pregrasp-bench push SCENE [--config FILE] [--to x,y,theta] [--out FILE.json]`: builds the
+// scene's pushing cost map, extracts the push to a pose (default: the least-cost graspable
+// pose on the constraint surface), checks that the arm can follow it, writes JSON. The scene
+// is set up as `run` sets it up (bench::SceneSetup), with the config's options.
 #include <algorithm>
 #include <fstream>
 #include <iostream>
@@ -10,10 +11,13 @@
 #include "app/cli_checks.h"
 #include "app/command.h"
 #include "app/json_output.h"
+#include "bench/algorithms.h"
+#include "bench/runner_options.h"
 #include "core/error.h"
 #include "push/push_model.h"
 #include "push/push_summary.h"
 #include "scene/loader.h"
+#include "scene/yaml_reader.h"
 #include "tasks/push_arm.h"
 #include "tasks/reconfiguration.h"
 
@@ -24,20 +28,32 @@ struct PushArgs {
   std::string scene;
   std::vector<double> to;
   std::string out;
+  std::string config;
   std::uint64_t rng_seed = 1;
+  bool rng_seed_given = false;
   bool arm_aware = false;
 };
 
 int runPush(const PushArgs& a) {
-  const TaskContext ctx =
-      namingFile(a.scene, [&] { return TaskContext(loadScene(a.scene), ContextOptions{}); });
-  PushArmOptions arm_options;
+  // The scene as `run` sets it up (context, lattice, cost map, argmin, push arm), with the
+  // config's options: the cost and push-arm verdict are those of the run records.
+  bench::RunnerOptions options;
+  if (!a.config.empty()) {
+    if (a.arm_aware)
+      throw InputError("--arm-aware: not with --config (the config's arm_aware_push decides)");
+    options = bench::loadRunnerOptions(a.config);
+  } else {
+    // As the paper: the lattice knows nothing of the arm, the arm's motion is found after
+    // and failing edges are removed. --arm-aware restricts the lattice beforehand.
+    options.arm_aware_push = a.arm_aware;
+  }
+  if (a.rng_seed_given) options.master_seed = a.rng_seed;
+  const auto setup =
+      namingFile(a.scene, [&] { return std::make_unique<bench::SceneSetup>(a.scene, options); });
   // The reach map is the same for any thread count: use every core.
-  arm_options.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  // As the paper: the lattice knows nothing of the arm, the arm's motion is found after
-  // and failing edges are removed. --arm-aware restricts the lattice beforehand.
-  const Reconfiguration rec(ctx, PushOptions{}, a.arm_aware ? &arm_options : nullptr);
-  Rng rng(deriveSeed(a.rng_seed, "push/" + ctx.scene().name));
+  setup->setPrecomputeThreads(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  const TaskContext& ctx = setup->context();
+  const Reconfiguration& rec = setup->reconfiguration();
   nlohmann::json j;
   j["scene"] = ctx.scene().name;
   Pose2 target;
@@ -47,7 +63,7 @@ int runPush(const PushArgs& a) {
     target = Pose2{a.to[0], a.to[1], a.to[2]};
     j["target_source"] = "--to";
   } else {
-    const auto best = rec.argminOnSurface(ctx, rng);
+    const auto& best = setup->argmin();
     if (!best) {
       std::cerr << "error: no graspable pose on the constraint surface is reachable by pushing\n";
       return kExitCheckFailed;
@@ -73,7 +89,7 @@ int runPush(const PushArgs& a) {
   j["path_length_m"] = sum.path_length_m;
   for (const PushWaypoint& w : sum.path) j["push_path"].push_back({w.x, w.y, w.theta, w.side});
   if (sum.path_found) {
-    const PushArmResult arm = planPushArm(ctx, pb, rec.costToCome(), goal, arm_options, rng);
+    const PushArmResult& arm = setup->pushArm(goal);
     j["push_arm"] = {{"feasible", arm.feasible},
                      {"message", arm.message},
                      {"replans", arm.replans},
@@ -109,11 +125,19 @@ const CommandRegistrar kRegistrar(
           ->delimiter(',')
           ->check(finiteNumber());
       sub.add_option("--out", a->out, "write the JSON here instead of stdout");
-      sub.add_option("--rng-seed", a->rng_seed, "seed of the IK restarts")
-          ->check(nonNegativeInteger());
+      sub.add_option("--config", a->config,
+                     "runner options, as for run: the push, push_arm, context and "
+                     "arm_aware_push settings of the runs");
+      CLI::Option* rng = sub.add_option("--rng-seed", a->rng_seed,
+                                        "master seed of the IK draws (overrides the config's)")
+                             ->check(nonNegativeInteger());
       sub.add_flag("--arm-aware", a->arm_aware,
-                   "restrict the lattice to sides the arm can push (tool reach map)");
-      return [a] { return runPush(*a); };
+                   "without --config: restrict the lattice to sides the arm can push (tool "
+                   "reach map)");
+      return [a, rng] {
+        a->rng_seed_given = rng->count() > 0;
+        return runPush(*a);
+      };
     });
 
 }  // namespace

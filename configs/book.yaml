@@ -34,3 +34,6 @@ grasp_attempts: 10
 # edges the arm cannot follow does once it has removed them all. planPushArm still
 # follows the final push with IK and the exact checker, and re-plans where it fails.
 arm_aware_push: true
+# The maps push (the pushing lattice, push model and start-cost map), push_arm (the arm
+# following a push) and context (body spheres, distance fields, IK) are left at their
+# defaults here; `pregrasp-bench options` lists every key with its unit, default and bounds.

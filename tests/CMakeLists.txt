@@ -30,10 +30,10 @@ endforeach()
 # Command-line tests of batch runs (tests/cli/batch_cli.py): kill -9 and resume, SIGINT and
 # SIGTERM, shards and merge, jobs, the run time limit, usage errors, sweeps, time matching,
 # book and drill scenes in one batch, resume against other inputs, the directory lock, the
-# memory of validate on a large scene.
+# memory of validate on a large scene, optimize and push reproducing run's records.
 set(PGB_PYTHON3 /usr/bin/python3 CACHE FILEPATH "Python 3 of the script tests")
 foreach(t kill_resume interrupt_int interrupt_term shards_merge jobs time_limit usage sweep
-          time_matched drill resume_guard lock input_memory)
+          time_matched drill resume_guard lock input_memory single_runs)
   add_test(NAME cli_${t}
            COMMAND ${PGB_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cli/batch_cli.py
                    --bin $<TARGET_FILE:pregrasp-bench> ${t}

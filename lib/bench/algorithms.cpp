@@ -1,11 +1,13 @@
 #include "bench/algorithms.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
 #include "bench/ompl_baselines.h"
+#include "bench/option_io.h"
 #include "chomp/joint_limits.h"
 #include "chomp/optimizer.h"
 #include "chomp/start_projection.h"
@@ -48,9 +50,18 @@ SceneSetup::SceneSetup(const std::string& scene_file, const RunnerOptions& optio
                        const std::string& seeds_file, const std::optional<ContextOptions>& context)
     : scene_file_(scene_file),
       master_seed_(options.master_seed),
-      arm_aware_(options.arm_aware_push) {
+      arm_aware_(options.arm_aware_push),
+      push_(options.push),
+      push_arm_options_(options.push_arm) {
   Scene scene = loadScene(scene_file);
-  const ContextOptions c = context ? *context : contextOptionsFor(scene.task);
+  ContextOptions c = context ? *context : contextOptionsFor(scene.task);
+  if (!context) {
+    // The config's fields over the task's defaults (spheres' overrides, static links).
+    copyFields(options.context, c, ContextOptions::fields());
+    copyFields(options.context.spheres, c.spheres, SphereOptions::fields());
+    copyFields(options.context.sdf, c.sdf, SdfOptions::fields());
+    copyFields(options.context.ik, c.ik, IkOptions::fields());
+  }
   ctx_ = std::make_unique<TaskContext>(std::move(scene), c);
   seeds_file_ = seeds_file.empty() ? (std::filesystem::path(scene_file).parent_path() / "seeds" /
                                       (ctx_->scene().name + ".yaml"))
@@ -66,9 +77,9 @@ const Reconfiguration& SceneSetup::reconfiguration() {
   // checked afterwards along the push. (A throwing build leaves the flag unset: the next
   // caller tries again.)
   std::call_once(rec_once_, [&] {
-    PushArmOptions arm;
+    PushArmOptions arm = push_arm_options_;
     arm.threads = precompute_threads_;
-    rec_ = std::make_unique<Reconfiguration>(*ctx_, PushOptions{}, arm_aware_ ? &arm : nullptr);
+    rec_ = std::make_unique<Reconfiguration>(*ctx_, push_, arm_aware_ ? &arm : nullptr);
   });
   return *rec_;
 }
@@ -97,7 +108,7 @@ const PushArmResult& SceneSetup::pushArm(StateId goal) {
     Rng rng(
         deriveSeed(master_seed_, "push_arm/" + ctx_->scene().name + "/" + std::to_string(goal)));
     entry->result =
-        planPushArm(*ctx_, rec.problem(), rec.costToCome(), goal, PushArmOptions{}, rng);
+        planPushArm(*ctx_, rec.problem(), rec.costToCome(), goal, push_arm_options_, rng);
   });
   return entry->result;
 }
@@ -273,8 +284,14 @@ std::optional<InformedStart> informedStart(SceneSetup& setup, const std::string&
   InformedStart out;
   out.q = g.q.transpose();
   out.best = &*best;
-  correctOffset(ctx.model(), data, startConstraint(ctx, best->point.surface), VecX::Ones(1), out.q,
-                chomp.constraint_tolerance, 10);
+  const StartConstraint constraint = startConstraint(ctx, best->point.surface);
+  if (!correctOffsetWithinLimits(ctx.model(), data, constraint, chomp.constraint_tolerance,
+                                 options.constraint_tolerance, out.q)) {
+    prepare_s += since(t0);
+    failRun(r, RunStatus::Unreachable,
+            "the grasp at o* cannot be put on the surface within the joint limits");
+    return std::nullopt;
+  }
   prepare_s += since(t0);
   return out;
 }
@@ -436,8 +453,13 @@ void runBaseline(SceneSetup& setup, const Seed& seed, const std::string& start_k
                            {"raw_states", plan.raw_states},
                            {"simplified_states", plan.simplified_states}};
   if (!plan.found) {
-    // Out of iterations or time: timeout; a path lost by the resampling: collision.
-    failRun(r, plan.raw_states > 0 ? RunStatus::Collision : RunStatus::Timeout, plan.message);
+    // No valid start: unreachable; out of iterations or time: timeout; a path lost by the
+    // resampling: collision.
+    failRun(r,
+            plan.invalid_start    ? RunStatus::Unreachable
+            : plan.raw_states > 0 ? RunStatus::Collision
+                                  : RunStatus::Timeout,
+            plan.message);
     return finish();
   }
   const int surface = surfaces.at(static_cast<size_t>(plan.start_index));

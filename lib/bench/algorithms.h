@@ -78,6 +78,8 @@ class SceneSetup {
   std::string scene_file_, seeds_file_;
   std::uint64_t master_seed_;
   bool arm_aware_ = false;
+  PushOptions push_;
+  PushArmOptions push_arm_options_;
   int precompute_threads_ = 1;
   std::unique_ptr<TaskContext> ctx_;
   SeedSet seeds_;

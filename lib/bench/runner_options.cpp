@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 
+#include "bench/option_io.h"
 #include "core/error.h"
 
 namespace pgb::bench {
@@ -88,7 +89,10 @@ const std::vector<std::string> kTopKeys = {"chomp",
                                            "constraint_tolerance",
                                            "run_time_limit_s",
                                            "drill",
-                                           "ompl"};
+                                           "ompl",
+                                           "push",
+                                           "push_arm",
+                                           "context"};
 
 // "ChompOptions.lambda: ..." or "RunnerOptions.alpha: ..." -> the field's name.
 std::string fieldOf(const std::string& message) {
@@ -163,6 +167,37 @@ std::vector<double> readWeights(const YamlNode& n) {
   const double v = n.number();
   if (!(v >= 0) || !std::isfinite(v)) n.fail(rule);
   return {v};
+}
+
+// push, push_arm and context, from their tables.
+void readPushAndContext(const YamlNode& root, RunnerOptions& o, Where& where) {
+  if (auto m = root.find("push")) {
+    if (!m->isMap()) m->fail("a map of pushing options");
+    m->checkKeys(fieldNames(PushOptions::fields()));
+    readFields(*m, o.push, PushOptions::fields(), "push.", where);
+  }
+  if (auto m = root.find("push_arm")) {
+    if (!m->isMap()) m->fail("a map of push-arm options");
+    m->checkKeys(fieldNames(PushArmOptions::fields()));
+    readFields(*m, o.push_arm, PushArmOptions::fields(), "push_arm.", where);
+  }
+  if (auto m = root.find("context")) {
+    if (!m->isMap()) m->fail("a map of task context options");
+    std::vector<std::string> keys = fieldNames(ContextOptions::fields());
+    for (const char* k : {"spheres", "sdf", "ik"}) keys.push_back(k);
+    m->checkKeys(keys);
+    readFields(*m, o.context, ContextOptions::fields(), "context.", where);
+    const auto sub = [&](const char* key, auto& out, const auto& table) {
+      if (auto n = m->find(key)) {
+        if (!n->isMap()) n->fail(std::string("a map of ") + key + " options");
+        n->checkKeys(fieldNames(table));
+        readFields(*n, out, table, std::string("context.") + key + ".", where);
+      }
+    };
+    sub("spheres", o.context.spheres, SphereOptions::fields());
+    sub("sdf", o.context.sdf, SdfOptions::fields());
+    sub("ik", o.context.ik, IkOptions::fields());
+  }
 }
 
 void readDrill(const YamlNode& d, DrillSettings& o, Where& where) {
@@ -367,14 +402,21 @@ RunnerOptions runnerOptionsFromYaml(const YamlNode& root, const RunnerOptions& b
   num(root, "constraint_tolerance", o.constraint_tolerance);
   num(root, "run_time_limit_s", o.run_time_limit_s);
   if (auto d = root.find("drill")) readDrill(*d, o.drill, where);
+  readPushAndContext(root, o, where);
   try {
     o.validate();
+    o.push.validate();
+    o.push_arm.validate();
+    o.context.validate();
   } catch (const InputError& e) {
     const std::string msg = e.message();
     // "ChompOptions.<key>" is of the top-level chomp map (drill.chomp's are renamed).
     const bool chomp_field = msg.rfind("ChompOptions.", 0) == 0;
     const bool ompl_field = msg.rfind("OmplOptions.", 0) == 0;
     const auto& table = chomp_field ? chomp_where : ompl_field ? ompl_where : where;
+    // push.*, push_arm.* and context.* complaints name the field by its path in the config.
+    const auto path = where.find(msg.substr(0, msg.find(':')));
+    if (path != where.end()) path->second.error(msg.substr(msg.find(':') + 2));
     const auto it = table.find(fieldOf(msg));
     if (it != table.end()) it->second.error(msg.substr(msg.find(':') + 2));
     root.error(msg);
@@ -434,6 +476,12 @@ nlohmann::json toJson(const RunnerOptions& o) {
   // Only when set: runs without a limit keep the keys they had before the option existed.
   if (o.run_time_limit_s > 0) j["run_time_limit_s"] = o.run_time_limit_s;
   j["drill"] = toJson(o.drill);
+  j["push"] = fieldsToJson(o.push, PushOptions::fields());
+  j["push_arm"] = fieldsToJson(o.push_arm, PushArmOptions::fields());
+  j["context"] = fieldsToJson(o.context, ContextOptions::fields());
+  j["context"]["spheres"] = fieldsToJson(o.context.spheres, SphereOptions::fields());
+  j["context"]["sdf"] = fieldsToJson(o.context.sdf, SdfOptions::fields());
+  j["context"]["ik"] = fieldsToJson(o.context.ik, IkOptions::fields());
   // Only with a baseline: the CHOMP runs keep their keys.
   if (std::any_of(o.algorithms.begin(), o.algorithms.end(), isOmplBaseline))
     j["ompl"] = toJson(o.ompl);

@@ -10,7 +10,10 @@
 
 #include "bench/record.h"
 #include "chomp/chomp_options.h"
+#include "push/push_options.h"
 #include "scene/yaml_reader.h"
+#include "tasks/context.h"
+#include "tasks/push_arm.h"
 
 namespace pgb::bench {
 
@@ -120,6 +123,14 @@ struct RunnerOptions {
   double run_time_limit_s = 0.0;
   /// The drill scenes' settings.
   DrillSettings drill;
+  /// The pushing lattice, push model and start-cost map (config map `push`).
+  PushOptions push;
+  /// The arm following a push (config map `push_arm`; its threads are the runner's).
+  PushArmOptions push_arm;
+  /// The task context: body spheres, distance fields, IK (config map `context` with maps
+  /// spheres, sdf, ik). The fields the task sets (bench/algorithms.h contextOptionsFor)
+  /// are not in the config.
+  ContextOptions context;
 
   /// Throws InputError naming the first field that breaks its rule.
   void validate() const;

@@ -1,12 +1,15 @@
 #include "push/push_options.h"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "core/error.h"
 
 namespace pgb {
 namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 void require(bool ok, const char* field, double value, const char* rule) {
   if (ok) return;
@@ -17,31 +20,43 @@ void require(bool ok, const char* field, double value, const char* rule) {
 
 }  // namespace
 
+const OptionTable<PushOptions>& PushOptions::fields() {
+  using O = PushOptions;
+  static const OptionTable<O> table = {
+      {"resolution_m", &O::resolution_m, "m", 1e-3, 0.1, false, false,
+       "lattice cell size in x and y (the paper: 1 cm)"},
+      {"num_headings", &O::num_headings, "", 16, 64, false, false,
+       "lattice headings, a multiple of 8 (directions of small integer vectors)"},
+      {"pusher_friction", &O::pusher_friction, "", 0, kInf, true, false,
+       "Coulomb friction between hand and object (enters R_min)"},
+      {"turning_radius_m", &O::turning_radius_m, "m", 0, kInf, false, false,
+       "turning radius of every pushed side; 0 derives it per side from the push model"},
+      {"hand_depth_m", &O::hand_depth_m, "m", 0, kInf, false, false,
+       "hand box behind the pushed face, along the push (0 with hand_width_m 0: no hand check)"},
+      {"hand_width_m", &O::hand_width_m, "m", 0, kInf, false, false,
+       "hand box across the push direction; also bounds the contact width"},
+      {"support_margin_m", &O::support_margin_m, "m", 0, kInf, false, false,
+       "the object's centre stays this far inside the support's top face"},
+      {"layer_margin_m", &O::layer_margin_m, "m", 0, kInf, false, false,
+       "obstacles: objects meeting [top_z, top_z + object height + this]"},
+      {"sample_spacing_m", &O::sample_spacing_m, "m", 0, kInf, true, false,
+       "path sampling step of a primitive's swept cells (at most resolution_m)"},
+      {"sides", &O::sides, "", -kInf, kInf, false, false,
+       "sides that may push: +x, +y, -x, -y of the object frame"},
+      {"unreachable_penalty_per_m", &O::unreachable_penalty_per_m, "1/m", 0, kInf, true, false,
+       "start-cost slope outside the reachable set, per metre to the nearest reachable cell"},
+  };
+  return table;
+}
+
 void PushOptions::validate() const {
-  const auto finite = [](double v) { return std::isfinite(v); };
-  require(finite(resolution_m) && resolution_m >= 1e-3 && resolution_m <= 0.1, "resolution_m",
-          resolution_m, "a value in [0.001, 0.1]");
-  require(num_headings >= 16 && num_headings % 8 == 0 && num_headings <= 64, "num_headings",
-          num_headings, "a multiple of 8 in [16, 64]");
-  require(finite(pusher_friction) && pusher_friction > 0.0, "pusher_friction", pusher_friction,
-          "a positive number");
-  require(finite(turning_radius_m) && turning_radius_m >= 0.0, "turning_radius_m", turning_radius_m,
-          "0 (derive) or a positive radius");
+  validateFields(*this, fields(), "push");
+  require(num_headings % 8 == 0, "num_headings", num_headings, "a multiple of 8 in [16, 64]");
   require(turning_radius_m == 0.0 || turning_radius_m >= 2.0 * resolution_m, "turning_radius_m",
           turning_radius_m, "at least two lattice cells");
-  require(finite(hand_depth_m) && hand_depth_m >= 0.0, "hand_depth_m", hand_depth_m,
-          "a non-negative number");
-  require(finite(hand_width_m) && hand_width_m >= 0.0, "hand_width_m", hand_width_m,
-          "a non-negative number");
-  require(finite(support_margin_m) && support_margin_m >= 0.0, "support_margin_m", support_margin_m,
-          "a non-negative number");
-  require(finite(layer_margin_m) && layer_margin_m >= 0.0, "layer_margin_m", layer_margin_m,
-          "a non-negative number");
-  require(finite(sample_spacing_m) && sample_spacing_m > 0.0 && sample_spacing_m <= resolution_m,
-          "sample_spacing_m", sample_spacing_m, "a value in (0, resolution_m]");
+  require(sample_spacing_m <= resolution_m, "sample_spacing_m", sample_spacing_m,
+          "a value in (0, resolution_m]");
   require(sides[0] || sides[1] || sides[2] || sides[3], "sides", 0, "at least one enabled side");
-  require(finite(unreachable_penalty_per_m) && unreachable_penalty_per_m > 0.0,
-          "unreachable_penalty_per_m", unreachable_penalty_per_m, "a positive number");
 }
 
 }  // namespace pgb

@@ -4,6 +4,8 @@
 
 #include <array>
 
+#include "core/option_table.h"
+
 namespace pgb {
 
 struct PushOptions {
@@ -33,7 +35,11 @@ struct PushOptions {
   /// cell (and outside the lattice), added to the largest reachable cost.
   double unreachable_penalty_per_m = 10.0;
 
-  /// Throws InputError naming the first field that breaks its rule.
+  /// The fields above, as the config's `push` map names them (core/option_table.h).
+  static const OptionTable<PushOptions>& fields();
+  /// Throws InputError ("push.<field>: ...") naming the first field that breaks its rule:
+  /// the table's bounds, then num_headings a multiple of 8, turning_radius_m 0 or at least
+  /// two cells, sample_spacing_m at most resolution_m, at least one side.
   void validate() const;
   bool handEnabled() const { return hand_depth_m > 0.0 && hand_width_m > 0.0; }
 };

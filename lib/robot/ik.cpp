@@ -7,19 +7,25 @@
 
 namespace pgb {
 
-void IkOptions::validate() const {
-  const auto fail = [](const std::string& field, const std::string& rule, double v) {
-    throw InputError("ik." + field + ": expected " + rule + ", got " + std::to_string(v));
+const OptionTable<IkOptions>& IkOptions::fields() {
+  using O = IkOptions;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  static const OptionTable<O> table = {
+      {"max_iterations", &O::max_iterations, "", 1, inf, false, false, "iterations per attempt"},
+      {"restarts", &O::restarts, "", 0, inf, false, false,
+       "random restarts after the seeded attempt"},
+      {"position_tolerance_m", &O::position_tolerance_m, "m", 0, inf, true, false,
+       "success threshold on the position error"},
+      {"orientation_tolerance_rad", &O::orientation_tolerance_rad, "rad", 0, inf, true, false,
+       "success threshold on the rotation error"},
+      {"damping", &O::damping, "", 0, inf, false, false, "damped least squares' lambda"},
+      {"max_step_rad", &O::max_step_rad, "rad", 0, inf, true, false,
+       "cap on a joint step per iteration"},
   };
-  if (max_iterations < 1) fail("max_iterations", "an integer >= 1", max_iterations);
-  if (restarts < 0) fail("restarts", "an integer >= 0", restarts);
-  if (!(position_tolerance_m > 0))
-    fail("position_tolerance_m", "a number > 0", position_tolerance_m);
-  if (!(orientation_tolerance_rad > 0))
-    fail("orientation_tolerance_rad", "a number > 0", orientation_tolerance_rad);
-  if (!(damping >= 0)) fail("damping", "a number >= 0", damping);
-  if (!(max_step_rad > 0)) fail("max_step_rad", "a number > 0", max_step_rad);
+  return table;
 }
+
+void IkOptions::validate() const { validateFields(*this, fields(), "context.ik"); }
 
 namespace {
 

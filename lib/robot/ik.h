@@ -3,6 +3,7 @@
 // misses the target.
 #pragma once
 
+#include "core/option_table.h"
 #include "core/rng.h"
 #include "robot/kinematics.h"
 
@@ -19,7 +20,10 @@ struct IkOptions {
   /// (0, 0, 1) for a tool whose roll about its approach axis does not matter (a 5-D
   /// target). Zero: the full 6-D pose is matched.
   Vec3 free_axis = Vec3::Zero();
-  void validate() const;
+  /// The fields above but free_axis (set by the task), as the config's `context.ik` map
+  /// names them (core/option_table.h).
+  static const OptionTable<IkOptions>& fields();
+  void validate() const;  ///< InputError "context.ik.<field>: ..." for a field out of bounds
 };
 
 struct IkResult {

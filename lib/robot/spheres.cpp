@@ -6,10 +6,15 @@
 
 namespace pgb {
 
+const OptionTable<SphereOptions>& SphereOptions::fields() {
+  static const OptionTable<SphereOptions> table = {
+      {"tolerance_m", &SphereOptions::tolerance_m, "m", 0, 0.2, true, false,
+       "largest distance a body sphere reaches outside its link's primitive"}};
+  return table;
+}
+
 void SphereOptions::validate() const {
-  if (!(tolerance_m > 0.0 && tolerance_m <= 0.2))
-    throw InputError("spheres.tolerance_m: expected a number in (0, 0.2] m, got " +
-                     std::to_string(tolerance_m));
+  validateFields(*this, fields(), "context.spheres");
   for (const auto& [link, spheres] : overrides)
     for (const auto& s : spheres)
       if (!(s.second > 0.0))

@@ -5,6 +5,7 @@
 #include <map>
 #include <vector>
 
+#include "core/option_table.h"
 #include "robot/kinematics.h"
 
 namespace pgb {
@@ -24,6 +25,9 @@ struct SphereOptions {
   std::map<std::string, std::vector<std::pair<Vec3, double>>> overrides;
   /// Generate spheres for links attached to frame 0 (static links) too.
   bool include_static = false;
+  /// tolerance_m, as the config's `context.spheres` map names it (overrides and
+  /// include_static are set by the task: bench/algorithms.h contextOptionsFor).
+  static const OptionTable<SphereOptions>& fields();
   /// Throws InputError naming the field when an option is out of range.
   void validate() const;
 };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/error.h"
 #include "scene/yaml_reader.h"
@@ -12,9 +13,19 @@ void ContextOptions::validate() const {
   spheres.validate();
   sdf.validate();
   ik.validate();
-  if (goal_attempts < 1)
-    throw InputError("context.goal_attempts: expected an integer >= 1, got " +
-                     std::to_string(goal_attempts));
+  validateFields(*this, fields(), "context");
+}
+
+const OptionTable<ContextOptions>& ContextOptions::fields() {
+  using O = ContextOptions;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  static const OptionTable<O> table = {
+      {"goal_seed", &O::goal_seed, "", 0, inf, false, false,
+       "seed of the goal IK (the goal configuration is common to all seeds of a scene)"},
+      {"goal_attempts", &O::goal_attempts, "", 1, inf, false, false,
+       "IK solutions tried for a collision-free goal configuration"},
+  };
+  return table;
 }
 
 TaskContext::TaskContext(Scene scene, const ContextOptions& options)

@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "core/option_table.h"
 #include "robot/ik.h"
 #include "robot/spheres.h"
 #include "scene/scene.h"
@@ -23,6 +24,9 @@ struct ContextOptions {
   std::uint64_t goal_seed = 1;
   /// IK solutions tried for a collision-free goal configuration.
   int goal_attempts = 20;
+  /// goal_seed and goal_attempts, as the config's `context` map names them (beside its maps
+  /// spheres, sdf and ik: each struct's own fields()).
+  static const OptionTable<ContextOptions>& fields();
   void validate() const;
 };
 

@@ -16,20 +16,34 @@
 
 namespace pgb {
 
-void PushArmOptions::validate() const {
-  const auto fail = [](const std::string& f, const std::string& rule, double v) {
-    throw InputError("push_arm." + f + ": expected " + rule + ", got " + std::to_string(v));
+const OptionTable<PushArmOptions>& PushArmOptions::fields() {
+  using O = PushArmOptions;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  static const OptionTable<O> table = {
+      {"tool_offset_m", &O::tool_offset_m, "m", 0, inf, false, false,
+       "tool frame (between the finger pads) behind the fingertips along the approach"},
+      {"tilt_rad", &O::tilt_rad, "rad", 0, M_PI / 2, false, true,
+       "approach pitched down from the horizontal push direction (0 = level)"},
+      {"tilt_alternatives_rad", &O::tilt_alternatives_rad, "rad", 0, M_PI / 2, false, true,
+       "further tilts tried, in order, where the arm cannot reach the hand pose at tilt_rad"},
+      {"sample_spacing_m", &O::sample_spacing_m, "m", 0, inf, true, false,
+       "arc length between IK samples along the object's path"},
+      {"max_joint_step_rad", &O::max_joint_step_rad, "rad", 0, inf, true, false,
+       "largest joint change between consecutive arm configurations"},
+      {"max_replans", &O::max_replans, "", 0, inf, false, false,
+       "re-plans after removing an edge before giving up"},
+      {"block_radius_cells", &O::block_radius_cells, "cells", 0, inf, false, false,
+       "an unreachable edge start also removes that side within this many cells"},
+      {"first_attempts", &O::first_attempts, "", 1, inf, false, false,
+       "IK restarts for the first sample of a path"},
   };
-  if (!(tool_offset_m >= 0)) fail("tool_offset_m", "a number >= 0", tool_offset_m);
-  if (!(tilt_rad >= 0 && tilt_rad < M_PI / 2)) fail("tilt_rad", "a number in [0, pi/2)", tilt_rad);
-  for (double t : tilt_alternatives_rad)
-    if (!(t >= 0 && t < M_PI / 2)) fail("tilt_alternatives_rad", "numbers in [0, pi/2)", t);
-  if (!(sample_spacing_m > 0)) fail("sample_spacing_m", "a number > 0", sample_spacing_m);
-  if (!(max_joint_step_rad > 0)) fail("max_joint_step_rad", "a number > 0", max_joint_step_rad);
-  if (max_replans < 0) fail("max_replans", "an integer >= 0", max_replans);
-  if (first_attempts < 1) fail("first_attempts", "an integer >= 1", first_attempts);
-  if (block_radius_cells < 0) fail("block_radius_cells", "an integer >= 0", block_radius_cells);
-  if (threads < 1) fail("threads", "an integer >= 1", threads);
+  return table;
+}
+
+void PushArmOptions::validate() const {
+  validateFields(*this, fields(), "push_arm");
+  if (threads < 1)
+    throw InputError("push_arm.threads: expected an integer >= 1, got " + std::to_string(threads));
 }
 
 Iso3 pushToolPoseAt(const Vec3& contact, const Vec3& d, const PushArmOptions& o) {

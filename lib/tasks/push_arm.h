@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/option_table.h"
 #include "push/cost_to_come.h"
 #include "push/push_problem.h"
 #include "tasks/context.h"
@@ -35,6 +36,10 @@ struct PushArmOptions {
   /// Threads that build the reach map (restrictToArmReach), one heading at a time. The map
   /// does not depend on it.
   int threads = 1;
+  /// The fields above but threads (no result depends on it), as the config's `push_arm` map
+  /// names them (core/option_table.h).
+  static const OptionTable<PushArmOptions>& fields();
+  /// Throws InputError ("push_arm.<field>: ...") for a field out of its bounds, or threads < 1.
   void validate() const;
 };
 

@@ -90,11 +90,17 @@ struct Prepared {
 
 }  // namespace
 
+const OptionTable<SdfOptions>& SdfOptions::fields() {
+  static const OptionTable<SdfOptions> table = {
+      {"resolution_m", &SdfOptions::resolution_m, "m", 0.005, 0.05, false, false,
+       "voxel edge of the distance fields"},
+      {"padding_m", &SdfOptions::padding_m, "m", 0, std::numeric_limits<double>::infinity(), false,
+       false, "padding of the grid around the objects"}};
+  return table;
+}
+
 void SdfOptions::validate() const {
-  if (!(resolution_m >= 0.005 && resolution_m <= 0.05))
-    fail("resolution_m", resolution_m, "expected a voxel edge in [0.005, 0.05] m");
-  if (!(padding_m >= 0.0 && std::isfinite(padding_m)))
-    fail("padding_m", padding_m, "expected a finite padding >= 0 m");
+  validateFields(*this, fields(), "context.sdf");
   if (!bounds.isEmpty()) {
     for (int i = 0; i < 3; ++i) {
       if (!std::isfinite(bounds.min()[i]) || !std::isfinite(bounds.max()[i]))

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/geometry.h"
+#include "core/option_table.h"
 
 namespace pgb {
 
@@ -19,7 +20,9 @@ struct SdfOptions {
   /// padding_m.
   Eigen::AlignedBox3d bounds;
   double padding_m = 0.3;  ///< padding around the objects when bounds is empty, m
-  void validate() const;   ///< throws InputError naming the field
+  /// resolution_m and padding_m, as the config's `context.sdf` map names them.
+  static const OptionTable<SdfOptions>& fields();
+  void validate() const;  ///< throws InputError naming the field
 };
 
 class DistanceField {

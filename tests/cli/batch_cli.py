@@ -22,6 +22,9 @@ compares its records with those of an uninterrupted run, timings aside:
                   records and manifest, sweep.json; a bad grid value exits 2, runs nothing
   time_matched    every algorithm of a case restarts until the slowest first run's time
                   has passed: time_s >= that budget, restarts recorded
+  single_runs     `optimize --config` writes, for three cases, the record `run` wrote, and
+                  `push --config` the pushing cost and path of a reconfiguration record, with
+                  push, push_arm and context options set in the config
   drill           book and drill scenes in one batch: a run per weighting on the drill
                   scene with its trace, drill.jsonl, the same records for 1 and 2 jobs and
                   for two shards merged; time_matched with a drill scene exits 2
@@ -578,6 +581,63 @@ drill:
 """
 
 
+SINGLE_CONFIG = CONFIG.replace("max_seeds: 3", "max_seeds: 2") + """\
+push:
+  pusher_friction: 0.6
+  unreachable_penalty_per_m: 12.0
+push_arm:
+  max_replans: 30
+context:
+  goal_attempts: 15
+  ik:
+    restarts: 25
+"""
+
+
+def test_single_runs():
+    config = os.path.join(TMP, "single.yaml")
+    with open(config, "w") as f:
+        f.write(SINGLE_CONFIG)
+    out = os.path.join(TMP, "runs")
+    cmd = [BIN, "run", SCENES[0], "--config", config, "--out", out, "--quiet"]
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    check(p.returncode == 0, f"{' '.join(cmd)}: exit {p.returncode}\n{p.stderr}")
+    by_case = {(r["seed"], r["algorithm"]): r for r in records(out).values()}
+    opts = next(iter(by_case.values()))["options"]
+    check(opts["push"]["pusher_friction"] == 0.6 and opts["push_arm"]["max_replans"] == 30 and
+          opts["context"]["ik"]["restarts"] == 25 and opts["context"]["goal_attempts"] == 15,
+          f"the config's push, push_arm and context options are not in the records: {opts}")
+    with open(os.path.join(out, "manifest.json")) as f:
+        m = json.load(f)
+    check(m["config"]["push"]["unreachable_penalty_per_m"] == 12.0,
+          "the manifest's config lacks the push options")
+    for seed, algorithm in [(0, "reconfiguration_chomp"), (1, "pregrasp_chomp"),
+                            (1, "startset_chomp")]:
+        path = os.path.join(TMP, f"optimize_{seed}_{algorithm}.json")
+        cmd = [BIN, "optimize", SCENES[0], "--seed", str(seed), "--algorithm", algorithm,
+               "--config", config, "--out", path]
+        p = subprocess.run(cmd, capture_output=True, text=True)
+        check(p.returncode == 0, f"{' '.join(cmd)}: exit {p.returncode}\n{p.stderr}")
+        with open(path) as f:
+            got = without_timings(json.load(f))
+        want = by_case[(seed, algorithm)]
+        diff = sorted(k for k in set(got) | set(want) if got.get(k) != want.get(k))
+        check(not diff, f"optimize seed {seed} {algorithm}: fields {diff} differ from run's record")
+    rec = by_case[(0, "reconfiguration_chomp")]
+    g = rec["grasp_pose"]
+    path = os.path.join(TMP, "push.json")
+    cmd = [BIN, "push", SCENES[0], "--config", config, "--out", path,
+           f"--to={g['x']!r},{g['y']!r},{g['theta']!r}"]
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    with open(path) as f:
+        push = json.load(f)
+    check(push["cost_m"] * 100.0 == rec["cost"]["reconfiguration"],
+          f"push --config: cost {push['cost_m']} m, the record's {rec['cost']['reconfiguration']}")
+    if rec["push_path"]:
+        check([w[:3] for w in push["push_path"]] == rec["push_path"],
+              "push --config: the push path differs from the record's")
+
+
 def test_drill():
     config = os.path.join(TMP, "drill.yaml")
     with open(config, "w") as f:
@@ -651,6 +711,7 @@ TESTS = {
     "input_memory": test_input_memory,
     "sweep": test_sweep,
     "time_matched": test_time_matched,
+    "single_runs": test_single_runs,
     "drill": test_drill,
 }
 

@@ -47,7 +47,7 @@ struct Misuse {
 const Misuse kMisuses[] = {
     {"no_command", "", "A subcommand is required"},
     {"unknown_command", "frobnicate scenes/book_01.yaml",
-     "error: unknown command 'frobnicate' (commands: check, export-ompl, geometry, merge, optimize, push, robot, run, seeds, sweep, validate)"},
+     "error: unknown command 'frobnicate' (commands: check, export-ompl, geometry, merge, optimize, options, push, robot, run, seeds, sweep, validate)"},
     {"unknown_flag", "run scenes/book_01.yaml --bogus --out {OUT}",
      "The following argument was not expected: --bogus"},
     {"missing_scene_argument", "run --out {OUT}", "scenes is required"},

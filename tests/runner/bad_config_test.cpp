@@ -62,8 +62,12 @@ const BadCase kCases[] = {
      "unknown_algorithm.yaml:23:37: algorithms[1]: expected one of reconfiguration_chomp, pregrasp_chomp, startset_chomp, best_of, pregrasp_rrtconnect, startset_rrtconnect, pregrasp_rrtstar, got rrt_connect"},
     {"unknown_chomp_key.yaml",
      "unknown_chomp_key.yaml:5:3: chomp.lamda: expected one of the keys {n_points, smoothness, lambda, epsilon_m, obstacle_weight, self_epsilon_m, self_weight, max_joint_step_rad, max_iterations, relative_tolerance, time_limit_s, collision_check_every, constraint_tolerance, max_newton_steps, support_release_waypoints, max_limit_corrections, object_sphere_tolerance_m}, got unknown key lamda"},
+    {"push_resolution_too_large.yaml",
+     "push_resolution_too_large.yaml:31:17: push.resolution_m: expected a number in [0.001, 0.1], got 0.5"},
+    {"context_ik_unknown_key.yaml",
+     "context_ik_unknown_key.yaml:31:5: context.ik.restart: expected one of the keys {max_iterations, restarts, position_tolerance_m, orientation_tolerance_rad, damping, max_step_rad}, got unknown key restart"},
     {"unknown_top_key.yaml",
-     "unknown_top_key.yaml:16:1: alhpa: expected one of the keys {chomp, alpha, cost_scale_per_m, algorithms, master_seed, max_seeds, alphas, equal_iterations, grasp_attempts, arm_aware_push, check_step_rad, joint_tolerance_rad, constraint_tolerance, run_time_limit_s, drill, ompl}, got unknown key alhpa"},
+     "unknown_top_key.yaml:16:1: alhpa: expected one of the keys {chomp, alpha, cost_scale_per_m, algorithms, master_seed, max_seeds, alphas, equal_iterations, grasp_attempts, arm_aware_push, check_step_rad, joint_tolerance_rad, constraint_tolerance, run_time_limit_s, drill, ompl, push, push_arm, context}, got unknown key alhpa"},
     {"yaml_syntax_error.yaml",
      "yaml_syntax_error.yaml:23:11: expected valid YAML, got a syntax error: end of sequence flow not found"},
 };

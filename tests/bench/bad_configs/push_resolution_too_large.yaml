@@ -1,0 +1,31 @@
+# configs/book.yaml with one defect.
+chomp:
+  n_points: 101
+  smoothness: velocity
+  lambda: 100.0
+  epsilon_m: 0.10
+  obstacle_weight: 200.0
+  self_epsilon_m: 0.04
+  self_weight: 200.0
+  max_joint_step_rad: 0.1
+  max_iterations: 200
+  relative_tolerance: 1.0e-5
+  time_limit_s: 60.0
+  collision_check_every: 10
+# Weighting of reconfiguration (1) against transport (0) cost, eq. 2.
+alpha: 0.5
+# s, cost units per metre of pushing: total = alpha s u_R + (1 - alpha) U_T.
+# Measured on book_01 (14 seeds, equal_iterations): u_R about 0.45-0.47 m, so
+# s u_R about 46, against U_T about 97-110: the two parts are of the same order.
+cost_scale_per_m: 100.0
+# Weightings of --protocol alpha_sweep (paper Fig. 8).
+alphas: [0.0, 0.25, 0.5, 0.75, 1.0]
+algorithms: [reconfiguration_chomp, pregrasp_chomp, startset_chomp, best_of]
+master_seed: 1
+max_seeds: 0
+# Iteration budget of --protocol equal_iterations (early stop disabled).
+equal_iterations: 100
+grasp_attempts: 10
+push:
+  num_headings: 16
+  resolution_m: 0.5
