@@ -14,8 +14,9 @@ option(PGB_WERROR "Treat warnings as errors" OFF)
 option(PGB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PGB_BUILD_TESTS "Build the test suite" ON)
 option(PGB_BUILD_BENCHMARKS "Build pregrasp-microbench" ON)
-# libFuzzer targets (tests/fuzz/, clang only): everything is compiled with coverage
-# instrumentation and ASan + UBSan; scripts/fuzz.sh builds and runs them.
+# libFuzzer targets (tests/fuzz/, clang only): everything is compiled with ASan + UBSan, the
+# input readers with coverage instrumentation too; scripts/fuzz.sh builds and runs them, and
+# scripts/sanitize.sh runs the test suite in the same build.
 option(PGB_FUZZ "Build the libFuzzer targets in tests/fuzz (clang)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
@@ -30,7 +31,10 @@ if(PGB_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "PGB_FUZZ needs clang (CXX=clang++), not ${CMAKE_CXX_COMPILER_ID}")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+  # ASan + UBSan everywhere; libFuzzer's coverage hooks only on the libraries whose input
+  # readers the fuzz targets drive (lib/CMakeLists.txt), so that the numerical code the
+  # sanitized test suite runs in the same build is not slowed by them.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()

@@ -38,3 +38,11 @@ foreach(l core robot world scene push chomp tasks bench)
   endif()
 endforeach()
 target_link_libraries(pregrasp INTERFACE nlohmann_json::nlohmann_json Threads::Threads)
+
+# The fuzz targets (tests/fuzz/) read scenes (core, scene) and JSON records and summaries
+# (bench): coverage hooks there only.
+if(PGB_FUZZ)
+  foreach(l core scene bench)
+    target_compile_options(pgb_${l} PRIVATE -fsanitize=fuzzer-no-link)
+  endforeach()
+endif()

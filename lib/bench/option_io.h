@@ -21,6 +21,7 @@ template <class T>
 void readFields(const YamlNode& map, T& o, const OptionTable<T>& table, const std::string& prefix,
                 OptionNodes& where) {
   for (const OptionField<T>& f : table) {
+    if (!f.settable) continue;
     const auto n = map.find(f.name);
     if (!n) continue;
     std::visit(
@@ -51,11 +52,12 @@ void readFields(const YamlNode& map, T& o, const OptionTable<T>& table, const st
   }
 }
 
-/// The names of a table's fields (the keys its map accepts).
+/// The names of a table's settable fields (the keys its map accepts).
 template <class T>
 std::vector<std::string> fieldNames(const OptionTable<T>& table) {
   std::vector<std::string> out;
-  for (const OptionField<T>& f : table) out.push_back(f.name);
+  for (const OptionField<T>& f : table)
+    if (f.settable) out.push_back(f.name);
   return out;
 }
 
@@ -85,7 +87,7 @@ std::string markdownTable(const T& defaults, const OptionTable<T>& table,
     const std::string type = typeOf(f);
     const std::string rule = type == "boolean" || type == "4 booleans" ? "" : ruleOf(f);
     s += "| `" + prefix + f.name + "` | " + type + " | " + f.unit + " | " + def + " | " + rule +
-         " | " + f.doc + " |\n";
+         " | " + f.doc + (f.settable ? "" : " (set by the runner, not by a config)") + " |\n";
   }
   return s;
 }

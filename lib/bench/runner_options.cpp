@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include "bench/option_io.h"
@@ -52,28 +53,6 @@ void require(bool ok, const std::string& field, double value, const char* rule) 
                      formatNumber(value));
 }
 
-const std::vector<std::string> kChompKeys = {"n_points",
-                                             "smoothness",
-                                             "lambda",
-                                             "epsilon_m",
-                                             "obstacle_weight",
-                                             "self_epsilon_m",
-                                             "self_weight",
-                                             "max_joint_step_rad",
-                                             "max_iterations",
-                                             "relative_tolerance",
-                                             "time_limit_s",
-                                             "collision_check_every",
-                                             "constraint_tolerance",
-                                             "max_newton_steps",
-                                             "support_release_waypoints",
-                                             "max_limit_corrections",
-                                             "object_sphere_tolerance_m"};
-
-const std::vector<std::string> kOmplKeys = {"max_iterations", "rrtstar_iterations", "time_limit_s",
-                                            "start_states",   "start_draws",        "range_rad",
-                                            "simplify"};
-
 const std::vector<std::string> kTopKeys = {"chomp",
                                            "alpha",
                                            "cost_scale_per_m",
@@ -111,20 +90,8 @@ using Where = std::map<std::string, YamlNode>;
 // The keys of a CHOMP map into `k`; each node is noted in `where` under prefix + key.
 void readChomp(const YamlNode& c, ChompOptions& k, const std::string& prefix, Where& where) {
   if (!c.isMap()) c.fail("a map of CHOMP options");
-  c.checkKeys(kChompKeys);
-  const auto num = [&](const std::string& key, double& out) {
-    if (auto n = c.find(key)) {
-      out = n->number();
-      where.emplace(prefix + key, *n);
-    }
-  };
-  const auto integer = [&](const std::string& key, int& out) {
-    if (auto n = c.find(key)) {
-      out = n->integer();
-      where.emplace(prefix + key, *n);
-    }
-  };
-  integer("n_points", k.n_points);
+  c.checkKeys(chompOptionKeys());
+  readFields(c, k, ChompOptions::fields(), prefix, where);
   if (auto n = c.find("smoothness")) {
     try {
       k.smoothness = smoothnessTypeFromString(n->string());
@@ -132,21 +99,6 @@ void readChomp(const YamlNode& c, ChompOptions& k, const std::string& prefix, Wh
       n->fail("velocity or acceleration");
     }
   }
-  num("lambda", k.lambda);
-  num("epsilon_m", k.epsilon_m);
-  num("obstacle_weight", k.obstacle_weight);
-  num("self_epsilon_m", k.self_epsilon_m);
-  num("self_weight", k.self_weight);
-  num("max_joint_step_rad", k.max_joint_step_rad);
-  integer("max_iterations", k.max_iterations);
-  num("relative_tolerance", k.relative_tolerance);
-  num("time_limit_s", k.time_limit_s);
-  integer("collision_check_every", k.collision_check_every);
-  num("constraint_tolerance", k.constraint_tolerance);
-  integer("max_newton_steps", k.max_newton_steps);
-  integer("support_release_waypoints", k.support_release_waypoints);
-  integer("max_limit_corrections", k.max_limit_corrections);
-  num("object_sphere_tolerance_m", k.object_sphere_tolerance_m);
 }
 
 // A number >= 0 or a non-empty list of distinct ones.
@@ -210,41 +162,17 @@ void readDrill(const YamlNode& d, DrillSettings& o, Where& where) {
     o.sweep = n->string();
     where.emplace("drill.sweep", *n);
   }
-  const auto num = [&](const std::string& key, double& out) {
-    if (auto n = d.find(key)) {
-      out = n->number();
-      where.emplace("drill." + key, *n);
-    }
-  };
-  num("torque_limit_fraction", o.torque_limit_fraction);
-  num("distance_smoothing_m", o.distance_smoothing_m);
-  num("fd_step_rad", o.fd_step_rad);
+  readFields(d, o, DrillSettings::fields(), "drill.", where);
 }
 
 }  // namespace
 
-void OmplOptions::validate() const {
-  const auto need = [](bool ok, const std::string& field, double value, const char* rule) {
-    if (!ok)
-      throw InputError("OmplOptions." + field + ": expected " + rule + ", got " +
-                       formatNumber(value));
-  };
-  need(max_iterations >= 1, "max_iterations", max_iterations, ">= 1");
-  need(rrtstar_iterations >= 1, "rrtstar_iterations", rrtstar_iterations, ">= 1");
-  need(std::isfinite(time_limit_s) && time_limit_s > 0, "time_limit_s", time_limit_s,
-       "a finite number > 0");
-  need(start_states >= 1, "start_states", start_states, ">= 1");
-  need(start_draws >= 1, "start_draws", start_draws, ">= 1");
-  need(std::isfinite(range_rad) && range_rad >= 0, "range_rad", range_rad,
-       ">= 0 (0 = OMPL's default)");
-}
+void OmplOptions::validate() const { validateFields(*this, fields(), "OmplOptions"); }
 
 void RunnerOptions::validate() const {
   chomp.validate();
   ompl.validate();
-  require(std::isfinite(alpha) && alpha >= 0 && alpha <= 1, "alpha", alpha, "a number in [0, 1]");
-  require(std::isfinite(cost_scale_per_m) && cost_scale_per_m > 0, "cost_scale_per_m",
-          cost_scale_per_m, "> 0");
+  validateFields(*this, fields(), "RunnerOptions");
   if (algorithms.empty()) throw InputError("RunnerOptions.algorithms: expected at least one");
   for (std::size_t i = 0; i < algorithms.size(); ++i) {
     const std::string& a = algorithms[i];
@@ -263,17 +191,6 @@ void RunnerOptions::validate() const {
       throw InputError("RunnerOptions.alphas: expected each weighting once, got " +
                        formatNumber(a) + " twice");
   }
-  require(max_seeds >= 0, "max_seeds", max_seeds, ">= 0");
-  require(equal_iterations >= 1, "equal_iterations", equal_iterations, ">= 1");
-  require(grasp_attempts >= 1, "grasp_attempts", grasp_attempts, ">= 1");
-  require(std::isfinite(check_step_rad) && check_step_rad > 0, "check_step_rad", check_step_rad,
-          "> 0");
-  require(std::isfinite(joint_tolerance_rad) && joint_tolerance_rad >= 0, "joint_tolerance_rad",
-          joint_tolerance_rad, ">= 0");
-  require(std::isfinite(constraint_tolerance) && constraint_tolerance > 0, "constraint_tolerance",
-          constraint_tolerance, "> 0");
-  require(std::isfinite(run_time_limit_s) && run_time_limit_s >= 0, "run_time_limit_s",
-          run_time_limit_s, ">= 0 (0 = no limit)");
   try {
     drill.chomp.validate();
   } catch (const InputError& e) {
@@ -289,12 +206,72 @@ void RunnerOptions::validate() const {
   }
   if (drill.sweep.empty())
     throw InputError("RunnerOptions.drill.sweep: expected a non-empty label");
-  require(std::isfinite(drill.torque_limit_fraction) && drill.torque_limit_fraction > 0,
-          "drill.torque_limit_fraction", drill.torque_limit_fraction, "> 0");
-  require(std::isfinite(drill.distance_smoothing_m) && drill.distance_smoothing_m > 0,
-          "drill.distance_smoothing_m", drill.distance_smoothing_m, "> 0");
-  require(std::isfinite(drill.fd_step_rad) && drill.fd_step_rad > 0 && drill.fd_step_rad < 0.1,
-          "drill.fd_step_rad", drill.fd_step_rad, "in (0, 0.1)");
+  validateFields(drill, DrillSettings::fields(), "RunnerOptions.drill");
+}
+
+const OptionTable<RunnerOptions>& RunnerOptions::fields() {
+  using O = RunnerOptions;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  static const OptionTable<O> table = {
+      {"alpha", &O::alpha, "", 0, 1, false, false,
+       "weighting of reconfiguration (1) against transport (0) cost, eq. 2"},
+      {"cost_scale_per_m", &O::cost_scale_per_m, "1/m", 0, inf, true, false,
+       "s, cost units per metre of pushing: total = alpha s u_R + (1 - alpha) U_T"},
+      {"master_seed", &O::master_seed, "", 0, inf, false, false,
+       "every run draws from Rng(deriveSeed(master_seed, run key))"},
+      {"max_seeds", &O::max_seeds, "", 0, inf, false, false,
+       "seeds per scene (the first of the seed file); 0 = all"},
+      {"equal_iterations", &O::equal_iterations, "", 1, inf, false, false,
+       "iteration budget of the equal_iterations protocol"},
+      {"grasp_attempts", &O::grasp_attempts, "", 1, inf, false, false,
+       "IK attempts for Pre-Grasp CHOMP's start at o_tau"},
+      {"arm_aware_push", &O::arm_aware_push, "", -inf, inf, false, false,
+       "the pushing lattice only with the sides some push arm can reach"},
+      {"check_step_rad", &O::check_step_rad, "rad", 0, inf, true, false,
+       "largest joint step between the exact collision checks of a trajectory"},
+      {"joint_tolerance_rad", &O::joint_tolerance_rad, "rad", 0, inf, false, false,
+       "joint-limit and goal tolerance of the validation"},
+      {"constraint_tolerance", &O::constraint_tolerance, "", 0, inf, true, false,
+       "start-constraint residual allowed by the validation"},
+      {"run_time_limit_s", &O::run_time_limit_s, "s", 0, inf, false, false,
+       "wall-clock limit of one run after the scene's shared data; 0 = none"},
+  };
+  return table;
+}
+
+const OptionTable<OmplOptions>& OmplOptions::fields() {
+  using O = OmplOptions;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  static const OptionTable<O> table = {
+      {"max_iterations", &O::max_iterations, "", 1, inf, false, false,
+       "iterations of RRT-Connect before it gives up"},
+      {"rrtstar_iterations", &O::rrtstar_iterations, "", 1, inf, false, false,
+       "iterations of RRT* (a fixed count)"},
+      {"time_limit_s", &O::time_limit_s, "s", 0, inf, true, false,
+       "wall-clock backstop of one planner call"},
+      {"start_states", &O::start_states, "", 1, inf, false, false,
+       "start states of startset_rrtconnect (the seed's and draws on the surface)"},
+      {"start_draws", &O::start_draws, "", 1, inf, false, false,
+       "surface draws tried per extra start state"},
+      {"range_rad", &O::range_rad, "rad", 0, inf, false, false,
+       "largest extension of a tree; 0 = OMPL's default"},
+      {"simplify", &O::simplify, "", -inf, inf, false, false,
+       "run OMPL's PathSimplifier on the solution"},
+  };
+  return table;
+}
+
+const OptionTable<DrillSettings>& DrillSettings::fields() {
+  using O = DrillSettings;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  static const OptionTable<O> table = {
+      {"torque_limit_fraction", &O::torque_limit_fraction, "", 0, inf, true, false,
+       "share of the URDF effort limits a lift may use"},
+      {"distance_smoothing_m", &O::distance_smoothing_m, "m", 0, inf, true, false, "delta of u_d"},
+      {"fd_step_rad", &O::fd_step_rad, "rad", 0, 0.1, true, true,
+       "central-difference step of grad u_f"},
+  };
+  return table;
 }
 
 ChompOptions drillChompDefaults() {
@@ -322,9 +299,19 @@ ChompOptions RunnerOptions::chompFor(Protocol protocol) const {
 }
 
 const std::vector<std::string>& runnerOptionKeys() { return kTopKeys; }
-const std::vector<std::string>& chompOptionKeys() { return kChompKeys; }
+const std::vector<std::string>& chompOptionKeys() {
+  static const std::vector<std::string> keys = [] {
+    std::vector<std::string> k = fieldNames(ChompOptions::fields());
+    k.insert(k.begin() + 1, "smoothness");  // after n_points, as configs/book.yaml
+    return k;
+  }();
+  return keys;
+}
 const std::vector<std::string>& drillOptionKeys() { return kDrillKeys; }
-const std::vector<std::string>& omplOptionKeys() { return kOmplKeys; }
+const std::vector<std::string>& omplOptionKeys() {
+  static const std::vector<std::string> keys = fieldNames(OmplOptions::fields());
+  return keys;
+}
 
 RunnerOptions runnerOptionsFromYaml(const YamlNode& root) {
   return runnerOptionsFromYaml(root, RunnerOptions{});
@@ -335,18 +322,6 @@ RunnerOptions runnerOptionsFromYaml(const YamlNode& root, const RunnerOptions& b
   root.checkKeys(kTopKeys);
   RunnerOptions o = base;
   std::map<std::string, YamlNode> where;  // field -> node, to place validate()'s complaints
-  const auto num = [&](const YamlNode& m, const std::string& key, double& out) {
-    if (auto n = m.find(key)) {
-      out = n->number();
-      where.emplace(key, *n);
-    }
-  };
-  const auto integer = [&](const YamlNode& m, const std::string& key, int& out) {
-    if (auto n = m.find(key)) {
-      out = n->integer();
-      where.emplace(key, *n);
-    }
-  };
   if (auto c = root.find("chomp")) readChomp(*c, o.chomp, "", where);
   // Top-level names after the CHOMP ones: constraint_tolerance exists in both, and a
   // RunnerOptions complaint names the top-level key.
@@ -354,20 +329,12 @@ RunnerOptions runnerOptionsFromYaml(const YamlNode& root, const RunnerOptions& b
   chomp_where.swap(where);
   if (auto c = root.find("ompl")) {
     if (!c->isMap()) c->fail("a map of OMPL baseline options");
-    c->checkKeys(kOmplKeys);
-    OmplOptions& k = o.ompl;
-    integer(*c, "max_iterations", k.max_iterations);
-    integer(*c, "rrtstar_iterations", k.rrtstar_iterations);
-    num(*c, "time_limit_s", k.time_limit_s);
-    integer(*c, "start_states", k.start_states);
-    integer(*c, "start_draws", k.start_draws);
-    num(*c, "range_rad", k.range_rad);
-    if (auto n = c->find("simplify")) k.simplify = n->boolean();
+    c->checkKeys(omplOptionKeys());
+    readFields(*c, o.ompl, OmplOptions::fields(), "", where);
   }
   std::map<std::string, YamlNode> ompl_where;
   ompl_where.swap(where);
-  num(root, "alpha", o.alpha);
-  num(root, "cost_scale_per_m", o.cost_scale_per_m);
+  readFields(root, o, RunnerOptions::fields(), "", where);
   if (auto a = root.find("algorithms")) {
     if (!a->isSequence() || a->size() == 0) a->fail("a list of 1 or more algorithms");
     o.algorithms.clear();
@@ -392,15 +359,6 @@ RunnerOptions runnerOptionsFromYaml(const YamlNode& root, const RunnerOptions& b
     }
     where.emplace("alphas", *a);
   }
-  if (auto n = root.find("master_seed")) o.master_seed = n->unsignedInteger();
-  integer(root, "max_seeds", o.max_seeds);
-  integer(root, "equal_iterations", o.equal_iterations);
-  integer(root, "grasp_attempts", o.grasp_attempts);
-  if (auto n = root.find("arm_aware_push")) o.arm_aware_push = n->boolean();
-  num(root, "check_step_rad", o.check_step_rad);
-  num(root, "joint_tolerance_rad", o.joint_tolerance_rad);
-  num(root, "constraint_tolerance", o.constraint_tolerance);
-  num(root, "run_time_limit_s", o.run_time_limit_s);
   if (auto d = root.find("drill")) readDrill(*d, o.drill, where);
   readPushAndContext(root, o, where);
   try {
@@ -429,52 +387,20 @@ RunnerOptions loadRunnerOptions(const std::string& path) {
 }
 
 nlohmann::json toJson(const ChompOptions& o) {
-  return {{"n_points", o.n_points},
-          {"smoothness", toString(o.smoothness)},
-          {"lambda", o.lambda},
-          {"epsilon_m", o.epsilon_m},
-          {"obstacle_weight", o.obstacle_weight},
-          {"self_epsilon_m", o.self_epsilon_m},
-          {"self_weight", o.self_weight},
-          {"start_cost_weight", o.start_cost_weight},
-          {"max_joint_step_rad", o.max_joint_step_rad},
-          {"max_iterations", o.max_iterations},
-          {"relative_tolerance", o.relative_tolerance},
-          {"time_limit_s", o.time_limit_s},
-          {"collision_check_every", o.collision_check_every},
-          {"constraint_tolerance", o.constraint_tolerance},
-          {"max_newton_steps", o.max_newton_steps},
-          {"support_release_waypoints", o.support_release_waypoints},
-          {"max_limit_corrections", o.max_limit_corrections},
-          {"object_sphere_tolerance_m", o.object_sphere_tolerance_m}};
+  nlohmann::json j = fieldsToJson(o, ChompOptions::fields());
+  j["smoothness"] = toString(o.smoothness);
+  return j;
 }
 
-nlohmann::json toJson(const OmplOptions& o) {
-  return {{"max_iterations", o.max_iterations},
-          {"rrtstar_iterations", o.rrtstar_iterations},
-          {"time_limit_s", o.time_limit_s},
-          {"start_states", o.start_states},
-          {"start_draws", o.start_draws},
-          {"range_rad", o.range_rad},
-          {"simplify", o.simplify}};
-}
+nlohmann::json toJson(const OmplOptions& o) { return fieldsToJson(o, OmplOptions::fields()); }
 
 nlohmann::json toJson(const RunnerOptions& o) {
-  nlohmann::json j = {{"chomp", toJson(o.chomp)},
-                      {"alpha", o.alpha},
-                      {"cost_scale_per_m", o.cost_scale_per_m},
-                      {"algorithms", o.algorithms},
-                      {"alphas", o.alphas},
-                      {"master_seed", o.master_seed},
-                      {"max_seeds", o.max_seeds},
-                      {"equal_iterations", o.equal_iterations},
-                      {"grasp_attempts", o.grasp_attempts},
-                      {"arm_aware_push", o.arm_aware_push},
-                      {"check_step_rad", o.check_step_rad},
-                      {"joint_tolerance_rad", o.joint_tolerance_rad},
-                      {"constraint_tolerance", o.constraint_tolerance}};
+  nlohmann::json j = fieldsToJson(o, RunnerOptions::fields());
+  j["chomp"] = toJson(o.chomp);
+  j["algorithms"] = o.algorithms;
+  j["alphas"] = o.alphas;
   // Only when set: runs without a limit keep the keys they had before the option existed.
-  if (o.run_time_limit_s > 0) j["run_time_limit_s"] = o.run_time_limit_s;
+  if (!(o.run_time_limit_s > 0)) j.erase("run_time_limit_s");
   j["drill"] = toJson(o.drill);
   j["push"] = fieldsToJson(o.push, PushOptions::fields());
   j["push_arm"] = fieldsToJson(o.push_arm, PushArmOptions::fields());
@@ -489,13 +415,12 @@ nlohmann::json toJson(const RunnerOptions& o) {
 }
 
 nlohmann::json toJson(const DrillSettings& o) {
-  return {{"chomp", toJson(o.chomp)},
-          {"beta_f", o.beta_f},
-          {"beta_d", o.beta_d},
-          {"sweep", o.sweep},
-          {"torque_limit_fraction", o.torque_limit_fraction},
-          {"distance_smoothing_m", o.distance_smoothing_m},
-          {"fd_step_rad", o.fd_step_rad}};
+  nlohmann::json j = fieldsToJson(o, DrillSettings::fields());
+  j["chomp"] = toJson(o.chomp);
+  j["beta_f"] = o.beta_f;
+  j["beta_d"] = o.beta_d;
+  j["sweep"] = o.sweep;
+  return j;
 }
 
 }  // namespace pgb::bench

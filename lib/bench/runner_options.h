@@ -50,6 +50,8 @@ struct OmplOptions {
   /// Run OMPL's PathSimplifier (simplifyMax: shortcutting, B-spline smoothing, vertex
   /// reduction) on the solution.
   bool simplify = true;
+  /// The fields above, as the config's `ompl` map names them (core/option_table.h).
+  static const OptionTable<OmplOptions>& fields();
   /// Throws InputError naming the first field that breaks its rule.
   void validate() const;
 };
@@ -77,6 +79,8 @@ struct DrillSettings {
   double torque_limit_fraction = 1.0;         ///< share of the URDF effort limits a lift may use
   double distance_smoothing_m = 1e-3;         ///< delta of u_d
   double fd_step_rad = 1e-4;                  ///< central-difference step of grad u_f
+  /// torque_limit_fraction, distance_smoothing_m and fd_step_rad (core/option_table.h).
+  static const OptionTable<DrillSettings>& fields();
   /// beta_f x beta_d, beta_f outermost, in the order given.
   std::vector<DrillWeights> weights() const;
 };
@@ -132,6 +136,9 @@ struct RunnerOptions {
   /// are not in the config.
   ContextOptions context;
 
+  /// The scalar fields above (alpha ... run_time_limit_s), as the config's top level names
+  /// them (core/option_table.h); the maps and lists are read by their own rules.
+  static const OptionTable<RunnerOptions>& fields();
   /// Throws InputError naming the first field that breaks its rule.
   void validate() const;
   /// The CHOMP options a protocol runs with: equal_iterations fixes max_iterations to

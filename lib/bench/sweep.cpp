@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <set>
 
+#include "bench/option_io.h"
 #include "core/error.h"
 #include "scene/yaml_reader.h"
 
@@ -68,11 +69,23 @@ std::string safeName(const std::string& s) {
 std::vector<std::string> sweepableKeys() {
   std::vector<std::string> keys;
   for (const std::string& k : runnerOptionKeys())
-    if (k != "chomp" && k != "drill") keys.push_back(k);
+    if (k != "chomp" && k != "drill" && k != "ompl" && k != "push" && k != "push_arm" &&
+        k != "context")
+      keys.push_back(k);
   for (const std::string& k : chompOptionKeys()) keys.push_back("chomp." + k);
   for (const std::string& k : drillOptionKeys())
     if (k != "chomp") keys.push_back("drill." + k);
   for (const std::string& k : chompOptionKeys()) keys.push_back("drill.chomp." + k);
+  for (const std::string& k : omplOptionKeys()) keys.push_back("ompl." + k);
+  const auto add = [&](const std::string& prefix, const std::vector<std::string>& names) {
+    for (const std::string& k : names) keys.push_back(prefix + k);
+  };
+  add("push.", fieldNames(PushOptions::fields()));
+  add("push_arm.", fieldNames(PushArmOptions::fields()));
+  add("context.", fieldNames(ContextOptions::fields()));
+  add("context.spheres.", fieldNames(SphereOptions::fields()));
+  add("context.sdf.", fieldNames(SdfOptions::fields()));
+  add("context.ik.", fieldNames(IkOptions::fields()));
   return keys;
 }
 

@@ -2,47 +2,58 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "core/error.h"
 
 namespace pgb {
 
-namespace {
-void require(bool ok, const char* field, double value, const char* rule) {
-  if (!ok) {
-    char got[32];
-    std::snprintf(got, sizeof got, "%.6g", value + 0.0);  // 0, not 0.000000; -0 as 0
-    throw InputError(std::string("ChompOptions.") + field + ": expected " + rule + ", got " + got);
-  }
+const OptionTable<ChompOptions>& ChompOptions::fields() {
+  using O = ChompOptions;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  static const OptionTable<O> table = {
+      {"n_points", &O::n_points, "", 3, inf, false, false,
+       "waypoints N including both ends; dt = 1/(N-1)"},
+      {"lambda", &O::lambda, "", 0, inf, true, false,
+       "step regulariser of eq. 6-7 (larger = smaller steps)"},
+      {"epsilon_m", &O::epsilon_m, "m", 0, inf, true, false, "obstacle cost margin epsilon"},
+      {"obstacle_weight", &O::obstacle_weight, "", 0, inf, false, false, "factor on f_obs"},
+      {"self_epsilon_m", &O::self_epsilon_m, "m", 0, inf, true, false, "self-collision margin"},
+      {"self_weight", &O::self_weight, "", 0, inf, false, false,
+       "factor on the self-collision cost; 0 disables it"},
+      {"start_cost_weight", &O::start_cost_weight, "", 0, inf, false, false,
+       "factor on the lifted start cost u (eq. 12); Reconfiguration CHOMP's is alpha s / (1 - "
+       "alpha)",
+       false},
+      {"max_joint_step_rad", &O::max_joint_step_rad, "rad", 0, inf, false, false,
+       "largest joint motion of any waypoint per iteration; 0 = no cap"},
+      {"max_iterations", &O::max_iterations, "", 0, inf, false, false, "iterations of eq. 7/11"},
+      {"relative_tolerance", &O::relative_tolerance, "", 0, inf, false, false,
+       "converged when |U_prev - U| <= tol |U|"},
+      {"time_limit_s", &O::time_limit_s, "s", 0, inf, true, false, "wall-clock cap"},
+      {"collision_check_every", &O::collision_check_every, "iterations", 1, inf, false, false,
+       "exact checker period (if a checker is given)"},
+      {"constraint_tolerance", &O::constraint_tolerance, "", 0, inf, true, false,
+       "target |h| of the Newton offset correction (eq. 11c)"},
+      {"max_newton_steps", &O::max_newton_steps, "", 1, inf, false, false,
+       "Newton steps of the offset correction per iteration"},
+      {"support_release_waypoints", &O::support_release_waypoints, "", 0, inf, false, false,
+       "object spheres at waypoints [0, k) use the support-free distance field (k < n_points)"},
+      {"max_limit_corrections", &O::max_limit_corrections, "", 0, inf, false, false,
+       "smooth joint-limit corrections per iteration"},
+      {"object_sphere_tolerance_m", &O::object_sphere_tolerance_m, "m", 0, inf, true, false,
+       "covering tolerance of the object's spheres"},
+  };
+  return table;
 }
-}  // namespace
 
 void ChompOptions::validate() const {
-  require(n_points >= 3, "n_points", n_points, ">= 3");
-  require(std::isfinite(lambda) && lambda > 0, "lambda", lambda, "> 0");
-  require(std::isfinite(epsilon_m) && epsilon_m > 0, "epsilon_m", epsilon_m, "> 0");
-  require(std::isfinite(obstacle_weight) && obstacle_weight >= 0, "obstacle_weight",
-          obstacle_weight, ">= 0");
-  require(std::isfinite(self_epsilon_m) && self_epsilon_m > 0, "self_epsilon_m", self_epsilon_m,
-          "> 0");
-  require(std::isfinite(self_weight) && self_weight >= 0, "self_weight", self_weight, ">= 0");
-  require(std::isfinite(start_cost_weight) && start_cost_weight >= 0, "start_cost_weight",
-          start_cost_weight, ">= 0");
-  require(std::isfinite(max_joint_step_rad) && max_joint_step_rad >= 0, "max_joint_step_rad",
-          max_joint_step_rad, ">= 0");
-  require(max_iterations >= 0, "max_iterations", max_iterations, ">= 0");
-  require(std::isfinite(relative_tolerance) && relative_tolerance >= 0, "relative_tolerance",
-          relative_tolerance, ">= 0");
-  require(time_limit_s > 0, "time_limit_s", time_limit_s, "> 0");
-  require(collision_check_every >= 1, "collision_check_every", collision_check_every, ">= 1");
-  require(std::isfinite(constraint_tolerance) && constraint_tolerance > 0, "constraint_tolerance",
-          constraint_tolerance, "> 0");
-  require(max_newton_steps >= 1, "max_newton_steps", max_newton_steps, ">= 1");
-  require(support_release_waypoints >= 0 && support_release_waypoints < n_points,
-          "support_release_waypoints", support_release_waypoints, "in [0, n_points)");
-  require(max_limit_corrections >= 0, "max_limit_corrections", max_limit_corrections, ">= 0");
-  require(std::isfinite(object_sphere_tolerance_m) && object_sphere_tolerance_m > 0,
-          "object_sphere_tolerance_m", object_sphere_tolerance_m, "> 0");
+  validateFields(*this, fields(), "ChompOptions");
+  if (support_release_waypoints >= n_points)
+    throw InputError(
+        "ChompOptions.support_release_waypoints: expected an integer in [0, "
+        "n_points), got " +
+        std::to_string(support_release_waypoints));
 }
 
 namespace {

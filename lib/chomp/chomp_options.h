@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "chomp/smoothness.h"
+#include "core/option_table.h"
 
 namespace pgb {
 
@@ -36,7 +37,10 @@ struct ChompOptions {
   int max_limit_corrections = 50;  ///< libcd-style smooth joint-limit corrections per iteration
   double object_sphere_tolerance_m = 0.01;  ///< covering tolerance of the object's spheres, m
 
-  /// Throws InputError naming the first field out of range.
+  /// The fields above but smoothness (read and echoed by name), as the config's `chomp` map
+  /// names them (core/option_table.h); start_cost_weight is the runner's, not settable.
+  static const OptionTable<ChompOptions>& fields();
+  /// Throws InputError ("ChompOptions.<field>: ...") naming the first field out of range.
   void validate() const;
 };
 

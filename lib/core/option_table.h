@@ -32,6 +32,8 @@ struct OptionField {
   bool lo_open = false;
   bool hi_open = false;
   std::string doc;
+  /// false: echoed and validated, but not read from a config (set by the runner).
+  bool settable = true;
 };
 
 template <class T>

@@ -103,7 +103,8 @@ TEST(Sweep, DrillKeysReachIntoTheDrillMapAndItsChomp) {
     loadSweep(bad);
     ADD_FAILURE() << "accepted a negative lambda";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(":3:29: grid.drill.chomp.lambda[1]: expected > 0, got -1"),
+    EXPECT_NE(std::string(e.what()).find(
+                  ":3:29: grid.drill.chomp.lambda[1]: expected a number > 0, got -1"),
               std::string::npos)
         << e.what();
   }
@@ -166,7 +167,7 @@ INSTANTIATE_TEST_SUITE_P(Files, BadSweepTest, ::testing::Values(
     BadSweep{"scenes: [base.yaml]\ngrid: {alpha: [0.5, 0.5]}\n",
              "2:21: grid.alpha[1]: expected values that are all different, got 0.5"},
     BadSweep{"scenes: [base.yaml]\ngrid:\n  chomp.lambda: [10, -1]\n",
-             "3:22: grid.chomp.lambda[1]: expected > 0, got -1"},
+             "3:22: grid.chomp.lambda[1]: expected a number > 0, got -1"},
     BadSweep{"scenes: [base.yaml]\ngrid:\n  chomp.colour: [1]\n",
              "3:3: grid.chomp.colour: expected one of the keys {"},
     BadSweep{"scenes: [base.yaml]\ngrid:\n  chomp.max_iterations: [1.5]\n",

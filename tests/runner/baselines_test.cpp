@@ -10,6 +10,7 @@
 
 #include "bench/batch.h"
 #include "bench/merge.h"
+#include "bench/ompl_baselines.h"
 #include "core/error.h"
 #include "robot/kinematics.h"
 #include "tasks/transport.h"
@@ -223,6 +224,20 @@ std::string errorOf(const std::string& text) {
     return e.what();
   }
   return "";
+}
+
+// A start OMPL judges invalid (here beyond a joint limit) is reported as such, which the
+// runner records as unreachable, not as a timeout.
+TEST(Baselines, AnInvalidStartIsReportedAsSuch) {
+  const TaskContext& ctx = setup().context();
+  const VecX goal = setup().seeds().goal;
+  VecX start = goal;
+  start[0] = ctx.model().upperLimits()[0] + 0.5;
+  const OmplPlanResult r = planOmpl(ctx, {start}, goal, OmplPlanner::RrtConnect,
+                                    baselineOptions().ompl, 31, 0.04, 10.0, 1);
+  EXPECT_FALSE(r.found);
+  EXPECT_TRUE(r.invalid_start) << r.message;
+  EXPECT_FALSE(r.timeout);
 }
 
 TEST(Baselines, SelectableByNameInAConfigAndBadNamesRejected) {

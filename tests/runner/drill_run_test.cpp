@@ -128,11 +128,12 @@ TEST(DrillOptions, ReadStrictly) {
        "d.yaml:1:21: drill.beta_d[1]: expected a weight not listed before, got 1"},
       {"drill: {colour: red}\n", "colour"},
       {"drill: {torque_limit_fraction: 0}\n",
-       "d.yaml:1:32: drill.torque_limit_fraction: expected > 0, got 0"},
-      {"drill: {chomp: {lambda: -1}}\n", "d.yaml:1:25: drill.chomp.lambda: expected > 0, got -1"},
+       "d.yaml:1:32: drill.torque_limit_fraction: expected a number > 0, got 0"},
+      {"drill: {chomp: {lambda: -1}}\n",
+       "d.yaml:1:25: drill.chomp.lambda: expected a number > 0, got -1"},
       {"drill: {chomp: {colour: 1}}\n", "colour"},
       {"drill: [1]\n", "d.yaml:1:8: drill: expected a map of drill options"},
-      {"drill: {fd_step_rad: 0.5}\n", "fd_step_rad: expected in (0, 0.1)"},
+      {"drill: {fd_step_rad: 0.5}\n", "fd_step_rad: expected a number in (0, 0.1)"},
   };
   for (const auto& [text, message] : bad) {
     try {
