@@ -216,6 +216,14 @@ const char* const kTable = R"(    - id: table
       primitive_poses: [{position: [2, 2, 0.35]}]
 )";
 
+// The world of a scene that includes `file`, placed by an offset at `position` turned by 90
+// degrees about z, beside the inline table.
+std::string includedWorld(const std::string& file, const std::string& position) {
+  return "  file: " + file + "\n  offset: {position: " + position +
+         ", orientation: [0, 0, 0.7071068, 0.7071068]}\n  collision_objects:\n" +
+         std::string(kTable);
+}
+
 // The robot at (1, 2, 0), turned by 90 degrees about z; the chain from base_link.
 const char* const kMobileRobot =
     "{urdf: mobile_arm.urdf, base_link: base_link, tip_link: tool,\n"
@@ -285,11 +293,7 @@ TEST(ParseScene, IncludedPlanningSceneYaml) {
   expectPose(tray.pose, Vec3(0.9, 1.85, 0.4), rotZ(M_PI), 1e-6);
 
   // offset (0, 0, 0.5), Rz(90): Rz(90) (1.2, 2.7, 0.8) + (0, 0, 0.5) = (-2.7, 1.2, 1.3).
-  const std::string moved =
-      "  file: worlds/clutter_mbm.yaml\n"
-      "  offset: {position: [0, 0, 0.5], orientation: [0, 0, 0.7071068, 0.7071068]}\n"
-      "  collision_objects:\n" +
-      std::string(kTable);
+  const std::string moved = includedWorld("worlds/clutter_mbm.yaml", "[0, 0, 0.5]");
   const Scene m = parseScene(mobileScene(kMobileRobot, moved), "mbm.yaml", kDir + "good");
   expectPose(m.world[0].shapes[0].pose, Vec3(-2.7, 1.2, 1.3), rotZ(5 * M_PI / 4), 1e-6);
   expectPose(m.world[2].shapes[0].pose, Vec3(2, 2, 0.35), Mat3::Identity());  // not moved
@@ -344,11 +348,7 @@ TEST(ParseScene, FrameIdOfLinksFixedToTheChainBase) {
 // 0.06) = (0.5, 0.25, 0.16), both Rz(90); the ball at (-0.2, 0, 0.3). Offset T(1, 0, 0.7)
 // Rz(90): (x, y, z) -> (1 - y, x, z + 0.7).
 TEST(ParseScene, IncludedMoveItSceneWithOffset) {
-  const std::string world =
-      "  file: worlds/clutter.scene\n"
-      "  offset: {position: [1, 0, 0.7], orientation: [0, 0, 0.7071068, 0.7071068]}\n"
-      "  collision_objects:\n" +
-      std::string(kTable);
+  const std::string world = includedWorld("worlds/clutter.scene", "[1, 0, 0.7]");
   const Scene s = parseScene(mobileScene(kMobileRobot, world), "s.yaml", kDir + "good");
   ASSERT_EQ(s.world.size(), 3u);
   const CollisionObject& mug = s.world[0];
