@@ -14,10 +14,11 @@ drill:
     self_epsilon_m: 0.04
     self_weight: 200.0
     max_joint_step_rad: 0.1
+    max_start_step_m: 0.01
     max_iterations: 200
-    relative_tolerance: 1.0e-5
+    relative_tolerance: 1.0e-3
+    convergence_window: 5
     time_limit_s: 60.0
-    collision_check_every: 10
   sweep: beta_d
   beta_f: 0.3
   beta_d: [0.0, 5.0, 20.0, 50.0, 100.0, 300.0]

@@ -18,10 +18,11 @@ drill:
     self_epsilon_m: 0.04
     self_weight: 200.0
     max_joint_step_rad: 0.1
+    max_start_step_m: 0.01
     max_iterations: 200
-    relative_tolerance: 1.0e-5
+    relative_tolerance: 1.0e-3
+    convergence_window: 5
     time_limit_s: 60.0
-    collision_check_every: 10
   # A label of the weightings, echoed in the records.
   sweep: beta_f
   # One run per weighting beta_f x beta_d and case.

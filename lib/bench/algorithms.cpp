@@ -31,8 +31,25 @@ constexpr double kMinTransportShare = 1e-3;
 
 }  // namespace
 
-double startCostWeight(double alpha, double scale) {
-  return alpha * scale / std::max(1.0 - alpha, kMinTransportShare);
+double transportShare(double alpha) { return std::max(1.0 - alpha, kMinTransportShare); }
+
+double startCostWeight(double alpha, double scale) { return alpha * scale / transportShare(alpha); }
+
+double totalCost(double alpha, double reconfiguration, double transport) {
+  return alpha * reconfiguration + transportShare(alpha) * transport;
+}
+
+OptimizerTrace traceOf(const ChompResult& res) {
+  OptimizerTrace t;
+  t.converged = res.converged;
+  t.backtracks = res.backtracks;
+  const std::vector<double>& h = res.cost_history;
+  if (h.empty()) return t;
+  t.objective_seed = h.front();
+  t.objective = h.back();
+  t.objective_min = *std::min_element(h.begin(), h.end());
+  for (size_t i = 1; i < h.size(); ++i) t.rises += h[i] > h[i - 1] ? 1 : 0;
+  return t;
 }
 
 ContextOptions contextOptionsFor(TaskType task) {
@@ -173,7 +190,12 @@ void validate(SceneSetup& setup, const ChompResult& res, int surface, const Runn
   const Reconfiguration& rec = setup.reconfiguration();
   r.trajectory = res.trajectory;
   r.iterations = res.iterations;
-  const double transport = res.costs.smoothness + res.costs.obstacle + res.costs.self;
+  // Every algorithm's transport is scored by the one function (tasks/transport.h), whatever
+  // its optimiser reported; for CHOMP the two agree (the optimiser's objective is it).
+  const double transport =
+      res.trajectory.rows() >= 3 && res.trajectory.allFinite()
+          ? transportCosts(ctx, options.chomp, res.trajectory).total()
+          : std::numeric_limits<double>::quiet_NaN();
   double push_arm_s = 0.0;
   const auto finish = [&] { r.time.validate_s = since(t0) + push_arm_s; };
   if (res.status == ChompStatus::Numerical || !res.trajectory.allFinite() ||
@@ -190,7 +212,7 @@ void validate(SceneSetup& setup, const ChompResult& res, int surface, const Runn
   const double u = rec.costMap().value(r.grasp_pose);
   r.cost.reconfiguration = options.cost_scale_per_m * u;
   r.cost.transport = transport;
-  r.cost.total = options.alpha * r.cost.reconfiguration + (1.0 - options.alpha) * r.cost.transport;
+  r.cost.total = totalCost(options.alpha, r.cost.reconfiguration, r.cost.transport);
 
   if (res.status == ChompStatus::Timeout) {
     failRun(r, RunStatus::Timeout, res.message);
@@ -328,6 +350,7 @@ void runChomp(SceneSetup& setup, const Seed& seed, const std::string& start_key,
     }
     const ChompResult res = optimizeTrajectory(problem, chomp, xi0);
     r.time.optimize_s = res.time_total_s;
+    r.optimizer = traceOf(res);
     validate(setup, res, surface, options, r);
   };
   const auto finish = [&] { finishRun(r, prepare_s, t_run, limit); };
@@ -467,7 +490,6 @@ void runBaseline(SceneSetup& setup, const Seed& seed, const std::string& start_k
   res.status = ChompStatus::Converged;
   res.trajectory = plan.trajectory;
   res.iterations = plan.iterations;
-  res.costs = transportCosts(ctx, chomp, plan.trajectory, startset ? surface : -1);
   validate(setup, res, surface, options, r);
   finish();
 }
@@ -560,6 +582,7 @@ RunRecord bestOf(const SceneSetup& setup, int seed, Protocol protocol, const Run
   r.grasp_pose = chosen.grasp_pose;
   r.trajectory = chosen.trajectory;
   r.push_path = chosen.push_path;
+  r.optimizer = chosen.optimizer;
   r.iterations = pregrasp.iterations + startset.iterations;
   r.time_s = pregrasp.time_s + startset.time_s;
   const auto sum = [](double a, double b) {

@@ -6,15 +6,18 @@
 // read-only afterwards, and every random draw comes from a generator seeded by the run key
 // or the state, so results do not depend on which thread computes what, or in what order.
 //
-// Costs (paper eq. 2): total = alpha s u_R(o_tau) + (1 - alpha) U_T, with u_R the pushing
-// cost map (m), s = RunnerOptions::cost_scale_per_m and U_T the CHOMP transport cost
-// (smoothness + obstacle + self, weights applied, without the start term). Records hold
-// cost.reconfiguration = s u_R and cost.transport = U_T.
+// Costs (paper eq. 2): total = alpha s u_R(o_tau) + max(1 - alpha, 1e-3) U_T, with u_R the
+// pushing cost map (m), s = RunnerOptions::cost_scale_per_m and U_T the transport cost of
+// transportCosts() (smoothness + obstacle + self over every waypoint but the goal, weights
+// applied), the same function for every algorithm. Records hold cost.reconfiguration = s u_R
+// and cost.transport = U_T. The floor on U_T's share keeps a transport in the objective at
+// alpha = 1, where the paper's total is s u_R alone: without it any trajectory, however
+// close to the obstacles, would score the same.
 //
-// Reconfiguration CHOMP optimises U_T + w u_R with w = alpha s / (1 - alpha), which is the
-// total divided by (1 - alpha): the same minimiser, with CHOMP's step size (lambda) still
-// tuned for U_T. At alpha = 1 the share of U_T is kept at 1e-3 (w = s / 1e-3), so the
-// smoothness term still regularises the trajectory.
+// Reconfiguration CHOMP minimises U_T + w u_R with w = alpha s / max(1 - alpha, 1e-3): the
+// total divided by the transport's share, so its optimiser's objective and the score differ
+// by a constant factor only. Pre-Grasp and Start-Set CHOMP minimise U_T (their start term is
+// constant or absent) and are scored by the same total.
 #pragma once
 
 #include <algorithm>
@@ -27,6 +30,7 @@
 
 #include "bench/record.h"
 #include "bench/runner_options.h"
+#include "chomp/chomp_options.h"
 #include "tasks/reconfiguration.h"
 #include "tasks/seeds.h"
 
@@ -126,7 +130,13 @@ void failRun(RunRecord& r, RunStatus s, const std::string& message);
 void finishRun(RunRecord& r, double prepare_s, std::chrono::steady_clock::time_point t_run,
                double limit_s);
 
+/// Share of U_T in the total: max(1 - alpha, 1e-3) (header comment).
+double transportShare(double alpha);
 /// Start-cost weight of Reconfiguration CHOMP for alpha and s (header comment).
 double startCostWeight(double alpha, double scale);
+/// The score of a result (header comment): alpha * reconfiguration + share * transport.
+double totalCost(double alpha, double reconfiguration, double transport);
+/// The record's optimizer field from a CHOMP result.
+OptimizerTrace traceOf(const ChompResult& res);
 
 }  // namespace pgb::bench

@@ -125,7 +125,11 @@ void runOne(SceneSetup& setup, int seed_index, const DrillWeights& w, const Runn
   const auto t0 = Clock::now();
   const auto finish = [&] { r.time.validate_s = since(t0); };
 
-  const double transport = res.costs.smoothness + res.costs.obstacle + res.costs.self;
+  r.optimizer = traceOf(res);
+  // Scored by the one transport function (tasks/transport.h), as the book runs are.
+  const double transport = res.trajectory.allFinite()
+                               ? transportCosts(ctx, chomp, res.trajectory).total()
+                               : std::numeric_limits<double>::quiet_NaN();
   if (res.status == ChompStatus::Numerical || !res.trajectory.allFinite() ||
       !std::isfinite(transport)) {
     failRun(r, RunStatus::Numerical,

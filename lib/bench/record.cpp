@@ -162,6 +162,15 @@ json toJson(const RunRecord& r) {
       {"options", r.options},
   };
   if (!r.drill.is_null()) j["drill"] = r.drill;
+  if (r.optimizer) {
+    const OptimizerTrace& o = *r.optimizer;
+    j["optimizer"] = {{"converged", o.converged},
+                      {"objective_seed", finiteOrNull(o.objective_seed)},
+                      {"objective", finiteOrNull(o.objective)},
+                      {"objective_min", finiteOrNull(o.objective_min)},
+                      {"rises", o.rises},
+                      {"backtracks", o.backtracks}};
+  }
   return j;
 }
 
@@ -171,7 +180,7 @@ RunRecord recordFromJson(const json& j, const std::string& file, int line) {
       j, "", {"schema",    "key",        "scene",  "task",     "seed", "algorithm",  "protocol",
               "alpha",     "success",    "status", "message",  "cost", "grasp_pose", "trajectory",
               "push_path", "iterations", "time_s", "restarts", "time", "options"},
-      {"drill"});
+      {"drill", "optimizer"});
   if (j["schema"] != json(kSchemaVersion)) {
     in.expected("schema", "schema version " + std::to_string(kSchemaVersion), j["schema"]);
   }
@@ -264,6 +273,22 @@ RunRecord recordFromJson(const json& j, const std::string& file, int line) {
   if (j.contains("drill")) {
     if (!j["drill"].is_object()) in.expected("drill", "a JSON object", j["drill"]);
     r.drill = j["drill"];
+  }
+  if (j.contains("optimizer")) {
+    const json& o = j["optimizer"];
+    in.checkFields(o, "optimizer",
+                   {"converged", "objective_seed", "objective", "objective_min", "rises",
+                    "backtracks"});
+    if (!o["converged"].is_boolean())
+      in.expected("optimizer.converged", "true or false", o["converged"]);
+    OptimizerTrace ot;
+    ot.converged = o["converged"].get<bool>();
+    ot.objective_seed = in.numberOrNull(o["objective_seed"], "optimizer.objective_seed", false);
+    ot.objective = in.numberOrNull(o["objective"], "optimizer.objective", false);
+    ot.objective_min = in.numberOrNull(o["objective_min"], "optimizer.objective_min", false);
+    ot.rises = in.integer(o["rises"], "optimizer.rises", 0);
+    ot.backtracks = in.integer(o["backtracks"], "optimizer.backtracks", 0);
+    r.optimizer = ot;
   }
   return r;
 }

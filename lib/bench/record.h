@@ -60,6 +60,18 @@ struct RunTiming {
   double validate_s = std::numeric_limits<double>::quiet_NaN();
 };
 
+/// What the optimiser did (CHOMP runs; written as the optional field `optimizer`): its own
+/// objective (lib/chomp/README.md) at the seed, at the result and at its best iterate, how
+/// often it rose between iterations (0 for a descent method), the line search's halvings.
+struct OptimizerTrace {
+  bool converged = false;  ///< the convergence test was met
+  double objective_seed = 0.0;
+  double objective = 0.0;
+  double objective_min = 0.0;
+  int rises = 0;
+  int backtracks = 0;
+};
+
 struct RunRecord {
   std::string key;    ///< runKey() of the run's parameters
   std::string scene;  ///< scene name
@@ -83,6 +95,9 @@ struct RunRecord {
   /// Drill runs only: the run's trace (bench/drill.h, DrillTrace: o_s, o_tau after every
   /// iteration, cost parts, torques), written as the optional field `drill`; null otherwise.
   nlohmann::json drill = nullptr;
+  /// CHOMP runs only (a time-matched or best_of record: the chosen run's); std::nullopt
+  /// otherwise.
+  std::optional<OptimizerTrace> optimizer;
 };
 
 /// The record as one JSON object (schema 1). Non-finite numbers become null.

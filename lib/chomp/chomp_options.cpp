@@ -26,19 +26,24 @@ const OptionTable<ChompOptions>& ChompOptions::fields() {
        "alpha)",
        false},
       {"max_joint_step_rad", &O::max_joint_step_rad, "rad", 0, inf, false, false,
-       "largest joint motion of any waypoint per iteration; 0 = no cap"},
-      {"max_iterations", &O::max_iterations, "", 0, inf, false, false, "iterations of eq. 7/11"},
+       "largest joint motion of any transport waypoint per iteration; 0 = no cap"},
+      {"max_start_step_m", &O::max_start_step_m, "m", 0, inf, false, false,
+       "largest motion of the object at the free start per iteration; 0 = no cap"},
+      {"max_iterations", &O::max_iterations, "", 0, inf, false, false,
+       "iterations of eq. 7/11 (accepted steps)"},
       {"relative_tolerance", &O::relative_tolerance, "", 0, inf, false, false,
-       "converged when |U_prev - U| <= tol |U|"},
+       "converged when U fell by at most tol |U| over the last convergence_window iterations"},
+      {"convergence_window", &O::convergence_window, "iterations", 1, inf, false, false,
+       "window of the convergence test"},
+      {"sufficient_decrease", &O::sufficient_decrease, "", 0, 1, false, true,
+       "Armijo factor of the line search"},
+      {"max_backtracks", &O::max_backtracks, "", 0, inf, false, false,
+       "step halvings of the line search per iteration"},
       {"time_limit_s", &O::time_limit_s, "s", 0, inf, true, false, "wall-clock cap"},
-      {"collision_check_every", &O::collision_check_every, "iterations", 1, inf, false, false,
-       "exact checker period (if a checker is given)"},
       {"constraint_tolerance", &O::constraint_tolerance, "", 0, inf, true, false,
        "target |h| of the Newton offset correction (eq. 11c)"},
       {"max_newton_steps", &O::max_newton_steps, "", 1, inf, false, false,
        "Newton steps of the offset correction per iteration"},
-      {"support_release_waypoints", &O::support_release_waypoints, "", 0, inf, false, false,
-       "object spheres at waypoints [0, k) use the support-free distance field (k < n_points)"},
       {"max_limit_corrections", &O::max_limit_corrections, "", 0, inf, false, false,
        "smooth joint-limit corrections per iteration"},
       {"object_sphere_tolerance_m", &O::object_sphere_tolerance_m, "m", 0, inf, true, false,
@@ -49,11 +54,6 @@ const OptionTable<ChompOptions>& ChompOptions::fields() {
 
 void ChompOptions::validate() const {
   validateFields(*this, fields(), "ChompOptions");
-  if (support_release_waypoints >= n_points)
-    throw InputError(
-        "ChompOptions.support_release_waypoints: expected an integer in [0, "
-        "n_points), got " +
-        std::to_string(support_release_waypoints));
 }
 
 namespace {

@@ -20,20 +20,28 @@ struct ChompOptions {
   double self_epsilon_m = 0.04;    ///< self-collision margin, m
   double self_weight = 200.0;      ///< factor on the self-collision cost; 0 disables it
   double start_cost_weight = 1.0;  ///< factor on the lifted start cost u (eq. 12)
-  /// Largest joint motion allowed per iteration, rad; the step is scaled down to it. 0 = no cap.
-  /// Seeds are straight lines that often start through the support (the object lifting
-  /// off it), where the obstacle gradient is large: uncapped, the first steps throw the
-  /// start onto the joint limits, where the start constraint can no longer be met.
+  /// Largest joint motion of any waypoint per iteration, rad; the transport's step is scaled
+  /// down to it. 0 = no cap.
   double max_joint_step_rad = 0.1;
-  int max_iterations = 200;            ///< iterations of eq. 7/11
-  double relative_tolerance = 1e-5;    ///< converged when |U_prev - U| <= tol * |U|
+  /// Largest motion of the object at the free start per iteration, m (its position plus its
+  /// heading change times half its diagonal, to first order): the start's own step is capped
+  /// separately from the transport's, so a steep start cost neither freezes the transport nor
+  /// throws the start across its piece of the surface in one step. One lattice cell (1 cm):
+  /// the interpolated start cost is linear within a cell, not beyond. 0 = no cap.
+  double max_start_step_m = 0.01;
+  int max_iterations = 200;  ///< iterations of eq. 7/11 (accepted steps)
+  /// Converged when the objective fell by at most relative_tolerance * |U| over the last
+  /// convergence_window iterations, or when no step along the descent direction lowers it.
+  double relative_tolerance = 1e-3;
+  int convergence_window = 5;
+  /// Backtracking line search on the objective: a step is accepted when it lowers U by at
+  /// least sufficient_decrease times the decrease its gradient predicts (Armijo); otherwise
+  /// halved, at most max_backtracks times.
+  double sufficient_decrease = 1e-4;
+  int max_backtracks = 10;
   double time_limit_s = 60.0;          ///< wall-clock cap, s
-  int collision_check_every = 10;      ///< exact checker period, iterations (if a checker is given)
   double constraint_tolerance = 1e-8;  ///< target |h| of the Newton offset correction (eq. 11c)
   int max_newton_steps = 5;            ///< Newton steps of the offset correction per iteration
-  /// Object spheres at waypoints [0, k) use the support-free distance field (or are not
-  /// charged when none is given): the object rests on its support at the start.
-  int support_release_waypoints = 1;
   int max_limit_corrections = 50;  ///< libcd-style smooth joint-limit corrections per iteration
   double object_sphere_tolerance_m = 0.01;  ///< covering tolerance of the object's spheres, m
 
@@ -45,7 +53,7 @@ struct ChompOptions {
 };
 
 enum class ChompStatus {
-  Converged,           ///< relative cost decrease below tolerance (and collision-free if checked)
+  Converged,           ///< the convergence test of ChompOptions::relative_tolerance met
   MaxIterations,       ///< iteration budget used up
   Timeout,             ///< time_limit_s reached
   Collision,           ///< the exact checker still reports a collision at the end
@@ -68,11 +76,15 @@ struct ChompCosts {
 struct ChompResult {
   ChompStatus status = ChompStatus::MaxIterations;
   std::string message;
-  MatX trajectory;  ///< N x dof, row 0 the start, row N-1 the goal
-  ChompCosts costs;
-  int iterations = 0;
+  MatX trajectory;  ///< N x dof, row 0 the start, row N-1 the goal: the best iterate
+  ChompCosts costs;  ///< of trajectory; costs.total() is the objective U
+  int iterations = 0;  ///< accepted steps
+  bool converged = false;  ///< the convergence test was met (whatever the final status)
+  int backtracks = 0;  ///< step halvings of the line search, summed over the iterations
   double constraint_residual = 0.0;  ///< |h(q_0)| (0 without a constraint)
-  std::vector<double> cost_history;  ///< total cost after each iteration (index 0 = seed)
+  /// Objective after each iteration (index 0 = the seed after its projection onto the
+  /// constraint and the joint limits); never rising, its last entry costs.total().
+  std::vector<double> cost_history;
   double time_total_s = 0.0;
   double time_per_iteration_s = 0.0;  ///< mean
   bool success() const { return status == ChompStatus::Converged; }

@@ -30,9 +30,11 @@ struct ChompProblem {
   const RobotModel* model = nullptr;                 ///< required
   const std::vector<BodySphere>* spheres = nullptr;  ///< robot body spheres; required
   const DistanceField* sdf = nullptr;                ///< obstacles; null = no obstacle cost
-  /// The same world without the object's support: seen by the object's spheres on the first
-  /// support_release_waypoints waypoints. Null: those spheres are not charged there.
+  /// The same world without the object's support, and the support alone, on the same grid:
+  /// with both, the object's spheres measure their clearance to the support from its resting
+  /// face (ObstacleTermConfig). Null: the object's spheres see sdf like the robot's.
   const DistanceField* sdf_without_support = nullptr;
+  const DistanceField* sdf_support = nullptr;
   VecX goal;                                  ///< fixed last waypoint (dof)
   std::optional<StartConstraint> constraint;  ///< start constraint (eqs. 13-15); frees the start
   const StartCost* start_cost = nullptr;      ///< u on the surface (eq. 12); frees the start

@@ -1,5 +1,7 @@
 #include "chomp/chomp_workspace.h"
 
+#include <algorithm>
+
 #include "core/error.h"
 
 namespace pgb {
@@ -25,13 +27,17 @@ ChompWorkspace::ChompWorkspace(const ChompProblem& p, const ChompOptions& o)
       scratch(model) {
   is_object.assign(spheres.size(), 0);
   std::vector<int> touch;
+  std::vector<double> support_radius(spheres.size());
+  for (size_t u = 0; u < spheres.size(); ++u) support_radius[u] = spheres[u].radius;
   if (p.object) {
-    // The object's covering spheres, expressed in the holding link's frame.
+    // The object's covering spheres, expressed in the holding link's frame; against the
+    // support each reaches down to the object's resting face only (obstacle_cost.h).
     const int link = p.object->link >= 0 ? p.object->link : model.tipLink();
     const LinkInfo& L = model.link(link);
     for (const auto& [c, r] : coverShape(Shape::box(p.object->size), o.object_sphere_tolerance_m)) {
       spheres.push_back({link, L.frame, L.offset * (p.object->grasp * c), r});
       is_object.push_back(1);
+      support_radius.push_back(std::min(r, std::max(0.0, c.z() + 0.5 * p.object->size.z())));
     }
     touch = p.object->touch_links;
     if (touch.empty())
@@ -39,11 +45,13 @@ ChompWorkspace::ChompWorkspace(const ChompProblem& p, const ChompOptions& o)
         if (model.link(i).frame == L.frame) touch.push_back(i);
     start_link = link;
     start_grasp = p.object->grasp;
+    start_reach_m = 0.5 * p.object->size.head<2>().norm();
   }
   if (p.constraint) {
     start_link = p.constraint->tip_link;
     start_grasp = p.constraint->grasp;
   }
+  if (start_link < 0) start_link = model.tipLink();
   if (p.start_cost && !p.constraint && !p.object)
     throw InputError("ChompProblem.start_cost: needs a constraint or an object (the grasp)");
   kin = TrajectoryKinematics(model, o.n_points, static_cast<int>(spheres.size()));
@@ -51,8 +59,9 @@ ChompWorkspace::ChompWorkspace(const ChompProblem& p, const ChompOptions& o)
     ObstacleTermConfig cfg;
     cfg.sdf = p.sdf;
     cfg.sdf_without_support = p.sdf_without_support;
+    cfg.sdf_support = p.sdf_support;
     cfg.is_object = is_object;
-    cfg.support_release_waypoints = o.support_release_waypoints;
+    cfg.support_radius = support_radius;
     cfg.epsilon_m = o.epsilon_m;
     cfg.weight = o.obstacle_weight;
     obstacle = std::make_unique<ObstacleCost>(model, spheres, cfg, o.n_points);
@@ -68,9 +77,15 @@ ChompWorkspace::ChompWorkspace(const ChompProblem& p, const ChompOptions& o)
   smooth_grad.setZero(N, n);
   column.setZero(N, 1);
   start_grad.setZero(n);
+  trial.setZero(N, n);
+  trial_grad.setZero(N, n);
+  step_start.setZero(N, n);
+  trial_start_grad.setZero(n);
+  start_term.setZero(n);
+  start_jacobian.setZero(6, n);
 }
 
-ChompCosts ChompWorkspace::evaluate(const MatX& xi, MatX* g) {
+ChompCosts ChompWorkspace::evaluate(const MatX& xi, MatX* g, VecX* sg) {
   ChompCosts c;
   updateKinematics(model, xi, spheres, kin);
   const int f0 = metric.firstFree();
@@ -81,11 +96,16 @@ ChompCosts ChompWorkspace::evaluate(const MatX& xi, MatX* g) {
   }
   if (obstacle) c.obstacle = obstacle->evaluate(kin, f0, g);
   if (self) c.self = self->evaluate(kin, f0, g);
+  if (sg) sg->setZero(model.dof());
   if (problem.start_cost && options.start_cost_weight > 0.0) {
-    c.start = options.start_cost_weight *
-              problem.start_cost->valueAtStart(model, kin.data[0], scratch, start_link, start_grasp,
-                                               g ? &start_grad : nullptr);
-    if (g) g->row(0).noalias() += options.start_cost_weight * start_grad.transpose();
+    const double w = options.start_cost_weight;
+    c.start = w * problem.start_cost->valueAtStart(model, kin.data[0], scratch, start_link,
+                                                   start_grasp, g ? &start_term : nullptr);
+    if (g) {
+      start_term *= w;
+      g->row(0).noalias() += start_term.transpose();
+      if (sg) *sg = start_term;
+    }
   }
   if (g) g->row(xi.rows() - 1).setZero();
   return c;

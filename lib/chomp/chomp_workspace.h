@@ -8,6 +8,7 @@
 #include "chomp/chomp_problem.h"
 #include "chomp/obstacle_cost.h"
 #include "chomp/self_collision_cost.h"
+#include "chomp/start_constraint.h"
 
 namespace pgb {
 
@@ -16,9 +17,10 @@ class ChompWorkspace {
   /// Throws InputError for a malformed problem (missing model or spheres, wrong goal size).
   ChompWorkspace(const ChompProblem& problem, const ChompOptions& options);
 
-  /// Costs at xi by term (weights applied); the total gradient (N x dof, fixed rows 0)
-  /// into grad when non-null. Updates the cached kinematics.
-  ChompCosts evaluate(const MatX& xi, MatX* grad);
+  /// Costs at xi by term (weights applied): the objective U = costs.total(). The total
+  /// gradient (N x dof, fixed rows 0) into grad when non-null, and the start term's part of
+  /// its row 0 (dof) into start_grad when non-null. Updates the cached kinematics.
+  ChompCosts evaluate(const MatX& xi, MatX* grad, VecX* start_grad = nullptr);
   ChompWorkspace(const ChompWorkspace&) = delete;  // the cost terms point into it
   ChompWorkspace& operator=(const ChompWorkspace&) = delete;
 
@@ -33,7 +35,13 @@ class ChompWorkspace {
   std::unique_ptr<SelfCollisionCost> self;  ///< null when self_weight is 0
   VecX g0;                                  ///< A_s^-1 e_0 (start free only)
   MatX grad, step, smooth_grad, column;     ///< scratch
-  VecX start_grad;
+  VecX start_grad;                          ///< the start term's gradient at xi (weighted)
+  // The line search's trial point and the two parts of the step (transport, start cost).
+  MatX trial, trial_grad, step_start;
+  VecX trial_start_grad, start_term;
+  Mat6X start_jacobian;
+  double step_fraction = 1.0;  ///< the line search's last accepted step, a fraction of D
+  double start_reach_m = 0.0;  ///< half the object's diagonal in the surface plane (0: none)
   KinematicsData scratch;
   int start_link = -1;  ///< link and grasp used by the start cost
   Iso3 start_grasp = Iso3::Identity();

@@ -1,8 +1,23 @@
-// Obstacle cost of CHOMP over body spheres and the carried object's spheres:
-//   f_obs = sum_{t charged} sum_u c(sdf(x_u) - r_u) |xdot_u| dt
-// with workspace velocities by finite differences of the sphere centres (central inside,
-// forward at the free start). Weighting by |xdot| makes the cost an arc-length integral:
-// it cannot be lowered by rushing through an obstacle.
+// Obstacle cost of CHOMP over body spheres and the carried object's spheres: the arc-length
+// integral of the penalty along each sphere centre's path, by the trapezoid rule on the two
+// halves of every segment,
+//   f_obs = sum_{t=0}^{N-2} sum_u |x_u(t+1) - x_u(t)| (c_u(t)/4 + c_u(t+1/2)/2 + c_u(t+1)/4)
+// with c_u(t) = c(d_u(x_u(t))), x_u(t+1/2) the segment's midpoint, and d_u the sphere's
+// clearance. Weighting by the segment's length makes it an arc-length integral: rushing
+// through an obstacle does not lower it. Charging the midpoint too means a segment cannot
+// cross a thin obstacle unseen by putting its two ends on either side of it. Every segment
+// is charged, the one from the start and the one into the fixed goal included, whether the
+// start is free or fixed, so every algorithm's transport is measured by the same sum.
+//
+// Clearance. A robot sphere's is sdf(x) - r. The carried object's covering spheres are
+// larger than the object in its thin direction (a 3 cm book under 1 cm covering spheres),
+// so against the support they would report a penetration of up to r - h/2 while the object
+// merely rests on it. Against the support an object sphere therefore uses the distance from
+// its centre to the object's resting face, rho_u = min(r_u, z_u) (z_u: the centre's height
+// above the face that lies on the support), instead of r_u:
+//   d_u = min(sdf_without_support(x) - r_u, sdf_support(x) - rho_u),
+// which is 0 exactly when the object lies on its support and grows as it lifts off, and
+// against every other obstacle the sphere keeps its full radius.
 #pragma once
 
 #include <vector>
@@ -13,22 +28,29 @@
 namespace pgb {
 
 enum class ObstacleGradient {
+  /// The exact Euclidean gradient of the discretised f_obs above: what CHOMP descends.
+  Discrete,
   /// CHOMP's functional gradient, dt * J^T |xdot| [(I - x'x'^T) grad c - c kappa] (paper's
-  /// single power of |xdot|), at interior waypoints; at a free start it uses the exact form.
-  Functional,
-  /// The exact Euclidean gradient of the discretised f_obs above (for checks).
-  Discrete
+  /// single power of |xdot|, velocity and curvature by central differences, c at the
+  /// waypoint), at waypoints t > 0 (the exact form at 0). It is the gradient of the
+  /// continuous functional, not of the sum above: a search direction, checked against it.
+  Functional
 };
 
 struct ObstacleTermConfig {
-  const DistanceField* sdf = nullptr;                  ///< obstacles (required)
-  const DistanceField* sdf_without_support = nullptr;  ///< for object spheres near the start
+  const DistanceField* sdf = nullptr;  ///< every obstacle (required)
+  /// The world without the object's support and the support alone, on the same grid: when
+  /// both are given, object spheres measure their clearance from them as described above;
+  /// otherwise object spheres see sdf with their full radius.
+  const DistanceField* sdf_without_support = nullptr;
+  const DistanceField* sdf_support = nullptr;
   /// is_object[u]: sphere u belongs to the carried object.
   std::vector<char> is_object;
-  int support_release_waypoints = 1;  ///< see ChompOptions
+  /// rho_u of object sphere u (m); ignored for other spheres. Missing entries: r_u.
+  std::vector<double> support_radius;
   double epsilon_m = 0.10;
   double weight = 1.0;
-  ObstacleGradient gradient = ObstacleGradient::Functional;
+  ObstacleGradient gradient = ObstacleGradient::Discrete;
 };
 
 /// Per-thread evaluator (holds scratch buffers sized once).
@@ -36,18 +58,29 @@ class ObstacleCost {
  public:
   ObstacleCost(const RobotModel& model, const std::vector<BodySphere>& spheres,
                ObstacleTermConfig config, int n_points);
-  /// Value over waypoints [first_free, N-2] (the goal is fixed, its term constant and left out);
-  /// adds weight * gradient into grad rows [first_free, N-2] when grad is non-null.
-  double evaluate(const TrajectoryKinematics& kin, int first_free, MatX* grad);
+  /// Value over the segments [t, t+1], t in [0, N-2];
+  /// adds weight * gradient (of the config's form) into the free rows [first_free, N-2] of
+  /// grad when non-null, and weight * CHOMP's functional gradient into functional_grad when
+  /// non-null (both from one pass).
+  double evaluate(const TrajectoryKinematics& kin, int first_free, MatX* grad,
+                  MatX* functional_grad = nullptr);
+  /// Clearance d_u of sphere u with its centre at x, m, and its gradient (header comment).
+  double clearance(int u, const Vec3& x, Vec3* gradient) const;
 
  private:
   const RobotModel& model_;
   const std::vector<BodySphere>& spheres_;
   ObstacleTermConfig cfg_;
   int n_;
-  std::vector<double> cost_;  ///< c at (t, u)
-  std::vector<Vec3> dir_;     ///< grad c at (t, u)
-  std::vector<Vec3> vel_;     ///< xdot at (t, u)
+  std::vector<double> cost_;        ///< c at waypoint t, sphere u (index t S + u)
+  std::vector<Vec3> dir_;           ///< grad c there
+  std::vector<double> lower_;       ///< the clearance there, or a lower bound above eps
+  std::vector<double> bound_;       ///< per sphere: pass 1's running lower bound
+  std::vector<double> mid_cost_;    ///< c at the midpoint of segment [t, t+1]
+  std::vector<Vec3> mid_dir_;       ///< grad c there
+  std::vector<Vec3> seg_;           ///< x_{t+1} - x_t
+  std::vector<double> seg_len_;     ///< |x_{t+1} - x_t|
+  std::vector<double> seg_charge_;  ///< c_t/4 + c_mid/2 + c_{t+1}/4
   Eigen::Matrix3Xd J_;
 };
 

@@ -1,5 +1,6 @@
 #include "chomp/optimizer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -51,24 +52,114 @@ double enforceConstraints(ChompWorkspace& ws, MatX& xi) {
   return constraintResidual(ws.model, ws.scratch, *ws.problem.constraint);
 }
 
-ChompCosts chompIteration(ChompWorkspace& ws, MatX& xi) {
+namespace {
+
+// Largest first-order motion of the object at the start for a step d of row 0 (dof): its
+// position in the plane plus its heading change times its reach (ChompOptions).
+double startTravel(const ChompWorkspace& ws, const VecX& d) {
+  const Eigen::Matrix<double, 6, 1> v = ws.start_jacobian * d;
+  return v.head<2>().norm() + std::abs(v[5]) * ws.start_reach_m;
+}
+
+// Scale (<= 1) that keeps a step within the joint cap and, at a free start, the start cap.
+double stepScale(const ChompWorkspace& ws, const MatX& step) {
   const ChompOptions& o = ws.options;
-  // 1. Covariant step (eq. 7).
-  ws.step = ws.grad;
-  ws.metric.applyInverse(ws.step);
-  ws.step *= -1.0 / o.lambda;
-  // 2. Projection onto C D = 0 (eq. 11b), C at the current start.
-  if (ws.problem.constraint)
-    projectStep(ws.model, ws.kin.data[0], *ws.problem.constraint, ws.g0, ws.step);
-  // 3. Joint cap.
+  double scale = 1.0;
   if (o.max_joint_step_rad > 0.0) {
-    const double m = ws.step.cwiseAbs().maxCoeff();
-    if (m > o.max_joint_step_rad) ws.step *= o.max_joint_step_rad / m;
+    const double m = step.cwiseAbs().maxCoeff();
+    if (m > o.max_joint_step_rad) scale = o.max_joint_step_rad / m;
   }
-  xi += ws.step;
-  // 4-5. Offset correction (eq. 11c, Newton) and joint limits.
+  if (ws.metric.startFree() && o.max_start_step_m > 0.0) {
+    const double travel = startTravel(ws, step.row(0).transpose());
+    if (travel > o.max_start_step_m) scale = std::min(scale, o.max_start_step_m / travel);
+  }
+  return scale;
+}
+
+// Covariant step of a gradient (eq. 7) projected onto the linearised constraint (eq. 11b).
+void covariantStep(ChompWorkspace& ws, MatX& step) {
+  ws.metric.applyInverse(step);
+  step *= -1.0 / ws.options.lambda;
+  if (ws.problem.constraint)
+    projectStep(ws.model, ws.kin.data[0], *ws.problem.constraint, ws.g0, step);
+}
+
+double frobenius(const MatX& a, const MatX& b) { return (a.array() * b.array()).sum(); }
+
+}  // namespace
+
+double searchDirection(ChompWorkspace& ws) {
+  const bool start_term = ws.metric.startFree() && ws.problem.start_cost != nullptr &&
+                          ws.options.start_cost_weight > 0.0;
+  if (ws.metric.startFree())
+    frameJacobian(ws.model, ws.kin.data[0], ws.start_link, ws.start_grasp, ws.start_jacobian);
+  // The transport's part (every term but the start cost) and the start cost's part (row 0
+  // only, so A^-1 of it is g0 times that row), each capped on its own.
+  ws.step = ws.grad;
+  if (start_term) ws.step.row(0) -= ws.start_grad.transpose();
+  covariantStep(ws, ws.step);
+  const double s_transport = stepScale(ws, ws.step);
+  if (!start_term) {
+    ws.step *= s_transport;
+    return frobenius(ws.grad, ws.step);
+  }
+  ws.step_start.setZero();
+  ws.step_start.row(0) = ws.start_grad.transpose();
+  covariantStep(ws, ws.step_start);
+  const double s_start = stepScale(ws, ws.step_start);
+  const double s_common = std::min(s_transport, s_start);
+  ws.trial = ws.step;  // unscaled transport part, for the fallback below
+  ws.step = s_transport * ws.step + s_start * ws.step_start;
+  const double slope = frobenius(ws.grad, ws.step);
+  if (slope < 0.0) return slope;
+  // The two parts scaled apart can oppose each other's decrease; the whole projected
+  // covariant step under one scale cannot (A^-1 restricted to C D = 0 is positive
+  // semi-definite), so it is the fallback.
+  ws.step = s_common * (ws.trial + ws.step_start);
+  return frobenius(ws.grad, ws.step);
+}
+
+ChompCosts prepareIterations(ChompWorkspace& ws, MatX& xi) {
+  ws.step_fraction = 1.0;
   enforceConstraints(ws, xi);
-  return ws.evaluate(xi, &ws.grad);
+  return ws.evaluate(xi, &ws.grad, &ws.start_grad);
+}
+
+IterationOutcome chompIteration(ChompWorkspace& ws, MatX& xi, ChompCosts& costs) {
+  const ChompOptions& o = ws.options;
+  IterationOutcome out;
+  out.slope = searchDirection(ws);
+  const double u = costs.total();
+  // A direction along which U does not fall to first order: xi is stationary (to rounding).
+  if (!(out.slope < -1e-14 * std::max(1.0, std::abs(u)))) return out;
+  // The first trial is the step the last line search predicted best (at most the full
+  // step). Each trial's value gives the curvature of U along D, and the next step is the
+  // minimiser of that quadratic, safeguarded: within [t/10, t/2] after a rejection and
+  // [t/2, 2t] for the next iteration after an acceptance. On a steady curvature the first
+  // trial is accepted and lands near the minimum along D.
+  double t = std::min(1.0, ws.step_fraction);
+  for (int k = 0; k <= o.max_backtracks; ++k) {
+    ws.trial = xi + t * ws.step;
+    enforceConstraints(ws, ws.trial);
+    const ChompCosts c = ws.evaluate(ws.trial, &ws.trial_grad, &ws.trial_start_grad);
+    const double v = c.total();
+    const double excess = v - u - t * out.slope;  // = curvature * t^2 / 2 for a quadratic
+    const double t_best = excess > 0.0 ? -out.slope * t * t / (2.0 * excess) : 2.0 * t;
+    if (std::isfinite(v) && v <= u + o.sufficient_decrease * t * out.slope) {
+      xi.swap(ws.trial);
+      ws.grad.swap(ws.trial_grad);
+      ws.start_grad.swap(ws.trial_start_grad);
+      costs = c;
+      ws.step_fraction = std::clamp(t_best, 0.5 * t, 2.0 * t);
+      out.accepted = true;
+      return out;
+    }
+    ++out.backtracks;
+    t = std::isfinite(v) ? std::clamp(t_best, 0.1 * t, 0.5 * t) : 0.1 * t;
+  }
+  // No step lowered U: the kinematics cache holds the last trial, not xi.
+  ws.evaluate(xi, &ws.grad, &ws.start_grad);
+  return out;
 }
 
 ChompResult optimizeTrajectory(const ChompProblem& problem, const ChompOptions& options,
@@ -104,41 +195,57 @@ ChompResult optimizeTrajectory(ChompWorkspace& ws, const MatX& seed,
     return r;
   };
   if (!allFinite(xi)) return finish(ChompStatus::Numerical, "seed or goal is not finite");
-  r.constraint_residual = enforceConstraints(ws, xi);
-  r.costs = ws.evaluate(xi, &ws.grad);
+  r.costs = prepareIterations(ws, xi);
+  if (p.constraint) {
+    forwardKinematics(ws.model, ws.scratch, xi.row(0).transpose());
+    r.constraint_residual = constraintResidual(ws.model, ws.scratch, *p.constraint);
+  }
   r.cost_history.push_back(r.costs.total());
   if (observer) observer(0, xi, r.costs);
-  bool converged = false, collision_free = p.checker == nullptr, timed_out = false;
+  if (!std::isfinite(r.costs.total()) || !allFinite(xi) || !ws.grad.allFinite())
+    return finish(ChompStatus::Numerical, "non-finite cost or gradient at the seed");
+  bool timed_out = false, stalled = false;
+  const int k = o.convergence_window;
   for (int it = 1; it <= o.max_iterations; ++it) {
-    const double before = r.costs.total();
-    r.costs = chompIteration(ws, xi);
+    const IterationOutcome step = chompIteration(ws, xi, r.costs);
+    r.backtracks += step.backtracks;
+    if (!step.accepted) {
+      stalled = true;
+      break;
+    }
     r.iterations = it;
     const double now = r.costs.total();
     r.cost_history.push_back(now);
     if (observer) observer(it, xi, r.costs);
-    if (!std::isfinite(now) || !allFinite(xi) || !ws.grad.allFinite())
+    if (!ws.grad.allFinite())
       return finish(ChompStatus::Numerical,
-                    "non-finite cost or trajectory at iteration " + std::to_string(it));
-    converged = std::abs(before - now) <= o.relative_tolerance * std::abs(now);
-    if (p.checker && it % o.collision_check_every == 0)
-      collision_free = !p.checker->checkTrajectory(xi, ws.scratch).collision;
-    if (converged && collision_free && (!p.checker || it % o.collision_check_every == 0)) break;
+                    "non-finite gradient at iteration " + std::to_string(it));
+    if (it >= k && r.cost_history[static_cast<size_t>(it - k)] - now <=
+                       o.relative_tolerance * std::abs(now)) {
+      r.converged = true;
+      break;
+    }
     if (std::chrono::duration<double>(Clock::now() - t0).count() > o.time_limit_s) {
       timed_out = true;
       break;
     }
   }
+  if (stalled) r.converged = true;
   if (p.constraint) {
     forwardKinematics(ws.model, ws.scratch, xi.row(0).transpose());
     r.constraint_residual = constraintResidual(ws.model, ws.scratch, *p.constraint);
   }
-  if (p.checker) collision_free = !p.checker->checkTrajectory(xi, ws.scratch).collision;
+  const bool collision_free = !p.checker || !p.checker->checkTrajectory(xi, ws.scratch).collision;
   if (p.constraint && r.constraint_residual > 1e-6)
     return finish(ChompStatus::ConstraintViolated,
                   "start constraint residual " + std::to_string(r.constraint_residual));
   if (!collision_free) return finish(ChompStatus::Collision, "exact checker reports a collision");
   if (timed_out) return finish(ChompStatus::Timeout, "time limit reached");
-  if (converged) return finish(ChompStatus::Converged, "relative cost decrease below tolerance");
+  if (stalled)
+    return finish(ChompStatus::Converged, "no step along the descent direction lowers the cost");
+  if (r.converged)
+    return finish(ChompStatus::Converged, "relative cost decrease below tolerance over " +
+                                              std::to_string(k) + " iterations");
   return finish(ChompStatus::MaxIterations, "iteration limit reached");
 }
 

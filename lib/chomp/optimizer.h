@@ -1,24 +1,34 @@
 // The CHOMP transport optimizer with a constrained free start point and a start cost
-// (paper section IV). Each iteration:
-//   1. covariant step (eq. 7)          D = -(1/lambda) A^-1 grad U
+// (paper section IV). It minimises one objective, the value it reports:
+//   U(xi) = f_prior + f_obs + f_self + w u(q_0)      (eqs. 5, 9, 12; lib/chomp/README.md)
+// Each iteration:
+//   1. covariant step (eq. 7)          D = -(1/lambda) A^-1 grad U, grad U exact (below)
 //   2. projection (eq. 11b)            D loses the part that changes the linearised h
-//   3. optional joint cap              D scaled so no joint moves more than the cap
-//   4. offset correction (eq. 11c)     Newton steps until |h| <= tol
+//   3. step caps                       the transport's part and the start cost's part of D
+//                                      scaled apart (joint cap; object motion at the start)
+//   4. offset correction (eq. 11c)     Newton steps until |h| <= tol, at every trial point
 //   5. joint limits                    smooth A^-1-shaped corrections, re-projection, clamp
+//   6. line search                     xi + t D (t = 1, 1/2, ...) after 4-5 is accepted when
+//                                      U falls by the Armijo fraction of t <grad U, D>
+// so U never rises and the result is the best iterate. It stops when U fell by less than
+// relative_tolerance |U| over convergence_window iterations, when no step lowers U, at the
+// iteration or time limit; the exact checker (if any) judges the result.
 // Plain single-goal CHOMP is the same loop with the start fixed (no constraint, no start
-// cost). Every collision_check_every iterations the exact checker (if any) is run; the loop
-// stops once converged and collision-free.
+// cost).
 //
 // Choices, and why:
-// * |xdot| power: the obstacle gradient carries |xdot| once, as in the paper; it is then the
-//   exact Euler-Lagrange expression of f_obs = int c |xdot| dt, the cost we report and check
-//   (libcd's second factor of |xdot| is a different, unreported functional). All gradients
-//   are Euclidean gradients of the discretised costs (functional ones times dt), the scale
-//   of A xi + b, so one lambda serves all terms.
-// * Support contact: the object rests on its support at waypoint 0, where its covering
-//   spheres reach into the table. Its spheres on waypoints [0, support_release_waypoints)
-//   see sdf_without_support (so other obstacles next to it still count) or, without one,
-//   are not charged there. The robot's own spheres are charged everywhere.
+// * Exact gradient. grad U is the Euclidean gradient of the discretised costs that are
+//   reported, not CHOMP's functional gradient of their continuous limit: the two differ by
+//   O(dt) on smooth stretches but disagree, even in sign, where the clearance has a kink or
+//   the trajectory ends, and the line search needs a descent direction of what it measures.
+//   The covariant metric A^-1 (eq. 7) and the projection (eq. 11b) are CHOMP's; A^-1 is
+//   positive definite and the projection is A-orthogonal, so D is a descent direction.
+// * Step caps per part: a steep start cost (alpha near 1) would otherwise scale the whole
+//   step down to the start's cap and freeze the transport. The two capped parts may oppose
+//   each other; then D is the whole projected step under the smaller of the two scales.
+// * Support contact: the object rests on its support at waypoint 0; its covering spheres are
+//   measured against the support from its resting face (obstacle_cost.h), so lifting off is
+//   charged by how close the object stays, and every waypoint is charged.
 // * Rotation chart of the constraint: roll, pitch, yaw of R = Rz Ry Rx in T_c; exactly zero
 //   on a level surface and smooth there (singular only at pitch = +-pi/2).
 // * Free-coordinate bounds: a crossed bound of (x, y, yaw) joins h as an equality row at the
@@ -55,9 +65,28 @@ using IterationObserver =
 ChompResult optimizeTrajectory(ChompWorkspace& ws, const MatX& seed,
                                const IterationObserver& observer);
 
-/// One iteration (steps 1-5) on xi, whose gradient is in ws.grad; then re-evaluates the
-/// costs and gradient at the new xi. Exposed for the benchmarks.
-ChompCosts chompIteration(ChompWorkspace& ws, MatX& xi);
+/// The search direction at xi into ws.step, from the costs' gradient in ws.grad and the
+/// start term's part in ws.start_grad (as evaluate() leaves them, kinematics at xi): the
+/// covariant step (eq. 7) projected (eq. 11b), its transport and start-cost parts capped
+/// apart (ChompOptions::max_joint_step_rad, max_start_step_m). Returns the directional
+/// derivative <grad U, step>, negative unless xi is stationary.
+double searchDirection(ChompWorkspace& ws);
+
+struct IterationOutcome {
+  bool accepted = false;  ///< a step lowered the objective (else xi is unchanged)
+  int backtracks = 0;     ///< step halvings
+  double slope = 0.0;     ///< <grad U, step> of the full step
+};
+
+/// One iteration on xi, whose costs are `costs` and whose gradient is in ws (evaluate()):
+/// the search direction, then the line search (steps 4-5 on every trial point) that accepts
+/// the first step lowering U by the Armijo fraction of its prediction. On acceptance xi,
+/// costs and ws's gradient are those of the new point. Exposed for the benchmarks.
+IterationOutcome chompIteration(ChompWorkspace& ws, MatX& xi, ChompCosts& costs);
+
+/// Prepares xi for chompIteration(): steps 4-5 on it, then its costs with their gradient
+/// (and the start term's part) into ws. Returns the costs.
+ChompCosts prepareIterations(ChompWorkspace& ws, MatX& xi);
 
 /// Steps 4-5 alone: projects xi onto the start constraint and into the joint limits.
 /// Returns the constraint residual (0 without a constraint).

@@ -109,7 +109,7 @@ double SelfCollisionCost::evaluate(const TrajectoryKinematics& kin, int first_fr
   const int last = static_cast<int>(kin.data.size()) - 2;
   const double dt = 1.0 / (static_cast<double>(kin.data.size()) - 1.0);
   double f = 0.0;
-  for (int t = first_free; t <= last; ++t) {
+  for (int t = 0; t <= last; ++t) {
     const KinematicsData& data = kin.data[static_cast<size_t>(t)];
     for (size_t g = 0; g < groups_.size(); ++g)
       group_world_[g] = data.frames[static_cast<size_t>(groups_[g].frame)] * groups_[g].center;
@@ -133,7 +133,7 @@ double SelfCollisionCost::evaluate(const TrajectoryKinematics& kin, int first_fr
           const double dist = std::sqrt(sq);
           double slope = 0.0;
           f += chompPenalty(dist - a.radius - b.radius, eps_, &slope) * dt;
-          if (!grad || dist < 1e-12) continue;
+          if (!grad || t < first_free || dist < 1e-12) continue;
           // d(dist)/dx_i = n, d(dist)/dx_j = -n.
           const Vec3 g = (weight_ * slope * dt / dist) * diff;
           pointJacobian(model_, data, a.frame, kin.center(t, i), J_);

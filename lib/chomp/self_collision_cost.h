@@ -1,5 +1,5 @@
 // Self-collision cost between spheres of links that can collide:
-//   f_self = sum_{t charged} sum_{(i,j)} c(|x_i - x_j| - r_i - r_j) dt
+//   f_self = sum_{t=0}^{N-2} sum_{(i,j)} c(|x_i - x_j| - r_i - r_j) dt
 // with CHOMP's hinge c (margin self_epsilon). Pairs are fixed at construction: different,
 // non-adjacent links on different frames; the carried object's spheres skip the links that
 // hold it. The gradient is exact.
@@ -24,7 +24,8 @@ class SelfCollisionCost {
  public:
   SelfCollisionCost(const RobotModel& model, const std::vector<BodySphere>& spheres,
                     std::vector<std::pair<int, int>> pairs, double epsilon_m, double weight);
-  /// Value over waypoints [first_free, N-2]; adds the gradient into grad when non-null.
+  /// Value over waypoints [0, N-2] (the goal is fixed, its term constant and left out); adds
+  /// the gradient of the free rows [first_free, N-2] into grad when non-null.
   double evaluate(const TrajectoryKinematics& kin, int first_free, MatX* grad);
   size_t pairCount() const { return pairs_.size(); }
 

@@ -48,12 +48,13 @@ TaskContext::TaskContext(Scene scene, const ContextOptions& options)
 
   robot_spheres_ = generateBodySpheres(model_, options_.spheres);
   sdf_ = DistanceField::build(scene_.world, options_.sdf);
-  std::vector<CollisionObject> others;
+  std::vector<CollisionObject> others, support;
   for (const CollisionObject& o : scene_.world)
-    if (o.id != scene_.support.id) others.push_back(o);
+    (o.id == scene_.support.id ? support : others).push_back(o);
   SdfOptions same_grid = options_.sdf;
   same_grid.bounds = sdf_.bounds();
   sdf_no_support_ = DistanceField::build(others, same_grid);
+  sdf_support_ = DistanceField::build(support, same_grid);
   checker_ = std::make_unique<CollisionChecker>(model_, scene_.world, attached_,
                                                 scene_.allowed_collisions);
   std::vector<std::string> push_tips = scene_.robot.push_tip_links;

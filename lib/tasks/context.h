@@ -60,6 +60,9 @@ class TaskContext {
   const DistanceField& sdf() const { return sdf_; }
   /// The same field without the support: what the object's spheres see while it rests on it.
   const DistanceField& sdfWithoutSupport() const { return sdf_no_support_; }
+  /// The support alone, on the same grid: what the object's spheres measure their resting
+  /// clearance against (chomp/obstacle_cost.h).
+  const DistanceField& sdfSupport() const { return sdf_support_; }
   /// Exact checker of the transport: robot, world and the object held by the hand.
   const CollisionChecker& checker() const { return *checker_; }
   /// An arm that may push the object (Scene::RobotSpec::push_tip_links): its chain, and
@@ -100,6 +103,7 @@ class TaskContext {
   std::vector<BodySphere> robot_spheres_;
   DistanceField sdf_;
   DistanceField sdf_no_support_;
+  DistanceField sdf_support_;
   std::unique_ptr<CollisionChecker> checker_;
   std::vector<PushArm> push_arms_;
   GoalSolution goal_;

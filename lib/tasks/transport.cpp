@@ -22,6 +22,7 @@ ChompProblem transportProblem(const TaskContext& ctx, int surface, const StartCo
   p.spheres = &ctx.robotSpheres();
   p.sdf = &ctx.sdf();
   p.sdf_without_support = &ctx.sdfWithoutSupport();
+  p.sdf_support = &ctx.sdfSupport();
   p.goal = ctx.goal().q;
   p.checker = &ctx.checker();
   CarriedObject obj;
@@ -36,11 +37,11 @@ ChompProblem transportProblem(const TaskContext& ctx, int surface, const StartCo
   return p;
 }
 
-ChompCosts transportCosts(const TaskContext& ctx, const ChompOptions& options, const MatX& xi,
-                          int surface) {
+ChompCosts transportCosts(const TaskContext& ctx, const ChompOptions& options, const MatX& xi) {
   ChompOptions o = options;
   o.n_points = static_cast<int>(xi.rows());
-  const ChompProblem problem = transportProblem(ctx, surface, nullptr);
+  // The start's freedom changes only which rows have a gradient, not the value.
+  const ChompProblem problem = transportProblem(ctx, -1, nullptr);
   ChompWorkspace ws(problem, o);
   ChompCosts c = ws.evaluate(xi, nullptr);
   c.start = 0.0;

@@ -28,12 +28,10 @@ ChompProblem transportProblem(const TaskContext& ctx, int surface, const StartCo
 
 /// The transport cost U_T of a trajectory (N x dof, N >= 3): CHOMP's smoothness, obstacle and
 /// self-collision terms with the weights of `options` (n_points is taken from the
-/// trajectory), evaluated on transportProblem(ctx, surface, nullptr); the start term is 0.
-/// surface < 0: the start is fixed and waypoint 0 is not charged (as Pre-Grasp CHOMP reports
-/// it); otherwise the start is a variable on that piece and is charged (as Start-Set and
-/// Reconfiguration CHOMP report it). Every result is scored with this function.
-ChompCosts transportCosts(const TaskContext& ctx, const ChompOptions& options, const MatX& xi,
-                          int surface);
+/// trajectory) over every waypoint but the fixed goal, the start term 0. It is what every
+/// CHOMP variant minimises besides its start term, and what every result, CHOMP's or a
+/// baseline's, is scored with.
+ChompCosts transportCosts(const TaskContext& ctx, const ChompOptions& options, const MatX& xi);
 
 /// StartConstraint of one piece of the scene's constraint surface.
 StartConstraint startConstraint(const TaskContext& ctx, int surface);

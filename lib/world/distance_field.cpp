@@ -244,6 +244,10 @@ double DistanceField::distance(const Vec3& p, Vec3* gradient) const {
 }
 
 double DistanceField::distanceAt(const Vec3& p, const Vec3& g, Vec3* gradient) const {
+  if (shapes_.empty()) {  // nothing to be near: infinitely far, no direction
+    if (gradient) gradient->setZero();
+    return kInf;
+  }
   if (!insideGrid(g)) {
     const double d = exactDistance(p);
     if (gradient) {

@@ -34,7 +34,8 @@ class DistanceField {
   static DistanceField build(const std::vector<CollisionObject>& objects,
                              const SdfOptions& options);
 
-  /// Interpolated signed distance at p (m); gradient (unit-ish, m/m) when non-null.
+  /// Interpolated signed distance at p (m); gradient (unit-ish, m/m) when non-null. A field
+  /// of no shapes is +infinity everywhere, with a zero gradient.
   double distance(const Vec3& p, Vec3* gradient = nullptr) const;
   /// As distance(), for a caller that needs the value only below `cutoff` (m): outside
   /// the grid, where a lower bound from the shapes' boxes already reaches the cutoff,

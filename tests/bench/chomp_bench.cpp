@@ -73,16 +73,18 @@ void chompIterationBench(benchmark::State& state, bool constrained) {
   pgb::ChompOptions o;
   pgb::ChompWorkspace ws(bc.problem, o);
   pgb::MatX xi = pgb::straightLineTrajectory(bc.start, bc.goal, o.n_points);
-  pgb::enforceConstraints(ws, xi);
-  ws.evaluate(xi, &ws.grad);
+  const pgb::ChompCosts c0 = pgb::prepareIterations(ws, xi);
   // Every timed iteration starts from the same seed, so both variants see the same contacts.
   const pgb::MatX xi0 = xi, grad0 = ws.grad;
+  const pgb::VecX start_grad0 = ws.start_grad;
   for (auto _ : state) {
     state.PauseTiming();
     xi = xi0;
     ws.grad = grad0;
+    ws.start_grad = start_grad0;
+    pgb::ChompCosts c = c0;
     state.ResumeTiming();
-    benchmark::DoNotOptimize(pgb::chompIteration(ws, xi).total());
+    benchmark::DoNotOptimize(pgb::chompIteration(ws, xi, c).backtracks);
   }
   state.counters["spheres"] = static_cast<double>(ws.spheres.size());
   state.counters["self_pairs"] = ws.self ? static_cast<double>(ws.self->pairCount()) : 0.0;
@@ -156,15 +158,17 @@ void drillIterationBench(benchmark::State& state, bool start_cost) {
   o.lambda = 1000.0;  // as configs/drill_*.yaml
   pgb::ChompWorkspace ws(dc.problem, o);
   pgb::MatX xi = dc.seed(o.n_points);
-  pgb::enforceConstraints(ws, xi);
-  ws.evaluate(xi, &ws.grad);
+  const pgb::ChompCosts c0 = pgb::prepareIterations(ws, xi);
   const pgb::MatX xi0 = xi, grad0 = ws.grad;
+  const pgb::VecX start_grad0 = ws.start_grad;
   for (auto _ : state) {
     state.PauseTiming();
     xi = xi0;
     ws.grad = grad0;
+    ws.start_grad = start_grad0;
+    pgb::ChompCosts c = c0;
     state.ResumeTiming();
-    benchmark::DoNotOptimize(pgb::chompIteration(ws, xi).total());
+    benchmark::DoNotOptimize(pgb::chompIteration(ws, xi, c).backtracks);
   }
   state.counters["spheres"] = static_cast<double>(ws.spheres.size());
 }

@@ -76,7 +76,7 @@ TEST(Chomp, SeedThroughABoxEndsCollisionFree) {
   EXPECT_LT(r.cost_history.back(), r.cost_history.front());
 }
 
-// The object lies on a table at waypoint 0 and is lifted clear of it by waypoint 1.
+// The object lies on a table at waypoint 0 and is lifted clear of it by the last waypoint.
 struct SupportSetup {
   RobotModel model = chompArm();
   std::vector<BodySphere> none;  // only the object's spheres are charged in these tests
@@ -101,58 +101,115 @@ struct SupportSetup {
     shelf = {testing::boxObject("block", Vec3(0.1, 0.1, 0.1),
                                 Vec3(c.x() + size.x() / 2 + 0.09, c.y(), table_top + 0.05))};
   }
-  ChompCosts evaluate(const DistanceField& sdf, const DistanceField* free_field, int release,
-                      MatX* grad) {
+  ChompProblem problem(const DistanceField& all, const DistanceField* without_support,
+                       const DistanceField* support) const {
     ChompProblem p;
     p.model = &model;
     p.spheres = &none;
-    p.sdf = &sdf;
-    p.sdf_without_support = free_field;
+    p.sdf = &all;
+    p.sdf_without_support = without_support;
+    p.sdf_support = support;
     p.goal = up;
     p.constraint = StartConstraint{};
     p.constraint->grasp = grasp;
     p.object = CarriedObject{size, grasp, -1, {}};
+    return p;
+  }
+  static ChompOptions options() {
     ChompOptions o;
     o.n_points = 11;
     o.self_weight = 0;
-    o.support_release_waypoints = release;
-    ChompWorkspace ws(p, o);
-    MatX xi = MatX::Zero(11, 7);
-    for (int t = 0; t < 11; ++t) xi.row(t) = (t == 0 ? qs : up).transpose();
-    MatX g = MatX::Zero(11, 7);
-    const ChompCosts c = ws.evaluate(xi, &g);
-    if (grad) *grad = g - ws.smooth_grad;  // the obstacle part of the gradient
-    return c;
+    return o;
   }
+  // Rest at waypoint 0, then straight (in joint space) up to `up`.
+  MatX lift() const { return straightLineTrajectory(qs, up, 11); }
 };
 
-TEST(SupportContact, ObjectRestingOnItsSupportIsNotChargedAtTheStart) {
-  SupportSetup s;
-  const DistanceField with_table = testing::fieldOf(s.table);
-  // Sanity: the object's covering spheres reach into the table at the start...
-  MatX g;
-  EXPECT_GT(s.evaluate(with_table, nullptr, 0, &g).obstacle, 0.0);
-  EXPECT_GT(g.row(0).norm(), 0.0);
-  // ...but with the start released the contact costs nothing and pushes nothing.
-  EXPECT_EQ(s.evaluate(with_table, nullptr, 1, &g).obstacle, 0.0);
-  EXPECT_EQ(g.row(0).norm(), 0.0);
-}
-
-TEST(SupportContact, OtherObstaclesStillCountAtTheStart) {
+TEST(SupportContact, RestingObjectHasZeroClearanceToItsSupport) {
   SupportSetup s;
   std::vector<CollisionObject> all = s.table;
   all.insert(all.end(), s.shelf.begin(), s.shelf.end());
-  const DistanceField with_all = testing::fieldOf(all);
-  const DistanceField without_support = testing::fieldOf(s.shelf);
-  MatX g;
-  // The block 4 cm from the object is inside the 10 cm margin: charged at waypoint 0 through
-  // the support-free field, while the table contact is not.
-  const double c = s.evaluate(with_all, &without_support, 1, &g).obstacle;
+  const DistanceField f_all = testing::fieldOf(all), f_shelf = testing::fieldOf(s.shelf),
+                      f_table = testing::fieldOf(s.table);
+  const ChompProblem with = s.problem(f_all, &f_shelf, &f_table);
+  const ChompProblem without = s.problem(f_all, nullptr, nullptr);
+  const ChompOptions o = SupportSetup::options();
+  ChompWorkspace ws(with, o), plain(without, o);
+  ws.evaluate(s.lift(), nullptr);
+  ASSERT_GT(ws.spheres.size(), 4u);
+  int near_block = 0, resting = 0;
+  for (int u = 0; u < static_cast<int>(ws.spheres.size()); ++u) {
+    const Vec3 x = ws.kin.center(0, u);
+    const double r = ws.spheres[static_cast<size_t>(u)].radius;
+    // Hand computation: at rest the centre's height above the table top is its height z_u
+    // above the object's resting face, so against the table the clearance is
+    // z_u - min(r, z_u): 0 for the spheres of the bottom layer, whose radius exceeds z_u...
+    const double height = x.z() - s.table_top;
+    ASSERT_GT(height, 0.0);
+    ASSERT_LT(height, s.size.z());
+    const double to_table = height - std::min(r, height);
+    resting += to_table == 0.0 ? 1 : 0;
+    const double to_block = f_shelf.distance(x) - r;  // ...and against the block, full radius
+    EXPECT_NEAR(ws.obstacle->clearance(u, x, nullptr), std::min(to_table, to_block), 1e-4) << u;
+    near_block += to_block < 0.0 ? 1 : 0;
+    // With the full radius against the table a bottom sphere reports a penetration.
+    if (r > height) {
+      EXPECT_LT(plain.obstacle->clearance(u, x, nullptr), height - r + 1e-4);
+    }
+    // Lifted by 3 cm: 3 cm further from the table.
+    const Vec3 lifted = x + Vec3(0, 0, 0.03);
+    EXPECT_NEAR(ws.obstacle->clearance(u, lifted, nullptr),
+                std::min(to_table + 0.03, f_shelf.distance(lifted) - r), 1e-4)
+        << u;
+  }
+  EXPECT_GE(resting, 4) << "the bottom layer of spheres rests on the table";
+  EXPECT_EQ(near_block, 0) << "the block is 4 cm away: no sphere may overlap it";
+}
+
+TEST(SupportContact, LiftingOffTheSupportCostsNoMoreThanTheRestingPenalty) {
+  // The covering spheres' overlap with the table used to make the first waypoints of a lift
+  // carry a penetration-sized cost. Against the support from the resting face, no waypoint
+  // of a lift is charged more than the resting penalty c(0) = eps/2 per sphere.
+  SupportSetup s;
+  const DistanceField f_table = testing::fieldOf(s.table), f_none = testing::fieldOf({});
+  const ChompOptions o = SupportSetup::options();
+  const ChompProblem with = s.problem(f_table, &f_none, &f_table);
+  const ChompProblem without = s.problem(f_table, nullptr, nullptr);
+  ChompWorkspace ws(with, o), plain(without, o);  // they keep references to the problems
+  const MatX xi = s.lift();
+  const double c = ws.evaluate(xi, nullptr).obstacle;
+  const double c_plain = plain.evaluate(xi, nullptr).obstacle;
+  double bound = 0.0;  // sum over t, u of weight * eps/2 * |v| dt, velocities as charged
+  for (int t = 0; t + 1 < xi.rows(); ++t)
+    for (int u = 0; u < static_cast<int>(ws.spheres.size()); ++u) {
+      const Vec3 v = t == 0 ? Vec3((ws.kin.center(1, u) - ws.kin.center(0, u)) * 10.0)
+                            : Vec3((ws.kin.center(t + 1, u) - ws.kin.center(t - 1, u)) * 5.0);
+      bound += o.obstacle_weight * 0.5 * o.epsilon_m * v.norm() * 0.1;
+    }
   EXPECT_GT(c, 0.0);
-  EXPECT_GT(g.row(0).norm(), 0.0);
-  const DistanceField table_only = testing::fieldOf(s.table);
-  EXPECT_EQ(s.evaluate(table_only, &without_support, 1, nullptr).obstacle, c)
-      << "waypoint 0 must not see the table, later waypoints are clear of both";
+  EXPECT_LE(c, bound);
+  EXPECT_GT(c_plain, c) << "with full radii the resting spheres penetrate the table";
+}
+
+TEST(SupportContact, GradientWithTheSupportFieldsMatchesCentralDifferences) {
+  SupportSetup s;
+  std::vector<CollisionObject> all = s.table;
+  all.insert(all.end(), s.shelf.begin(), s.shelf.end());
+  const DistanceField f_all = testing::fieldOf(all), f_shelf = testing::fieldOf(s.shelf),
+                      f_table = testing::fieldOf(s.table);
+  const ChompProblem p = s.problem(f_all, &f_shelf, &f_table);
+  ChompOptions o = SupportSetup::options();
+  o.smoothness = SmoothnessType::Velocity;
+  ChompWorkspace ws(p, o);
+  // A lift that bends (not a straight line), so velocities and clearances vary.
+  const MatX xi = testing::curvedTrajectory(s.qs, s.up, 11, 0.05);
+  MatX g = MatX::Zero(xi.rows(), xi.cols());
+  ws.evaluate(xi, &g);
+  const MatX obstacle_grad = g - ws.smooth_grad;
+  const MatX num = testing::numericGradient(
+      [&](const MatX& x) { return ws.evaluate(x, nullptr).obstacle; }, xi, 0);
+  ASSERT_GT(num.cwiseAbs().maxCoeff(), 1e-3);
+  EXPECT_LT((obstacle_grad - num).cwiseAbs().maxCoeff(), 1e-4 * num.cwiseAbs().maxCoeff());
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // Every cost term's gradient against central differences of its value.
 #include <gtest/gtest.h>
 
+#include "chomp/penalty.h"
 #include "chomp_fixture.h"
 #include "core/rng.h"
 
@@ -54,6 +55,56 @@ TEST(ObstacleCost, DiscreteGradientMatchesCentralDifferences) {
         [&](const MatX& x) { return s.value(cost, kin, x, f0, nullptr); }, xi, f0);
     EXPECT_LT((g - num).cwiseAbs().maxCoeff(), 1e-5 * g.cwiseAbs().maxCoeff()) << "f0 " << f0;
   }
+}
+
+// The value against a second, direct implementation of the header's sum: every segment of
+// every moving sphere, the trapezoid rule on its two halves, no point skipped. Trajectories
+// near the box, through it and far from it (where the evaluator skips most lookups).
+TEST(ObstacleCost, ValueIsTheTrapezoidRuleOverEverySegment) {
+  ObstacleSetup s;
+  const int n = 31;
+  TrajectoryKinematics kin(s.model, n, static_cast<int>(s.spheres.size()));
+  ObstacleCost cost(s.model, s.spheres, config(s.sdf, ObstacleGradient::Discrete), n);
+  Rng rng(7);
+  int near = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    MatX xi = s.trajectory(n);
+    xi += 0.8 * static_cast<double>(trial % 4) *
+          MatX::NullaryExpr(1, 7, [&] { return rng.uniform(-1.0, 1.0); }).replicate(n, 1);
+    const double f = s.value(cost, kin, xi, 0, nullptr);
+    double direct = 0.0;
+    for (int u = 0; u < static_cast<int>(s.spheres.size()); ++u) {
+      if (s.spheres[static_cast<size_t>(u)].frame == 0) continue;
+      auto c = [&](const Vec3& x) {
+        double slope;
+        return chompPenalty(cost.clearance(u, x, nullptr), 0.1, &slope);
+      };
+      for (int t = 0; t + 1 < n; ++t) {
+        const Vec3 a = kin.center(t, u), b = kin.center(t + 1, u);
+        direct += (b - a).norm() * (0.25 * c(a) + 0.5 * c(0.5 * (a + b)) + 0.25 * c(b));
+      }
+    }
+    EXPECT_NEAR(f, 2.0 * direct, 1e-12 * std::max(1.0, f)) << "trial " << trial;
+    near += f > 0.0;
+  }
+  EXPECT_GE(near, 3);
+  EXPECT_LT(near, 12) << "some trajectory must stay clear of the box";
+}
+
+// The skip above rests on this: the field's clearance changes by at most sqrt(3) times the
+// distance moved inside the grid, and across its faces by at most the interpolation error.
+TEST(DistanceField, ClearanceIsSqrt3LipschitzUpToTheInterpolationError) {
+  ObstacleSetup s;
+  Rng rng(11);
+  const double slack = 0.5 * std::sqrt(3.0) * s.sdf.resolution();
+  double worst = 0.0;
+  for (int i = 0; i < 20000; ++i) {
+    const Vec3 a(rng.uniform(-0.5, 1.5), rng.uniform(-1.0, 1.0), rng.uniform(-0.2, 2.0));
+    const Vec3 step = 0.05 * Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+    const double da = s.sdf.distance(a, nullptr), db = s.sdf.distance(a + step, nullptr);
+    worst = std::max(worst, std::abs(da - db) - std::sqrt(3.0) * step.norm());
+  }
+  EXPECT_LE(worst, 2.0 * slack + 1e-9);
 }
 
 // The CHOMP form dt * J^T |v| [(I - vv^T) grad c - c kappa] is the Euler-Lagrange expression of

@@ -1,6 +1,7 @@
 // End-to-end behaviour of the optimizer against independent solutions.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <limits>
 
 #include "chomp/start_projection.h"
@@ -226,11 +227,11 @@ TEST(Chomp, JointLimitsHoldAtEveryIteration) {
   o.start_cost_weight = 1e3;
   o.lambda = 2;
   o.max_joint_step_rad = 0.0;  // uncapped steps, so that they overshoot the limits
+  o.max_start_step_m = 0.0;
   ChompWorkspace ws(p, o);
   // The seed bulges out of the limits in every joint.
   MatX xi = testing::curvedTrajectory(s.qs, s.goal, o.n_points, 2.0);
-  enforceConstraints(ws, xi);
-  ws.evaluate(xi, &ws.grad);
+  ChompCosts costs = prepareIterations(ws, xi);
   const VecX lo = s.model.lowerLimits(), hi = s.model.upperLimits();
   int at_limit = 0;
   for (int it = 0; it < 60; ++it) {
@@ -239,7 +240,7 @@ TEST(Chomp, JointLimitsHoldAtEveryIteration) {
       ASSERT_TRUE(s.model.withinLimits(xi.row(t).transpose(), 1e-12)) << "iteration " << it;
     at_limit += (xi.row(0).transpose() - lo).minCoeff() < 1e-3 ||
                 (hi - xi.row(0).transpose()).minCoeff() < 1e-3;
-    chompIteration(ws, xi);
+    chompIteration(ws, xi, costs);
   }
   EXPECT_GT(at_limit, 0) << "the test must drive the start against a limit";
 }
@@ -256,6 +257,138 @@ TEST(Chomp, NonFiniteInputGivesNumericalStatus) {
   bad.goal[1] = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(optimizeTrajectory(bad, quiet(), straightLineTrajectory(s.qs, s.goal, 101)).status,
             ChompStatus::Numerical);
+}
+
+
+// The book-like setting of the descent tests: the object held level on the surface at the
+// start, a table under it (its support), a block beside it, a start cost on the surface.
+struct DescentSetup : SurfaceSetup {
+  Vec3 size{0.24, 0.18, 0.04};
+  std::vector<CollisionObject> table, block, all;
+  DistanceField f_all, f_block, f_table;
+  QuadraticStartCost cost;
+  DescentSetup() : cost({level.translation().x() - 0.1, level.translation().y() + 0.05, 0.3}, 4.0, 1.0) {
+    const Vec3 c = level.translation();
+    const double top = c.z() - size.z() / 2;
+    table = {testing::boxObject("table", Vec3(1.0, 1.0, 0.1), Vec3(c.x(), c.y(), top - 0.05))};
+    block = {testing::boxObject("block", Vec3(0.1, 0.1, 0.2), Vec3(c.x() + 0.25, c.y(), top + 0.1))};
+    all = table;
+    all.insert(all.end(), block.begin(), block.end());
+    f_all = testing::fieldOf(all);
+    f_block = testing::fieldOf(block);
+    f_table = testing::fieldOf(table);
+  }
+  ChompProblem problem(bool start_cost) const {
+    ChompProblem p = SurfaceSetup::problem();
+    p.sdf = &f_all;
+    p.sdf_without_support = &f_block;
+    p.sdf_support = &f_table;
+    p.object = CarriedObject{size, constraint.grasp, -1, {}};
+    if (start_cost) p.start_cost = &cost;
+    return p;
+  }
+  // A random trajectory from near q_s (projected onto the surface by the optimizer) that
+  // bends through the neighbourhood of the table and the block.
+  MatX randomSeed(Rng& rng, int n) const {
+    VecX a = qs, b = goal;
+    for (int j = 0; j < a.size(); ++j) {
+      a[j] += rng.uniform(-0.15, 0.15);
+      b[j] += rng.uniform(-0.2, 0.2);
+    }
+    return testing::curvedTrajectory(a, b, n, rng.uniform(-0.3, 0.3));
+  }
+};
+
+TEST(ChompDescent, SearchDirectionDescendsTheReportedObjective) {
+  DescentSetup s;
+  Rng rng(20261216);
+  int near_obstacles = 0, split = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    // Half with a steep start cost, where the start's and the transport's steps are capped
+    // apart; with and without a free start.
+    const bool free_start = trial % 4 != 3;
+    ChompProblem p = s.problem(free_start);
+    if (!free_start) p.constraint.reset();
+    ChompOptions o;
+    o.n_points = 31;
+    o.start_cost_weight = trial % 2 ? 200.0 : 1.0;
+    ChompWorkspace ws(p, o);
+    MatX xi = s.randomSeed(rng, o.n_points);
+    const ChompCosts c = prepareIterations(ws, xi);
+    near_obstacles += c.obstacle > 0.0 ? 1 : 0;
+    const MatX grad = ws.grad;
+    const double slope = searchDirection(ws);
+    const MatX d = ws.step;
+    split += free_start && o.start_cost_weight > 1.0 ? 1 : 0;
+    ASSERT_LT(slope, 0.0) << "trial " << trial;
+    EXPECT_NEAR(slope, (grad.array() * d.array()).sum(), 1e-12 * std::abs(slope));
+    // Central differences of U along the direction, the reported objective itself.
+    const double h = 1e-6;
+    const double up = ws.evaluate(xi + h * d, nullptr).total();
+    const double down = ws.evaluate(xi - h * d, nullptr).total();
+    const double fd = (up - down) / (2 * h);
+    EXPECT_LT(fd, 0.0) << "trial " << trial;
+    EXPECT_NEAR(fd, slope, 1e-3 * std::abs(slope) + 1e-9) << "trial " << trial;
+  }
+  EXPECT_GE(near_obstacles, 10) << "the trajectories must come near the obstacles";
+  EXPECT_GE(split, 5);
+}
+
+TEST(ChompDescent, ObjectiveNeverRisesAndTheResultIsTheBestIterate) {
+  DescentSetup s;
+  Rng rng(7);
+  for (int trial = 0; trial < 6; ++trial) {
+    ChompOptions o;
+    o.n_points = 31;
+    o.start_cost_weight = trial % 2 ? 200.0 : 1.0;
+    const ChompProblem p = s.problem(true);
+    ChompWorkspace ws(p, o);
+    const MatX seed = s.randomSeed(rng, o.n_points);
+    std::vector<double> seen;
+    const ChompResult r = optimizeTrajectory(
+        ws, seed, [&](int, const MatX&, const ChompCosts& c) { seen.push_back(c.total()); });
+    ASSERT_NE(r.status, ChompStatus::Numerical) << r.message;
+    ASSERT_EQ(seen, r.cost_history);
+    ASSERT_GE(r.cost_history.size(), 2u);
+    for (size_t k = 1; k < r.cost_history.size(); ++k)
+      EXPECT_LE(r.cost_history[k], r.cost_history[k - 1]) << "trial " << trial << " it " << k;
+    EXPECT_EQ(r.costs.total(), r.cost_history.back());
+    EXPECT_EQ(r.costs.total(), *std::min_element(r.cost_history.begin(), r.cost_history.end()));
+    // The returned trajectory's objective, evaluated afresh, is the one reported.
+    EXPECT_NEAR(ws.evaluate(r.trajectory, nullptr).total(), r.costs.total(),
+                1e-12 * std::abs(r.costs.total()));
+  }
+}
+
+TEST(ChompDescent, StartStepIsCappedApartFromTheTransport) {
+  // A very steep start cost (alpha near 1): the start moves at most max_start_step_m a step,
+  // while the transport's own step is not scaled down with it.
+  DescentSetup s;
+  ChompOptions o;
+  o.n_points = 31;
+  o.start_cost_weight = 1e5;
+  const ChompProblem p = s.problem(true);
+  ChompWorkspace ws(p, o);
+  Rng rng(3);
+  MatX xi = s.randomSeed(rng, o.n_points);
+  prepareIterations(ws, xi);
+  searchDirection(ws);
+  const Mat6X J = frameJacobian(s.model, ws.kin.data[0], ws.start_link, ws.start_grasp);
+  const Eigen::Matrix<double, 6, 1> v = J * ws.step.row(0).transpose();
+  const double travel = v.head<2>().norm() + std::abs(v[5]) * ws.start_reach_m;
+  EXPECT_LE(travel, 2 * o.max_start_step_m + 1e-12);  // each part within its cap
+  EXPECT_GT(travel, 0.1 * o.max_start_step_m);
+  // The transport's part alone, as it would be without any start cost, is still taken.
+  ChompOptions no_cost = o;
+  no_cost.start_cost_weight = 0.0;
+  ChompWorkspace ws0(p, no_cost);
+  Rng rng0(3);
+  MatX xi0 = s.randomSeed(rng0, o.n_points);
+  prepareIterations(ws0, xi0);
+  searchDirection(ws0);
+  const double interior = ws.step.middleRows(5, 20).cwiseAbs().maxCoeff();
+  const double interior0 = ws0.step.middleRows(5, 20).cwiseAbs().maxCoeff();
+  EXPECT_GT(interior, 0.2 * interior0) << "the transport must not be frozen by the start cost";
 }
 
 }  // namespace

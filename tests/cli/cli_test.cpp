@@ -66,7 +66,7 @@ const Misuse kMisuses[] = {
     {"nonexistent_config", "run scenes/book_01.yaml --config configs/missing.yaml --out {OUT}",
      "error: configs/missing.yaml: expected a regular file, got nothing (no such file)"},
     {"bad_config", "run scenes/book_01.yaml --config tests/bench/bad_configs/alpha_out_of_range.yaml --out {OUT}",
-     "error: tests/bench/bad_configs/alpha_out_of_range.yaml:16:8: alpha: expected a number in [0, 1], got 1.5"},
+     "error: tests/bench/bad_configs/alpha_out_of_range.yaml:17:8: alpha: expected a number in [0, 1], got 1.5"},
     {"validate_nonexistent_scene", "validate scenes/book_99.yaml",
      "error: scenes/book_99.yaml: expected a regular file, got nothing (no such file)"},
     {"validate_bad_scene", "validate tests/scene/bad/bad_task.yaml",

@@ -69,14 +69,14 @@ void expectValidPath(const RunRecord& r) {
   EXPECT_GT(r.push_path.size(), 0u);
 }
 
-// The costs of a successful record, recomputed from its trajectory by the shared functions.
-// surface < 0: the start is fixed (the Pre-Grasp baselines, charged as Pre-Grasp CHOMP).
-void expectSharedCost(const RunRecord& r, int surface) {
+// The costs of a successful record, recomputed from its trajectory by the shared functions
+// (one formula, whether the start is fixed or free).
+void expectSharedCost(const RunRecord& r) {
   const TaskContext& ctx = setup().context();
   const RunnerOptions o = baselineOptions();
   KinematicsData data(ctx.model());
   const VecX q0 = r.trajectory.row(0).transpose();
-  const ChompCosts u = transportCosts(ctx, o.chomp, r.trajectory, surface);
+  const ChompCosts u = transportCosts(ctx, o.chomp, r.trajectory);
   EXPECT_NEAR(r.cost.transport, u.smoothness + u.obstacle + u.self,
               1e-12 * std::abs(r.cost.transport));
   // The trajectory moves: the smoothness term is not zero.
@@ -102,11 +102,7 @@ TEST_P(EveryRrtConnect, PathIsCollisionFreeWithinLimitsAndEndsAtTheGoal) {
 TEST_P(EveryRrtConnect, ReportedCostIsTheSharedCostOfItsTrajectory) {
   const RunRecord& r = record(GetParam());
   ASSERT_TRUE(r.success) << toString(r.status) << ": " << r.message;
-  // Start-Set RRT-Connect is charged waypoint 0 as Start-Set CHOMP is; Pre-Grasp
-  // RRT-Connect, whose start is fixed, as Pre-Grasp CHOMP is.
-  const int surface =
-      GetParam() == "startset_rrtconnect" ? setup().seeds().seeds.at(0).point.surface : -1;
-  expectSharedCost(r, surface);
+  expectSharedCost(r);
 }
 
 INSTANTIATE_TEST_SUITE_P(Baselines, EveryRrtConnect,
@@ -119,7 +115,7 @@ TEST(Baselines, RrtStarIsScoredAsTheOthersOrTimesOut) {
   EXPECT_EQ(r.iterations, baselineOptions().ompl.rrtstar_iterations);
   if (r.success) {
     expectValidPath(r);
-    expectSharedCost(r, -1);
+    expectSharedCost(r);
     // From the same IK solution at o* as Pre-Grasp RRT-Connect.
     EXPECT_EQ(VecX(r.trajectory.row(0).transpose()),
               VecX(record("pregrasp_rrtconnect").trajectory.row(0).transpose()));
@@ -209,8 +205,11 @@ TEST(Baselines, TimeMatchedAndAlphaSweepRunTheBaselines) {
   ASSERT_EQ(sweep.size(), 1u);
   const RunRecord& r = sweep[0].record;
   ASSERT_TRUE(r.success) << r.message;
-  // alpha 1: the total is the reconfiguration cost alone.
-  EXPECT_DOUBLE_EQ(r.cost.total, r.cost.reconfiguration);
+  // alpha 1: the total is the reconfiguration cost and the transport's floor share (eq. 2 as
+  // lib/chomp/README.md scores it).
+  EXPECT_NEAR(r.cost.total, r.cost.reconfiguration + transportShare(1.0) * r.cost.transport,
+              1e-12 * r.cost.total);
+  EXPECT_LT(r.cost.total - r.cost.reconfiguration, 0.01 * r.cost.total);
 }
 
 RunnerOptions fromYaml(const std::string& text) {

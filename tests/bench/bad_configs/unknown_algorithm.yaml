@@ -8,10 +8,11 @@ chomp:
   self_epsilon_m: 0.04
   self_weight: 200.0
   max_joint_step_rad: 0.1
+  max_start_step_m: 0.01
   max_iterations: 200
-  relative_tolerance: 1.0e-5
+  relative_tolerance: 1.0e-3
+  convergence_window: 5
   time_limit_s: 60.0
-  collision_check_every: 10
 # Weighting of reconfiguration (1) against transport (0) cost, eq. 2.
 alpha: 0.5
 # s, cost units per metre of pushing: total = alpha s u_R + (1 - alpha) U_T.
