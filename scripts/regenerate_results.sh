@@ -1,0 +1,109 @@
+#!/usr/bin/env bash
+# Makes every committed result directory again with the build in build/, by the commands
+# results/README.md gives for each, and prints each step's wall time. Usage:
+#   scripts/regenerate_results.sh [STEP...]
+# STEP: default book book-tm book-h2 baselines baselines-tm drill pictures (all when none).
+# A directory is replaced only when its run finished; runs.jsonl is left out of results/ (as
+# committed) but kept under out/regenerate/ for the picture commands and for inspection.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BIN=build/pregrasp-bench
+PY=/usr/bin/python3
+OUT=out/regenerate
+mkdir -p "$OUT"
+steps=("$@")
+[ ${#steps[@]} -eq 0 ] && steps=(default book book-tm book-h2 baselines baselines-tm drill pictures)
+
+timed() {
+  local name="$1"
+  shift
+  local t0=$SECONDS
+  "$@"
+  echo "regenerate: ${name}: $((SECONDS - t0)) s" >&2
+}
+
+# run NAME RESULT_DIR ARGS...: the run into out/regenerate/NAME, then into results/.
+run() {
+  local name="$1" dest="$2"
+  shift 2
+  rm -rf "${OUT:?}/$name"
+  timed "$name" "$BIN" run "$@" --out "$OUT/$name"
+  rm -rf "$dest.new"
+  mkdir -p "$dest.new"
+  for f in runs.csv summary.json manifest.json drill.jsonl; do
+    [ -f "$OUT/$name/$f" ] && cp "$OUT/$name/$f" "$dest.new/"
+  done
+  [ -d "$dest/figures" ] && mkdir -p "$dest.new/figures"
+  rm -rf "$dest"
+  mv "$dest.new" "$dest"
+}
+
+analyze() {
+  local dir="$1"
+  shift
+  "$PY" scripts/analyze.py "$dir" "$@"
+  if [ -d "$dir/figures" ]; then "$PY" scripts/plot.py "$dir" "$@"; fi
+}
+
+for step in "${steps[@]}"; do
+  case "$step" in
+    default)
+      run default results/default scenes/*.yaml
+      ;;
+    book)
+      run book results/book scenes/book_*.yaml --config configs/book.yaml
+      analyze results/book --h1-protocol single
+      ;;
+    book-tm)
+      run book-tm results/book-tm scenes/book_*.yaml --config configs/book.yaml \
+        --protocol time_matched --jobs 1
+      analyze results/book-tm
+      ;;
+    book-h2)
+      run book-h2 results/book-h2 scenes/book_*.yaml --config configs/book_h2.yaml \
+        --protocol alpha_sweep
+      analyze results/book-h2
+      ;;
+    baselines)
+      run baselines results/book-baselines scenes/book_*.yaml \
+        --config configs/book_baselines.yaml --jobs 2
+      "$PY" scripts/analyze.py results/book-baselines --h1-protocol single
+      ;;
+    baselines-tm)
+      run baselines-tm results/book-baselines-tm scenes/book_*.yaml \
+        --config configs/book_baselines.yaml --protocol time_matched --jobs 2
+      "$PY" scripts/analyze.py results/book-baselines-tm
+      ;;
+    drill)
+      for beta in beta_f beta_d; do
+        run "drill-$beta" "results/drill/$beta" scenes/drill_*.yaml \
+          --config "configs/drill_$beta.yaml"
+        "$PY" scripts/plot_drill.py "results/drill/$beta" --derate 0.3
+      done
+      ;;
+    pictures)
+      rm -rf "$OUT/pictures"
+      timed pictures-book "$BIN" run scenes/book_*.yaml --config configs/book_pictures.yaml \
+        --out "$OUT/pictures/book"
+      timed pictures-drill "$BIN" run scenes/drill_0{1,2,3}.yaml \
+        --config configs/drill_pictures.yaml --out "$OUT/pictures/drill"
+      R="$PY scripts/render.py"
+      F=results/figures
+      P="$OUT/pictures"
+      $R scene scenes/book_*.yaml --out $F/book_scenes.png
+      $R costmap scenes/book_*.yaml --out $F/book_cost_maps.png
+      $R push scenes/book_01.yaml --run "$P/book" --seed 0 --out $F/book_01_push.png
+      $R push scenes/book_06.yaml --run "$P/book" --seed 1 --out $F/book_06_push.png
+      $R grasps scenes/book_06.yaml --run "$P/book" --seed 1 --out $F/book_06_grasps.png
+      $R arm scenes/book_06.yaml --run "$P/book" --seed 1 --out $F/book_06_arm.png
+      $R arm scenes/drill_01.yaml --run "$P/drill" --seed 0 --out $F/drill_01_arm.png
+      $R scene scenes/drill_0{1,2,3}.yaml --out $F/drill_scenes.png
+      $R drill results/drill/beta_f --out $F/drill_beta_f_sweep.png
+      $R drill results/drill/beta_d --out $F/drill_beta_d_sweep.png
+      ;;
+    *)
+      echo "regenerate_results.sh: unknown step $step" >&2
+      exit 2
+      ;;
+  esac
+done
