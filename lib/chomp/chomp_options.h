@@ -30,8 +30,10 @@ struct ChompOptions {
   /// the interpolated start cost is linear within a cell, not beyond. 0 = no cap.
   double max_start_step_m = 0.01;
   int max_iterations = 200;  ///< iterations of eq. 7/11 (accepted steps)
-  /// Converged when the objective fell by at most relative_tolerance * |U| over the last
-  /// convergence_window iterations, or when no step along the descent direction lowers it.
+  /// Converged when the objective fell by at most relative_tolerance * |U_T| over the last
+  /// convergence_window iterations (U_T: U without the start cost, whose floor, the least
+  /// start cost on the surface, no step removes), or when no step along the descent direction
+  /// lowers it.
   double relative_tolerance = 1e-3;
   int convergence_window = 5;
   /// Backtracking line search on the objective: a step is accepted when it lowers U by at

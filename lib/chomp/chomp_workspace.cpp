@@ -25,6 +25,8 @@ ChompWorkspace::ChompWorkspace(const ChompProblem& p, const ChompOptions& o)
       spheres(*p.spheres),
       kin(model, 1, 0),
       scratch(model) {
+  if (p.startFree())
+    fixed_metric = std::make_unique<SmoothnessMetric>(o.n_points, false, o.smoothness);
   is_object.assign(spheres.size(), 0);
   std::vector<int> touch;
   std::vector<double> support_radius(spheres.size());

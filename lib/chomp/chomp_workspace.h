@@ -28,6 +28,8 @@ class ChompWorkspace {
   const ChompOptions& options;
   const RobotModel& model;
   SmoothnessMetric metric;
+  /// The metric with the start held, when the start is free: the fallback direction.
+  std::unique_ptr<SmoothnessMetric> fixed_metric;
   std::vector<BodySphere> spheres;  ///< body spheres, then the object's
   std::vector<char> is_object;
   TrajectoryKinematics kin;
@@ -41,6 +43,7 @@ class ChompWorkspace {
   VecX trial_start_grad, start_term;
   Mat6X start_jacobian;
   double step_fraction = 1.0;  ///< the line search's last accepted step, a fraction of D
+  double held_step_fraction = 1.0;  ///< the same for the step with the start held
   double start_reach_m = 0.0;  ///< half the object's diagonal in the surface plane (0: none)
   KinematicsData scratch;
   int start_link = -1;  ///< link and grasp used by the start cost

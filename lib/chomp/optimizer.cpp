@@ -30,8 +30,20 @@ JointMask pinnedAtLimit(const MatX& xi, const VecX& lo, const VecX& hi) {
 
 }  // namespace
 
-double enforceConstraints(ChompWorkspace& ws, MatX& xi) {
-  const VecX lo = ws.model.lowerLimits(), hi = ws.model.upperLimits();
+double enforceConstraints(ChompWorkspace& ws, MatX& xi, bool hold_start) {
+  const VecX& lo = ws.model.lowerLimits();
+  const VecX& hi = ws.model.upperLimits();
+  if (hold_start) {
+    // Row 0 is where it was, on the surface and within the limits: the corrections act on
+    // the interior alone, shaped by the metric with the start held.
+    for (int round = 0; round < 3; ++round) {
+      if (maxLimitViolation(xi, lo, hi, 1) == 0.0) return 0.0;
+      smoothLimitCorrection(xi, *ws.fixed_metric, lo, hi, ws.options.max_limit_corrections,
+                            ws.column);
+    }
+    clampToLimits(xi, lo, hi, 1);
+    return 0.0;
+  }
   const int f0 = ws.metric.firstFree();
   double residual = reproject(ws, xi, nullptr);
   // Smooth corrections, then re-projection (which may undo a little of them), a few rounds.
@@ -121,44 +133,84 @@ double searchDirection(ChompWorkspace& ws) {
 
 ChompCosts prepareIterations(ChompWorkspace& ws, MatX& xi) {
   ws.step_fraction = 1.0;
+  ws.held_step_fraction = 1.0;
   enforceConstraints(ws, xi);
   return ws.evaluate(xi, &ws.grad, &ws.start_grad);
 }
 
-IterationOutcome chompIteration(ChompWorkspace& ws, MatX& xi, ChompCosts& costs) {
+namespace {
+
+// The line search along ws.step (slope <grad U, step>): true, with xi, costs and ws's
+// gradient those of the accepted point, when a step lowers U by the Armijo fraction of its
+// prediction.
+bool lineSearch(ChompWorkspace& ws, MatX& xi, ChompCosts& costs, double slope,
+                double& step_fraction, bool hold_start, IterationOutcome& out) {
   const ChompOptions& o = ws.options;
-  IterationOutcome out;
-  out.slope = searchDirection(ws);
   const double u = costs.total();
-  // A direction along which U does not fall to first order: xi is stationary (to rounding).
-  if (!(out.slope < -1e-14 * std::max(1.0, std::abs(u)))) return out;
+  // A direction along which U does not fall to first order: xi is stationary along it.
+  if (!(slope < -1e-14 * std::max(1.0, std::abs(u)))) return false;
   // The first trial is the step the last line search predicted best (at most the full
   // step). Each trial's value gives the curvature of U along D, and the next step is the
   // minimiser of that quadratic, safeguarded: within [t/10, t/2] after a rejection and
   // [t/2, 2t] for the next iteration after an acceptance. On a steady curvature the first
   // trial is accepted and lands near the minimum along D.
-  double t = std::min(1.0, ws.step_fraction);
+  double t = std::min(1.0, step_fraction);
   for (int k = 0; k <= o.max_backtracks; ++k) {
     ws.trial = xi + t * ws.step;
-    enforceConstraints(ws, ws.trial);
+    enforceConstraints(ws, ws.trial, hold_start);
     const ChompCosts c = ws.evaluate(ws.trial, &ws.trial_grad, &ws.trial_start_grad);
     const double v = c.total();
-    const double excess = v - u - t * out.slope;  // = curvature * t^2 / 2 for a quadratic
-    const double t_best = excess > 0.0 ? -out.slope * t * t / (2.0 * excess) : 2.0 * t;
-    if (std::isfinite(v) && v <= u + o.sufficient_decrease * t * out.slope) {
+    const double excess = v - u - t * slope;  // = curvature * t^2 / 2 for a quadratic
+    const double t_best = excess > 0.0 ? -slope * t * t / (2.0 * excess) : 2.0 * t;
+    if (std::isfinite(v) && v <= u + o.sufficient_decrease * t * slope) {
       xi.swap(ws.trial);
       ws.grad.swap(ws.trial_grad);
       ws.start_grad.swap(ws.trial_start_grad);
       costs = c;
-      ws.step_fraction = std::clamp(t_best, 0.5 * t, 2.0 * t);
-      out.accepted = true;
-      return out;
+      // At least 1/1024 of the full step to start from next time: a run of short steps
+      // (the start at a kink) must not leave the search unable to lengthen it again.
+      step_fraction = std::max(std::clamp(t_best, 0.5 * t, 2.0 * t), 1.0 / 1024.0);
+      out.step = t;
+      return true;
     }
     ++out.backtracks;
     t = std::isfinite(v) ? std::clamp(t_best, 0.1 * t, 0.5 * t) : 0.1 * t;
   }
+  return false;
+}
+
+// The covariant step of the transport with the start held (Pre-Grasp's step), into
+// ws.step, capped; returns its slope.
+double fixedStartDirection(ChompWorkspace& ws) {
+  ws.step = ws.grad;
+  ws.step.row(0).setZero();
+  ws.fixed_metric->applyInverse(ws.step);
+  ws.step *= -1.0 / ws.options.lambda;
+  ws.step *= stepScale(ws, ws.step);
+  return frobenius(ws.grad, ws.step);
+}
+
+}  // namespace
+
+IterationOutcome chompIteration(ChompWorkspace& ws, MatX& xi, ChompCosts& costs) {
+  IterationOutcome out;
+  out.slope = searchDirection(ws);
+  out.accepted = lineSearch(ws, xi, costs, out.slope, ws.step_fraction, false, out);
+  // At a free start with a start cost, a kink of the cost under the start (a minimum of the
+  // interpolated u_R*, the edge of its feasible part) makes the start's part of D raise U
+  // beyond the kink's distance, and a steep start cost's curvature along D shortens the
+  // step: the line search then accepts only a small fraction of D, or none, and the
+  // transport, whose part of D alone would lower U, stalls with it. Then the transport's step
+  // with the start held (Pre-Grasp's step, a descent direction of U) follows.
+  if (ws.fixed_metric && ws.problem.start_cost && (!out.accepted || out.step < 0.25)) {
+    const double slope = fixedStartDirection(ws);
+    if (lineSearch(ws, xi, costs, slope, ws.held_step_fraction, true, out)) {
+      out.accepted = true;
+      out.start_held = true;
+    }
+  }
   // No step lowered U: the kinematics cache holds the last trial, not xi.
-  ws.evaluate(xi, &ws.grad, &ws.start_grad);
+  if (!out.accepted) ws.evaluate(xi, &ws.grad, &ws.start_grad);
   return out;
 }
 
@@ -220,8 +272,11 @@ ChompResult optimizeTrajectory(ChompWorkspace& ws, const MatX& seed,
     if (!ws.grad.allFinite())
       return finish(ChompStatus::Numerical,
                     "non-finite gradient at iteration " + std::to_string(it));
+    // Relative to the transport's part of U: the start cost has a floor no step removes (the
+    // least push onto the surface), which at alpha near 1 is most of U.
+    const double scale = std::abs(r.costs.total() - r.costs.start);
     if (it >= k && r.cost_history[static_cast<size_t>(it - k)] - now <=
-                       o.relative_tolerance * std::abs(now)) {
+                       o.relative_tolerance * scale) {
       r.converged = true;
       break;
     }

@@ -76,6 +76,8 @@ struct IterationOutcome {
   bool accepted = false;  ///< a step lowered the objective (else xi is unchanged)
   int backtracks = 0;     ///< step halvings
   double slope = 0.0;     ///< <grad U, step> of the full step
+  double step = 0.0;       ///< the accepted fraction of the step (the last line search's)
+  bool start_held = false;  ///< the accepted step held a free start (no step along D lowered U)
 };
 
 /// One iteration on xi, whose costs are `costs` and whose gradient is in ws (evaluate()):
@@ -89,7 +91,8 @@ IterationOutcome chompIteration(ChompWorkspace& ws, MatX& xi, ChompCosts& costs)
 ChompCosts prepareIterations(ChompWorkspace& ws, MatX& xi);
 
 /// Steps 4-5 alone: projects xi onto the start constraint and into the joint limits.
-/// Returns the constraint residual (0 without a constraint).
-double enforceConstraints(ChompWorkspace& ws, MatX& xi);
+/// Returns the constraint residual (0 without a constraint). hold_start: row 0 is left as
+/// it is (the step with the start held) and only the interior is brought into the limits.
+double enforceConstraints(ChompWorkspace& ws, MatX& xi, bool hold_start = false);
 
 }  // namespace pgb

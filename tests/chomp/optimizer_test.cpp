@@ -391,5 +391,55 @@ TEST(ChompDescent, StartStepIsCappedApartFromTheTransport) {
   EXPECT_GT(interior, 0.2 * interior0) << "the transport must not be frozen by the start cost";
 }
 
+// A start cost with a kink (a V, as the interpolated u_R* has at its minimum) under the
+// seed's start, and a steep weight (alpha near 1): along the whole step the start's part
+// raises U beyond the kink by more than the transport's part lowers it. The transport must
+// still be optimised (by the step with the start held), as far as a fixed-start run gets it,
+// and the start must stay at the kink.
+class VStartCost : public StartCost {
+ public:
+  explicit VStartCost(const Pose2& at) : at_(at) {}
+  double value(const Pose2& o, Eigen::Vector3d* grad) const override {
+    const double dx = o.x - at_.x, dy = o.y - at_.y;
+    if (grad) *grad = Eigen::Vector3d(dx >= 0 ? 1.0 : -1.0, dy >= 0 ? 1.0 : -1.0, 0.0);
+    return std::abs(dx) + std::abs(dy);
+  }
+
+ private:
+  Pose2 at_;
+};
+
+TEST(ChompDescent, TransportGoesOnWhenTheStartSitsAtAKinkOfItsCost) {
+  DescentSetup s;
+  Rng rng(5);
+  for (int trial = 0; trial < 3; ++trial) {
+    ChompOptions o;
+    o.n_points = 31;
+    o.start_cost_weight = 1e5;
+    ChompProblem p = s.problem(false);
+    // The seed's start on the surface, and the V under it.
+    ChompWorkspace probe(p, o);
+    MatX seed = s.randomSeed(rng, o.n_points);
+    prepareIterations(probe, seed);
+    KinematicsData data(s.model);
+    forwardKinematics(s.model, data, seed.row(0).transpose());
+    const Pose2 at = planarProjection(linkPose(s.model, data, s.model.tipLink()) * s.constraint.grasp);
+    const VStartCost v(at);
+    p.start_cost = &v;
+    const ChompResult r = optimizeTrajectory(p, o, seed);
+    ASSERT_NE(r.status, ChompStatus::Numerical) << r.message;
+    // The same seed with the start fixed: the transport as Pre-Grasp CHOMP optimises it.
+    ChompProblem fixed = s.problem(false);
+    fixed.constraint.reset();
+    const ChompResult f = optimizeTrajectory(fixed, o, seed);
+    const double transport = r.costs.total() - r.costs.start;
+    const double transport_fixed = f.costs.total();
+    const double transport_seed = r.cost_history.front();  // u = 0 at the seed's start
+    EXPECT_LT(transport, 1.05 * transport_fixed) << "trial " << trial;
+    EXPECT_LT(r.costs.start, 1e5 * 1e-3) << "the start stays within 1 mm of the kink";
+    EXPECT_LT(transport, 0.9 * transport_seed) << "trial " << trial;
+  }
+}
+
 }  // namespace
 }  // namespace pgb
