@@ -12,11 +12,13 @@ ObstacleCost::ObstacleCost(const RobotModel& model, const std::vector<BodySphere
   const size_t m = static_cast<size_t>(n_points) * spheres.size();
   cost_.assign(m, 0.0);
   dir_.assign(m, Vec3::Zero());
-  lower_.assign(m, 0.0);
   bound_.assign(spheres.size(), 0.0);
-  mid_cost_.assign(m, 0.0);
+  inside_.assign(spheres.size(), 0);
+  slope_.assign(m, 0);
+  active_.assign(m, 0);
+  force_.assign(static_cast<size_t>(model.dof()) + 1, Vec3::Zero());
+  moment_.assign(static_cast<size_t>(model.dof()) + 1, Vec3::Zero());
   mid_dir_.assign(m, Vec3::Zero());
-  seg_.assign(m, Vec3::Zero());
   seg_len_.assign(m, 0.0);
   seg_charge_.assign(m, 0.0);
   J_.resize(3, model.dof());
@@ -49,16 +51,18 @@ double ObstacleCost::evaluate(const TrajectoryKinematics& kin, int first_free, M
   const int S = static_cast<int>(spheres_.size());
   const double dt = 1.0 / (n_ - 1), eps = cfg_.epsilon_m;
   const int last = n_ - 2;  // last free waypoint; segments [t, t+1] for t in [0, last]
-  // A clearance changes by at most sqrt(3) times the distance moved, plus twice the
-  // interpolation error (sqrt(3)/2 voxels) when the path leaves or enters the grid: inside,
-  // the field is the trilinear interpolant of samples of a distance (sqrt(3)-Lipschitz);
-  // outside, the exact distance (1-Lipschitz) or a lower bound of it. So a sphere whose
-  // clearance at one point exceeds eps + slack by more than sqrt(3) times its path to the
-  // next point has a zero penalty and slope there, and that point is not looked up. The sum
-  // is unchanged (ObstacleCost.ValueIsTheTrapezoidRuleOverEverySegment).
+  // A lower bound of every clearance along each sphere's path, so that points that must be
+  // clear of every margin are not looked up (the sum is unchanged; tested against a direct
+  // implementation). Inside the grid the field is the trilinear interpolant of samples of a
+  // distance, sqrt(3)-Lipschitz; outside it is the exact distance (1-Lipschitz) or a lower
+  // bound of it. Between two points the clearance thus falls by at most sqrt(3) times their
+  // distance, plus the interpolation error (sqrt(3)/2 voxels, and float rounding) for each
+  // time the straight line between them crosses the grid's faces: none when both are
+  // inside (the grid is convex), at most two otherwise.
   constexpr double kLipschitz = 1.7320508075688772;
-  const double slack = kLipschitz * cfg_.sdf->resolution();
-  const double skip_above = eps + slack;
+  const DistanceField& field = *cfg_.sdf;
+  const double jump = 0.5 * kLipschitz * field.resolution() + 1e-6;
+  auto crossings = [&](bool in_a, bool in_b) { return in_a && in_b ? 0.0 : (in_a || in_b ? 1.0 : 2.0); };
   auto penalty = [&](int u, const Vec3& x, Vec3* dir, double* d) {
     Vec3 g;
     double slope = 0.0;
@@ -68,49 +72,58 @@ double ObstacleCost::evaluate(const TrajectoryKinematics& kin, int first_free, M
     return c;
   };
   double f = 0.0;
-  // Pass 1: the penalty at every waypoint (the goal's too: it ends the last segment) and at
-  // every segment's midpoint, and each segment's charge. bound_[u]: a lower bound of sphere
-  // u's clearance at the last waypoint.
+  // Pass 1, waypoint by waypoint: the penalty at every waypoint (the goal's too: it ends the
+  // last segment), then at the midpoint of the segment that ends there, and that segment's
+  // charge. Per sphere: bound_ (a lower bound of the clearance at the last waypoint) and
+  // whether that waypoint is inside the grid.
   for (int t = 0; t <= last + 1; ++t)
     for (int u = 0; u < S; ++u) {
       if (spheres_[static_cast<size_t>(u)].frame == 0) continue;  // static: constant cost
       const size_t k = static_cast<size_t>(t * S + u);
+      const Vec3& x = kin.center(t, u);
+      const bool in = field.covers(x);
       double& bound = bound_[static_cast<size_t>(u)];
-      if (t == 0) bound = -1.0;
-      else bound -= kLipschitz * (kin.center(t, u) - kin.center(t - 1, u)).norm();
-      if (bound > skip_above) {
+      const double prev_bound = bound;
+      const bool prev_in = inside_[static_cast<size_t>(u)] != 0;
+      const double len = t == 0 ? 0.0 : (x - kin.center(t - 1, u)).norm();
+      if (t == 0) {
+        bound = -1.0;
+      } else {
+        bound -= kLipschitz * len + crossings(prev_in, in) * jump;
+      }
+      if (bound > eps) {
         cost_[k] = 0.0;
         dir_[k].setZero();
-        lower_[k] = bound;
+        slope_[k] = 0;
       } else {
-        cost_[k] = penalty(u, kin.center(t, u), &dir_[k], &lower_[k]);
-        bound = lower_[k];
+        cost_[k] = penalty(u, x, &dir_[k], &bound);
+        slope_[k] = !dir_[k].isZero();
       }
-    }
-  for (int t = 0; t <= last; ++t)
-    for (int u = 0; u < S; ++u) {
-      if (spheres_[static_cast<size_t>(u)].frame == 0) continue;
-      const size_t k = static_cast<size_t>(t * S + u);
-      const size_t k1 = k + static_cast<size_t>(S);
-      const Vec3& a = kin.center(t, u);
-      const Vec3& b = kin.center(t + 1, u);
-      seg_[k] = b - a;
-      seg_len_[k] = seg_[k].norm();
-      double d_mid = 0.0;
-      if (std::max(lower_[k], lower_[k1]) - 0.5 * kLipschitz * seg_len_[k] > skip_above) {
-        mid_cost_[k] = 0.0;
-        mid_dir_[k].setZero();
+      inside_[static_cast<size_t>(u)] = in ? 1 : 0;
+      if (t == 0) continue;
+      // The segment [t-1, t].
+      const size_t j = k - static_cast<size_t>(S);
+      const Vec3& a = kin.center(t - 1, u);
+      const double mid_bound = std::max(prev_bound, bound) - 0.5 * kLipschitz * len -
+                               crossings(prev_in, in) * jump;
+      double mid_cost = 0.0, d_mid = 0.0;
+      if (mid_bound > eps) {
+        mid_dir_[j].setZero();
       } else {
-        mid_cost_[k] = penalty(u, 0.5 * (a + b), &mid_dir_[k], &d_mid);
+        mid_cost = penalty(u, 0.5 * (a + x), &mid_dir_[j], &d_mid);
       }
-      seg_charge_[k] = 0.25 * cost_[k] + 0.5 * mid_cost_[k] + 0.25 * cost_[k1];
-      f += seg_charge_[k] * seg_len_[k];
+      seg_len_[j] = len;
+      seg_charge_[j] = 0.25 * cost_[j] + 0.5 * mid_cost + 0.25 * cost_[k];
+      f += seg_charge_[j] * len;
+      // Segment j has a term with a slope at either end: its ends' rows get a gradient.
+      active_[j] = seg_charge_[j] != 0.0 || slope_[j] || slope_[k] || !mid_dir_[j].isZero();
     }
   if (!grad && !functional_grad) return cfg_.weight * f;
   // Pass 2: gradient at every free waypoint t (rows of grad) from the segments it ends.
   const bool want_exact = grad && cfg_.gradient == ObstacleGradient::Discrete;
   MatX* exact_out = want_exact ? grad : nullptr;
   MatX* functional_out = !want_exact && grad ? grad : functional_grad;
+  bool touched = false;
   for (int t = first_free; t <= last; ++t) {
     const KinematicsData& data = kin.data[static_cast<size_t>(t)];
     for (int u = 0; u < S; ++u) {
@@ -119,15 +132,17 @@ double ObstacleCost::evaluate(const TrajectoryKinematics& kin, int first_free, M
       const size_t k = static_cast<size_t>(t * S + u);
       // d/dx_t of L (c_a/4 + c_m/2 + c_b/4), L = |b - a|, m = (a + b)/2, for the segment
       // [t-1, t] (x_t = b) and [t, t+1] (x_t = a).
-      const size_t before = t >= 1 ? k - static_cast<size_t>(S) : k;
-      if (seg_charge_[k] == 0.0 && seg_charge_[before] == 0.0 && dir_[k].isZero() &&
-          mid_dir_[k].isZero() && mid_dir_[before].isZero())
+      if (!active_[k] && (t == 0 || !active_[k - static_cast<size_t>(S)]))
         continue;  // nothing near: no term of x_t has a slope
       Vec3 exact = Vec3::Zero(), functional = Vec3::Zero();
+      auto seg_vector = [&](size_t j) -> Vec3 {  // x_{t'+1} - x_t' of segment j = t' S + u
+        const int t0 = static_cast<int>(j / static_cast<size_t>(S));
+        return kin.center(t0 + 1, u) - kin.center(t0, u);
+      };
       auto segment = [&](size_t j, double sign) {
         const double len = seg_len_[j];
         exact += 0.25 * len * (dir_[k] + mid_dir_[j]);
-        if (len > 1e-12) exact += sign * seg_charge_[j] / len * seg_[j];
+        if (len > 1e-12) exact += sign * seg_charge_[j] / len * seg_vector(j);
       };
       if (exact_out || (functional_out && t == 0)) {
         if (t >= 1) segment(static_cast<size_t>((t - 1) * S + u), 1.0);
@@ -152,12 +167,38 @@ double ObstacleCost::evaluate(const TrajectoryKinematics& kin, int first_free, M
           }
         }
       }
-      if (exact.isZero() && functional.isZero()) continue;
-      pointJacobian(model_, data, sp.frame, kin.center(t, u), J_);
-      if (exact_out && !exact.isZero()) addJacobianTranspose(J_, cfg_.weight * exact, *exact_out, t);
-      if (functional_out && !functional.isZero())
+      if (exact_out && !exact.isZero()) {
+        // J_u^T f = sum over the joints k < frame of a_k . ((x - o_k) x f) (revolute) or
+        // a_k . f (prismatic): the force and its moment about the world origin are summed
+        // per frame, and pulled back once per joint below.
+        const size_t b = static_cast<size_t>(sp.frame);
+        force_[b] += exact;
+        moment_[b] += kin.center(t, u).cross(exact);
+        touched = true;
+      }
+      if (functional_out && !functional.isZero()) {
+        pointJacobian(model_, data, sp.frame, kin.center(t, u), J_);
         addJacobianTranspose(J_, cfg_.weight * functional, *functional_out, t);
+      }
     }
+    if (!touched) continue;
+    // Suffix sums: joint k moves every sphere of frame > k.
+    const auto& joints = model_.joints();
+    Vec3 F = Vec3::Zero(), M = Vec3::Zero();
+    for (int k = model_.dof() - 1; k >= 0; --k) {
+      const size_t b = static_cast<size_t>(k + 1);
+      F += force_[b];
+      M += moment_[b];
+      force_[b].setZero();
+      moment_[b].setZero();
+      const size_t ks = static_cast<size_t>(k);
+      const Vec3& a = data.axes_world[ks];
+      const double g = joints[ks].type == JointInfo::Type::Revolute
+                           ? a.dot(M - data.origins_world[ks].cross(F))
+                           : a.dot(F);
+      (*exact_out)(t, k) += cfg_.weight * g;
+    }
+    touched = false;
   }
   return cfg_.weight * f;
 }

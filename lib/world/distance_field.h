@@ -50,6 +50,9 @@ class DistanceField {
   /// any box, else the distance to the nearest box.
   double boxLowerBound(const Vec3& p) const;
 
+  /// p lies within the grid (between its outermost voxel centres), where distance() is
+  /// the trilinear interpolant; outside it is the exact distance.
+  bool covers(const Vec3& p) const { return insideGrid(gridCoordinates(p)); }
   const Eigen::AlignedBox3d& bounds() const { return bounds_; }
   double resolution() const { return res_; }
   Eigen::Vector3i size() const { return n_; }

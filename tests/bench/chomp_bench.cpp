@@ -161,6 +161,7 @@ void drillIterationBench(benchmark::State& state, bool start_cost) {
   const pgb::ChompCosts c0 = pgb::prepareIterations(ws, xi);
   const pgb::MatX xi0 = xi, grad0 = ws.grad;
   const pgb::VecX start_grad0 = ws.start_grad;
+  int trials = 0;  // trial points the line search evaluated
   for (auto _ : state) {
     state.PauseTiming();
     xi = xi0;
@@ -168,9 +169,11 @@ void drillIterationBench(benchmark::State& state, bool start_cost) {
     ws.start_grad = start_grad0;
     pgb::ChompCosts c = c0;
     state.ResumeTiming();
-    benchmark::DoNotOptimize(pgb::chompIteration(ws, xi, c).backtracks);
+    trials = 1 + pgb::chompIteration(ws, xi, c).backtracks;
+    benchmark::DoNotOptimize(trials);
   }
   state.counters["spheres"] = static_cast<double>(ws.spheres.size());
+  state.counters["trials"] = trials;
 }
 
 // 100 iterations from the seed (early stop disabled), the paper's "total planning time".
