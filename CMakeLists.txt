@@ -67,10 +67,13 @@ if(NOT PGB_GIT_SHA)
   set(PGB_GIT_SHA "unknown")
 endif()
 # Re-configure (and so re-read the revision) whenever HEAD moves: a commit, checkout or merge
-# appends to .git/logs/HEAD.
-if(EXISTS ${CMAKE_SOURCE_DIR}/.git/logs/HEAD)
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
-                                         ${CMAKE_SOURCE_DIR}/.git/logs/HEAD)
+# appends to the HEAD log (.git/logs/HEAD; in a linked worktree, that worktree's own).
+execute_process(COMMAND git rev-parse --path-format=absolute --git-path logs/HEAD
+                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE PGB_HEAD_LOG OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET)
+if(PGB_HEAD_LOG AND EXISTS ${PGB_HEAD_LOG})
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PGB_HEAD_LOG})
 endif()
 
 add_subdirectory(lib)
