@@ -3,8 +3,8 @@
 # results/README.md gives for each, and prints each step's wall time. Usage:
 #   scripts/regenerate_results.sh [STEP...]
 # STEP: default book book-tm book-h2 baselines baselines-tm drill pictures (all when none).
-# A directory is replaced only when its run finished; runs.jsonl is left out of results/ (as
-# committed) but kept under out/regenerate/ for the picture commands and for inspection.
+# Each directory is made afresh; runs.jsonl is left out of results/ (as committed) and kept
+# under out/regenerate/ for inspection.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN=build/pregrasp-bench
@@ -22,63 +22,69 @@ timed() {
   echo "regenerate: ${name}: $((SECONDS - t0)) s" >&2
 }
 
-# run NAME RESULT_DIR ARGS...: the run into out/regenerate/NAME, then into results/.
+# run NAME RESULT_DIR ARGS...: the run into RESULT_DIR (made afresh); its runs.jsonl is kept
+# in out/regenerate/NAME.jsonl for the picture commands and removed from RESULT_DIR by
+# finish once the analysis has read it.
 run() {
   local name="$1" dest="$2"
   shift 2
-  rm -rf "${OUT:?}/$name"
-  timed "$name" "$BIN" run "$@" --out "$OUT/$name"
-  rm -rf "$dest.new"
-  mkdir -p "$dest.new"
-  for f in runs.csv summary.json manifest.json drill.jsonl; do
-    [ -f "$OUT/$name/$f" ] && cp "$OUT/$name/$f" "$dest.new/"
-  done
-  [ -d "$dest/figures" ] && mkdir -p "$dest.new/figures"
   rm -rf "$dest"
-  mv "$dest.new" "$dest"
+  timed "$name" "$BIN" run "$@" --out "$dest"
+}
+finish() {
+  local name="$1" dest="$2"
+  mv "$dest/runs.jsonl" "$OUT/$name.jsonl"
+  rm -f "$dest/.lock"
 }
 
 analyze() {
   local dir="$1"
   shift
   "$PY" scripts/analyze.py "$dir" "$@"
-  if [ -d "$dir/figures" ]; then "$PY" scripts/plot.py "$dir" "$@"; fi
+  "$PY" scripts/plot.py "$dir" "$@"
 }
 
 for step in "${steps[@]}"; do
   case "$step" in
     default)
       run default results/default scenes/*.yaml
+      finish default results/default
       ;;
     book)
       run book results/book scenes/book_*.yaml --config configs/book.yaml
       analyze results/book --h1-protocol single
+      finish book results/book
       ;;
     book-tm)
       run book-tm results/book-tm scenes/book_*.yaml --config configs/book.yaml \
         --protocol time_matched --jobs 1
       analyze results/book-tm
+      finish book-tm results/book-tm
       ;;
     book-h2)
       run book-h2 results/book-h2 scenes/book_*.yaml --config configs/book_h2.yaml \
         --protocol alpha_sweep
       analyze results/book-h2
+      finish book-h2 results/book-h2
       ;;
     baselines)
       run baselines results/book-baselines scenes/book_*.yaml \
         --config configs/book_baselines.yaml --jobs 2
       "$PY" scripts/analyze.py results/book-baselines --h1-protocol single
+      finish baselines results/book-baselines
       ;;
     baselines-tm)
       run baselines-tm results/book-baselines-tm scenes/book_*.yaml \
         --config configs/book_baselines.yaml --protocol time_matched --jobs 2
       "$PY" scripts/analyze.py results/book-baselines-tm
+      finish baselines-tm results/book-baselines-tm
       ;;
     drill)
       for beta in beta_f beta_d; do
         run "drill-$beta" "results/drill/$beta" scenes/drill_*.yaml \
           --config "configs/drill_$beta.yaml"
         "$PY" scripts/plot_drill.py "results/drill/$beta" --derate 0.3
+        finish "drill-$beta" "results/drill/$beta"
       done
       ;;
     pictures)

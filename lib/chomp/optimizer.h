@@ -8,11 +8,16 @@
 //                                      scaled apart (joint cap; object motion at the start)
 //   4. offset correction (eq. 11c)     Newton steps until |h| <= tol, at every trial point
 //   5. joint limits                    smooth A^-1-shaped corrections, re-projection, clamp
-//   6. line search                     xi + t D (t = 1, 1/2, ...) after 4-5 is accepted when
-//                                      U falls by the Armijo fraction of t <grad U, D>
+//   6. line search                     xi + t D (t <= 1, shortened by a safeguarded
+//                                      quadratic) after 4-5 is accepted when U falls by the
+//                                      Armijo fraction of t <grad U, D>
+//   7. start held                      with a start cost, when 6 took less than a quarter of
+//                                      D or nothing: the same search along the transport's
+//                                      step with row 0 held (lib/chomp/README.md)
 // so U never rises and the result is the best iterate. It stops when U fell by less than
-// relative_tolerance |U| over convergence_window iterations, when no step lowers U, at the
-// iteration or time limit; the exact checker (if any) judges the result.
+// relative_tolerance |U_T| (U without the start cost) over convergence_window iterations,
+// when no step lowers U, at the iteration or time limit; the exact checker (if any) judges
+// the result.
 // Plain single-goal CHOMP is the same loop with the start fixed (no constraint, no start
 // cost).
 //
