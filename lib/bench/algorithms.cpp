@@ -192,10 +192,9 @@ void validate(SceneSetup& setup, const ChompResult& res, int surface, const Runn
   r.iterations = res.iterations;
   // Every algorithm's transport is scored by the one function (tasks/transport.h), whatever
   // its optimiser reported; for CHOMP the two agree (the optimiser's objective is it).
-  const double transport =
-      res.trajectory.rows() >= 3 && res.trajectory.allFinite()
-          ? transportCosts(ctx, options.chomp, res.trajectory).total()
-          : std::numeric_limits<double>::quiet_NaN();
+  const double transport = res.trajectory.rows() >= 3 && res.trajectory.allFinite()
+                               ? transportCosts(ctx, options.chomp, res.trajectory).total()
+                               : std::numeric_limits<double>::quiet_NaN();
   double push_arm_s = 0.0;
   const auto finish = [&] { r.time.validate_s = since(t0) + push_arm_s; };
   if (res.status == ChompStatus::Numerical || !res.trajectory.allFinite() ||

@@ -276,9 +276,9 @@ RunRecord recordFromJson(const json& j, const std::string& file, int line) {
   }
   if (j.contains("optimizer")) {
     const json& o = j["optimizer"];
-    in.checkFields(o, "optimizer",
-                   {"converged", "objective_seed", "objective", "objective_min", "rises",
-                    "backtracks"});
+    in.checkFields(
+        o, "optimizer",
+        {"converged", "objective_seed", "objective", "objective_min", "rises", "backtracks"});
     if (!o["converged"].is_boolean())
       in.expected("optimizer.converged", "true or false", o["converged"]);
     OptimizerTrace ot;

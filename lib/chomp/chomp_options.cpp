@@ -52,9 +52,7 @@ const OptionTable<ChompOptions>& ChompOptions::fields() {
   return table;
 }
 
-void ChompOptions::validate() const {
-  validateFields(*this, fields(), "ChompOptions");
-}
+void ChompOptions::validate() const { validateFields(*this, fields(), "ChompOptions"); }
 
 namespace {
 constexpr ChompStatus kAll[] = {

@@ -44,7 +44,7 @@ struct ChompOptions {
   double time_limit_s = 60.0;          ///< wall-clock cap, s
   double constraint_tolerance = 1e-8;  ///< target |h| of the Newton offset correction (eq. 11c)
   int max_newton_steps = 5;            ///< Newton steps of the offset correction per iteration
-  int max_limit_corrections = 50;  ///< libcd-style smooth joint-limit corrections per iteration
+  int max_limit_corrections = 50;      ///< libcd-style smooth joint-limit corrections per iteration
   double object_sphere_tolerance_m = 0.01;  ///< covering tolerance of the object's spheres, m
 
   /// The fields above but smoothness (read and echoed by name), as the config's `chomp` map
@@ -78,11 +78,11 @@ struct ChompCosts {
 struct ChompResult {
   ChompStatus status = ChompStatus::MaxIterations;
   std::string message;
-  MatX trajectory;  ///< N x dof, row 0 the start, row N-1 the goal: the best iterate
-  ChompCosts costs;  ///< of trajectory; costs.total() is the objective U
-  int iterations = 0;  ///< accepted steps
+  MatX trajectory;         ///< N x dof, row 0 the start, row N-1 the goal: the best iterate
+  ChompCosts costs;        ///< of trajectory; costs.total() is the objective U
+  int iterations = 0;      ///< accepted steps
   bool converged = false;  ///< the convergence test was met (whatever the final status)
-  int backtracks = 0;  ///< step halvings of the line search, summed over the iterations
+  int backtracks = 0;      ///< step halvings of the line search, summed over the iterations
   double constraint_residual = 0.0;  ///< |h(q_0)| (0 without a constraint)
   /// Objective after each iteration (index 0 = the seed after its projection onto the
   /// constraint and the joint limits); never rising, its last entry costs.total().

@@ -42,9 +42,9 @@ class ChompWorkspace {
   MatX trial, trial_grad, step_start;
   VecX trial_start_grad, start_term;
   Mat6X start_jacobian;
-  double step_fraction = 1.0;  ///< the line search's last accepted step, a fraction of D
+  double step_fraction = 1.0;       ///< the line search's last accepted step, a fraction of D
   double held_step_fraction = 1.0;  ///< the same for the step with the start held
-  double start_reach_m = 0.0;  ///< half the object's diagonal in the surface plane (0: none)
+  double start_reach_m = 0.0;       ///< half the object's diagonal in the surface plane (0: none)
   KinematicsData scratch;
   int start_link = -1;  ///< link and grasp used by the start cost
   Iso3 start_grasp = Iso3::Identity();

@@ -62,7 +62,9 @@ double ObstacleCost::evaluate(const TrajectoryKinematics& kin, int first_free, M
   constexpr double kLipschitz = 1.7320508075688772;
   const DistanceField& field = *cfg_.sdf;
   const double jump = 0.5 * kLipschitz * field.resolution() + 1e-6;
-  auto crossings = [&](bool in_a, bool in_b) { return in_a && in_b ? 0.0 : (in_a || in_b ? 1.0 : 2.0); };
+  auto crossings = [&](bool in_a, bool in_b) {
+    return in_a && in_b ? 0.0 : (in_a || in_b ? 1.0 : 2.0);
+  };
   auto penalty = [&](int u, const Vec3& x, Vec3* dir, double* d) {
     Vec3 g;
     double slope = 0.0;
@@ -104,8 +106,8 @@ double ObstacleCost::evaluate(const TrajectoryKinematics& kin, int first_free, M
       // The segment [t-1, t].
       const size_t j = k - static_cast<size_t>(S);
       const Vec3& a = kin.center(t - 1, u);
-      const double mid_bound = std::max(prev_bound, bound) - 0.5 * kLipschitz * len -
-                               crossings(prev_in, in) * jump;
+      const double mid_bound =
+          std::max(prev_bound, bound) - 0.5 * kLipschitz * len - crossings(prev_in, in) * jump;
       double mid_cost = 0.0, d_mid = 0.0;
       if (mid_bound > eps) {
         mid_dir_[j].setZero();
@@ -159,8 +161,7 @@ double ObstacleCost::evaluate(const TrajectoryKinematics& kin, int first_free, M
           if (vn >= 1e-9) {  // |v| = 0: the cost and its gradient vanish with |v|
             const Vec3 vh = vel / vn;
             const Vec3 acc =
-                (kin.center(t + 1, u) - 2.0 * kin.center(t, u) + kin.center(t - 1, u)) /
-                (dt * dt);
+                (kin.center(t + 1, u) - 2.0 * kin.center(t, u) + kin.center(t - 1, u)) / (dt * dt);
             const Vec3 gperp = dir_[k] - vh * vh.dot(dir_[k]);
             const Vec3 kappa = (acc - vh * vh.dot(acc)) / (vn * vn);
             functional = dt * vn * (gperp - cost_[k] * kappa);

@@ -72,16 +72,16 @@ class ObstacleCost {
   const std::vector<BodySphere>& spheres_;
   ObstacleTermConfig cfg_;
   int n_;
-  std::vector<double> cost_;        ///< c at waypoint t, sphere u (index t S + u)
-  std::vector<Vec3> dir_;           ///< grad c there
-  std::vector<Vec3> mid_dir_;       ///< grad c at the midpoint of segment [t, t+1]
-  std::vector<double> bound_;       ///< per sphere: pass 1's running lower bound
-  std::vector<char> inside_;        ///< per sphere: its last waypoint inside the grid
-  std::vector<char> slope_;         ///< grad c at waypoint t is not zero
-  std::vector<char> active_;        ///< segment [t, t+1] has a term with a slope
+  std::vector<double> cost_;          ///< c at waypoint t, sphere u (index t S + u)
+  std::vector<Vec3> dir_;             ///< grad c there
+  std::vector<Vec3> mid_dir_;         ///< grad c at the midpoint of segment [t, t+1]
+  std::vector<double> bound_;         ///< per sphere: pass 1's running lower bound
+  std::vector<char> inside_;          ///< per sphere: its last waypoint inside the grid
+  std::vector<char> slope_;           ///< grad c at waypoint t is not zero
+  std::vector<char> active_;          ///< segment [t, t+1] has a term with a slope
   std::vector<Vec3> force_, moment_;  ///< per frame: pass 2's sums at one waypoint
-  std::vector<double> seg_len_;     ///< |x_{t+1} - x_t|
-  std::vector<double> seg_charge_;  ///< c_t/4 + c_mid/2 + c_{t+1}/4
+  std::vector<double> seg_len_;       ///< |x_{t+1} - x_t|
+  std::vector<double> seg_charge_;    ///< c_t/4 + c_mid/2 + c_{t+1}/4
   Eigen::Matrix3Xd J_;
 };
 

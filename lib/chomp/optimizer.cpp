@@ -275,8 +275,8 @@ ChompResult optimizeTrajectory(ChompWorkspace& ws, const MatX& seed,
     // Relative to the transport's part of U: the start cost has a floor no step removes (the
     // least push onto the surface), which at alpha near 1 is most of U.
     const double scale = std::abs(r.costs.total() - r.costs.start);
-    if (it >= k && r.cost_history[static_cast<size_t>(it - k)] - now <=
-                       o.relative_tolerance * scale) {
+    if (it >= k &&
+        r.cost_history[static_cast<size_t>(it - k)] - now <= o.relative_tolerance * scale) {
       r.converged = true;
       break;
     }

@@ -259,7 +259,6 @@ TEST(Chomp, NonFiniteInputGivesNumericalStatus) {
             ChompStatus::Numerical);
 }
 
-
 // The book-like setting of the descent tests: the object held level on the surface at the
 // start, a table under it (its support), a block beside it, a start cost on the surface.
 struct DescentSetup : SurfaceSetup {
@@ -267,11 +266,13 @@ struct DescentSetup : SurfaceSetup {
   std::vector<CollisionObject> table, block, all;
   DistanceField f_all, f_block, f_table;
   QuadraticStartCost cost;
-  DescentSetup() : cost({level.translation().x() - 0.1, level.translation().y() + 0.05, 0.3}, 4.0, 1.0) {
+  DescentSetup()
+      : cost({level.translation().x() - 0.1, level.translation().y() + 0.05, 0.3}, 4.0, 1.0) {
     const Vec3 c = level.translation();
     const double top = c.z() - size.z() / 2;
     table = {testing::boxObject("table", Vec3(1.0, 1.0, 0.1), Vec3(c.x(), c.y(), top - 0.05))};
-    block = {testing::boxObject("block", Vec3(0.1, 0.1, 0.2), Vec3(c.x() + 0.25, c.y(), top + 0.1))};
+    block = {
+        testing::boxObject("block", Vec3(0.1, 0.1, 0.2), Vec3(c.x() + 0.25, c.y(), top + 0.1))};
     all = table;
     all.insert(all.end(), block.begin(), block.end());
     f_all = testing::fieldOf(all);
@@ -423,7 +424,8 @@ TEST(ChompDescent, TransportGoesOnWhenTheStartSitsAtAKinkOfItsCost) {
     prepareIterations(probe, seed);
     KinematicsData data(s.model);
     forwardKinematics(s.model, data, seed.row(0).transpose());
-    const Pose2 at = planarProjection(linkPose(s.model, data, s.model.tipLink()) * s.constraint.grasp);
+    const Pose2 at =
+        planarProjection(linkPose(s.model, data, s.model.tipLink()) * s.constraint.grasp);
     const VStartCost v(at);
     p.start_cost = &v;
     const ChompResult r = optimizeTrajectory(p, o, seed);

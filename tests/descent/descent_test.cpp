@@ -81,8 +81,8 @@ TEST(BookDescent, EveryBundledCaseDescendsAndIsScoredByItsObjective) {
     if (!std::isfinite(r.cost.total)) continue;
     // The optimiser's objective is the score up to the transport's share (algorithms.h).
     const double share = transportShare(r.alpha);
-    const double expected = r.algorithm == "reconfiguration_chomp" ? r.cost.total / share
-                                                                    : r.cost.transport;
+    const double expected =
+        r.algorithm == "reconfiguration_chomp" ? r.cost.total / share : r.cost.transport;
     EXPECT_NEAR(t.objective, expected, 1e-9 * std::abs(expected));
     ++scored;
   }
