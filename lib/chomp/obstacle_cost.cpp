@@ -6,6 +6,20 @@
 
 namespace pgb {
 
+namespace {
+// The trilinear interpolant of a distance's samples is sqrt(3)-Lipschitz (evaluate()).
+constexpr double kLipschitz = 1.7320508075688772;
+// slope_ and mid_slope_: the gradient there has a coefficient that is not zero (kNonzero),
+// or one above Eigen's isZero() precision (kSlope: what makes a segment active).
+constexpr char kNonzero = 1, kSlope = 2;
+// active_: the segment has a term with a slope (kActive: its ends' rows get a gradient),
+// or adds anything at all to them (kUsed: its length and charge are stored).
+constexpr char kActive = 1, kUsed = 2;
+char slopeFlags(const Vec3& g) {
+  return static_cast<char>(((g.array() != 0.0).any() ? kNonzero : 0) | (g.isZero() ? 0 : kSlope));
+}
+}  // namespace
+
 ObstacleCost::ObstacleCost(const RobotModel& model, const std::vector<BodySphere>& spheres,
                            ObstacleTermConfig config, int n_points)
     : model_(model), spheres_(spheres), cfg_(std::move(config)), n_(n_points) {
@@ -25,6 +39,36 @@ ObstacleCost::ObstacleCost(const RobotModel& model, const std::vector<BodySphere
   cfg_.is_object.resize(spheres.size(), 0);
   for (size_t u = cfg_.support_radius.size(); u < spheres.size(); ++u)
     cfg_.support_radius.push_back(spheres[u].radius);
+  mid_slope_.assign(m, 0);
+  key_.assign(spheres.size(), 0.0);
+  last_.assign(spheres.size(), -1);
+  // The moving spheres of each frame move rigidly: one group per frame, centred on the
+  // mean of its members' centres.
+  group_of_.assign(spheres.size(), -1);
+  rho_.assign(spheres.size(), 0.0);
+  std::vector<int> frame_group(static_cast<size_t>(model.dof()) + 1, -1);
+  std::vector<int> count;
+  for (size_t u = 0; u < spheres.size(); ++u) {
+    const int frame = spheres[u].frame;
+    if (frame == 0) continue;  // static: a constant cost, never evaluated
+    int& g = frame_group[static_cast<size_t>(frame)];
+    if (g < 0) {
+      g = static_cast<int>(groups_.size());
+      groups_.push_back({frame, Vec3::Zero(), 0.0});
+      count.push_back(0);
+    }
+    group_of_[u] = g;
+    groups_[static_cast<size_t>(g)].center += spheres[u].center;
+    ++count[static_cast<size_t>(g)];
+  }
+  for (size_t g = 0; g < groups_.size(); ++g) groups_[g].center /= count[g];
+  for (size_t u = 0; u < spheres.size(); ++u) {
+    if (group_of_[u] < 0) continue;
+    Group& gr = groups_[static_cast<size_t>(group_of_[u])];
+    rho_[u] = (spheres[u].center - gr.center).norm();
+    gr.rho_max = std::max(gr.rho_max, rho_[u]);
+  }
+  group_state_.assign(2 * groups_.size(), GroupState{});
 }
 
 double ObstacleCost::clearance(int u, const Vec3& x, Vec3* g) const {
@@ -59,7 +103,6 @@ double ObstacleCost::evaluate(const TrajectoryKinematics& kin, int first_free, M
   // distance, plus the interpolation error (sqrt(3)/2 voxels, and float rounding) for each
   // time the straight line between them crosses the grid's faces: none when both are
   // inside (the grid is convex), at most two otherwise.
-  constexpr double kLipschitz = 1.7320508075688772;
   const DistanceField& field = *cfg_.sdf;
   const double jump = 0.5 * kLipschitz * field.resolution() + 1e-6;
   auto crossings = [&](bool in_a, bool in_b) {
@@ -74,52 +117,126 @@ double ObstacleCost::evaluate(const TrajectoryKinematics& kin, int first_free, M
     return c;
   };
   double f = 0.0;
+  // A second lower bound, from the group's motion alone. The interpolant differs from the
+  // exact distance, which is 1-Lipschitz, by at most err = sqrt(3)/2 voxels (outside the
+  // grid by nothing), so d_u(y) >= d_u(x) - |y - x| - 2 err for any two points: no factor
+  // sqrt(3) and no crossings. Member u lies rho_u from its group's centre C, so its step from
+  // t-1 to t is at most |C(t) - C(t-1)| + |R(t) - R(t-1)| rho_u, with the spectral norm
+  // |R(t) - R(t-1)| = 2 sin(theta / 2) = sqrt(3 - trace(R(t-1)^T R(t))). With A(t) and B(t)
+  // the sums of those two over the steps up to t,
+  //   d_u(x_u(t)) >= key_[u] - A(t) - rho_u B(t),  key_[u] = d - 2 err + A + rho_u B
+  // at the sphere's last lookup (d its clearance there), and the midpoint of segment
+  // [t-1, t], within half a step of x_u(t-1), is bounded by the same. Where that is above the
+  // margin, the sphere is passed over without a look at its position.
+  constexpr double kRound = 1e-9;  // per step, against rounding in the sums
+  const double err = jump;
+  const auto advance_groups = [&](int t) {
+    GroupState* now = &group_state_[static_cast<size_t>(t % 2) * groups_.size()];
+    const GroupState* before = &group_state_[static_cast<size_t>((t + 1) % 2) * groups_.size()];
+    const KinematicsData& data = kin.data[static_cast<size_t>(t)];
+    for (size_t g = 0; g < groups_.size(); ++g) {
+      const Group& gr = groups_[g];
+      const Iso3& T = data.frames[static_cast<size_t>(gr.frame)];
+      GroupState& st = now[g];
+      st.center = T * gr.center;
+      st.rotation = T.linear();
+      const Vec3 r = Vec3::Constant(gr.rho_max + 1e-9);
+      st.inside = field.covers(st.center - r) && field.covers(st.center + r);
+      if (t == 0) {
+        st.a = st.b = 0.0;
+        continue;
+      }
+      const GroupState& b = before[g];
+      const double trace = (b.rotation.array() * st.rotation.array()).sum();
+      st.a = b.a + (st.center - b.center).norm() + kRound;
+      st.b = b.b + std::sqrt(std::max(0.0, 3.0 - trace)) + kRound;
+    }
+    return std::make_pair(now, before);
+  };
   // Pass 1, waypoint by waypoint: the penalty at every waypoint (the goal's too: it ends the
   // last segment), then at the midpoint of the segment that ends there, and that segment's
-  // charge. Per sphere: bound_ (a lower bound of the clearance at the last waypoint) and
-  // whether that waypoint is inside the grid.
-  for (int t = 0; t <= last + 1; ++t)
+  // charge. Per sphere looked at: bound_ (a lower bound of the clearance at the waypoint),
+  // whether that waypoint is inside the grid, and when (last_). Only what pass 2 reads is
+  // written: dir_ where slope_ is set, mid_dir_ where mid_slope_ is, a segment's length and
+  // charge where active_ is.
+  for (int t = 0; t <= last + 1; ++t) {
+    const auto [now, before] = advance_groups(t);
     for (int u = 0; u < S; ++u) {
-      if (spheres_[static_cast<size_t>(u)].frame == 0) continue;  // static: constant cost
-      const size_t k = static_cast<size_t>(t * S + u);
+      const int g = group_of_[static_cast<size_t>(u)];
+      if (g < 0) continue;  // static: constant cost
+      const size_t us = static_cast<size_t>(u), k = static_cast<size_t>(t * S + u);
+      const size_t j = k - static_cast<size_t>(S);  // the segment [t-1, t] when t > 0
+      const GroupState& st = now[static_cast<size_t>(g)];
       const Vec3& x = kin.center(t, u);
+      if (t > 0 && key_[us] - st.a - rho_[us] * st.b > eps + kRound) {
+        // Clear of every margin at t and at the midpoint: only segment [t-1, t]'s charge
+        // from t-1 is left.
+        cost_[k] = 0.0;
+        slope_[k] = 0;
+        mid_slope_[j] = 0;
+        if (cost_[j] == 0.0 && slope_[j] == 0) {
+          active_[j] = 0;
+          continue;
+        }
+        const double len = (x - kin.center(t - 1, u)).norm();
+        seg_len_[j] = len;
+        seg_charge_[j] = 0.25 * cost_[j] + 0.5 * 0.0 + 0.25 * 0.0;
+        f += seg_charge_[j] * len;
+        active_[j] = seg_charge_[j] != 0.0 || (slope_[j] & kSlope) ? kActive | kUsed : kUsed;
+        continue;
+      }
       const bool in = field.covers(x);
-      double& bound = bound_[static_cast<size_t>(u)];
-      const double prev_bound = bound;
-      const bool prev_in = inside_[static_cast<size_t>(u)] != 0;
+      double& bound = bound_[us];
+      double prev_bound = -1.0, prev_far = -1.0;
+      bool prev_in = false;
+      if (t > 0) {
+        const GroupState& b = before[static_cast<size_t>(g)];
+        prev_far = key_[us] - b.a - rho_[us] * b.b - kRound;
+        const bool looked = last_[us] == t - 1;
+        prev_bound = looked ? bound : prev_far;
+        prev_in = looked ? inside_[us] != 0 : b.inside;
+      }
       const double len = t == 0 ? 0.0 : (x - kin.center(t - 1, u)).norm();
       if (t == 0) {
         bound = -1.0;
       } else {
-        bound -= kLipschitz * len + crossings(prev_in, in) * jump;
+        const double far = key_[us] - st.a - rho_[us] * st.b - kRound;
+        bound = std::max(prev_bound - kLipschitz * len - crossings(prev_in, in) * jump, far);
       }
       if (bound > eps) {
         cost_[k] = 0.0;
-        dir_[k].setZero();
         slope_[k] = 0;
       } else {
         cost_[k] = penalty(u, x, &dir_[k], &bound);
-        slope_[k] = !dir_[k].isZero();
+        slope_[k] = slopeFlags(dir_[k]);
+        const double key = bound - 2.0 * err + st.a + rho_[us] * st.b;
+        key_[us] = t == 0 ? key : std::max(key_[us], key);
       }
-      inside_[static_cast<size_t>(u)] = in ? 1 : 0;
+      inside_[us] = in ? 1 : 0;
+      last_[us] = t;
       if (t == 0) continue;
       // The segment [t-1, t].
-      const size_t j = k - static_cast<size_t>(S);
       const Vec3& a = kin.center(t - 1, u);
-      const double mid_bound =
-          std::max(prev_bound, bound) - 0.5 * kLipschitz * len - crossings(prev_in, in) * jump;
+      const double mid_bound = std::max(
+          std::max(prev_bound, bound) - 0.5 * kLipschitz * len - crossings(prev_in, in) * jump,
+          prev_far - 0.5 * len);
       double mid_cost = 0.0, d_mid = 0.0;
-      if (mid_bound > eps) {
-        mid_dir_[j].setZero();
-      } else {
+      mid_slope_[j] = 0;
+      if (mid_bound <= eps) {
         mid_cost = penalty(u, 0.5 * (a + x), &mid_dir_[j], &d_mid);
+        mid_slope_[j] = slopeFlags(mid_dir_[j]);
       }
-      seg_len_[j] = len;
-      seg_charge_[j] = 0.25 * cost_[j] + 0.5 * mid_cost + 0.25 * cost_[k];
-      f += seg_charge_[j] * len;
+      const double charge = 0.25 * cost_[j] + 0.5 * mid_cost + 0.25 * cost_[k];
       // Segment j has a term with a slope at either end: its ends' rows get a gradient.
-      active_[j] = seg_charge_[j] != 0.0 || slope_[j] || slope_[k] || !mid_dir_[j].isZero();
+      const bool active = charge != 0.0 || ((slope_[j] | slope_[k] | mid_slope_[j]) & kSlope);
+      const bool used = charge != 0.0 || ((slope_[j] | slope_[k] | mid_slope_[j]) & kNonzero);
+      active_[j] = static_cast<char>((active ? kActive : 0) | (used ? kUsed : 0));
+      if (!used) continue;
+      seg_len_[j] = len;
+      seg_charge_[j] = charge;
+      f += charge * len;
     }
+  }
   if (!grad && !functional_grad) return cfg_.weight * f;
   // Pass 2: gradient at every free waypoint t (rows of grad) from the segments it ends.
   const bool want_exact = grad && cfg_.gradient == ObstacleGradient::Discrete;
@@ -134,7 +251,7 @@ double ObstacleCost::evaluate(const TrajectoryKinematics& kin, int first_free, M
       const size_t k = static_cast<size_t>(t * S + u);
       // d/dx_t of L (c_a/4 + c_m/2 + c_b/4), L = |b - a|, m = (a + b)/2, for the segment
       // [t-1, t] (x_t = b) and [t, t+1] (x_t = a).
-      if (!active_[k] && (t == 0 || !active_[k - static_cast<size_t>(S)]))
+      if (!(active_[k] & kActive) && (t == 0 || !(active_[k - static_cast<size_t>(S)] & kActive)))
         continue;  // nothing near: no term of x_t has a slope
       Vec3 exact = Vec3::Zero(), functional = Vec3::Zero();
       auto seg_vector = [&](size_t j) -> Vec3 {  // x_{t'+1} - x_t' of segment j = t' S + u
@@ -142,8 +259,11 @@ double ObstacleCost::evaluate(const TrajectoryKinematics& kin, int first_free, M
         return kin.center(t0 + 1, u) - kin.center(t0, u);
       };
       auto segment = [&](size_t j, double sign) {
+        if (!(active_[j] & kUsed)) return;  // its charge and every gradient in it are zero
         const double len = seg_len_[j];
-        exact += 0.25 * len * (dir_[k] + mid_dir_[j]);
+        const Vec3 zero = Vec3::Zero();
+        const Vec3& at = slope_[k] & kNonzero ? dir_[k] : zero;
+        exact += 0.25 * len * (mid_slope_[j] & kNonzero ? Vec3(at + mid_dir_[j]) : at);
         if (len > 1e-12) exact += sign * seg_charge_[j] / len * seg_vector(j);
       };
       if (exact_out || (functional_out && t == 0)) {
@@ -153,7 +273,7 @@ double ObstacleCost::evaluate(const TrajectoryKinematics& kin, int first_free, M
       if (functional_out) {
         if (t == 0) {
           functional = exact;  // no second difference at the free start: the exact form
-        } else if (cost_[k] != 0.0 || !dir_[k].isZero()) {
+        } else if (cost_[k] != 0.0 || (slope_[k] & kSlope)) {
           // Euler-Lagrange form: |v| [(I - vhat vhat^T) grad c - c kappa],
           // kappa = |v|^-2 (I - vhat vhat^T) a, v and a by central differences.
           const Vec3 vel = (kin.center(t + 1, u) - kin.center(t - 1, u)) / (2.0 * dt);
@@ -162,7 +282,8 @@ double ObstacleCost::evaluate(const TrajectoryKinematics& kin, int first_free, M
             const Vec3 vh = vel / vn;
             const Vec3 acc =
                 (kin.center(t + 1, u) - 2.0 * kin.center(t, u) + kin.center(t - 1, u)) / (dt * dt);
-            const Vec3 gperp = dir_[k] - vh * vh.dot(dir_[k]);
+            const Vec3 dk = slope_[k] & kNonzero ? dir_[k] : Vec3::Zero();
+            const Vec3 gperp = dk - vh * vh.dot(dk);
             const Vec3 kappa = (acc - vh * vh.dot(acc)) / (vn * vn);
             functional = dt * vn * (gperp - cost_[k] * kappa);
           }

@@ -72,16 +72,34 @@ class ObstacleCost {
   const std::vector<BodySphere>& spheres_;
   ObstacleTermConfig cfg_;
   int n_;
-  std::vector<double> cost_;          ///< c at waypoint t, sphere u (index t S + u)
-  std::vector<Vec3> dir_;             ///< grad c there
-  std::vector<Vec3> mid_dir_;         ///< grad c at the midpoint of segment [t, t+1]
-  std::vector<double> bound_;         ///< per sphere: pass 1's running lower bound
-  std::vector<char> inside_;          ///< per sphere: its last waypoint inside the grid
-  std::vector<char> slope_;           ///< grad c at waypoint t is not zero
-  std::vector<char> active_;          ///< segment [t, t+1] has a term with a slope
+  std::vector<double> cost_;   ///< c at waypoint t, sphere u (index t S + u)
+  std::vector<Vec3> dir_;      ///< grad c there
+  std::vector<Vec3> mid_dir_;  ///< grad c at the midpoint of segment [t, t+1]
+  std::vector<double> bound_;  ///< per sphere: the clearance bound where it was last looked at
+  std::vector<char> inside_;   ///< per sphere: that waypoint inside the grid
+  std::vector<int> last_;      ///< per sphere: that waypoint
+  std::vector<double> key_;    ///< per sphere: bound_ + A + rho_u B there (evaluate())
+  std::vector<char> slope_;    ///< grad c at waypoint t is not zero
+  std::vector<char> active_;   ///< segment [t, t+1] has a term with a slope
   std::vector<Vec3> force_, moment_;  ///< per frame: pass 2's sums at one waypoint
   std::vector<double> seg_len_;       ///< |x_{t+1} - x_t|
   std::vector<double> seg_charge_;    ///< c_t/4 + c_mid/2 + c_{t+1}/4
+  std::vector<char> mid_slope_;       ///< grad c at the midpoint of segment [t, t+1] is not zero
+  struct Group {                      ///< the moving spheres of one frame
+    int frame;
+    Vec3 center;     ///< C, in the frame: the members' mean centre
+    double rho_max;  ///< max over the members of rho_u
+  };
+  struct GroupState {  ///< a group at one waypoint
+    Vec3 center = Vec3::Zero();
+    Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+    bool inside = false;  ///< every member's centre inside the grid
+    double a = 0.0, b = 0.0;
+  };
+  std::vector<Group> groups_;
+  std::vector<int> group_of_;            ///< per sphere: its group, -1 when static
+  std::vector<double> rho_;              ///< per sphere: |c_u - C| of its group
+  std::vector<GroupState> group_state_;  ///< per group at the last two waypoints
   Eigen::Matrix3Xd J_;
 };
 

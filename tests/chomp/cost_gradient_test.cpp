@@ -107,6 +107,66 @@ TEST(DistanceField, ClearanceIsSqrt3LipschitzUpToTheInterpolationError) {
   EXPECT_LE(worst, 2.0 * slack + 1e-9);
 }
 
+// The evaluator's second bound rests on this: over any distance, inside the grid, outside it
+// or across its faces, the clearance changes by at most the distance moved plus twice the
+// interpolation error (the exact distance is 1-Lipschitz).
+TEST(DistanceField, ClearanceIs1LipschitzUpToTwiceTheInterpolationError) {
+  ObstacleSetup s;
+  Rng rng(13);
+  const double err = 0.5 * std::sqrt(3.0) * s.sdf.resolution();
+  double worst = -1.0;
+  int outside = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const Vec3 a(rng.uniform(-0.5, 1.5), rng.uniform(-1.0, 1.0), rng.uniform(-0.2, 2.0));
+    const double reach = i % 2 ? 0.05 : 1.0;
+    const Vec3 step = reach * Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+    const double da = s.sdf.distance(a, nullptr), db = s.sdf.distance(a + step, nullptr);
+    worst = std::max(worst, std::abs(da - db) - step.norm() - 2.0 * err);
+    outside += !s.sdf.covers(a) || !s.sdf.covers(a + step);
+  }
+  EXPECT_LE(worst, 1e-6);
+  EXPECT_GT(outside, 1000) << "the pairs must cross the grid's faces too";
+}
+
+// Trajectories of large random steps (the arm's frames turn by up to about a radian between
+// waypoints), near the box and far from it: the sum with the lookups the evaluator skips
+// equals the direct sum of ValueIsTheTrapezoidRuleOverEverySegment.
+TEST(ObstacleCost, SkippedLookupsLeaveTheSumUnchangedOverLargeSteps) {
+  ObstacleSetup s;
+  const int n = 21;
+  TrajectoryKinematics kin(s.model, n, static_cast<int>(s.spheres.size()));
+  ObstacleCost cost(s.model, s.spheres, config(s.sdf, ObstacleGradient::Discrete), n);
+  Rng rng(17);
+  int near = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const double spread = trial % 2 ? 0.3 : 1.0;
+    MatX xi = s.trajectory(n);
+    xi += 0.8 * static_cast<double>(trial % 4) *
+          MatX::NullaryExpr(1, 7, [&] { return rng.uniform(-1.0, 1.0); }).replicate(n, 1);
+    for (int t = 0; t < n; ++t)
+      for (int k = 0; k < 7; ++k) xi(t, k) += spread * rng.uniform(-1.0, 1.0);
+    MatX g = MatX::Zero(n, 7);
+    const double f = s.value(cost, kin, xi, 0, &g);
+    double direct = 0.0;
+    for (int u = 0; u < static_cast<int>(s.spheres.size()); ++u) {
+      if (s.spheres[static_cast<size_t>(u)].frame == 0) continue;
+      auto c = [&](const Vec3& x) {
+        double slope;
+        return chompPenalty(cost.clearance(u, x, nullptr), 0.1, &slope);
+      };
+      for (int t = 0; t + 1 < n; ++t) {
+        const Vec3 a = kin.center(t, u), b = kin.center(t + 1, u);
+        direct += (b - a).norm() * (0.25 * c(a) + 0.5 * c(0.5 * (a + b)) + 0.25 * c(b));
+      }
+    }
+    EXPECT_NEAR(f, 2.0 * direct, 1e-12 * std::max(1.0, f)) << "trial " << trial;
+    EXPECT_EQ(s.value(cost, kin, xi, 0, nullptr), f) << "value alone, trial " << trial;
+    near += f > 0.0;
+  }
+  EXPECT_GE(near, 5);
+  EXPECT_LT(near, 40) << "some trajectory must stay clear of the box";
+}
+
 // The CHOMP form dt * J^T |v| [(I - vv^T) grad c - c kappa] is the Euler-Lagrange expression of
 // the continuous f_obs = int c |xdot| dt (mapped by J^T, which is exact for E-L expressions);
 // the Euclidean gradient of the discretised f_obs is its finite-difference counterpart.
