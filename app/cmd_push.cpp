@@ -1,7 +1,9 @@
 // `pregrasp-bench push SCENE [--config FILE] [--to x,y,theta] [--out FILE.json]`: builds the
 // scene's pushing cost map, extracts the push to a pose (default: the least-cost graspable
 // pose on the constraint surface), checks that the arm can follow it, writes JSON. The scene
-// is set up as `run` sets it up (bench::SceneSetup), with the config's options.
+// is set up as `run` sets it up (bench::SceneSetup), with the config's options. Exit 0 when
+// the arm can follow the push, 1 (the JSON still written) when the pose is not reachable by
+// pushing or no arm can follow the push.
 #include <algorithm>
 #include <fstream>
 #include <iostream>
@@ -88,8 +90,12 @@ int runPush(const PushArgs& a) {
   j["reachable"] = sum.path_found;
   j["path_length_m"] = sum.path_length_m;
   for (const PushWaypoint& w : sum.path) j["push_path"].push_back({w.x, w.y, w.theta, w.side});
+  bool arm_follows = false;
+  std::string arm_message;
   if (sum.path_found) {
     const PushArmResult& arm = setup->pushArm(goal);
+    arm_follows = arm.feasible;
+    arm_message = arm.message;
     j["push_arm"] = {{"feasible", arm.feasible},
                      {"message", arm.message},
                      {"replans", arm.replans},
@@ -107,11 +113,18 @@ int runPush(const PushArgs& a) {
     }
   }
   writeJson(j, a.out);
-  if (!a.out.empty()) {
+  if (!a.out.empty())
     std::cerr << a.out << ": " << sum.reachable << " reachable states in " << rec.buildTime()
-              << " s; path " << (sum.path_found ? "found" : "not found") << "\n";
+              << " s\n";
+  // The verdict of the run records: a push the arm cannot follow is no push.
+  if (!sum.path_found) {
+    std::cerr << "no push path: the pose is not reachable by pushing\n";
+  } else if (!arm_follows) {
+    std::cerr << "push path found, but no arm can follow it: " << arm_message << "\n";
+  } else {
+    std::cerr << "push path found and followed by the arm\n";
   }
-  return sum.path_found ? kExitOk : kExitCheckFailed;
+  return sum.path_found && arm_follows ? kExitOk : kExitCheckFailed;
 }
 
 const CommandRegistrar kRegistrar(

@@ -41,7 +41,6 @@ ObstacleCost::ObstacleCost(const RobotModel& model, const std::vector<BodySphere
     cfg_.support_radius.push_back(spheres[u].radius);
   mid_slope_.assign(m, 0);
   key_.assign(spheres.size(), 0.0);
-  last_.assign(spheres.size(), -1);
   // The moving spheres of each frame move rigidly: one group per frame, centred on the
   // mean of its members' centres.
   group_of_.assign(spheres.size(), -1);
@@ -127,7 +126,9 @@ double ObstacleCost::evaluate(const TrajectoryKinematics& kin, int first_free, M
   //   d_u(x_u(t)) >= key_[u] - A(t) - rho_u B(t),  key_[u] = d - 2 err + A + rho_u B
   // at the sphere's last lookup (d its clearance there), and the midpoint of segment
   // [t-1, t], within half a step of x_u(t-1), is bounded by the same. Where that is above the
-  // margin, the sphere is passed over without a look at its position.
+  // margin, the sphere needs no lookup and only its step's length (for the first bound) and
+  // the charge its last waypoint leaves are computed. The first bound is tighter over a few
+  // steps, the second over many; the larger of the two is used.
   constexpr double kRound = 1e-9;  // per step, against rounding in the sums
   const double err = jump;
   const auto advance_groups = [&](int t) {
@@ -155,8 +156,9 @@ double ObstacleCost::evaluate(const TrajectoryKinematics& kin, int first_free, M
   };
   // Pass 1, waypoint by waypoint: the penalty at every waypoint (the goal's too: it ends the
   // last segment), then at the midpoint of the segment that ends there, and that segment's
-  // charge. Per sphere looked at: bound_ (a lower bound of the clearance at the waypoint),
-  // whether that waypoint is inside the grid, and when (last_). Only what pass 2 reads is
+  // charge. Per sphere: bound_ (the first bound, at the last waypoint; where the sphere was
+  // passed over, continued by its step's bound) and whether that waypoint is known to be
+  // inside the grid. Only what pass 2 reads is
   // written: dir_ where slope_ is set, mid_dir_ where mid_slope_ is, a segment's length and
   // charge where active_ is.
   for (int t = 0; t <= last + 1; ++t) {
@@ -168,9 +170,15 @@ double ObstacleCost::evaluate(const TrajectoryKinematics& kin, int first_free, M
       const size_t j = k - static_cast<size_t>(S);  // the segment [t-1, t] when t > 0
       const GroupState& st = now[static_cast<size_t>(g)];
       const Vec3& x = kin.center(t, u);
-      if (t > 0 && key_[us] - st.a - rho_[us] * st.b > eps + kRound) {
+      const double far = key_[us] - st.a - rho_[us] * st.b - kRound;
+      if (t > 0 && far > eps) {
         // Clear of every margin at t and at the midpoint: only segment [t-1, t]'s charge
-        // from t-1 is left.
+        // from t-1 is left. The first bound goes on along the step.
+        const double len = (x - kin.center(t - 1, u)).norm();
+        const bool in = st.inside || field.covers(x);
+        bound_[us] =
+            std::max(bound_[us] - kLipschitz * len - crossings(inside_[us] != 0, in) * jump, far);
+        inside_[us] = in ? 1 : 0;
         cost_[k] = 0.0;
         slope_[k] = 0;
         mid_slope_[j] = 0;
@@ -178,7 +186,6 @@ double ObstacleCost::evaluate(const TrajectoryKinematics& kin, int first_free, M
           active_[j] = 0;
           continue;
         }
-        const double len = (x - kin.center(t - 1, u)).norm();
         seg_len_[j] = len;
         seg_charge_[j] = 0.25 * cost_[j] + 0.5 * 0.0 + 0.25 * 0.0;
         f += seg_charge_[j] * len;
@@ -192,15 +199,13 @@ double ObstacleCost::evaluate(const TrajectoryKinematics& kin, int first_free, M
       if (t > 0) {
         const GroupState& b = before[static_cast<size_t>(g)];
         prev_far = key_[us] - b.a - rho_[us] * b.b - kRound;
-        const bool looked = last_[us] == t - 1;
-        prev_bound = looked ? bound : prev_far;
-        prev_in = looked ? inside_[us] != 0 : b.inside;
+        prev_bound = bound;
+        prev_in = inside_[us] != 0;
       }
       const double len = t == 0 ? 0.0 : (x - kin.center(t - 1, u)).norm();
       if (t == 0) {
         bound = -1.0;
       } else {
-        const double far = key_[us] - st.a - rho_[us] * st.b - kRound;
         bound = std::max(prev_bound - kLipschitz * len - crossings(prev_in, in) * jump, far);
       }
       if (bound > eps) {
@@ -213,7 +218,6 @@ double ObstacleCost::evaluate(const TrajectoryKinematics& kin, int first_free, M
         key_[us] = t == 0 ? key : std::max(key_[us], key);
       }
       inside_[us] = in ? 1 : 0;
-      last_[us] = t;
       if (t == 0) continue;
       // The segment [t-1, t].
       const Vec3& a = kin.center(t - 1, u);

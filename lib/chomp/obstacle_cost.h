@@ -75,10 +75,9 @@ class ObstacleCost {
   std::vector<double> cost_;   ///< c at waypoint t, sphere u (index t S + u)
   std::vector<Vec3> dir_;      ///< grad c there
   std::vector<Vec3> mid_dir_;  ///< grad c at the midpoint of segment [t, t+1]
-  std::vector<double> bound_;  ///< per sphere: the clearance bound where it was last looked at
-  std::vector<char> inside_;   ///< per sphere: that waypoint inside the grid
-  std::vector<int> last_;      ///< per sphere: that waypoint
-  std::vector<double> key_;    ///< per sphere: bound_ + A + rho_u B there (evaluate())
+  std::vector<double> bound_;  ///< per sphere: a lower bound of its clearance at the last waypoint
+  std::vector<char> inside_;   ///< per sphere: that waypoint known to be inside the grid
+  std::vector<double> key_;    ///< per sphere: d - 2 err + A + rho_u B at its last lookup
   std::vector<char> slope_;    ///< grad c at waypoint t is not zero
   std::vector<char> active_;   ///< segment [t, t+1] has a term with a slope
   std::vector<Vec3> force_, moment_;  ///< per frame: pass 2's sums at one waypoint

@@ -631,6 +631,12 @@ def test_single_runs():
     p = subprocess.run(cmd, capture_output=True, text=True)
     with open(path) as f:
         push = json.load(f)
+    follows = push.get("push_arm", {}).get("feasible", False)
+    check(p.returncode == (0 if follows else 1),
+          f"push: exit {p.returncode} with the arm {'following' if follows else 'not following'}"
+          f" the push\n{p.stderr}")
+    check(("no arm can follow" in p.stderr) == (push["reachable"] and not follows),
+          f"push: stderr does not say whether the arm can follow: {p.stderr}")
     check(push["cost_m"] * 100.0 == rec["cost"]["reconfiguration"],
           f"push --config: cost {push['cost_m']} m, the record's {rec['cost']['reconfiguration']}")
     if rec["push_path"]:
