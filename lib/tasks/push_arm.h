@@ -87,6 +87,24 @@ std::vector<std::uint32_t> buildReachMapBits(const TaskContext& ctx, const PushP
                                              const PushArmOptions& options,
                                              double resolution_m = 0.05);
 
+/// One attempt of the arm(s) to follow a lattice path (IK at samples every
+/// sample_spacing_m): where it fails, the segment and whether it failed at its start.
+struct PushFollow {
+  bool ok = false;
+  int failed_segment = -1;
+  bool failed_at_start = false;
+  std::string why;                  ///< the failure, for messages
+  std::vector<PathSample> samples;  ///< object and hand poses where the arm was solved
+  std::vector<VecX> arm;            ///< arm configuration at each sample solved
+  std::vector<int> arm_index;       ///< which of TaskContext::pushArms() pushes there
+};
+PushFollow followPushPath(const TaskContext& ctx, const PushProblem& pb, const PushPath& path,
+                          const PushArmOptions& options, Rng& rng);
+/// Removes what a failed follow could not push: the failing edge, or, when the arm cannot
+/// reach the start of an edge, that side at every state within block_radius_cells.
+void blockFailedPush(const PushProblem& pb, const PushPath& path, const PushFollow& follow,
+                     const PushArmOptions& options, BlockedEdges& blocked);
+
 /// Follows the lattice path to `goal` with the arm, re-planning around edges the arm
 /// cannot follow. `ctc` is the unblocked search from o_s (reused when nothing fails).
 PushArmResult planPushArm(const TaskContext& ctx, const PushProblem& pb, const CostToCome& ctc,

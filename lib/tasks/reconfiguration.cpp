@@ -34,24 +34,10 @@ std::optional<Reconfiguration::Best> Reconfiguration::argminOnSurface(const Task
     SurfacePoint p;
   };
   std::vector<Candidate> cands;
-  for (size_t i = 0; i < scene.constraint.size(); ++i) {
-    const ConstraintSurface& c = scene.constraint[i];
-    const auto range = [&](int axis, double step) {
-      std::vector<double> v;
-      if (c.select[static_cast<size_t>(axis == 2 ? 5 : axis)]) return std::vector<double>{0.0};
-      const double lo = c.free_min[axis], hi = c.free_max[axis];
-      const int n = std::max(1, static_cast<int>(std::ceil((hi - lo) / step)));
-      for (int k = 0; k <= n; ++k) v.push_back(lo + (hi - lo) * k / n);
-      return v;
-    };
-    for (double x : range(0, step_m))
-      for (double y : range(1, step_m))
-        for (double yaw : range(2, 2 * M_PI / problem_->numHeadings())) {
-          SurfacePoint p{static_cast<int>(i), Vec3(x, y, yaw)};
-          const Iso3 pose = surfacePose(scene, p);
-          if (!reachable(pose)) continue;
-          cands.push_back({cost(pose), p});
-        }
+  for (const SurfacePoint& p : surfaceGrid(scene, step_m, 2 * M_PI / problem_->numHeadings())) {
+    const Iso3 pose = surfacePose(scene, p);
+    if (!reachable(pose)) continue;
+    cands.push_back({cost(pose), p});
   }
   std::sort(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) {
     return a.cost < b.cost || (a.cost == b.cost && a.p.free.x() < b.p.free.x());

@@ -46,4 +46,24 @@ Pose2 planarOf(const Iso3& o) {
   return Pose2{o.translation().x(), o.translation().y(), std::atan2(x.y(), x.x())};
 }
 
+std::vector<SurfacePoint> surfaceGrid(const Scene& scene, double step_m, double yaw_step_rad) {
+  std::vector<SurfacePoint> out;
+  for (size_t i = 0; i < scene.constraint.size(); ++i) {
+    const ConstraintSurface& c = scene.constraint[i];
+    const auto range = [&](int axis, double step) {
+      std::vector<double> v;
+      if (c.select[static_cast<size_t>(axis == 2 ? 5 : axis)]) return std::vector<double>{0.0};
+      const double lo = c.free_min[axis], hi = c.free_max[axis];
+      const int n = std::max(1, static_cast<int>(std::ceil((hi - lo) / step)));
+      for (int k = 0; k <= n; ++k) v.push_back(lo + (hi - lo) * k / n);
+      return v;
+    };
+    for (double x : range(0, step_m))
+      for (double y : range(1, step_m))
+        for (double yaw : range(2, yaw_step_rad))
+          out.push_back(SurfacePoint{static_cast<int>(i), Vec3(x, y, yaw)});
+  }
+  return out;
+}
+
 }  // namespace pgb

@@ -4,6 +4,8 @@
 // point of the surface.
 #pragma once
 
+#include <vector>
+
 #include "core/rng.h"
 #include "scene/scene.h"
 
@@ -21,6 +23,11 @@ Iso3 surfacePose(const Scene& scene, const SurfacePoint& p);
 /// Draws a point uniformly over the surface: a piece with probability proportional to
 /// its measure (edge length; plane area), then uniform free coordinates within bounds.
 SurfacePoint sampleSurface(const Scene& scene, Rng& rng);
+
+/// Every piece's free coordinates on a grid: `step_m` along x and y and `yaw_step_rad` in
+/// yaw (each range divided evenly, both bounds included; a constrained coordinate at 0),
+/// pieces in order, then x, y, yaw.
+std::vector<SurfacePoint> surfaceGrid(const Scene& scene, double step_m, double yaw_step_rad);
 
 /// Planar pose (world x, y, heading) of an object pose: what the start cost reads.
 Pose2 planarOf(const Iso3& object_pose);

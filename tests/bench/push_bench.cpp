@@ -61,3 +61,40 @@ static void BM_CostToComeOnly(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(pgb::computeCostToCome(problem).reachable);
 }
 BENCHMARK(BM_CostToComeOnly)->Unit(benchmark::kMillisecond);
+
+// BM_SurfaceFeasibility/<k>: the push arm's feasibility over every cell of scenes/book_0<k>'s
+// constraint surface (tasks/surface_feasibility.h: a push planned to each graspable cell the
+// lattice reaches, re-planned until followed or none is left), the lattice restricted to the
+// arm's reach as the runs build it; the reach map is built before the timed loop. Counters:
+// cells, arm-feasible cells, searches after removals.
+#include "scene/loader.h"
+#include "tasks/surface_feasibility.h"
+
+namespace {
+
+void BM_SurfaceFeasibility(benchmark::State& state) {
+  const std::string file =
+      std::string(PGB_SOURCE_DIR) + "/scenes/book_0" + std::to_string(state.range(0)) + ".yaml";
+  const pgb::TaskContext ctx(pgb::loadScene(file), pgb::ContextOptions{});
+  pgb::PushArmOptions options;
+  options.threads = 2;
+  const pgb::Reconfiguration rec(ctx, pgb::PushOptions{}, &options);
+  pgb::SurfaceFeasibility f;
+  for (auto _ : state) {
+    f = pgb::computeSurfaceFeasibility(ctx, rec, options, 1);
+    benchmark::DoNotOptimize(f.feasible_length_m);
+  }
+  int feasible = 0;
+  for (const pgb::SurfaceCell& c : f.cells) feasible += c.arm_feasible;
+  state.counters["cells"] = static_cast<double>(f.cells.size());
+  state.counters["feasible"] = feasible;
+  state.counters["searches"] = f.searches;
+}
+
+}  // namespace
+
+BENCHMARK(BM_SurfaceFeasibility)
+    ->DenseRange(1, 9)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();

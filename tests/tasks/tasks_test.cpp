@@ -200,6 +200,7 @@ TEST(Transport, StartSetChompOnTheBookSeedsStaysOnTheSurface) {
 }  // namespace
 }  // namespace pgb
 
+#include "common/push_check.h"
 #include "tasks/reconfiguration.h"
 
 namespace pgb {
@@ -224,9 +225,8 @@ TEST(PushArm, ReachMapDoesNotDependOnTheThreadCount) {
   EXPECT_THROW(buildReachMapBits(ctx, rec.problem(), bad, 0.1), InputError);
 }
 
-// The arm's path along a push on a bundled scene, checked independently of the planner:
-// FK puts the fingertips on the pushed face at every sample, within the joint limits,
-// free of collision, and continuous along each segment.
+// The arm's path along a push on a bundled scene, checked independently of the planner
+// (tests/common/push_check.h).
 TEST(PushArm, FollowsThePushOnABookScene) {
   const TaskContext& ctx = context();
   ASSERT_EQ(ctx.pushArms().size(), 2u);
@@ -238,38 +238,7 @@ TEST(PushArm, FollowsThePushOnABookScene) {
   const StateId goal = rec.problem().nearestState(planarOf(best->pose));
   const PushArmResult r = planPushArm(ctx, rec.problem(), rec.costToCome(), goal, options, rng);
   ASSERT_TRUE(r.feasible) << r.message;
-  ASSERT_EQ(r.arm.size(), r.samples.size());
-  ASSERT_FALSE(r.samples.empty());
-  std::vector<double> tilts{options.tilt_rad};
-  tilts.insert(tilts.end(), options.tilt_alternatives_rad.begin(),
-               options.tilt_alternatives_rad.end());
-  for (size_t i = 0; i < r.arm.size(); ++i) {
-    const auto& arm = ctx.pushArms()[static_cast<size_t>(r.arm_index[i])];
-    KinematicsData d(arm.model);
-    forwardKinematics(arm.model, d, r.arm[i]);
-    const Iso3 tool = linkPose(arm.model, d, arm.model.tipLink());
-    // Some allowed tilt puts the tool where this sample's push needs it.
-    double best_err = 1e9;
-    for (double t : tilts) {
-      PushArmOptions o = options;
-      o.tilt_rad = t;
-      const Iso3 want = pushToolPose(rec.problem(), r.samples[i], o);
-      best_err = std::min(best_err, (tool.translation() - want.translation()).norm() +
-                                        (1 - tool.linear().col(2).dot(want.linear().col(2))));
-    }
-    EXPECT_LT(best_err, 2e-3) << "sample " << i;
-    EXPECT_TRUE(arm.model.withinLimits(r.arm[i], 1e-9));
-    EXPECT_FALSE(arm.checker->check(r.arm[i], d).collision);
-    if (i > 0 && r.arm_index[i] == r.arm_index[i - 1] &&
-        r.samples[i].segment == r.samples[i - 1].segment) {
-      EXPECT_LE((r.arm[i] - r.arm[i - 1]).cwiseAbs().maxCoeff(),
-                options.max_joint_step_rad + 1e-12);
-    }
-  }
-  // The samples end at the grasp pose.
-  const Pose2 end = r.samples.back().object, want = rec.problem().pose(goal);
-  EXPECT_NEAR(end.x, want.x, 1e-9);
-  EXPECT_NEAR(end.y, want.y, 1e-9);
+  test::expectFollowedPush(ctx, rec.problem(), r.samples, r.arm, r.arm_index, options, goal);
 }
 
 }  // namespace
