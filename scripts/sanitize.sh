@@ -13,7 +13,8 @@
 # (whole batches through the binary; they run in Release in scripts/test.sh),
 # Seeds.SampledStartsHoldTheObjectOnTheSurfaceAndRoundTrip and
 # BadSeedsTable.CommittedSeedFilesLoad (nine scene contexts), and
-# PushArm.ReachMapDoesNotDependOnTheThreadCount (the reach map built twice: 9 s in Release, more
+# PushArm.ReachMapDoesNotDependOnTheThreadCount and PushArm.ReachMapHasABitForEachOf64Headings
+# (the reach map built twice, and once at 64 headings: 9 s and 4 s in Release, more
 # than 7 min under clang's sanitizers; the other PushArm tests run the same code on fewer cells),
 # BookDescent.* (every bundled book case, twice) and SurfaceFeasibility.* (a push planned to
 # every third cell of a book scene's surface, with the reach map).
@@ -30,6 +31,6 @@ export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:dete
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$SUPP/ubsan.supp"
 export LSAN_OPTIONS="suppressions=$SUPP/lsan.supp:print_suppressions=0"
 EXCLUDE=()
-SLOW='^(Transport\.StartSetChompOnTheBookSeedsStaysOnTheSurface|PushArm\.ReachMapDoesNotDependOnTheThreadCount|Runner\..*|Jobs\..*|DrillRun\..*|Baselines\..*|.*EveryRrtConnect\..*|cli_.*|Seeds\.SampledStartsHoldTheObjectOnTheSurfaceAndRoundTrip|BadSeedsTable\.CommittedSeedFilesLoad|BookDescent\..*|SurfaceFeasibility\..*)$'
+SLOW='^(Transport\.StartSetChompOnTheBookSeedsStaysOnTheSurface|PushArm\.ReachMapDoesNotDependOnTheThreadCount|PushArm\.ReachMapHasABitForEachOf64Headings|Runner\..*|Jobs\..*|DrillRun\..*|Baselines\..*|.*EveryRrtConnect\..*|cli_.*|Seeds\.SampledStartsHoldTheObjectOnTheSurfaceAndRoundTrip|BadSeedsTable\.CommittedSeedFilesLoad|BookDescent\..*|SurfaceFeasibility\..*)$'
 if [[ "${PGB_SANITIZE_ALL:-0}" != "1" ]]; then EXCLUDE=(-E "$SLOW"); fi
 (cd "$BUILD" && ctest --output-on-failure -j"$JOBS" "${EXCLUDE[@]}")

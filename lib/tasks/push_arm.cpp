@@ -235,7 +235,7 @@ struct ReachMap {
   double x0 = 0, y0 = 0, res = 0.05;
   int nx = 0, ny = 0;
   std::vector<double> angles;       // push direction angles, rad
-  std::vector<std::uint32_t> bits;  // per cell
+  std::vector<std::uint64_t> bits;  // per cell
 };
 
 ReachMap buildReachMap(const TaskContext& ctx, const PushProblem& pb, const PushArmOptions& o,
@@ -314,11 +314,11 @@ ReachMap buildReachMap(const TaskContext& ctx, const PushProblem& pb, const Push
   if (failure) std::rethrow_exception(failure);
   for (int k = 0; k < K; ++k)
     for (size_t c = 0; c < m.bits.size(); ++c)
-      if (per_heading[static_cast<size_t>(k)][c]) m.bits[c] |= 1u << k;
+      if (per_heading[static_cast<size_t>(k)][c]) m.bits[c] |= std::uint64_t{1} << k;
   // Erode by one cell: a contact position is trusted only when its four neighbours are
   // reachable too, since lookups round to the nearest cell and reach changes sharply at
   // the workspace boundary.
-  std::vector<std::uint32_t> eroded(m.bits.size(), 0u);
+  std::vector<std::uint64_t> eroded(m.bits.size(), 0);
   for (int iy = 1; iy + 1 < m.ny; ++iy)
     for (int ix = 1; ix + 1 < m.nx; ++ix) {
       const auto at = [&](int x, int y) { return m.bits[static_cast<size_t>(y * m.nx + x)]; };
@@ -351,7 +351,7 @@ std::string reachMapKey(const TaskContext& ctx, const PushProblem& pb,
 
 }  // namespace
 
-std::vector<std::uint32_t> buildReachMapBits(const TaskContext& ctx, const PushProblem& pb,
+std::vector<std::uint64_t> buildReachMapBits(const TaskContext& ctx, const PushProblem& pb,
                                              const PushArmOptions& options, double resolution_m) {
   options.validate();
   return buildReachMap(ctx, pb, options, resolution_m, reachMapKey(ctx, pb, options, resolution_m))

@@ -83,7 +83,7 @@ double restrictToArmReach(const TaskContext& ctx, PushProblem& pb, const PushArm
 /// The reach map restrictToArmReach() looks up, built afresh (not cached): per contact cell
 /// (row-major, resolution_m), bit k set when some arm reaches the hand pose pushing along
 /// the lattice's heading k. For checks of the map itself.
-std::vector<std::uint32_t> buildReachMapBits(const TaskContext& ctx, const PushProblem& pb,
+std::vector<std::uint64_t> buildReachMapBits(const TaskContext& ctx, const PushProblem& pb,
                                              const PushArmOptions& options,
                                              double resolution_m = 0.05);
 

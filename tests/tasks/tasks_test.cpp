@@ -217,12 +217,26 @@ TEST(PushArm, ReachMapDoesNotDependOnTheThreadCount) {
   const auto b = buildReachMapBits(ctx, rec.problem(), three, 0.1);
   ASSERT_EQ(a, b);
   size_t reached = 0;
-  for (std::uint32_t bits : a) reached += bits != 0;
+  for (std::uint64_t bits : a) reached += bits != 0;
   EXPECT_GT(reached, 0u);
   EXPECT_LT(reached, a.size());  // the table is wider than the arms reach
   PushArmOptions bad;
   bad.threads = 0;
   EXPECT_THROW(buildReachMapBits(ctx, rec.problem(), bad, 0.1), InputError);
+}
+
+// PushOptions allows up to 64 headings: the map keeps a bit for each of them.
+TEST(PushArm, ReachMapHasABitForEachOf64Headings) {
+  const TaskContext& ctx = context();
+  PushOptions po;
+  po.num_headings = 64;
+  const Reconfiguration rec(ctx, po);
+  PushArmOptions options;
+  options.threads = 2;
+  const auto bits = buildReachMapBits(ctx, rec.problem(), options, 0.2);
+  std::uint64_t any = 0;
+  for (std::uint64_t b : bits) any |= b;
+  EXPECT_NE(any >> 32, 0u) << "no cell reached at any heading beyond the 32nd";
 }
 
 // The arm's path along a push on a bundled scene, checked independently of the planner
