@@ -9,9 +9,9 @@
 // the re-plans), with its own generators: deriveSeed(seed, "surface_grasp/<scene>/<n>") for
 // the grasp, deriveSeed(seed, "surface/<scene>/<n>") for the push, n the cell's index in
 // surfaceGrid's order. The edges removed are not shared between cells: what the arm cannot
-// push depends on the configuration it arrives with and on its IK restarts, and removals
-// shared over cells were measured to remove every push to book_07's graspable cells, whose
-// pose Pre-Grasp CHOMP reaches by a followed push in every run.
+// push depends on the configuration it arrives with and on its IK restarts, and a removal
+// near the start of an edge takes that side at the neighbouring states too, so removals
+// made for one cell can take pushes another cell needs.
 #pragma once
 
 #include <cstdint>
@@ -25,17 +25,17 @@ namespace pgb {
 
 struct SurfaceCell {
   SurfacePoint point;
-  Pose2 pose;                    ///< the object's planar pose there
-  bool graspable = false;        ///< a collision-free grasp by the transport hand
-  bool reachable = false;        ///< the unrestricted lattice reaches it (u_R* finite)
-  bool arm_feasible = false;     ///< some push there is followed by the arm
-  double lattice_cost_m = 0.0;   ///< u_R* at the cell's lattice state (+inf: unreachable)
-  double feasible_cost_m = 0.0;  ///< the followed push's length (+inf: none)
-  PushPath path;                 ///< that push (empty when none)
+  Pose2 pose;                       ///< the object's planar pose there
+  bool graspable = false;           ///< a collision-free grasp by the transport hand
+  bool reachable = false;           ///< the lattice reaches it (u_R* finite)
+  bool arm_feasible = false;        ///< some push there is followed by the arm
+  double lattice_cost_m = 0.0;      ///< u_R* at the cell's lattice state (+inf: unreachable)
+  double feasible_cost_m = 0.0;     ///< the followed push's length (+inf: none)
+  PushPath path;                    ///< that push (empty when none)
   std::vector<PathSample> samples;  ///< where the arm was solved along it
   std::vector<VecX> arm;            ///< the arm's configuration there
   std::vector<int> arm_index;       ///< which of TaskContext::pushArms() pushes there
-  std::string message;           ///< why not, when not feasible
+  std::string message;              ///< why not, when not feasible
 };
 
 struct SurfaceFeasibility {

@@ -1,10 +1,11 @@
 // The surface's arm feasibility (tasks/surface_feasibility.h) on a bundled scene with
 // obstacles, the lattice restricted to the sides the arm can push as the runs build it.
+#include "tasks/surface_feasibility.h"
+
 #include <gtest/gtest.h>
 
 #include "common/push_check.h"
 #include "scene/loader.h"
-#include "tasks/surface_feasibility.h"
 
 namespace pgb {
 namespace {
