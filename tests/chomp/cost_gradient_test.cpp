@@ -229,13 +229,15 @@ TEST(StartConstraint, JacobianMatchesCentralDifferences) {
   c.frame = makePose(0.3, -0.2, 0.4, 0.1, -0.2, 0.5);
   c.grasp = makePose(0.02, 0.0, 0.1, 0.0, M_PI / 2, 0.3);
   Rng rng(7);
-  for (int trial = 0; trial < 5; ++trial) {
+  int checked = 0;
+  for (int trial = 0; trial < 40 && checked < 5; ++trial) {
     VecX q0(7);
     for (int j = 0; j < 7; ++j) q0[j] = rng.uniform(-1.5, 1.5);
     forwardKinematics(model, data, q0);
     Mat6X J;
     const Vec6 p = constraintPose(model, data, c, &J);
     if (std::abs(p[4]) > 1.3 || std::abs(p[5]) > 3.0) continue;  // away from the chart's edges
+    ++checked;
     Mat6X num(6, 7);
     for (int j = 0; j < 7; ++j) {
       VecX a = q0, b = q0;
@@ -248,6 +250,7 @@ TEST(StartConstraint, JacobianMatchesCentralDifferences) {
     }
     EXPECT_LT((J - num).cwiseAbs().maxCoeff(), 1e-6) << "trial " << trial;
   }
+  EXPECT_EQ(checked, 5) << "too few configurations away from the chart's edges";
 }
 
 TEST(StartCost, LiftedGradientMatchesCentralDifferencesThroughFk) {
