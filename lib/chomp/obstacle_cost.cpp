@@ -187,7 +187,7 @@ double ObstacleCost::evaluate(const TrajectoryKinematics& kin, int first_free, M
           continue;
         }
         seg_len_[j] = len;
-        seg_charge_[j] = 0.25 * cost_[j] + 0.5 * 0.0 + 0.25 * 0.0;
+        seg_charge_[j] = 0.25 * cost_[j];  // the midpoint's and t's penalties are 0
         f += seg_charge_[j] * len;
         active_[j] = seg_charge_[j] != 0.0 || (slope_[j] & kSlope) ? kActive | kUsed : kUsed;
         continue;

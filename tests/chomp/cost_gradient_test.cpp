@@ -57,6 +57,25 @@ TEST(ObstacleCost, DiscreteGradientMatchesCentralDifferences) {
   }
 }
 
+// The header's sum, unweighted, computed directly: every segment of every moving sphere,
+// the trapezoid rule on its two halves, no point skipped (kin holds the trajectory).
+double directSum(const ObstacleSetup& s, const ObstacleCost& cost, const TrajectoryKinematics& kin,
+                 int n) {
+  double direct = 0.0;
+  for (int u = 0; u < static_cast<int>(s.spheres.size()); ++u) {
+    if (s.spheres[static_cast<size_t>(u)].frame == 0) continue;
+    auto c = [&](const Vec3& x) {
+      double slope;
+      return chompPenalty(cost.clearance(u, x, nullptr), 0.1, &slope);
+    };
+    for (int t = 0; t + 1 < n; ++t) {
+      const Vec3 a = kin.center(t, u), b = kin.center(t + 1, u);
+      direct += (b - a).norm() * (0.25 * c(a) + 0.5 * c(0.5 * (a + b)) + 0.25 * c(b));
+    }
+  }
+  return direct;
+}
+
 // The value against a second, direct implementation of the header's sum: every segment of
 // every moving sphere, the trapezoid rule on its two halves, no point skipped. Trajectories
 // near the box, through it and far from it (where the evaluator skips most lookups).
@@ -72,18 +91,7 @@ TEST(ObstacleCost, ValueIsTheTrapezoidRuleOverEverySegment) {
     xi += 0.8 * static_cast<double>(trial % 4) *
           MatX::NullaryExpr(1, 7, [&] { return rng.uniform(-1.0, 1.0); }).replicate(n, 1);
     const double f = s.value(cost, kin, xi, 0, nullptr);
-    double direct = 0.0;
-    for (int u = 0; u < static_cast<int>(s.spheres.size()); ++u) {
-      if (s.spheres[static_cast<size_t>(u)].frame == 0) continue;
-      auto c = [&](const Vec3& x) {
-        double slope;
-        return chompPenalty(cost.clearance(u, x, nullptr), 0.1, &slope);
-      };
-      for (int t = 0; t + 1 < n; ++t) {
-        const Vec3 a = kin.center(t, u), b = kin.center(t + 1, u);
-        direct += (b - a).norm() * (0.25 * c(a) + 0.5 * c(0.5 * (a + b)) + 0.25 * c(b));
-      }
-    }
+    const double direct = directSum(s, cost, kin, n);
     EXPECT_NEAR(f, 2.0 * direct, 1e-12 * std::max(1.0, f)) << "trial " << trial;
     near += f > 0.0;
   }
@@ -147,18 +155,7 @@ TEST(ObstacleCost, SkippedLookupsLeaveTheSumUnchangedOverLargeSteps) {
       for (int k = 0; k < 7; ++k) xi(t, k) += spread * rng.uniform(-1.0, 1.0);
     MatX g = MatX::Zero(n, 7);
     const double f = s.value(cost, kin, xi, 0, &g);
-    double direct = 0.0;
-    for (int u = 0; u < static_cast<int>(s.spheres.size()); ++u) {
-      if (s.spheres[static_cast<size_t>(u)].frame == 0) continue;
-      auto c = [&](const Vec3& x) {
-        double slope;
-        return chompPenalty(cost.clearance(u, x, nullptr), 0.1, &slope);
-      };
-      for (int t = 0; t + 1 < n; ++t) {
-        const Vec3 a = kin.center(t, u), b = kin.center(t + 1, u);
-        direct += (b - a).norm() * (0.25 * c(a) + 0.5 * c(0.5 * (a + b)) + 0.25 * c(b));
-      }
-    }
+    const double direct = directSum(s, cost, kin, n);
     EXPECT_NEAR(f, 2.0 * direct, 1e-12 * std::max(1.0, f)) << "trial " << trial;
     EXPECT_EQ(s.value(cost, kin, xi, 0, nullptr), f) << "value alone, trial " << trial;
     near += f > 0.0;
