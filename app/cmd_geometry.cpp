@@ -31,6 +31,7 @@
 #include "tasks/push_arm.h"
 #include "tasks/reconfiguration.h"
 #include "tasks/surface.h"
+#include "tasks/surface_feasibility.h"
 
 namespace pgb::app {
 namespace {
@@ -160,8 +161,8 @@ json contactSegment(const Pose2& p, const Vec3& size, PushSide s, double hand_wi
   return seg;
 }
 
-json pushJson(const TaskContext& ctx, const Reconfiguration& rec, const Pose2& target,
-              std::uint64_t master_seed, int& exit_code) {
+json pushJson(const TaskContext& ctx, const Reconfiguration& rec, ArmPushPlanner& planner,
+              const Pose2& target, int& exit_code) {
   const PushProblem& pb = rec.problem();
   const PushOptions& o = pb.options();
   const StateId goal = pb.nearestState(target);
@@ -176,10 +177,10 @@ json pushJson(const TaskContext& ctx, const Reconfiguration& rec, const Pose2& t
     return j;
   }
   j["cost_m"] = rec.costMap().value(target);
-  // As the runner: the push arm follows the lattice path, re-planning around edges it cannot
-  // follow; the path drawn is the one it followed.
-  Rng rng(deriveSeed(master_seed, "push_arm/" + ctx.scene().name + "/" + std::to_string(goal)));
-  const PushArmResult arm = planPushArm(ctx, pb, rec.costToCome(), goal, PushArmOptions{}, rng);
+  // As the runner: the push arm follows the lattice path, re-planning around actions it
+  // cannot follow, from the removals made for the surface; the path drawn is the one it
+  // followed.
+  const PushArmResult arm = planner.plan(goal);
   const PushPath path = arm.path.found ? arm.path : extractPath(pb, rec.costToCome(), goal);
   j["length_m"] = path.length_m;
   for (const PathSegment& s : path.segments)
@@ -209,7 +210,8 @@ json pushJson(const TaskContext& ctx, const Reconfiguration& rec, const Pose2& t
   return j;
 }
 
-json mapJson(const TaskContext& ctx, const Reconfiguration& rec, std::uint64_t master_seed) {
+json mapJson(const TaskContext& ctx, const Reconfiguration& rec,
+             const SurfaceFeasibility& surface) {
   const PushProblem& pb = rec.problem();
   const GridFrame& g = pb.states();
   const int K = pb.numHeadings();
@@ -248,10 +250,9 @@ json mapJson(const TaskContext& ctx, const Reconfiguration& rec, std::uint64_t m
               {"nx", occ.frame.nx},
               {"ny", occ.frame.ny},
               {"occupied", occupied}}}};
-  Rng rng(deriveSeed(master_seed, "argmin/" + ctx.scene().name));
-  const auto best = rec.argminOnSurface(ctx, rng);
+  const SurfaceCell* best = leastCostFeasibleCell(surface);
   j["argmin"] =
-      best ? json{{"pose", pose2(planarOf(best->pose))}, {"cost_m", best->cost}} : json(nullptr);
+      best ? json{{"pose", pose2(best->pose)}, {"cost_m", best->feasible_cost_m}} : json(nullptr);
   return j;
 }
 
@@ -353,7 +354,12 @@ json sceneGeometry(Scene scene, const bench::RunRecord* record, const json& traj
     arm_options.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     const Reconfiguration rec(ctx, PushOptions{}, arm_aware ? &arm_options : nullptr);
     j["lattice"] = {{"arm_aware", arm_aware}, {"build_time_s", rec.buildTime()}};
-    if (a.map) j["map"] = mapJson(ctx, rec, master_seed);
+    // The runs' pushes: the surface's cells planned first (their removals kept), then the
+    // target from those removals.
+    ArmPushPlanner planner(ctx, rec.problem(), rec.costToCome(), PushArmOptions{},
+                           deriveSeed(master_seed, "push_arm/" + ctx.scene().name));
+    const SurfaceFeasibility surface = computeSurfaceFeasibility(ctx, rec, planner, master_seed);
+    if (a.map) j["map"] = mapJson(ctx, rec, surface);
     if (a.push) {
       Pose2 target;
       bool have_target = true;
@@ -362,16 +368,17 @@ json sceneGeometry(Scene scene, const bench::RunRecord* record, const json& traj
       } else if (!a.to.empty()) {
         target = Pose2{a.to[0], a.to[1], a.to[2]};
       } else {
-        Rng rng(deriveSeed(master_seed, "argmin/" + ctx.scene().name));
-        const auto best = rec.argminOnSurface(ctx, rng);
-        have_target = best.has_value();
-        if (best) target = planarOf(best->pose);
+        const SurfaceCell* best = leastCostFeasibleCell(surface);
+        have_target = best != nullptr;
+        if (best) target = best->pose;
       }
       if (have_target) {
-        j["push"] = pushJson(ctx, rec, target, master_seed, exit_code);
+        j["push"] = pushJson(ctx, rec, planner, target, exit_code);
       } else {
         j["push"] = {{"reachable", false},
-                     {"message", "no graspable pose on the constraint surface is reachable"}};
+                     {"message",
+                      "no graspable pose on the constraint surface is reached by a "
+                      "push the arm can follow"}};
         exit_code = kExitCheckFailed;
       }
     }

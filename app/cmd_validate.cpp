@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <iostream>
 #include <thread>
+#include <vector>
 
 #include "app/command.h"
 #include "bench/runner_options.h"
@@ -23,10 +24,16 @@ namespace {
 struct ValidateArgs {
   std::vector<std::string> files;
   bool surface = false;
+  bool stability = false;
   std::string config;
 };
 
-void printSurface(const TaskContext& ctx, const bench::RunnerOptions& options) {
+int medianOf(std::vector<int> v) {
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+void printSurface(const TaskContext& ctx, const bench::RunnerOptions& options, bool stability) {
   // The lattice as the runs build it (bench::SceneSetup): restricted to the sides the arm can
   // push when the options say so.
   PushArmOptions arm = options.push_arm;
@@ -34,18 +41,36 @@ void printSurface(const TaskContext& ctx, const bench::RunnerOptions& options) {
   const Reconfiguration rec(ctx, options.push, options.arm_aware_push ? &arm : nullptr);
   const SurfaceFeasibility f =
       computeSurfaceFeasibility(ctx, rec, options.push_arm, options.master_seed);
-  int graspable = 0, reachable = 0, feasible = 0;
+  int graspable = 0, reachable = 0, feasible = 0, both = 0;
+  std::vector<int> placements;
+  int same_side = 0;
   for (const SurfaceCell& c : f.cells) {
+    if (c.arm_feasible) placements.push_back(c.placements);
+    same_side += c.same_side_placements;
     graspable += c.graspable;
-    reachable += c.graspable && c.reachable;
+    reachable += c.reachable;
     feasible += c.arm_feasible;
+    both += c.graspable && c.arm_feasible;
   }
   std::cout << "  surface: " << f.cells.size() << " cells at " << formatNumber(f.step_m)
-            << " m; graspable " << graspable << " (" << formatNumber(f.graspable_length_m)
-            << " m of edge), of those reachable by pushing " << reachable
-            << ", reachable by a push the arm follows " << feasible << " ("
-            << formatNumber(f.feasible_length_m) << " m); " << f.searches
-            << " searches after removals, " << formatNumber(f.time_s) << " s\n";
+            << " m; reachable by pushing " << reachable << ", by a push the arm follows "
+            << feasible << " (the arm cannot follow at " << reachable - feasible << "); graspable "
+            << graspable << " (" << formatNumber(f.graspable_length_m)
+            << " m of edge), of those followed " << both << " ("
+            << formatNumber(f.feasible_length_m)
+            << " m); hand placements per followed push: median "
+            << (placements.empty() ? 0 : medianOf(placements)) << ", max "
+            << (placements.empty() ? 0 : *std::max_element(placements.begin(), placements.end()))
+            << " (" << same_side << " in all where the side does not change); " << f.actions
+            << " actions checked, " << f.searches << " searches after removals, "
+            << formatNumber(f.time_s) << " s\n";
+  if (!stability) return;
+  const FeasibilityStability st = checkStability(ctx, rec, options.push_arm, options.master_seed);
+  std::cout << "  stability: cells the arm cannot follow " << st.infeasible_cells
+            << ", followed with 10x the IK attempts " << st.cells_followed_with_effort
+            << "; actions it cannot follow " << st.infeasible_actions
+            << ", followed with 10x the IK attempts " << st.actions_followed_with_effort
+            << ", with another seed " << st.actions_followed_with_other_seed << "\n";
 }
 
 int runValidate(const ValidateArgs& a) {
@@ -72,7 +97,8 @@ int runValidate(const ValidateArgs& a) {
                                    : "NOT feasible: " + ins.message);
       }
       std::cout << "\n";
-      if (a.surface && s.task == TaskType::Book) printSurface(ctx, options);
+      if ((a.surface || a.stability) && s.task == TaskType::Book)
+        printSurface(ctx, options, a.stability);
       if ((!g.collision_free || !ins.feasible) && rc == kExitOk) rc = kExitCheckFailed;
     } catch (const InputError& e) {
       std::cerr << "error: " << e.what() << "\n";
@@ -90,6 +116,9 @@ const CommandRegistrar kRegistrar(
       sub.add_flag("--surface", a->surface,
                    "book scenes: the graspable surface and the part of it a push the arm "
                    "can follow reaches");
+      sub.add_flag("--stability", a->stability,
+                   "with --surface: how many of the pushes and actions the arm cannot follow "
+                   "it follows with 10x the IK attempts or another seed");
       sub.add_option("--config", a->config,
                      "runner options, as for run: the push and push_arm settings of --surface");
       return [a] { return runValidate(*a); };

@@ -101,19 +101,49 @@ const Reconfiguration& SceneSetup::reconfiguration() {
   return *rec_;
 }
 
-const std::optional<Reconfiguration::Best>& SceneSetup::argmin() {
-  std::call_once(argmin_once_, [&] {
+ArmPushPlanner& SceneSetup::planner() {
+  std::call_once(planner_once_, [&] {
     const Reconfiguration& rec = reconfiguration();
-    const auto t0 = Clock::now();
-    Rng rng(deriveSeed(master_seed_, "argmin/" + ctx_->scene().name));
-    argmin_ = rec.argminOnSurface(*ctx_, rng);
-    argmin_time_s_ = since(t0);
+    planner_ = std::make_unique<ArmPushPlanner>(
+        *ctx_, rec.problem(), rec.costToCome(), push_arm_options_,
+        deriveSeed(master_seed_, "push_arm/" + ctx_->scene().name));
   });
+  return *planner_;
+}
+
+const SurfaceFeasibility& SceneSetup::surface() {
+  std::call_once(surface_once_, [&] {
+    const Reconfiguration& rec = reconfiguration();
+    ArmPushPlanner& p = planner();
+    const auto t0 = Clock::now();
+    surface_ = computeSurfaceFeasibility(*ctx_, rec, p, master_seed_);
+    start_cost_ = std::make_unique<ArmFeasibleStartCost>(
+        ctx_->scene(), surface_, rec.costMap(), rec.problem().options().unreachable_penalty_per_m);
+    if (const SurfaceCell* c = leastCostFeasibleCell(surface_)) {
+      Reconfiguration::Best b;
+      b.point = c->point;
+      b.pose = surfacePose(ctx_->scene(), c->point);
+      b.cost = c->feasible_cost_m;
+      b.q = c->grasp;
+      argmin_ = b;
+    }
+    surface_time_s_ = since(t0);
+  });
+  return surface_;
+}
+
+const StartCost& SceneSetup::startCost() {
+  surface();
+  return *start_cost_;
+}
+
+const std::optional<Reconfiguration::Best>& SceneSetup::argmin() {
+  surface();
   return argmin_;
 }
 
 const PushArmResult& SceneSetup::pushArm(StateId goal) {
-  const Reconfiguration& rec = reconfiguration();
+  ArmPushPlanner& p = planner();
   PushArmEntry* entry = nullptr;
   {
     const std::lock_guard<std::mutex> lock(push_arm_mutex_);
@@ -121,12 +151,7 @@ const PushArmResult& SceneSetup::pushArm(StateId goal) {
     if (!slot) slot = std::make_unique<PushArmEntry>();
     entry = slot.get();  // stable: entries are never removed
   }
-  std::call_once(entry->once, [&] {
-    Rng rng(
-        deriveSeed(master_seed_, "push_arm/" + ctx_->scene().name + "/" + std::to_string(goal)));
-    entry->result =
-        planPushArm(*ctx_, rec.problem(), rec.costToCome(), goal, push_arm_options_, rng);
-  });
+  std::call_once(entry->once, [&] { entry->result = p.plan(goal); });
   return entry->result;
 }
 
@@ -208,7 +233,7 @@ void validate(SceneSetup& setup, const ChompResult& res, int surface, const Runn
   KinematicsData data(ctx.model());
   const VecX q0 = res.trajectory.row(0).transpose();
   r.grasp_pose = planarOf(ctx.objectPose(q0, data));
-  const double u = rec.costMap().value(r.grasp_pose);
+  const double u = setup.startCost().value(r.grasp_pose, nullptr);
   r.cost.reconfiguration = options.cost_scale_per_m * u;
   r.cost.transport = transport;
   r.cost.total = totalCost(options.alpha, r.cost.reconfiguration, r.cost.transport);
@@ -280,13 +305,19 @@ struct InformedStart {
 };
 std::optional<InformedStart> informedStart(SceneSetup& setup, const std::string& start_key,
                                            const Seed& seed, const RunnerOptions& options,
-                                           const ChompOptions& chomp, bool charge_argmin,
-                                           RunRecord& r, double& prepare_s) {
+                                           const ChompOptions& chomp, RunRecord& r,
+                                           double& prepare_s) {
   const TaskContext& ctx = setup.context();
   const auto& best = setup.argmin();
-  if (charge_argmin) prepare_s += setup.argminTime();
   if (!best) {
-    failRun(r, RunStatus::Unreachable, "no graspable pose on the surface is reachable by pushing");
+    bool reachable = false;  // some graspable cell the lattice reaches, where the arm fails
+    for (const SurfaceCell& c : setup.surface().cells) reachable |= c.graspable && c.reachable;
+    if (reachable)
+      failRun(r, RunStatus::PushArm,
+              "no graspable pose on the surface is reached by a push the arm can follow");
+    else
+      failRun(r, RunStatus::Unreachable,
+              "no graspable pose on the surface is reachable by pushing");
     return std::nullopt;
   }
   r.grasp_pose = planarOf(best->pose);
@@ -336,7 +367,7 @@ void runChomp(SceneSetup& setup, const Seed& seed, const std::string& start_key,
   // The scene's shared data (built once per scene, perhaps by another thread) first: the run
   // time limit counts from when they are ready.
   setup.reconfiguration();
-  if (informed) setup.argmin();
+  setup.surface();
   const auto t_run = Clock::now();
   const double limit = options.run_time_limit_s;
   const auto optimizeAndValidate = [&](const ChompProblem& problem, const MatX& xi0, int surface) {
@@ -357,9 +388,9 @@ void runChomp(SceneSetup& setup, const Seed& seed, const std::string& start_key,
   int surface = seed.point.surface;
   const Reconfiguration& rec = setup.reconfiguration();
   if (informed) {
-    if (algorithm == "pregrasp_chomp" && charge_cost_map) r.time.cost_map_s = rec.buildTime();
-    const auto s =
-        informedStart(setup, start_key, seed, options, chomp, charge_cost_map, r, prepare_s);
+    if (algorithm == "pregrasp_chomp" && charge_cost_map)
+      r.time.cost_map_s = rec.buildTime() + setup.surfaceTime();
+    const auto s = informedStart(setup, start_key, seed, options, chomp, r, prepare_s);
     if (!s) return finish();
     start = s->q.row(0).transpose();
     surface = s->best->point.surface;
@@ -369,10 +400,9 @@ void runChomp(SceneSetup& setup, const Seed& seed, const std::string& start_key,
     // o_tau fixed: no free start.
     optimizeAndValidate(transportProblem(ctx, -1, nullptr), xi0, surface);
   } else if (algorithm == "reconfiguration_chomp") {
-    if (charge_cost_map) r.time.cost_map_s = rec.buildTime();
+    if (charge_cost_map) r.time.cost_map_s = rec.buildTime() + setup.surfaceTime();
     chomp.start_cost_weight = startCostWeight(options.alpha, options.cost_scale_per_m);
-    const PushStartCost cost(rec.costMap());
-    optimizeAndValidate(transportProblem(ctx, surface, &cost), xi0, surface);
+    optimizeAndValidate(transportProblem(ctx, surface, &setup.startCost()), xi0, surface);
   } else {
     // startset_chomp: u_R* = 0 in eq. 5; charged alpha s u_R(o_tau) by validate().
     optimizeAndValidate(transportProblem(ctx, surface, nullptr), xi0, surface);
@@ -402,18 +432,17 @@ void runBaseline(SceneSetup& setup, const Seed& seed, const std::string& start_k
   const bool startset = algorithm == "startset_rrtconnect";
   const bool informed = !startset || protocol == Protocol::AlphaSweep;
   const Reconfiguration& rec = setup.reconfiguration();
-  if (informed) setup.argmin();
+  setup.surface();
   const auto t_run = Clock::now();
   const double limit = options.run_time_limit_s;
   const auto finish = [&] { finishRun(r, prepare_s, t_run, limit); };
   // Both kinds use the cost map: Pre-Grasp for o*, Start-Set to keep reachable starts.
-  if (charge_cost_map) r.time.cost_map_s = rec.buildTime();
+  if (charge_cost_map) r.time.cost_map_s = rec.buildTime() + setup.surfaceTime();
   std::vector<VecX> starts;
   std::vector<int> surfaces;
   KinematicsData data(ctx.model());
   if (informed) {
-    const auto s =
-        informedStart(setup, start_key, seed, options, chomp, charge_cost_map, r, prepare_s);
+    const auto s = informedStart(setup, start_key, seed, options, chomp, r, prepare_s);
     if (!s) return finish();
     starts.push_back(s->q.row(0).transpose());
     surfaces.push_back(s->best->point.surface);

@@ -33,6 +33,7 @@
 #include "chomp/chomp_options.h"
 #include "tasks/reconfiguration.h"
 #include "tasks/seeds.h"
+#include "tasks/surface_feasibility.h"
 
 namespace pgb::bench {
 
@@ -64,14 +65,22 @@ class SceneSetup {
 
   /// The pushing lattice and cost map, built on first use (once, whichever thread asks).
   const Reconfiguration& reconfiguration();
-  /// argmin of u_R* on the surface (Pre-Grasp CHOMP's o_tau), computed on first use with
-  /// Rng(deriveSeed(master_seed, "argmin/<scene>")); nullopt when none is graspable.
+  /// The arm-feasible pushes to every cell of the constraint surface
+  /// (tasks/surface_feasibility.h), computed on first use by the scene's push planner; the
+  /// grasps are tried with generators seeded by master_seed.
+  const SurfaceFeasibility& surface();
+  /// Time to compute surface(), s (0 before it returned).
+  double surfaceTime() const { return surface_time_s_; }
+  /// u_R on the surface: the cost of the least-cost push the arm follows
+  /// (ArmFeasibleStartCost). Reconfiguration CHOMP's start cost and every algorithm's score.
+  const StartCost& startCost();
+  /// The least-cost graspable pose of the surface that a followed push reaches (Pre-Grasp
+  /// CHOMP's o_tau); nullopt when there is none.
   const std::optional<Reconfiguration::Best>& argmin();
-  /// Time of the argmin search, s (0 before argmin() returned).
-  double argminTime() const { return argmin_time_s_; }
-  /// The arm following the push to lattice state `goal`, planned once per state with
-  /// Rng(deriveSeed(master_seed, "push_arm/<scene>/<state>")).
-  /// Thread-safe: one thread plans a state's path, others asking for it wait.
+  /// The arm following the push to lattice state `goal`, planned once per state by the
+  /// scene's ArmPushPlanner (seeded deriveSeed(master_seed, "push_arm/<scene>"), whose
+  /// verdicts belong to the lattice's actions, so that no result depends on which states
+  /// were asked for first). Thread-safe: one thread plans a state's path, others wait.
   const PushArmResult& pushArm(StateId goal);
 
  private:
@@ -87,10 +96,14 @@ class SceneSetup {
   int precompute_threads_ = 1;
   std::unique_ptr<TaskContext> ctx_;
   SeedSet seeds_;
-  std::once_flag rec_once_, argmin_once_;
+  std::once_flag rec_once_, planner_once_, surface_once_;
   std::unique_ptr<Reconfiguration> rec_;
+  std::unique_ptr<ArmPushPlanner> planner_;
+  SurfaceFeasibility surface_;
+  std::unique_ptr<ArmFeasibleStartCost> start_cost_;
   std::optional<Reconfiguration::Best> argmin_;
-  double argmin_time_s_ = 0.0;
+  double surface_time_s_ = 0.0;
+  ArmPushPlanner& planner();
   std::mutex push_arm_mutex_;  // guards the map, not the entries
   std::map<StateId, std::unique_ptr<PushArmEntry>> push_arm_;
 };

@@ -110,8 +110,7 @@ struct RunnerOptions {
   /// Build the pushing lattice with only the sides some push arm can reach
   /// (restrictToArmReach), so that u_R* and its reachable set account for the arm's
   /// kinematic reach; false: the lattice knows nothing of the arm, which is checked only
-  /// along the final push (planPushArm re-plans around what it cannot follow, at most
-  /// PushArmOptions::max_replans times).
+  /// along the pushes (ArmPushPlanner re-plans around the actions it cannot follow).
   bool arm_aware_push = true;
   /// Largest joint step between the exact collision checks of a trajectory, rad.
   double check_step_rad = 0.04;
@@ -120,10 +119,10 @@ struct RunnerOptions {
   /// Start-constraint residual allowed by the validation.
   double constraint_tolerance = 1e-6;
   /// Wall-clock limit of one run, s; 0 = none. It counts from when the scene's shared data
-  /// (lattice, cost map, argmin; built once per scene) are ready and covers the rest of the
-  /// run: IK, CHOMP (which stops at the time left) and the validation with the push-arm
-  /// planning. A run over it is recorded with status timeout. Echoed in the records only
-  /// when set, so the keys of runs without a limit do not change.
+  /// (lattice, cost map, the surface's arm-feasible pushes; built once per scene) are ready and
+  /// covers the rest of the run: IK, CHOMP (which stops at the time left) and the validation with
+  /// the push-arm planning. A run over it is recorded with status timeout. Echoed in the records
+  /// only when set, so the keys of runs without a limit do not change.
   double run_time_limit_s = 0.0;
   /// The drill scenes' settings.
   DrillSettings drill;

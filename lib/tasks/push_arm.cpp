@@ -13,6 +13,7 @@
 
 #include "core/error.h"
 #include "push/push_model.h"
+#include "tasks/arm_push_planner.h"
 
 namespace pgb {
 
@@ -30,12 +31,8 @@ const OptionTable<PushArmOptions>& PushArmOptions::fields() {
        "arc length between IK samples along the object's path"},
       {"max_joint_step_rad", &O::max_joint_step_rad, "rad", 0, inf, true, false,
        "largest joint change between consecutive arm configurations"},
-      {"max_replans", &O::max_replans, "", 0, inf, false, false,
-       "re-plans after removing an edge before giving up"},
-      {"block_radius_cells", &O::block_radius_cells, "cells", 0, inf, false, false,
-       "an unreachable edge start also removes that side within this many cells"},
-      {"first_attempts", &O::first_attempts, "", 1, inf, false, false,
-       "IK restarts for the first sample of a path"},
+      {"ik_attempts", &O::ik_attempts, "", 1, inf, false, false,
+       "IK problems per state, side, arm and tilt an action may start from"},
   };
   return table;
 }
@@ -77,155 +74,10 @@ Iso3 pushToolPose(const PushProblem& pb, const PathSample& s, const PushArmOptio
   return pushToolPoseAt(contact, d, o);
 }
 
-namespace {
-
-// Samples of the path about every `spacing` metres of object travel, ends included.
-std::vector<PathSample> thin(const std::vector<PathSample>& all, double spacing) {
-  std::vector<PathSample> out;
-  for (const PathSample& s : all)
-    if (out.empty() || s.distance_m - out.back().distance_m >= spacing ||
-        s.segment != out.back().segment)
-      out.push_back(s);
-  if (!all.empty() && out.back().distance_m != all.back().distance_m) out.push_back(all.back());
-  return out;
-}
-
-}  // namespace
-
-PushFollow followPushPath(const TaskContext& ctx, const PushProblem& pb, const PushPath& path,
-                          const PushArmOptions& options, Rng& rng) {
-  PushFollow f;
-  std::vector<KinematicsData> data;
-  for (const auto& arm : ctx.pushArms()) data.emplace_back(arm.model);
-  IkOptions step_ik = ctx.options().ik;
-  step_ik.restarts = 0;
-  step_ik.free_axis = Vec3::UnitZ();  // the fingertips push; roll about the approach is free
-  std::vector<double> tilts{options.tilt_rad};
-  tilts.insert(tilts.end(), options.tilt_alternatives_rad.begin(),
-               options.tilt_alternatives_rad.end());
-  f.samples = thin(samplePath(pb, path), options.sample_spacing_m);
-  int current = -1;  // the arm pushing now
-  VecX q;
-  for (size_t i = 0; i < f.samples.size(); ++i) {
-    // Within a segment the same arm follows continuously; where a segment starts (where
-    // the pushed side may change) any arm may take over.
-    const bool new_segment = i == 0 || f.samples[i - 1].segment != f.samples[i].segment;
-    std::vector<int> arms;
-    if (current >= 0) arms.push_back(current);
-    if (new_segment)
-      for (int a = 0; a < static_cast<int>(ctx.pushArms().size()); ++a)
-        if (a != current) arms.push_back(a);
-    bool ok = false;
-    int n_ik = 0, n_jump = 0, n_coll = 0;
-    for (size_t ai = 0; ai < arms.size() && !ok; ++ai) {
-      const int a = arms[ai];
-      const TaskContext::PushArm& arm = ctx.pushArms()[static_cast<size_t>(a)];
-      const bool continuing = a == current;
-      const VecX seed = continuing ? q : arm.home;
-      for (size_t ti = 0; ti < tilts.size() && !ok; ++ti) {
-        PushArmOptions at_tilt = options;
-        at_tilt.tilt_rad = tilts[ti];
-        const Iso3 target = pushToolPose(pb, f.samples[i], at_tilt);
-        const int attempts = continuing ? 3 : options.first_attempts;
-        for (int k = 0; k < attempts && !ok; ++k) {
-          const IkResult r =
-              solveIk(arm.model, data[static_cast<size_t>(a)], arm.model.tipLink(),
-                      Iso3::Identity(), target, k == 0 ? seed : VecX(), step_ik, rng);
-          if (!r.success) {
-            ++n_ik;
-            continue;
-          }
-          if (continuing && (r.q - q).cwiseAbs().maxCoeff() > options.max_joint_step_rad) {
-            ++n_jump;
-            continue;
-          }
-          if (arm.checker->check(r.q, data[static_cast<size_t>(a)]).collision) {
-            ++n_coll;
-            continue;
-          }
-          q = r.q;
-          current = a;
-          ok = true;
-        }
-      }
-    }
-    if (!ok) {
-      const PathSample& s = f.samples[i];
-      f.failed_segment = s.segment;
-      f.failed_at_start = new_segment;
-      f.why = "no arm can follow the push at (" + std::to_string(s.object.x) + ", " +
-              std::to_string(s.object.y) + ", " + std::to_string(s.object.theta) + ") pushing " +
-              toString(s.side) + " (IK failed " + std::to_string(n_ik) + ", joint jump " +
-              std::to_string(n_jump) + ", collision " + std::to_string(n_coll) + ")";
-      return f;
-    }
-    f.arm.push_back(q);
-    f.arm_index.push_back(current);
-  }
-  f.ok = true;
-  return f;
-}
-
-void blockFailedPush(const PushProblem& pb, const PushPath& path, const PushFollow& follow,
-                     const PushArmOptions& options, BlockedEdges& blocked) {
-  if (follow.ok || path.segments.empty()) return;
-  // The hand pose at the start of an edge depends only on the state and the side: when
-  // the arm fails there, every primitive of that side from that state goes; a failure
-  // further along removes just the edge being followed.
-  const PathSegment& seg = path.segments[static_cast<size_t>(
-      std::min<int>(follow.failed_segment, static_cast<int>(path.segments.size()) - 1))];
-  if (!follow.failed_at_start) {
-    blockSegment(blocked, seg);
-    return;
-  }
-  int ix, iy, k;
-  pb.coords(seg.from, ix, iy, k);
-  const int r = options.block_radius_cells;
-  for (int dy = -r; dy <= r; ++dy)
-    for (int dx = -r; dx <= r; ++dx) {
-      if (ix + dx < 0 || iy + dy < 0 || ix + dx >= pb.states().nx || iy + dy >= pb.states().ny)
-        continue;
-      const StateId near = pb.state(ix + dx, iy + dy, k);
-      for (int p = 0; p < kNumPrimitives; ++p)
-        blocked.insert(edgeKey(near, static_cast<int>(seg.side), static_cast<PrimitiveKind>(p)));
-    }
-}
-
 PushArmResult planPushArm(const TaskContext& ctx, const PushProblem& pb, const CostToCome& ctc,
-                          StateId goal, const PushArmOptions& options, Rng& rng) {
-  options.validate();
-  const auto t0 = std::chrono::steady_clock::now();
-  PushArmResult res;
-  res.cost_to_come = ctc;
-  BlockedEdges blocked;
-  std::string last_failure;
-  for (;;) {
-    res.path = extractPath(pb, res.cost_to_come, goal);
-    if (!res.path.found) {
-      res.message = res.replans == 0
-                        ? "the grasp pose is not reachable by pushing"
-                        : "no push path left that the arm can follow; last: " + last_failure;
-      break;
-    }
-    PushFollow follow = followPushPath(ctx, pb, res.path, options, rng);
-    res.samples = std::move(follow.samples);
-    res.arm = std::move(follow.arm);
-    res.arm_index = std::move(follow.arm_index);
-    if (follow.ok) {
-      res.feasible = true;
-      break;
-    }
-    last_failure = follow.why;
-    if (res.replans >= options.max_replans || res.path.segments.empty()) {
-      res.message = follow.why + "; gave up after " + std::to_string(res.replans) + " re-plans";
-      break;
-    }
-    blockFailedPush(pb, res.path, follow, options, blocked);
-    res.cost_to_come = computeCostToCome(pb, blocked);
-    ++res.replans;
-  }
-  res.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return res;
+                          StateId goal, const PushArmOptions& options, std::uint64_t seed) {
+  ArmPushPlanner planner(ctx, pb, ctc, options, seed);
+  return planner.plan(goal);
 }
 
 namespace {

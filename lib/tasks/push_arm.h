@@ -25,14 +25,10 @@ struct PushArmOptions {
   double sample_spacing_m = 0.03;
   /// Consecutive arm configurations may differ by at most this in any joint, rad.
   double max_joint_step_rad = 0.5;
-  /// Re-plans after removing an edge before giving up.
-  int max_replans = 40;
-  /// When the arm cannot reach the hand pose at the start of an edge, that side is also
-  /// removed at the states within this many cells (same heading): the arm's reach varies
-  /// slowly, and removing single edges would take a re-plan per cell.
-  int block_radius_cells = 2;
-  /// IK attempts (restarts) for the first sample of a path.
-  int first_attempts = 40;
+  /// IK problems per state, side, arm and tilt from which the arm may start an action: the
+  /// first seeded at the arm's home pose, the others at random configurations
+  /// (arm_push_planner.h).
+  int ik_attempts = 4;
   /// Threads that build the reach map (restrictToArmReach), one heading at a time. The map
   /// does not depend on it.
   int threads = 1;
@@ -46,8 +42,13 @@ struct PushArmOptions {
 struct PushArmResult {
   bool feasible = false;
   std::string message;
-  int replans = 0;
-  CostToCome cost_to_come;  ///< the search the final path came from
+  int replans = 0;  ///< removals made while planning this push
+  /// Where the hand is put on the object: at the first action, and at every later one it
+  /// cannot reach by continuing from the previous (another arm, tilt or side, or a joint
+  /// jump). Between two placements the arm's configuration changes continuously.
+  int placements = 0;
+  /// ... of them where the pushed side does not change (the hand lets go and comes back).
+  int same_side_placements = 0;
   PushPath path;
   std::vector<PathSample> samples;  ///< object and hand poses where the arm was solved
   std::vector<VecX> arm;            ///< arm configuration at each sample
@@ -87,27 +88,10 @@ std::vector<std::uint64_t> buildReachMapBits(const TaskContext& ctx, const PushP
                                              const PushArmOptions& options,
                                              double resolution_m = 0.05);
 
-/// One attempt of the arm(s) to follow a lattice path (IK at samples every
-/// sample_spacing_m): where it fails, the segment and whether it failed at its start.
-struct PushFollow {
-  bool ok = false;
-  int failed_segment = -1;
-  bool failed_at_start = false;
-  std::string why;                  ///< the failure, for messages
-  std::vector<PathSample> samples;  ///< object and hand poses where the arm was solved
-  std::vector<VecX> arm;            ///< arm configuration at each sample solved
-  std::vector<int> arm_index;       ///< which of TaskContext::pushArms() pushes there
-};
-PushFollow followPushPath(const TaskContext& ctx, const PushProblem& pb, const PushPath& path,
-                          const PushArmOptions& options, Rng& rng);
-/// Removes what a failed follow could not push: the failing edge, or, when the arm cannot
-/// reach the start of an edge, that side at every state within block_radius_cells.
-void blockFailedPush(const PushProblem& pb, const PushPath& path, const PushFollow& follow,
-                     const PushArmOptions& options, BlockedEdges& blocked);
-
-/// Follows the lattice path to `goal` with the arm, re-planning around edges the arm
-/// cannot follow. `ctc` is the unblocked search from o_s (reused when nothing fails).
+/// The least-cost push to `goal` that the arm follows, re-planning around the actions it
+/// cannot follow (ArmPushPlanner, arm_push_planner.h, on its own). `ctc` is the unblocked
+/// search from o_s.
 PushArmResult planPushArm(const TaskContext& ctx, const PushProblem& pb, const CostToCome& ctc,
-                          StateId goal, const PushArmOptions& options, Rng& rng);
+                          StateId goal, const PushArmOptions& options, std::uint64_t seed);
 
 }  // namespace pgb

@@ -1,6 +1,6 @@
 // The reconfiguration side of a scene: the pushing lattice, the cost-to-come from o_s
 // and the start-cost map u_R*(x, y, theta) (eq. 4), built once per scene and shared
-// read-only; plus the minimum of u_R* over the constraint surface (Pre-Grasp CHOMP).
+// read-only.
 #pragma once
 
 #include <memory>
@@ -35,15 +35,14 @@ class Reconfiguration {
   double cost(const Iso3& object_pose) const;
   bool reachable(const Iso3& object_pose) const;
 
+  /// A pose of the surface with its cost and a grasp there (Pre-Grasp CHOMP's o_tau: the
+  /// least-cost cell of the surface a followed push reaches, tasks/surface_feasibility.h).
   struct Best {
     SurfacePoint point;
     Iso3 pose = Iso3::Identity();
     double cost = 0.0;
     VecX q;  ///< a collision-free grasp configuration there
   };
-  /// The surface point of least u_R* (scanned every `step_m` along the free coordinates,
-  /// reachable by pushing) that the arm can grasp without collision; nullopt if none.
-  std::optional<Best> argminOnSurface(const TaskContext& ctx, Rng& rng, double step_m = 0.01) const;
 
  private:
   std::unique_ptr<PushProblem> problem_;

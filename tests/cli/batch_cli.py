@@ -586,7 +586,7 @@ push:
   pusher_friction: 0.6
   unreachable_penalty_per_m: 12.0
 push_arm:
-  max_replans: 30
+  ik_attempts: 6
 context:
   goal_attempts: 15
   ik:
@@ -604,7 +604,7 @@ def test_single_runs():
     check(p.returncode == 0, f"{' '.join(cmd)}: exit {p.returncode}\n{p.stderr}")
     by_case = {(r["seed"], r["algorithm"]): r for r in records(out).values()}
     opts = next(iter(by_case.values()))["options"]
-    check(opts["push"]["pusher_friction"] == 0.6 and opts["push_arm"]["max_replans"] == 30 and
+    check(opts["push"]["pusher_friction"] == 0.6 and opts["push_arm"]["ik_attempts"] == 6 and
           opts["context"]["ik"]["restarts"] == 25 and opts["context"]["goal_attempts"] == 15,
           f"the config's push, push_arm and context options are not in the records: {opts}")
     with open(os.path.join(out, "manifest.json")) as f:

@@ -202,6 +202,7 @@ TEST(Transport, StartSetChompOnTheBookSeedsStaysOnTheSurface) {
 
 #include "common/push_check.h"
 #include "tasks/reconfiguration.h"
+#include "tasks/surface_feasibility.h"
 
 namespace pgb {
 namespace {
@@ -245,13 +246,17 @@ TEST(PushArm, FollowsThePushOnABookScene) {
   const TaskContext& ctx = context();
   ASSERT_EQ(ctx.pushArms().size(), 2u);
   const Reconfiguration rec(ctx, PushOptions{});
-  Rng rng(1);
-  const auto best = rec.argminOnSurface(ctx, rng);
-  ASSERT_TRUE(best.has_value());
   const PushArmOptions options;
-  const StateId goal = rec.problem().nearestState(planarOf(best->pose));
-  const PushArmResult r = planPushArm(ctx, rec.problem(), rec.costToCome(), goal, options, rng);
+  // Pre-Grasp CHOMP's o_tau, planned with a planner of its own: with no removals shared with
+  // the surface's, the least-cost followed push has the surface's length.
+  const SurfaceFeasibility f = computeSurfaceFeasibility(ctx, rec, options, 1);
+  const SurfaceCell* best = leastCostFeasibleCell(f);
+  ASSERT_NE(best, nullptr);
+  const StateId goal = rec.problem().nearestState(best->pose);
+  const PushArmResult r = planPushArm(ctx, rec.problem(), rec.costToCome(), goal, options, 7);
   ASSERT_TRUE(r.feasible) << r.message;
+  EXPECT_NEAR(r.path.length_m, best->feasible_cost_m, 1e-9);
+  EXPECT_GE(r.placements, 1);
   test::expectFollowedPush(ctx, rec.problem(), r.samples, r.arm, r.arm_index, options, goal);
 }
 
