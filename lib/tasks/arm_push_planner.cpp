@@ -9,8 +9,8 @@ namespace {
 
 // The primitive's own samples along one action (both ends included), and which of them are
 // kept as the action's samples: about every `spacing` metres of object travel, ends included.
-std::vector<PathSample> actionSamples(const PushProblem& pb, const PathSegment& seg,
-                                      double spacing, std::vector<std::uint8_t>& kept) {
+std::vector<PathSample> actionSamples(const PushProblem& pb, const PathSegment& seg, double spacing,
+                                      std::vector<std::uint8_t>& kept) {
   PushPath one;
   one.found = true;
   one.segments = {seg};
@@ -41,13 +41,13 @@ ArmPushPlanner::ArmPushPlanner(const TaskContext& ctx, const PushProblem& pb,
   tilts_.push_back(options_.tilt_rad);
   tilts_.insert(tilts_.end(), options_.tilt_alternatives_rad.begin(),
                 options_.tilt_alternatives_rad.end());
-  candidates_per_node_ = static_cast<int>(ctx_.pushArms().size() * tilts_.size()) *
-                         options_.ik_attempts;
+  candidates_per_node_ =
+      static_cast<int>(ctx_.pushArms().size() * tilts_.size()) * options_.ik_attempts;
   for (const auto& arm : ctx_.pushArms()) data_.emplace_back(arm.model);
 }
 
-ArmPushPlanner::Candidate ArmPushPlanner::solveAt(StateId state, int side, int arm_index,
-                                                   int tilt, const VecX& seed, Rng& rng) {
+ArmPushPlanner::Candidate ArmPushPlanner::solveAt(StateId state, int side, int arm_index, int tilt,
+                                                  const VecX& seed, Rng& rng) {
   Candidate c;
   c.arm = arm_index;
   c.tilt = tilt;
@@ -88,7 +88,7 @@ const ArmPushPlanner::Candidate& ArmPushPlanner::candidate(StateId state, int si
 }
 
 const std::vector<ArmPushPlanner::Candidate>& ArmPushPlanner::neighbourCandidates(StateId state,
-                                                                                 int side) {
+                                                                                  int side) {
   const auto key = std::make_pair(state, side);
   auto it = neighbours_.find(key);
   if (it != neighbours_.end()) return it->second;
@@ -151,8 +151,7 @@ const ActionVerdict& ArmPushPlanner::action(const PathSegment& seg) {
   ActionVerdict v;
   v.segment = seg;
   std::vector<std::uint8_t> kept;
-  const std::vector<PathSample> dense =
-      actionSamples(pb_, seg, options_.sample_spacing_m, kept);
+  const std::vector<PathSample> dense = actionSamples(pb_, seg, options_.sample_spacing_m, kept);
   for (size_t i = 0; i < dense.size(); ++i)
     if (kept[i]) v.samples.push_back(dense[i]);
   int valid = 0;

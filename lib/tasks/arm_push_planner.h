@@ -19,8 +19,9 @@
 // plan() runs the lazy search for all its goals together (one lattice search per round of
 // removals, every goal asked again in each round), starting from the removals kept by
 // earlier calls; it keeps its own when asked to. The paths returned therefore depend only on
-// the kept removals and the goals, not on what else was asked. The arm's configurations along a followed push continue from
-// one action to the next where they can, and the hand is placed afresh where they cannot.
+// the kept removals and the goals, not on what else was asked. The arm's configurations along a
+// followed push continue from one action to the next where they can, and the hand is placed afresh
+// where they cannot.
 #pragma once
 
 #include <cstdint>
