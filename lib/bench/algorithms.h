@@ -1,13 +1,16 @@
 // The algorithms of paper §VI-A on one case (scene, seed), and the validation that decides
 // a run's status. Everything a scene's runs share (the task context, the seeds, the pushing
-// cost map, its argmin on the constraint surface, the push-arm paths) lives in a SceneSetup,
-// built once and computed lazily. A SceneSetup may be shared by any number of threads: each
-// lazy part is computed once (std::call_once; the push-arm path once per lattice state) and
-// read-only afterwards, and every random draw comes from a generator seeded by the run key
-// or the state, so results do not depend on which thread computes what, or in what order.
+// lattice and its cost map, the arm-feasible pushes to the constraint surface and the start
+// cost made of them, its argmin, the push-arm paths) lives in a SceneSetup, built once and
+// computed lazily. A SceneSetup may be shared by any number of threads: each lazy part is
+// computed once (std::call_once; the push-arm path once per lattice state) and read-only
+// afterwards, and every random draw comes from a generator seeded by the run key, the scene
+// or the lattice state, so results do not depend on which thread computes what, or in what
+// order.
 //
 // Costs (paper eq. 2): total = alpha s u_R(o_tau) + max(1 - alpha, 1e-3) U_T, with u_R the
-// pushing cost map (m), s = RunnerOptions::cost_scale_per_m and U_T the transport cost of
+// length of the least-cost push to o_tau that the push arm follows (m; SceneSetup::startCost,
+// tasks/surface_feasibility.h), s = RunnerOptions::cost_scale_per_m and U_T the transport cost of
 // transportCosts() (smoothness + obstacle + self over every waypoint but the goal, weights
 // applied), the same function for every algorithm. Records hold cost.reconfiguration = s u_R
 // and cost.transport = U_T. The floor on U_T's share keeps a transport in the objective at
