@@ -86,7 +86,9 @@ int runPush(const PushArgs& a) {
                    {"build_time_s", rec.buildTime()},
                    {"reach_map_time_s", rec.reachMapTime()},
                    {"turning_radius_m", sum.turning_radius_m}};
-  j["cost_m"] = rec.costMap().value(target);
+  // u_R as the runs score it (the least-cost push the arm follows), and the lattice's own.
+  j["cost_m"] = setup->startCost().value(target, nullptr);
+  j["lattice_cost_m"] = rec.costMap().value(target);
   j["reachable"] = sum.path_found;
   j["path_length_m"] = sum.path_length_m;
   for (const PushWaypoint& w : sum.path) j["push_path"].push_back({w.x, w.y, w.theta, w.side});

@@ -2,7 +2,8 @@
 # Makes every committed result directory again with the build in build/, by the commands
 # results/README.md gives for each, and prints each step's wall time. Usage:
 #   scripts/regenerate_results.sh [STEP...]
-# STEP: default book book-tm book-h2 baselines baselines-tm drill pictures (all when none).
+# STEP: default book book-tm book-h2 baselines baselines-tm unshipped drill pictures (all when
+# none).
 # Each directory is made afresh; runs.jsonl is left out of results/ (as committed) and kept
 # under out/regenerate/ for inspection.
 set -euo pipefail
@@ -12,7 +13,7 @@ PY=/usr/bin/python3
 OUT=out/regenerate
 mkdir -p "$OUT"
 steps=("$@")
-[ ${#steps[@]} -eq 0 ] && steps=(default book book-tm book-h2 baselines baselines-tm drill pictures)
+[ ${#steps[@]} -eq 0 ] && steps=(default book book-tm book-h2 baselines baselines-tm unshipped drill pictures)
 
 timed() {
   local name="$1"
@@ -78,6 +79,23 @@ for step in "${steps[@]}"; do
         --config configs/book_baselines.yaml --protocol time_matched --jobs 2
       "$PY" scripts/analyze.py results/book-baselines-tm
       finish baselines-tm results/book-baselines-tm
+      ;;
+    unshipped)
+      # Book scenes the project does not ship: scripts/new_book_scenes.py's, with their seeds;
+      # a scene on whose surface no start is graspable has no seeds and is left out.
+      S="$OUT/unshipped-scenes"
+      rm -rf "$S"
+      for batch in 3 4; do
+        "$PY" scripts/new_book_scenes.py --count 8 --seed "$batch" --prefix "new$batch" \
+          --out "$S" >/dev/null
+      done
+      mkdir -p "$S/seeds"
+      for f in "$S"/*.yaml; do
+        "$BIN" seeds "$f" --out "$S/seeds/$(basename "$f")" >/dev/null 2>&1 || rm "$f"
+      done
+      run unshipped results/book-unshipped "$S"/*.yaml --config configs/book.yaml
+      "$PY" scripts/analyze.py results/book-unshipped --h1-protocol single
+      finish unshipped results/book-unshipped
       ;;
     drill)
       for beta in beta_f beta_d; do

@@ -84,7 +84,7 @@ void expectSharedCost(const RunRecord& r) {
   const Pose2 o_tau = planarOf(ctx.objectPose(q0, data));
   EXPECT_NEAR(r.grasp_pose.x, o_tau.x, 1e-12);
   EXPECT_NEAR(r.grasp_pose.y, o_tau.y, 1e-12);
-  const double rec = o.cost_scale_per_m * setup().reconfiguration().costMap().value(o_tau);
+  const double rec = o.cost_scale_per_m * setup().startCost().value(o_tau, nullptr);
   EXPECT_NEAR(r.cost.reconfiguration, rec, 1e-9 * std::abs(rec));
   EXPECT_GT(r.cost.reconfiguration, 0.0);
   EXPECT_NEAR(r.cost.total, o.alpha * rec + (1 - o.alpha) * r.cost.transport,

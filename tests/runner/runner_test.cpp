@@ -95,7 +95,7 @@ TEST(Runner, CostDecompositionHoldsExactly) {
     ++checked;
     EXPECT_EQ(r.cost.total, o.alpha * r.cost.reconfiguration + (1 - o.alpha) * r.cost.transport);
     EXPECT_EQ(r.cost.reconfiguration,
-              o.cost_scale_per_m * setup().reconfiguration().costMap().value(r.grasp_pose));
+              o.cost_scale_per_m * setup().startCost().value(r.grasp_pose, nullptr));
   }
   EXPECT_GT(checked, 0);
 }
