@@ -63,10 +63,10 @@ static void BM_CostToComeOnly(benchmark::State& state) {
 BENCHMARK(BM_CostToComeOnly)->Unit(benchmark::kMillisecond);
 
 // BM_SurfaceFeasibility/<k>: the push arm's feasibility over every cell of scenes/book_0<k>'s
-// constraint surface (tasks/surface_feasibility.h: a push planned to each graspable cell the
-// lattice reaches, re-planned until followed or none is left), the lattice restricted to the
-// arm's reach as the runs build it; the reach map is built before the timed loop. Counters:
-// cells, arm-feasible cells, searches after removals.
+// constraint surface (tasks/surface_feasibility.h: the push to every cell the lattice reaches,
+// planned by one ArmPushPlanner, re-planned until followed or none is left), the lattice
+// restricted to the arm's reach as the runs build it; the reach map is built before the timed
+// loop. Counters: cells, arm-feasible cells, searches after removals, actions checked.
 #include "scene/loader.h"
 #include "tasks/surface_feasibility.h"
 
@@ -89,6 +89,7 @@ void BM_SurfaceFeasibility(benchmark::State& state) {
   state.counters["cells"] = static_cast<double>(f.cells.size());
   state.counters["feasible"] = feasible;
   state.counters["searches"] = f.searches;
+  state.counters["actions"] = f.actions;
 }
 
 }  // namespace
