@@ -44,6 +44,8 @@ SurfaceFeasibility computeSurfaceFeasibility(const TaskContext& ctx, const Recon
   std::vector<size_t> asked;
   const int searches_before = planner.searches();
   for (size_t n = 0; n < grid.size(); ++n) {
+    // Only edge pieces have cells here: a plane piece (the drill's table) is the lattice's.
+    if (!isEdge(scene.constraint[static_cast<size_t>(grid[n].surface)])) continue;
     SurfaceCell c;
     c.point = grid[n];
     const Iso3 pose = surfacePose(scene, c.point);
@@ -167,7 +169,12 @@ ArmFeasibleStartCost::ArmFeasibleStartCost(const Scene& scene, const SurfaceFeas
     p.along = Eigen::Vector2d(b.x - a.x, b.y - a.y);
     const double span = p.along.norm();
     p.along = span > 0 ? Eigen::Vector2d(p.along / span) : Eigen::Vector2d(1, 0);
-    p.theta0 = a.theta - p.yaw.front();
+    // World heading = theta0 + yaw_sign * yaw (the piece's frame may be turned over).
+    if (ny > 1) {
+      const double turn = wrapAngle(f.cells[idx[1]].pose.theta - a.theta);
+      p.yaw_sign = turn * (p.yaw[1] - p.yaw[0]) < 0 ? -1.0 : 1.0;
+    }
+    p.theta0 = a.theta - p.yaw_sign * p.yaw.front();
     // Cell positions as world distances from the first.
     const double s0 = p.s.front(), scale = p.s.size() > 1 ? span / (p.s.back() - s0) : 1.0;
     for (double& s : p.s) s = (s - s0) * scale;
@@ -215,7 +222,8 @@ double ArmFeasibleStartCost::value(const Pose2& o, Eigen::Vector3d* grad) const 
   const size_t i1 = std::min(i + 1, ns - 1);
   const double ds = p.s[i1] - p.s[i];
   const double ts = ds > 0 ? (t - p.s[i]) / ds : 0.0;
-  const double yaw = std::clamp(wrapAngle(o.theta - p.theta0), p.yaw.front(), p.yaw.back());
+  const double yaw =
+      std::clamp(p.yaw_sign * wrapAngle(o.theta - p.theta0), p.yaw.front(), p.yaw.back());
   size_t k = 0;
   while (k + 2 < ny && p.yaw[k + 1] <= yaw) ++k;
   const size_t k1 = std::min(k + 1, ny - 1);
@@ -232,7 +240,7 @@ double ArmFeasibleStartCost::value(const Pose2& o, Eigen::Vector3d* grad) const 
     if (best_t > p.s.back()) du_ds = penalty_;
     const double f0 = u(i, k1) - u(i, k), f1 = u(i1, k1) - u(i1, k);
     const double du_dyaw = dy > 0 ? (f0 + ts * (f1 - f0)) / dy : 0.0;
-    *grad = Eigen::Vector3d(du_ds * p.along.x(), du_ds * p.along.y(), du_dyaw);
+    *grad = Eigen::Vector3d(du_ds * p.along.x(), du_ds * p.along.y(), p.yaw_sign * du_dyaw);
   }
   return val;
 }

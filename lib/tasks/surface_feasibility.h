@@ -47,7 +47,7 @@ struct SurfaceCell {
 };
 
 struct SurfaceFeasibility {
-  std::vector<SurfaceCell> cells;
+  std::vector<SurfaceCell> cells;  ///< the edge pieces' cells, in surfaceGrid's order
   double step_m = 0.01;
   int searches = 0;  ///< lattice searches after the first (each after removals)
   int actions = 0;   ///< lattice actions the arm was asked to follow
@@ -105,6 +105,7 @@ class ArmFeasibleStartCost : public StartCost {
   struct Piece {
     Eigen::Vector2d origin, along;  ///< world position of the first cell; unit direction
     double theta0 = 0.0;            ///< world heading at yaw 0
+    double yaw_sign = 1.0;          ///< d(world heading) / d(yaw)
     std::vector<double> s;          ///< cell positions along the piece, m
     std::vector<double> yaw;        ///< yaw samples (one when yaw is fixed), rad
     std::vector<double> u;          ///< per (s, yaw), yaw fastest
