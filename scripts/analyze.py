@@ -251,17 +251,28 @@ def budget_table(best, algorithms) -> Table:
     return t
 
 
-def failure_table(best, algorithms) -> Table:
+# The reconfiguration's two ways to fail, listed for the book even when no case fails so
+# (the paper's most common cause of failure is the first).
+RECONFIGURATION_FAILURES = ("unreachable", "push_arm")
+
+
+def failure_table(best, algorithms, task=None) -> Table:
     t = Table("failures", "Failure statuses (counts of failed cases)", ["status"] + list(algorithms))
     counts = {a: {} for a in algorithms}
     for a in algorithms:
         for r in best.get(a, {}).values():
             if not r.success:
                 counts[a][r.status] = counts[a].get(r.status, 0) + 1
-    statuses = [s for s in pr.STATUSES if any(s in counts[a] for a in algorithms)]
+    statuses = [s for s in pr.STATUSES
+                if any(s in counts[a] for a in algorithms)
+                or (task == "book" and s in RECONFIGURATION_FAILURES)]
     for s in statuses:
         t.add([s] + [counts[a].get(s, 0) for a in algorithms])
     t.add(["total"] + [sum(counts[a].values()) for a in algorithms])
+    if task == "book":
+        t.notes.append("unreachable: the pose the algorithm chose (or, for Pre-Grasp, every "
+                       "graspable pose of the surface) is not reachable by pushing; push_arm: "
+                       "it is, but no push to it can be followed by the push arm.")
     return t
 
 
@@ -369,7 +380,7 @@ def group_tables(key: pr.GroupKey, runs, baseline: str) -> List[Table]:
     tables += [time_table(best, algorithms, key.protocol), time_test_table(best, algorithms, baseline)]
     if key.protocol == "time_matched":
         tables.append(budget_table(best, algorithms))
-    tables.append(failure_table(best, algorithms))
+    tables.append(failure_table(best, algorithms, key.task))
     return tables
 
 

@@ -172,6 +172,22 @@ const ActionVerdict& ArmPushPlanner::action(const PathSegment& seg) {
   if (!v.ok)
     for (const Candidate& c : neighbourCandidates(seg.from, side))
       if (!v.ok) attempt(c);
+  // Then backwards, from the solutions at the action's end (where the forward tracks may have
+  // run into a joint limit or a collision that the way back avoids).
+  if (!v.ok && valid > 0) {
+    const std::vector<PathSample> back(dense.rbegin(), dense.rend());
+    const std::vector<std::uint8_t> back_kept(kept.rbegin(), kept.rend());
+    for (int n = 0; n < candidates_per_node_ && !v.ok; ++n) {
+      const Candidate c = candidate(seg.to, side, n);
+      std::vector<VecX> q;
+      if (c.valid && track(c.arm, c.tilt, c.q, back, back_kept, q, nullptr)) {
+        v.ok = true;
+        v.arm = c.arm;
+        v.tilt = c.tilt;
+        v.q.assign(q.rbegin(), q.rend());
+      }
+    }
+  }
   if (!v.ok) {
     v.start_unreachable = valid == 0;
     v.why = "no arm can follow the push from " + where(v.samples.front()) +

@@ -11,8 +11,11 @@
 //   tilt): seeded at the arm's home pose first, then at random configurations drawn from
 //   generators of their own (deriveSeed(seed, "push_ik/<state>/<side>/<arm>/<tilt>/<n>"));
 // - from each collision-free solution in that order, the arm tracks the action's samples
-//   (IK seeded at the previous sample, joint steps bounded, collision-free); the first that
-//   reaches the end is the action's arm path.
+//   (the primitive's own, IK seeded at the previous sample, joint steps bounded,
+//   collision-free); the first that reaches the end is the action's arm path. Where none
+//   does, the solutions at the neighbouring states (4 neighbours, same heading and side),
+//   continued to this one, are tried, and then tracks backwards from the solutions at the
+//   action's end.
 // The verdict of an action therefore depends on the geometry, the options and the seed, not
 // on which goals were asked for before, in which order, or on how many threads ask.
 //
