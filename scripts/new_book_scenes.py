@@ -34,11 +34,12 @@ TABLE_Y = (-0.25, 0.65)
 TOP_Z = 0.74
 
 
-def obstacle(rng, i, taken):
-    """A tall box or a mug at a free spot of the table, as YAML lines."""
+def obstacle(rng, i, taken, region):
+    """A tall box or a mug at a free spot of `region` (x0, x1, y0, y1) of the table, as YAML
+    lines."""
     for _ in range(1000):
-        x = rng.uniform(TABLE_X[0] + 0.06, TABLE_X[1] - 0.06)
-        y = rng.uniform(TABLE_Y[0] + 0.06, TABLE_Y[1] - 0.06)
+        x = rng.uniform(max(region[0], TABLE_X[0] + 0.06), min(region[1], TABLE_X[1] - 0.06))
+        y = rng.uniform(max(region[2], TABLE_Y[0] + 0.06), min(region[3], TABLE_Y[1] - 0.06))
         if all(math.hypot(x - tx, y - ty) >= r for tx, ty, r in taken):
             break
     else:
@@ -61,14 +62,14 @@ def obstacle(rng, i, taken):
     ]
 
 
-def scene(template, rng, name, max_obstacles):
+def scene(template, rng, name, max_obstacles, region):
     start = (rng.uniform(TABLE_X[0] + 0.15, TABLE_X[1] - 0.15),
              rng.uniform(TABLE_Y[0] + 0.15, TABLE_Y[1] - 0.15),
              rng.uniform(-math.pi, math.pi))
     taken = [(start[0], start[1], 0.25)]
     extra = []
     for i in range(rng.randint(1, max_obstacles)):
-        lines = obstacle(rng, i, taken)
+        lines = obstacle(rng, i, taken, region)
         if lines:
             extra += lines
     text = re.sub(r"(?m)^name: .*$", f"name: {name}", template)
@@ -90,10 +91,20 @@ def main():
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--max-obstacles", type=int, default=4)
     ap.add_argument("--prefix", default="newbook")
+    ap.add_argument("--region", default=None,
+                    help="x0,x1,y0,y1: where the obstacles stand (default: the whole table)")
     ap.add_argument("--out", required=True)
     a = ap.parse_args()
     if a.count < 1 or a.max_obstacles < 1:
         sys.exit("error: --count and --max-obstacles must be >= 1")
+    region = (TABLE_X[0], TABLE_X[1], TABLE_Y[0], TABLE_Y[1])
+    if a.region:
+        try:
+            region = tuple(float(v) for v in a.region.split(","))
+        except ValueError:
+            region = ()
+        if len(region) != 4 or region[0] >= region[1] or region[2] >= region[3]:
+            sys.exit(f"error: --region: expected x0,x1,y0,y1 with x0 < x1 and y0 < y1, got {a.region}")
     template = open(TEMPLATE).read()
     # Drop the template's own comments and obstacles beyond the table and the shelf.
     template = re.sub(r"(?m)\A(#.*\n)+", "", template)
@@ -110,7 +121,7 @@ def main():
         name = f"{a.prefix}_{k + 1:02d}"
         path = os.path.join(a.out, name + ".yaml")
         with open(path, "w") as f:
-            f.write(scene(template, rng, name, a.max_obstacles))
+            f.write(scene(template, rng, name, a.max_obstacles, region))
         print(path)
 
 

@@ -16,8 +16,8 @@
 # PushArm.ReachMapDoesNotDependOnTheThreadCount and PushArm.ReachMapHasABitForEachOf64Headings
 # (the reach map built twice, and once at 64 headings: 9 s and 4 s in Release, more
 # than 7 min under clang's sanitizers; the other PushArm tests run the same code on fewer cells),
-# BookDescent.* (every bundled book case, twice) and SurfaceFeasibility.* (a push planned to
-# every third cell of a book scene's surface, with the reach map).
+# BookDescent.* (every bundled book case, twice) and SurfaceFeasibility.* (the arm-feasible
+# push to every cell of book scenes' surfaces, with the reach map).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 JOBS="${PGB_JOBS:-$(nproc 2>/dev/null || echo 2)}"

@@ -59,6 +59,19 @@ class NewScenesTest(unittest.TestCase):
             res = support.run_script("new_book_scenes.py", "--count", 0, "--out", d)
             self.assertNotEqual(res.returncode, 0)
             self.assertIn("--count", res.stderr)
+            res = support.run_script("new_book_scenes.py", "--region", "1,0,0,1", "--out", d)
+            self.assertNotEqual(res.returncode, 0)
+            self.assertIn("--region", res.stderr)
+            self.assertEqual(os.listdir(d), [])
+
+    def test_region_keeps_the_obstacles_inside(self):
+        with tempfile.TemporaryDirectory() as d:
+            res = support.run_script("new_book_scenes.py", "--count", 4, "--seed", 2, "--region",
+                                     "0.6,1.0,0.2,0.6", "--out", d)
+            self.assertEqual(res.returncode, 0, res.stderr)
+            for n in os.listdir(d):
+                for oid, x, y in obstacles(open(os.path.join(d, n)).read()):
+                    self.assertTrue(0.6 <= x <= 1.0 and 0.2 <= y <= 0.6, (n, oid, x, y))
 
 
 if __name__ == "__main__":
