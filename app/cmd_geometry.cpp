@@ -210,8 +210,7 @@ json pushJson(const TaskContext& ctx, const Reconfiguration& rec, ArmPushPlanner
   return j;
 }
 
-json mapJson(const TaskContext& ctx, const Reconfiguration& rec,
-             const SurfaceFeasibility& surface) {
+json mapJson(const Reconfiguration& rec, const SurfaceFeasibility& surface) {
   const PushProblem& pb = rec.problem();
   const GridFrame& g = pb.states();
   const int K = pb.numHeadings();
@@ -359,7 +358,7 @@ json sceneGeometry(Scene scene, const bench::RunRecord* record, const json& traj
     ArmPushPlanner planner(ctx, rec.problem(), rec.costToCome(), PushArmOptions{},
                            deriveSeed(master_seed, "push_arm/" + ctx.scene().name));
     const SurfaceFeasibility surface = computeSurfaceFeasibility(ctx, rec, planner, master_seed);
-    if (a.map) j["map"] = mapJson(ctx, rec, surface);
+    if (a.map) j["map"] = mapJson(rec, surface);
     if (a.push) {
       Pose2 target;
       bool have_target = true;

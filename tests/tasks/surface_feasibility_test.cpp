@@ -102,7 +102,9 @@ TEST(SurfaceFeasibility, PushLengthsDoNotDependOnTheOrderOrTheSeed) {
     if (!c.reachable || n % 2) continue;
     const PushArmResult r = other.plan(pb.nearestState(c.pose));
     ASSERT_EQ(r.feasible, c.arm_feasible) << "cell " << n << ": " << r.message;
-    if (r.feasible) EXPECT_NEAR(r.path.length_m, c.feasible_cost_m, 1e-9) << "cell " << n;
+    if (r.feasible) {
+      EXPECT_NEAR(r.path.length_m, c.feasible_cost_m, 1e-9) << "cell " << n;
+    }
     ++compared;
   }
   EXPECT_GT(compared, 5);
