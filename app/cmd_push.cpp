@@ -67,7 +67,12 @@ int runPush(const PushArgs& a) {
   } else {
     const auto& best = setup->argmin();
     if (!best) {
-      std::cerr << "error: no graspable pose on the constraint surface is reachable by pushing\n";
+      if (setup->surface().cells.empty())
+        std::cerr << "error: the constraint surface has no edge piece to take o* from (a plane "
+                     "piece, as the drill's): give the target with --to\n";
+      else
+        std::cerr << "error: no graspable pose on the constraint surface is reached by a push "
+                     "the arm can follow\n";
       return kExitCheckFailed;
     }
     target = planarOf(best->pose);

@@ -2,6 +2,9 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <string>
+
+#include "core/error.h"
 
 namespace pgb {
 
@@ -30,6 +33,10 @@ void projectStep(const RobotModel& model, const KinematicsData& data, const Star
 
 double correctOffset(const RobotModel& model, KinematicsData& data, const StartConstraint& c,
                      const VecX& g, MatX& xi, double tol, int max_steps, const JointMask* frozen) {
+  if (frozen && model.dof() > static_cast<int>(frozen->size()))
+    throw InputError("robot: " + std::to_string(model.dof()) +
+                     " joints, more than the start projection handles (" +
+                     std::to_string(frozen->size()) + ")");
   Vec6 h;
   Mat6X C;
   double residual = 0.0;

@@ -14,8 +14,10 @@
 
 namespace pgb {
 
-/// Joints excluded from the correction (e.g. pinned at a joint limit at waypoint 0).
-using JointMask = std::array<bool, 16>;
+/// Joints excluded from the correction (e.g. pinned at a joint limit at waypoint 0), by joint
+/// index; a fixed size so that building one allocates nothing. correctOffset refuses a chain
+/// with more joints (InputError).
+using JointMask = std::array<bool, 64>;
 
 /// Eq. 11b: removes from step D (N x dof) the component that changes the linearised h.
 /// data: kinematics at the current q_0; g: A_s^-1 e_0 as an N vector.

@@ -225,22 +225,31 @@ double restrictToArmReach(const TaskContext& ctx, PushProblem& pb, const PushArm
                           double resolution_m) {
   // The map depends on the robot, its base, the support height, the object and the
   // options, not on the obstacles: cache it for every scene that shares them.
+  // One entry per key, built once (std::call_once) by whichever thread asks first while the
+  // others asking for it wait; the mutex guards only the table, so maps of other keys (other
+  // robots or supports) are built at the same time. A build that throws leaves the entry
+  // unbuilt, and the next caller tries again.
+  struct Entry {
+    std::once_flag once;
+    std::shared_ptr<const ReachMap> map;
+  };
   static std::mutex mutex;
-  static std::map<std::string, std::shared_ptr<const ReachMap>> cache;
+  static std::map<std::string, std::shared_ptr<Entry>> cache;
   const std::string what = reachMapKey(ctx, pb, options, resolution_m);
   const std::string key = ctx.scene().robot.urdf + '|' + what;
-  std::shared_ptr<const ReachMap> map;
   const auto t0 = std::chrono::steady_clock::now();
+  std::shared_ptr<Entry> entry;
   {
-    std::lock_guard<std::mutex> lock(mutex);
-    auto it = cache.find(key);
-    if (it == cache.end())
-      it = cache
-               .emplace(key, std::make_shared<const ReachMap>(
-                                 buildReachMap(ctx, pb, options, resolution_m, what)))
-               .first;
-    map = it->second;
+    const std::lock_guard<std::mutex> lock(mutex);
+    std::shared_ptr<Entry>& slot = cache[key];
+    if (!slot) slot = std::make_shared<Entry>();
+    entry = slot;
   }
+  std::call_once(entry->once, [&] {
+    entry->map =
+        std::make_shared<const ReachMap>(buildReachMap(ctx, pb, options, resolution_m, what));
+  });
+  const std::shared_ptr<const ReachMap> map = entry->map;
   const double obtain_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const int K = pb.numHeadings();

@@ -85,6 +85,15 @@ TEST(SurfaceFeasibility, AFeasibleCellsCostIsThePushTheArmFollows) {
   EXPECT_GT(checked, 0);
   EXPECT_NEAR(f.graspable_length_m, f.step_m * graspable, 1e-12);
   EXPECT_NEAR(f.feasible_length_m, f.step_m * feasible_graspable, 1e-12);
+  // Pre-Grasp CHOMP's o*, planned by planPushArm with a planner of its own (no removals shared
+  // with the surface's, another seed): a followed push of the map's length.
+  const SurfaceCell* best = leastCostFeasibleCell(f);
+  ASSERT_NE(best, nullptr);
+  const StateId goal = pb.nearestState(best->pose);
+  const PushArmResult r = planPushArm(ctx, pb, rec.costToCome(), goal, Fixture::arm_options(), 7);
+  ASSERT_TRUE(r.feasible) << r.message;
+  EXPECT_NEAR(r.path.length_m, u.value(best->pose, nullptr), 1e-9);
+  test::expectFollowedPush(ctx, pb, r.samples, r.arm, r.arm_index, Fixture::arm_options(), goal);
 }
 
 // A planner of its own, asked for one cell at a time in reverse order and with another seed,

@@ -202,7 +202,7 @@ TEST(Transport, StartSetChompOnTheBookSeedsStaysOnTheSurface) {
 
 #include "common/push_check.h"
 #include "tasks/reconfiguration.h"
-#include "tasks/surface_feasibility.h"
+#include "tasks/surface.h"
 
 namespace pgb {
 namespace {
@@ -247,15 +247,19 @@ TEST(PushArm, FollowsThePushOnABookScene) {
   ASSERT_EQ(ctx.pushArms().size(), 2u);
   const Reconfiguration rec(ctx, PushOptions{});
   const PushArmOptions options;
-  // Pre-Grasp CHOMP's o_tau, planned with a planner of its own: with no removals shared with
-  // the surface's, the least-cost followed push has the surface's length.
-  const SurfaceFeasibility f = computeSurfaceFeasibility(ctx, rec, options, 1);
-  const SurfaceCell* best = leastCostFeasibleCell(f);
-  ASSERT_NE(best, nullptr);
-  const StateId goal = rec.problem().nearestState(best->pose);
+  // The middle of the surface, planned by two planners of their own seeds: the least-cost
+  // followed push has one length, and the arm's path is checked independently.
+  const std::vector<SurfacePoint> grid = surfaceGrid(ctx.scene(), 0.01, 2 * M_PI / 16);
+  ASSERT_FALSE(grid.empty());
+  const Pose2 target = planarOf(surfacePose(ctx.scene(), grid[grid.size() / 2]));
+  const StateId goal = rec.problem().nearestState(target);
+  ASSERT_TRUE(rec.costToCome().reached(goal));
   const PushArmResult r = planPushArm(ctx, rec.problem(), rec.costToCome(), goal, options, 7);
   ASSERT_TRUE(r.feasible) << r.message;
-  EXPECT_NEAR(r.path.length_m, best->feasible_cost_m, 1e-9);
+  const PushArmResult again = planPushArm(ctx, rec.problem(), rec.costToCome(), goal, options, 8);
+  ASSERT_TRUE(again.feasible) << again.message;
+  EXPECT_NEAR(r.path.length_m, again.path.length_m, 1e-9);
+  EXPECT_GE(r.path.length_m, rec.costToCome().cost[static_cast<size_t>(goal)] - 1e-9);
   EXPECT_GE(r.placements, 1);
   test::expectFollowedPush(ctx, rec.problem(), r.samples, r.arm, r.arm_index, options, goal);
 }
