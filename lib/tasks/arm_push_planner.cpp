@@ -44,6 +44,15 @@ ArmPushPlanner::ArmPushPlanner(const TaskContext& ctx, const PushProblem& pb,
   candidates_per_node_ =
       static_cast<int>(ctx_.pushArms().size() * tilts_.size()) * options_.ik_attempts;
   for (const auto& arm : ctx_.pushArms()) data_.emplace_back(arm.model);
+  ik_ = ctx_.options().ik;
+  ik_.restarts = 0;               // restarts are the candidates' own seeds
+  ik_.free_axis = Vec3::UnitZ();  // the fingertips push; roll about the approach is free
+}
+
+Iso3 ArmPushPlanner::toolPose(const PathSample& s, int tilt) const {
+  PushArmOptions at_tilt = options_;
+  at_tilt.tilt_rad = tilts_[static_cast<size_t>(tilt)];
+  return pushToolPose(pb_, s, at_tilt);
 }
 
 ArmPushPlanner::Candidate ArmPushPlanner::solveAt(StateId state, int side, int arm_index, int tilt,
@@ -56,13 +65,8 @@ ArmPushPlanner::Candidate ArmPushPlanner::solveAt(StateId state, int side, int a
   PathSample s;
   s.object = pb_.pose(state);
   s.side = static_cast<PushSide>(side);
-  PushArmOptions at_tilt = options_;
-  at_tilt.tilt_rad = tilts_[static_cast<size_t>(tilt)];
-  IkOptions ik = ctx_.options().ik;
-  ik.restarts = 0;
-  ik.free_axis = Vec3::UnitZ();  // the fingertips push; roll about the approach is free
   const IkResult r = solveIk(arm.model, data, arm.model.tipLink(), Iso3::Identity(),
-                             pushToolPose(pb_, s, at_tilt), seed, ik, rng);
+                             toolPose(s, tilt), seed, ik_, rng);
   if (r.success && !arm.checker->check(r.q, data).collision) {
     c.valid = true;
     c.q = r.q;
@@ -114,18 +118,13 @@ bool ArmPushPlanner::track(int a, int tilt, const VecX& q0, const std::vector<Pa
                            std::string* why) {
   const TaskContext::PushArm& arm = ctx_.pushArms()[static_cast<size_t>(a)];
   KinematicsData& data = data_[static_cast<size_t>(a)];
-  IkOptions ik = ctx_.options().ik;
-  ik.restarts = 0;
-  ik.free_axis = Vec3::UnitZ();
-  PushArmOptions at_tilt = options_;
-  at_tilt.tilt_rad = tilts_[static_cast<size_t>(tilt)];
   Rng unused(0);  // no restarts: nothing is drawn
   out.clear();
   VecX q = q0;
   for (size_t i = 0; i < samples.size(); ++i) {
     const PathSample& s = samples[i];
     const IkResult r = solveIk(arm.model, data, arm.model.tipLink(), Iso3::Identity(),
-                               pushToolPose(pb_, s, at_tilt), q, ik, unused);
+                               toolPose(s, tilt), q, ik_, unused);
     const char* failure = nullptr;
     if (!r.success)
       failure = "IK failed";
@@ -150,8 +149,9 @@ const ActionVerdict& ArmPushPlanner::action(const PathSegment& seg) {
   if (it != actions_.end()) return it->second;
   ActionVerdict v;
   v.segment = seg;
-  std::vector<std::uint8_t> kept;
-  const std::vector<PathSample> dense = actionSamples(pb_, seg, options_.sample_spacing_m, kept);
+  v.dense = actionSamples(pb_, seg, options_.sample_spacing_m, v.kept);
+  const std::vector<PathSample>& dense = v.dense;
+  const std::vector<std::uint8_t>& kept = v.kept;
   for (size_t i = 0; i < dense.size(); ++i)
     if (kept[i]) v.samples.push_back(dense[i]);
   int valid = 0;
@@ -209,10 +209,7 @@ PushArmResult ArmPushPlanner::follow(const PushPath& path) {
     // otherwise the hand is placed afresh on the action's own arm path.
     std::vector<VecX> chain;
     int use_arm = v.arm, use_tilt = v.tilt;
-    std::vector<std::uint8_t> kept;
-    const std::vector<PathSample> dense =
-        actionSamples(pb_, path.segments[i], options_.sample_spacing_m, kept);
-    if (arm >= 0 && !track(arm, tilt, q, dense, kept, chain, nullptr)) chain.clear();
+    if (arm >= 0 && !track(arm, tilt, q, v.dense, v.kept, chain, nullptr)) chain.clear();
     if (!chain.empty()) {
       use_arm = arm, use_tilt = tilt;
     } else {

@@ -45,6 +45,8 @@ struct ActionVerdict {
   int arm = -1;                     ///< which of TaskContext::pushArms() pushes
   int tilt = -1;                    ///< which tilt (tilt_rad, then tilt_alternatives_rad)
   std::vector<PathSample> samples;  ///< along the action, both ends included
+  std::vector<PathSample> dense;    ///< the primitive's own samples, which the arm tracks
+  std::vector<std::uint8_t> kept;   ///< per dense sample: one of `samples`
   std::vector<VecX> q;              ///< the arm's configuration at each sample (when ok)
   bool start_unreachable = false;   ///< no collision-free IK solution at the action's start
   std::string why;                  ///< the failure, for messages
@@ -80,6 +82,7 @@ class ArmPushPlanner {
     int arm = 0, tilt = 0;
     VecX q;
   };
+  Iso3 toolPose(const PathSample& s, int tilt) const;
   Candidate solveAt(StateId state, int side, int arm, int tilt, const VecX& seed, Rng& rng);
   const Candidate& candidate(StateId state, int side, int index);
   const std::vector<Candidate>& neighbourCandidates(StateId state, int side);
@@ -93,6 +96,7 @@ class ArmPushPlanner {
   PushArmOptions options_;
   std::uint64_t seed_;
   std::vector<double> tilts_;
+  IkOptions ik_;  ///< the context's IK, no restarts, roll about the approach free
   int candidates_per_node_ = 0;
   std::vector<KinematicsData> data_;  ///< per push arm
   std::map<std::pair<StateId, int>, std::vector<Candidate>> nodes_;
