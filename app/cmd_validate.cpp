@@ -6,6 +6,7 @@
 // Writes nothing. Exit 2 when any file is malformed, 1 when a goal is unreachable or an
 // insertion infeasible, else 0.
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <thread>
 #include <vector>
@@ -73,6 +74,30 @@ void printSurface(const TaskContext& ctx, const bench::RunnerOptions& options, b
             << ", with another seed " << st.actions_followed_with_other_seed << "\n";
 }
 
+// One line per scene: the surface's pieces, where they lie and how long they are.
+void printPieces(const TaskContext& ctx) {
+  const Scene& s = ctx.scene();
+  const ComputedSurface& computed = ctx.computedSurface();
+  const auto mm = [](double v) { return formatNumber(std::round(v * 1000.0) / 1000.0); };
+  std::cout << "  constraint: ";
+  if (s.computed_surface) {
+    std::cout << "computed on " << s.computed_surface->sides.size() << " side(s) at "
+              << formatNumber(s.computed_surface->step_m) << " m, graspable "
+              << formatNumber(computed.length_m) << " m in " << s.constraint.size()
+              << " piece(s) on " << computed.sides_used << " side(s):";
+  } else {
+    std::cout << "hand-entered, " << s.constraint.size() << " piece(s):";
+  }
+  for (const ConstraintSurface& c : s.constraint) {
+    std::cout << " " << c.name;
+    if (c.select[0] == c.select[1]) continue;  // a plane
+    const Vec3 a = c.frame * Vec3(c.free_min.x(), 0, 0), b = c.frame * Vec3(c.free_max.x(), 0, 0);
+    std::cout << " [" << mm(a.x()) << ", " << mm(a.y()) << "]-[" << mm(b.x()) << ", " << mm(b.y())
+              << "] " << mm(c.free_max.x() - c.free_min.x()) << " m;";
+  }
+  std::cout << "\n";
+}
+
 int runValidate(const ValidateArgs& a) {
   const std::vector<std::string>& files = a.files;
   bench::RunnerOptions options;
@@ -97,6 +122,7 @@ int runValidate(const ValidateArgs& a) {
                                    : "NOT feasible: " + ins.message);
       }
       std::cout << "\n";
+      if (s.task == TaskType::Book) printPieces(ctx);
       if ((a.surface || a.stability) && s.task == TaskType::Book)
         printSurface(ctx, options, a.stability);
       if ((!g.collision_free || !ins.feasible) && rc == kExitOk) rc = kExitCheckFailed;

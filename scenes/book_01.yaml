@@ -1,10 +1,11 @@
-# Book scene 1: the book in the middle of the table, no obstacles
-# HERB-like robot at the origin facing +x; a table in front (top at z = 0.74); a
-# bookshelf to the robot's right whose slot opens towards +y. Either hand slides the
-# book to the table's right edge; the right hand grasps its spine (the book's +y face)
-# overhanging the edge and inserts the book into the slot. (The near edge is not a
-# constraint surface: every right-arm grasp there puts the upper arm into the torso
-# or the left arm.)
+# Book scene 1: the book in the middle of the table's near strip, no obstacles
+# Tests: the plain case; a short free push to the near edge.
+# HERB-like robot at the origin facing +x; a 0.7 x 0.9 m table in front, its near edge
+# 0.65 m from the robot (top at z = 0.74); a bookshelf to the robot's right whose slot
+# opens towards +y. Either hand slides the book on the table; the right hand grasps its
+# spine (the book's +y face) overhanging a table edge and inserts the book into the slot.
+# The constraint surface is computed: the stretches of the table's edges at which the
+# right hand can hold the book (`pregrasp-bench validate` prints them).
 name: book_01
 task: book
 robot:
@@ -17,7 +18,7 @@ world:
   collision_objects:
     - id: table
       primitives: [{type: box, dimensions: [0.7, 0.9, 0.74]}]
-      primitive_poses: [{position: [0.85, 0.2, 0.37], orientation: [0, 0, 0, 1]}]
+      primitive_poses: [{position: [1.0, 0.25, 0.37], orientation: [0, 0, 0, 1]}]
     - id: shelf
       primitives:
         - {type: box, dimensions: [0.5, 0.3, 0.83]}    # cabinet below the slot row
@@ -40,7 +41,7 @@ object:
   name: book
   size: [0.26, 0.22, 0.03]
   mass: 0.8
-  start: {x: 0.8, y: 0.2, theta: 2.3}
+  start: {x: 0.8, y: 0.25, theta: 2.3}
   # Tool frame 3 cm inside the spine, approaching along -y of the book, fingers
   # closing across its thickness. T_g = the book's pose in the tool frame.
   grasp: {position: [0, 0, 0.08], orientation: [-0.5, 0.5, -0.5, 0.5]}
@@ -51,6 +52,7 @@ goal:
   object_pose: {position: [0.6, -0.73, 0.963], orientation: [0, -0.7071068, 0, 0.7071068]}
   approach: {direction: [0, 1, 0], distance: 0.12}
 constraint:
+  # Computed from the robot: every pose along the table's sides (all four by default) at
+  # which the right hand grasps the book, 8.5 cm overhanging, spine outward.
   type: edge
-  edges:
-    - {from: [1.2, -0.25], to: [0.5, -0.25], overhang: 0.085}   # right edge, outward -y
+  overhang: 0.085

@@ -1,10 +1,12 @@
-# Book scene 3: one box blocking the right edge near the shelf
-# HERB-like robot at the origin facing +x; a table in front (top at z = 0.74); a
-# bookshelf to the robot's right whose slot opens towards +y. Either hand slides the
-# book to the table's right edge; the right hand grasps its spine (the book's +y face)
-# overhanging the edge and inserts the book into the slot. (The near edge is not a
-# constraint surface: every right-arm grasp there puts the upper arm into the torso
-# or the left arm.)
+# Book scene 3: one tall box at the middle of the near edge
+# Tests: the box splits the near edge's graspable stretch in two and stands beside the
+# book, so the stretch on its far side is reachable only around it.
+# HERB-like robot at the origin facing +x; a 0.7 x 0.9 m table in front, its near edge
+# 0.65 m from the robot (top at z = 0.74); a bookshelf to the robot's right whose slot
+# opens towards +y. Either hand slides the book on the table; the right hand grasps its
+# spine (the book's +y face) overhanging a table edge and inserts the book into the slot.
+# The constraint surface is computed: the stretches of the table's edges at which the
+# right hand can hold the book (`pregrasp-bench validate` prints them).
 name: book_03
 task: book
 robot:
@@ -17,7 +19,7 @@ world:
   collision_objects:
     - id: table
       primitives: [{type: box, dimensions: [0.7, 0.9, 0.74]}]
-      primitive_poses: [{position: [0.85, 0.2, 0.37], orientation: [0, 0, 0, 1]}]
+      primitive_poses: [{position: [1.0, 0.25, 0.37], orientation: [0, 0, 0, 1]}]
     - id: shelf
       primitives:
         - {type: box, dimensions: [0.5, 0.3, 0.83]}    # cabinet below the slot row
@@ -35,15 +37,15 @@ world:
         - {position: [0.84, -0.85, 0.99]}
         - {position: [0.47, -0.85, 0.97]}
         - {position: [0.735, -0.85, 0.97]}
-    - id: box_0
-      primitives: [{type: box, dimensions: [0.12, 0.16, 0.14]}]
-      primitive_poses: [{position: [0.97, -0.14, 0.810], orientation: [0, 0, 0.0000000, 1.0000000]}]
+    - id: tall_0
+      primitives: [{type: box, dimensions: [0.1, 0.1, 0.3]}]
+      primitive_poses: [{position: [0.72, 0.25, 0.890], orientation: [0, 0, 0.0000000, 1.0000000]}]
 support: table
 object:
   name: book
   size: [0.26, 0.22, 0.03]
   mass: 0.8
-  start: {x: 0.82, y: 0.2, theta: 2.2}
+  start: {x: 0.8, y: 0.45, theta: 2.2}
   # Tool frame 3 cm inside the spine, approaching along -y of the book, fingers
   # closing across its thickness. T_g = the book's pose in the tool frame.
   grasp: {position: [0, 0, 0.08], orientation: [-0.5, 0.5, -0.5, 0.5]}
@@ -54,6 +56,7 @@ goal:
   object_pose: {position: [0.6, -0.73, 0.963], orientation: [0, -0.7071068, 0, 0.7071068]}
   approach: {direction: [0, 1, 0], distance: 0.12}
 constraint:
+  # Computed from the robot: every pose along the table's sides (all four by default) at
+  # which the right hand grasps the book, 8.5 cm overhanging, spine outward.
   type: edge
-  edges:
-    - {from: [1.2, -0.25], to: [0.5, -0.25], overhang: 0.085}   # right edge, outward -y
+  overhang: 0.085

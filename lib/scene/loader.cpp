@@ -285,7 +285,7 @@ Scene parseScene(std::string yaml, const std::string& file_for_messages,
   s.object = readObject(object);
   checkStartOnSupport(object.get("start"), s.object, s.support);
   s.goal = readGoal(root.get("goal", "a map"), chain);
-  s.constraint = scene_detail::readConstraint(root.get("constraint", "a map"), s.support, s.object);
+  scene_detail::readConstraint(root.get("constraint", "a map"), s.support, s.object, s);
   if (auto a = root.find("allowed_collisions")) {
     s.allowed_collisions = readAllowedCollisions(*a, s, chain);
   }

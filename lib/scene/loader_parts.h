@@ -51,10 +51,11 @@ std::vector<CollisionObject> readWorld(const YamlNode& world, const WorldContext
 /// multiple of 90 degrees; its top face.
 SupportSpec readSupport(const YamlNode& support, const std::vector<CollisionObject>& world);
 
-/// constraint: {type: edge | plane, clearance, edges}; one surface per edge or one
-/// for the plane (conventions in scenes/README.md).
-std::vector<ConstraintSurface> readConstraint(const YamlNode& constraint,
-                                              const SupportSpec& support, const ObjectSpec& object);
+/// constraint: {type: edge | plane, clearance, edges | sides, overhang, step, ik_attempts};
+/// one surface per hand-entered edge, one for the plane, or the sides to compute the
+/// surface on (conventions in scenes/README.md).
+void readConstraint(const YamlNode& constraint, const SupportSpec& support,
+                    const ObjectSpec& object, Scene& scene);
 
 }  // namespace scene_detail
 }  // namespace pgb

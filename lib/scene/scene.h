@@ -61,6 +61,18 @@ struct ConstraintSurface {
 /// ends at the pre-insertion pose, object_pose translated by distance_m along direction
 /// (world frame, unit length), and a straight Cartesian insertion common to every run
 /// carries the object from there to object_pose (TaskContext::insertion()).
+/// A start-constraint surface computed from the robot (constraint.sides in the scene file):
+/// the object along whole sides of the support's top face, overhanging by the same amount,
+/// spine outward. TaskContext keeps, as Scene::constraint, the stretches of these sides at
+/// which the transport hand grasps the object (tasks/constraint_surface.h).
+struct ComputedSurfaceSpec {
+  /// One edge surface per side asked for (the whole side, as a hand-entered edge would be),
+  /// named by the side: x_min, x_max, y_min, y_max.
+  std::vector<ConstraintSurface> sides;
+  double step_m = 0.01;  ///< sampling step along each side
+  int ik_attempts = 8;   ///< IK solutions tried per sample (the neighbour's first)
+};
+
 struct ApproachSpec {
   Vec3 direction = Vec3::UnitZ();
   double distance_m = 0.0;
@@ -99,7 +111,10 @@ struct Scene {
   SupportSpec support;
   ObjectSpec object;
   GoalSpec goal;
+  /// The start-constraint surface: hand-entered pieces, or, when computed_surface is set, the
+  /// graspable stretches TaskContext finds on its sides (empty until then).
   std::vector<ConstraintSurface> constraint;
+  std::optional<ComputedSurfaceSpec> computed_surface;
   std::vector<std::pair<std::string, std::string>> allowed_collisions;
 };
 

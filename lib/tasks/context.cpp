@@ -95,6 +95,14 @@ TaskContext::TaskContext(Scene scene, const ContextOptions& options)
   if (goal_.reachable && !goal_.collision_free && goal_.message.empty())
     goal_.message = "the goal configuration is in collision";
   planInsertion(data);
+  if (scene_.computed_surface) {
+    computed_ = computeGraspableSurface(*this, *scene_.computed_surface, options_.goal_seed);
+    if (computed_.pieces.empty()) {
+      throw InputError(scene_.file + ": constraint: no pose on the sides asked for is graspable " +
+                       "by " + scene_.robot.tip_link + " (collision-free, within the limits)");
+    }
+    scene_.constraint = computed_.pieces;
+  }
 }
 
 void TaskContext::planInsertion(KinematicsData& data) {

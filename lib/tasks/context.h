@@ -11,6 +11,7 @@
 #include "robot/ik.h"
 #include "robot/spheres.h"
 #include "scene/scene.h"
+#include "tasks/constraint_surface.h"
 #include "world/collision_checker.h"
 #include "world/distance_field.h"
 
@@ -20,7 +21,8 @@ struct ContextOptions {
   SphereOptions spheres;
   SdfOptions sdf;
   IkOptions ik;
-  /// Seed of the goal IK (the goal configuration is common to all seeds of a scene).
+  /// Seed of the goal IK (the goal configuration is common to all seeds of a scene) and of
+  /// the computed constraint surface's IK (tasks/constraint_surface.h).
   std::uint64_t goal_seed = 1;
   /// IK solutions tried for a collision-free goal configuration.
   int goal_attempts = 20;
@@ -47,7 +49,9 @@ struct GoalSolution {
 
 class TaskContext {
  public:
-  /// Builds everything from the scene; throws InputError for a bad URDF chain.
+  /// Builds everything from the scene; throws InputError for a bad URDF chain, or when the
+  /// scene asks for a computed constraint surface and no side has a graspable pose. A
+  /// computed surface's pieces become scene().constraint.
   TaskContext(Scene scene, const ContextOptions& options);
 
   const Scene& scene() const { return scene_; }
@@ -86,6 +90,9 @@ class TaskContext {
   static constexpr double kInsertionStepM = 0.005;
   static constexpr double kInsertionJointStepRad = 0.1;
   const ContextOptions& options() const { return options_; }
+  /// The computed constraint surface with its samples (Scene::computed_surface); empty
+  /// when the scene's surface is hand-entered.
+  const ComputedSurface& computedSurface() const { return computed_; }
 
   /// Object pose in the world at configuration q (data is scratch space).
   Iso3 objectPose(const VecX& q, KinematicsData& data) const;
@@ -108,6 +115,7 @@ class TaskContext {
   std::vector<PushArm> push_arms_;
   GoalSolution goal_;
   InsertionPlan insertion_;
+  ComputedSurface computed_;
 
   void planInsertion(KinematicsData& data);
 };

@@ -54,7 +54,9 @@ std::vector<SurfacePoint> surfaceGrid(const Scene& scene, double step_m, double 
       std::vector<double> v;
       if (c.select[static_cast<size_t>(axis == 2 ? 5 : axis)]) return std::vector<double>{0.0};
       const double lo = c.free_min[axis], hi = c.free_max[axis];
-      const int n = std::max(1, static_cast<int>(std::ceil((hi - lo) / step)));
+      if (!(hi - lo > 1e-12)) return std::vector<double>{lo};  // a piece of one sample
+      // (a whole number of steps, up to rounding, is that many cells apart)
+      const int n = std::max(1, static_cast<int>(std::ceil((hi - lo) / step - 1e-9)));
       for (int k = 0; k <= n; ++k) v.push_back(lo + (hi - lo) * k / n);
       return v;
     };

@@ -50,10 +50,18 @@ SurfaceFeasibility computeSurfaceFeasibility(const TaskContext& ctx, const Recon
     c.point = grid[n];
     const Iso3 pose = surfacePose(scene, c.point);
     c.pose = planarOf(pose);
-    Rng grasp_rng(deriveSeed(seed, "surface_grasp/" + scene.name + "/" + std::to_string(n)));
-    const GoalSolution g = ctx.solveGrasp(pose, home, grasp_rng, data, 4);
-    c.graspable = g.collision_free;
-    if (c.graspable) c.grasp = g.q;
+    // On a computed surface, the grasp that made the cell part of it.
+    const SideSample* sample =
+        ctx.computedSurface().sampleAt(static_cast<size_t>(c.point.surface), c.point.free.x());
+    if (sample) {
+      c.graspable = sample->graspable;
+      c.grasp = sample->q;
+    } else {
+      Rng grasp_rng(deriveSeed(seed, "surface_grasp/" + scene.name + "/" + std::to_string(n)));
+      const GoalSolution g = ctx.solveGrasp(pose, home, grasp_rng, data, 4);
+      c.graspable = g.collision_free;
+      if (c.graspable) c.grasp = g.q;
+    }
     const StateId goal = pb.nearestState(c.pose);
     c.reachable = rec.reachable(pose);
     c.lattice_cost_m = c.reachable ? rec.costToCome().cost[static_cast<size_t>(goal)] : kInf;

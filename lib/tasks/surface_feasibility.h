@@ -7,8 +7,10 @@
 //
 // The cells are planned together by one ArmPushPlanner (arm_push_planner.h), whose verdicts
 // belong to the lattice's actions, so that what it removes for one cell is right for all.
-// The grasp at cell n is tried with its own generator, deriveSeed(seed, "surface_grasp/
-// <scene>/<n>"), n the cell's index in surfaceGrid's order.
+// On a computed surface (tasks/constraint_surface.h) a cell's grasp is the one that made it
+// part of the surface; on a hand-entered one, the grasp at cell n is tried with its own
+// generator, deriveSeed(seed, "surface_grasp/<scene>/<n>"), n the cell's index in
+// surfaceGrid's order.
 //
 // ArmFeasibleStartCost is the start cost of Reconfiguration CHOMP on such a surface, and what
 // every algorithm's reconfiguration cost is scored with: along each edge piece, the followed

@@ -1,0 +1,67 @@
+#include "tasks/constraint_surface.h"
+
+#include <cmath>
+
+#include "core/rng.h"
+#include "tasks/context.h"
+
+namespace pgb {
+
+double pieceLength(const ConstraintSurface& piece, double step_m) {
+  return std::round((piece.free_max.x() - piece.free_min.x()) / step_m) * step_m + step_m;
+}
+
+const SideSample* ComputedSurface::sampleAt(size_t piece, double free) const {
+  if (piece >= piece_side.size()) return nullptr;
+  for (const SideSample& s : samples)
+    if (s.side == piece_side[piece] && std::abs(s.free - free) <= 0.5 * step_m) return &s;
+  return nullptr;
+}
+
+ComputedSurface computeGraspableSurface(const TaskContext& ctx, const ComputedSurfaceSpec& spec,
+                                        std::uint64_t seed) {
+  const Scene& scene = ctx.scene();
+  const VecX home = scene.robot.home ? *scene.robot.home : VecX::Zero(ctx.model().dof());
+  KinematicsData data(ctx.model());
+  ComputedSurface out;
+  out.step_m = spec.step_m;
+  for (size_t s = 0; s < spec.sides.size(); ++s) {
+    const ConstraintSurface& side = spec.sides[s];
+    const double lo = side.free_min.x(), hi = side.free_max.x();
+    const int count = static_cast<int>(std::floor((hi - lo) / spec.step_m + 1e-9)) + 1;
+    bool previous_ok = false;  // the previous sample of this side is graspable
+    VecX previous_q;
+    int pieces_here = 0;
+    for (int k = 0; k < count; ++k) {
+      SideSample sample;
+      sample.side = static_cast<int>(s);
+      sample.free = lo + k * spec.step_m;
+      Iso3 pose = side.frame;
+      pose.translation() += sample.free * side.frame.linear().col(0);
+      Rng rng(deriveSeed(seed, "surface/" + scene.name + "/" + side.name + "/" +
+                                   std::to_string(k)));
+      GoalSolution g;
+      if (previous_ok) g = ctx.solveGrasp(pose, previous_q, rng, data, 1);
+      if (!g.collision_free) g = ctx.solveGrasp(pose, home, rng, data, spec.ik_attempts);
+      sample.graspable = g.collision_free;
+      if (sample.graspable) sample.q = g.q;
+      if (sample.graspable && !previous_ok) {
+        ConstraintSurface piece = side;
+        piece.name = side.name + "_" + std::to_string(pieces_here++);
+        piece.free_min.x() = piece.free_max.x() = sample.free;
+        out.pieces.push_back(piece);
+        out.piece_side.push_back(static_cast<int>(s));
+      } else if (sample.graspable) {
+        out.pieces.back().free_max.x() = sample.free;
+      }
+      previous_ok = sample.graspable;
+      if (previous_ok) previous_q = sample.q;
+      out.samples.push_back(std::move(sample));
+    }
+    out.sides_used += pieces_here > 0;
+  }
+  for (const ConstraintSurface& p : out.pieces) out.length_m += pieceLength(p, spec.step_m);
+  return out;
+}
+
+}  // namespace pgb
