@@ -1,6 +1,6 @@
-# Book scene 4: a mug at the near edge right of the book, a box behind it
-# Tests: the mug cuts the near edge's stretch and the way right along it; the box
-# narrows where the hand can stand behind the book.
+# Book scene 4: a mug right of the book, a box behind it
+# Tests: the mug narrows the way right along the strip (the book passes it only turned
+# along the edge); the box narrows where the hand can stand behind the book.
 # HERB-like robot at the origin facing +x; a 0.7 x 0.9 m table in front, its near edge
 # 0.65 m from the robot (top at z = 0.74); a bookshelf to the robot's right whose slot
 # opens towards +y. Either hand slides the book on the table; the right hand grasps its
@@ -39,7 +39,7 @@ world:
         - {position: [0.735, -0.85, 0.97]}
     - id: mug_0
       primitives: [{type: cylinder, dimensions: [0.12, 0.045]}]
-      primitive_poses: [{position: [0.72, 0.05, 0.800], orientation: [0, 0, 0.0000000, 1.0000000]}]
+      primitive_poses: [{position: [0.86, 0.08, 0.800], orientation: [0, 0, 0.0000000, 1.0000000]}]
     - id: box_1
       primitives: [{type: box, dimensions: [0.12, 0.16, 0.14]}]
       primitive_poses: [{position: [0.96, 0.46, 0.810], orientation: [0, 0, 0.1494381, 0.9887711]}]

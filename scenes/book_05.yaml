@@ -1,6 +1,7 @@
 # Book scene 5: a long box walling off the right of the strip
-# Tests: the book starts left of a wall across the strip; the right end of the near
-# edge and the right edge are reachable only around the wall's far end.
+# Tests: the book starts left of a wall across the strip behind the near edge; the right
+# end of the near edge and the right edge are reachable only along the edge, past the
+# wall's near end.
 # HERB-like robot at the origin facing +x; a 0.7 x 0.9 m table in front, its near edge
 # 0.65 m from the robot (top at z = 0.74); a bookshelf to the robot's right whose slot
 # opens towards +y. Either hand slides the book on the table; the right hand grasps its
@@ -39,7 +40,7 @@ world:
         - {position: [0.735, -0.85, 0.97]}
     - id: long_0
       primitives: [{type: box, dimensions: [0.06, 0.34, 0.1]}]
-      primitive_poses: [{position: [0.8, 0.17, 0.790], orientation: [0, 0, 0.7071081, 0.7071055]}]
+      primitive_poses: [{position: [0.96, 0.17, 0.790], orientation: [0, 0, 0.7071081, 0.7071055]}]
 support: table
 object:
   name: book

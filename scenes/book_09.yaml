@@ -1,6 +1,6 @@
 # Book scene 9: the book close to the right edge, obstacles towards the near edge's left
 # Tests: the book starts almost graspable on the right edge but turned away; a box and
-# a long box cut the way along the near edge.
+# a long box narrow the way left along the near edge.
 # HERB-like robot at the origin facing +x; a 0.7 x 0.9 m table in front, its near edge
 # 0.65 m from the robot (top at z = 0.74); a bookshelf to the robot's right whose slot
 # opens towards +y. Either hand slides the book on the table; the right hand grasps its
@@ -39,10 +39,10 @@ world:
         - {position: [0.735, -0.85, 0.97]}
     - id: box_0
       primitives: [{type: box, dimensions: [0.12, 0.16, 0.14]}]
-      primitive_poses: [{position: [0.74, 0.25, 0.810], orientation: [0, 0, 0.0000000, 1.0000000]}]
+      primitive_poses: [{position: [0.9, 0.56, 0.810], orientation: [0, 0, 0.0000000, 1.0000000]}]
     - id: long_1
       primitives: [{type: box, dimensions: [0.06, 0.34, 0.1]}]
-      primitive_poses: [{position: [0.85, 0.36, 0.790], orientation: [0, 0, 0.7071081, 0.7071055]}]
+      primitive_poses: [{position: [0.97, 0.34, 0.790], orientation: [0, 0, 0.7071081, 0.7071055]}]
     - id: mug_2
       primitives: [{type: cylinder, dimensions: [0.12, 0.045]}]
       primitive_poses: [{position: [1.1, 0.0, 0.800], orientation: [0, 0, 0.0000000, 1.0000000]}]

@@ -31,6 +31,6 @@ export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:dete
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$SUPP/ubsan.supp"
 export LSAN_OPTIONS="suppressions=$SUPP/lsan.supp:print_suppressions=0"
 EXCLUDE=()
-SLOW='^(Transport\.StartSetChompOnTheBookSeedsStaysOnTheSurface|PushArm\.ReachMapDoesNotDependOnTheThreadCount|PushArm\.ReachMapHasABitForEachOf64Headings|Runner\..*|Jobs\..*|DrillRun\..*|Baselines\..*|.*EveryRrtConnect\..*|cli_.*|Seeds\.SampledStartsHoldTheObjectOnTheSurfaceAndRoundTrip|BadSeedsTable\.CommittedSeedFilesLoad|BookDescent\..*|SurfaceFeasibility\..*)$'
+SLOW='^(ComputedSurface\.EqualsTheEdgeStretchesFoundByBruteForceIk|Transport\.StartSetChompOnTheBookSeedsStaysOnTheSurface|PushArm\.ReachMapDoesNotDependOnTheThreadCount|PushArm\.ReachMapHasABitForEachOf64Headings|Runner\..*|Jobs\..*|DrillRun\..*|Baselines\..*|.*EveryRrtConnect\..*|cli_.*|Seeds\.SampledStartsHoldTheObjectOnTheSurfaceAndRoundTrip|BadSeedsTable\.CommittedSeedFilesLoad|BookDescent\..*|SurfaceFeasibility\..*)$'
 if [[ "${PGB_SANITIZE_ALL:-0}" != "1" ]]; then EXCLUDE=(-E "$SLOW"); fi
 (cd "$BUILD" && ctest --output-on-failure -j"$JOBS" "${EXCLUDE[@]}")

@@ -54,6 +54,14 @@ OptimizerTrace traceOf(const ChompResult& res) {
 
 ContextOptions contextOptionsFor(TaskType task) {
   ContextOptions o;
+  if (task == TaskType::Book) {
+    // The links that do not move with the transport arm (the other arm, the torso) are
+    // obstacles to it: a grasp at the table's near edge puts the elbow beside the other
+    // arm's shoulder. The base's box, below both arms' shoulders, is left out: covered to
+    // 2 cm it would add hundreds of spheres the arm does not approach over the table.
+    o.spheres.include_static = true;
+    o.spheres.overrides["herb_base"] = {};
+  }
   if (task == TaskType::Drill) {
     o.spheres.include_static = true;
     // The pedestal's box below the arm bases, covered to 2 cm, would add some thousand

@@ -171,7 +171,11 @@ void readConstraint(const YamlNode& n, const SupportSpec& sup, const ObjectSpec&
   const double height = sup.top_z + 0.5 * obj.size.z() + clearance;
   if (t == "plane") {
     for (const char* key : {"edges", "sides", "overhang", "step", "ik_attempts"})
-      if (auto k = n.find(key)) k->fail(std::string("no ") + key + " (it belongs to type edge)");
+      if (auto k = n.find(key)) {
+        const bool plural = std::string(key) == "edges" || std::string(key) == "sides";
+        k->fail(std::string("no ") + key + (plural ? " (they belong" : " (it belongs") +
+                " to type edge)");
+      }
     ConstraintSurface c;
     c.name = "plane";
     const Eigen::Vector2d centre = 0.5 * (sup.min + sup.max);

@@ -4,6 +4,7 @@
 
 #include "core/rng.h"
 #include "tasks/context.h"
+#include "tasks/push_arm.h"
 
 namespace pgb {
 
@@ -23,6 +24,11 @@ ComputedSurface computeGraspableSurface(const TaskContext& ctx, const ComputedSu
   const Scene& scene = ctx.scene();
   const VecX home = scene.robot.home ? *scene.robot.home : VecX::Zero(ctx.model().dof());
   KinematicsData data(ctx.model());
+  // IK is not asked for tip poses beyond the arm's reach (armReachBound).
+  forwardKinematics(ctx.model(), data, home);
+  const Vec3 base = data.origins_world[0];
+  const double reach = armReachBound(ctx.model(), home);
+  const Iso3 grasp_inv = scene.object.grasp.inverse();
   ComputedSurface out;
   out.step_m = spec.step_m;
   for (size_t s = 0; s < spec.sides.size(); ++s) {
@@ -38,9 +44,14 @@ ComputedSurface computeGraspableSurface(const TaskContext& ctx, const ComputedSu
       sample.free = lo + k * spec.step_m;
       Iso3 pose = side.frame;
       pose.translation() += sample.free * side.frame.linear().col(0);
-      Rng rng(deriveSeed(seed, "surface/" + scene.name + "/" + side.name + "/" +
-                                   std::to_string(k)));
+      Rng rng(
+          deriveSeed(seed, "surface/" + scene.name + "/" + side.name + "/" + std::to_string(k)));
       GoalSolution g;
+      if (((pose * grasp_inv).translation() - base).norm() > reach + 1e-6) {
+        previous_ok = false;
+        out.samples.push_back(std::move(sample));
+        continue;
+      }
       if (previous_ok) g = ctx.solveGrasp(pose, previous_q, rng, data, 1);
       if (!g.collision_free) g = ctx.solveGrasp(pose, home, rng, data, spec.ik_attempts);
       sample.graspable = g.collision_free;

@@ -4,8 +4,9 @@
 // outward, and kept where the transport hand has a collision-free IK solution within the
 // joint limits holding it there; consecutive kept samples are merged into one edge piece.
 //
-// Sample k of side s is solved first from the previous sample's solution (when that one was
-// kept), then from home, then from random restarts drawn from its own generator,
+// A sample whose tip pose lies beyond the arm's reach bound (armReachBound) is not
+// graspable without IK. Sample k of side s is solved first from the previous sample's solution
+// (when that one was kept), then from home, then from random restarts drawn from its own generator,
 // deriveSeed(goal_seed, "surface/<scene>/<side>/<k>"), so the result is one function of the
 // scene and the seed.
 #pragma once
@@ -21,10 +22,10 @@ namespace pgb {
 class TaskContext;
 
 struct SideSample {
-  int side = 0;          ///< index into ComputedSurfaceSpec::sides
-  double free = 0.0;     ///< the object's centre along the side (its frame's x), m
+  int side = 0;       ///< index into ComputedSurfaceSpec::sides
+  double free = 0.0;  ///< the object's centre along the side (its frame's x), m
   bool graspable = false;
-  VecX q;                ///< the grasp found (when graspable)
+  VecX q;  ///< the grasp found (when graspable)
 };
 
 struct ComputedSurface {

@@ -15,7 +15,7 @@ world:
   collision_objects:
     - id: table
       primitives: [{type: box, dimensions: [0.7, 0.9, 0.74]}]
-      primitive_poses: [{position: [0.85, 0.2, 0.37], orientation: [0, 0, 0, 1]}]
+      primitive_poses: [{position: [1.0, 0.25, 0.37], orientation: [0, 0, 0, 1]}]
     - id: shelf
       primitives:
         - {type: box, dimensions: [0.5, 0.3, 0.83]}    # cabinet below the slot row
@@ -38,7 +38,7 @@ object:
   name: book
   size: [0.26, 0.22, 0.03]
   mass: 0.8
-  start: {x: 0.82, y: 0.22, theta: 2.5}
+  start: {x: 0.77, y: 0.42, theta: 2.5}
   # Tool frame 3 cm inside the spine, approaching along -y of the book, fingers
   # closing across its thickness. T_g = the book's pose in the tool frame.
   grasp: {position: [0, 0, 0.08], orientation: [-0.5, 0.5, -0.5, 0.5]}
@@ -49,6 +49,7 @@ goal:
   object_pose: {position: [0.6, -0.73, 0.963], orientation: [0, -0.7071068, 0, 0.7071068]}
   approach: {direction: [0, 1, 0], distance: 0.12}
 constraint:
+  # Computed from the robot: every pose along the table's sides (all four by default) at
+  # which the right hand grasps the book, 8.5 cm overhanging, spine outward.
   type: edge
-  edges:
-    - {from: [1.2, -0.25], to: [0.5, -0.25], overhang: 0.085}   # right edge, outward -y
+  overhang: 0.085

@@ -76,8 +76,8 @@ def config_file():
     return path
 
 
-def run_args(out, *extra):
-    return [BIN, "run", *SCENES, "--config", config_file(), "--out", out, *extra]
+def run_args(out, *extra, config=None):
+    return [BIN, "run", *SCENES, "--config", config or config_file(), "--out", out, *extra]
 
 
 def run(out, *extra, expect=0):
@@ -163,9 +163,9 @@ def same_as_reference(out, ref, ref_records, what):
     check(summary(out) == summary(ref), f"{what}: summary.json differs beyond the timings")
 
 
-def start_and_wait(out, min_lines, *extra):
+def start_and_wait(out, min_lines, *extra, config=None):
     """Starts a run and returns the process once runs.jsonl has min_lines lines."""
-    p = subprocess.Popen(run_args(out, *extra), stdout=subprocess.DEVNULL,
+    p = subprocess.Popen(run_args(out, *extra, config=config), stdout=subprocess.DEVNULL,
                          stderr=subprocess.PIPE, text=True)
     path = os.path.join(out, "runs.jsonl")
     deadline = time.time() + 120
@@ -460,9 +460,15 @@ def test_resume_guard():
 
 def test_lock():
     out = os.path.join(TMP, "locked")
-    first = start_and_wait(out, 1, "--jobs", "1", "--quiet")
+    # Longer runs than the others', so that the first is still running when the second has
+    # read its scenes (every scene's setup comes before the lock).
+    slow = os.path.join(TMP, "config_slow.yaml")
+    with open(slow, "w") as f:
+        f.write(CONFIG.replace("max_iterations: 30", "max_iterations: 400"))
+    first = start_and_wait(out, 1, "--jobs", "1", "--quiet", config=slow)
     t0 = time.time()
-    p = subprocess.run(run_args(out, "--resume", "--quiet"), capture_output=True, text=True)
+    p = subprocess.run(run_args(out, "--resume", "--quiet", config=slow), capture_output=True,
+                       text=True)
     took = time.time() - t0
     check(p.returncode == 2, f"second run: exit {p.returncode}\n{p.stderr}")
     check(f"{out}: in use by another pregrasp-bench process (pid {first.pid} on " in p.stderr,

@@ -86,7 +86,8 @@ TEST(BookDescent, EveryBundledCaseDescendsAndIsScoredByItsObjective) {
     EXPECT_NEAR(t.objective, expected, 1e-9 * std::abs(expected));
     ++scored;
   }
-  EXPECT_GE(runs, 9 * 14 * 3 - 14);
+  // Reconfiguration and Start-Set CHOMP always run; Pre-Grasp does where it has an o*.
+  EXPECT_GE(runs, 9 * 14 * 2);
   EXPECT_GE(scored, runs * 9 / 10);
 }
 

@@ -1,5 +1,5 @@
-// Every file in tests/tasks/bad_seeds/ is the seed file of scene book_01 (its first two
-// seeds) with exactly one defect; loading it must fail with exactly the message listed
+// Every file in tests/tasks/bad_seeds/ is the seed file of scene book_01 (scene/book_01.yaml, its
+// first two seeds) with exactly one defect; loading it must fail with exactly the message listed
 // here (file:line:column: key path: expected ..., got ...).
 #include <gtest/gtest.h>
 
@@ -17,8 +17,7 @@ namespace {
 const std::string kBadDir = std::string(PGB_SOURCE_DIR) + "/tests/tasks/bad_seeds/";
 
 const TaskContext& bookContext() {
-  static const TaskContext ctx(loadScene(std::string(PGB_SOURCE_DIR) + "/scenes/book_01.yaml"),
-                               ContextOptions{});
+  static const TaskContext ctx(loadScene(kBadDir + "scene/book_01.yaml"), ContextOptions{});
   return ctx;
 }
 

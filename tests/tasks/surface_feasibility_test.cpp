@@ -30,22 +30,22 @@ struct Fixture {
   Reconfiguration rec;
 };
 
-Fixture& book07() {
-  static Fixture f("book_07");
+Fixture& book05() {
+  static Fixture f("book_05");
   return f;
 }
 
-const SurfaceFeasibility& book07Surface() {
+const SurfaceFeasibility& book05Surface() {
   static const SurfaceFeasibility s =
-      computeSurfaceFeasibility(book07().ctx, book07().rec, Fixture::arm_options(), 5);
+      computeSurfaceFeasibility(book05().ctx, book05().rec, Fixture::arm_options(), 5);
   return s;
 }
 
 TEST(SurfaceFeasibility, AFeasibleCellsCostIsThePushTheArmFollows) {
-  const TaskContext& ctx = book07().ctx;
-  const Reconfiguration& rec = book07().rec;
+  const TaskContext& ctx = book05().ctx;
+  const Reconfiguration& rec = book05().rec;
   const PushProblem& pb = rec.problem();
-  const SurfaceFeasibility& f = book07Surface();
+  const SurfaceFeasibility& f = book05Surface();
   ASSERT_FALSE(f.cells.empty());
   const ArmFeasibleStartCost u(ctx.scene(), f, rec.costMap(),
                                pb.options().unreachable_penalty_per_m);
@@ -100,10 +100,10 @@ TEST(SurfaceFeasibility, AFeasibleCellsCostIsThePushTheArmFollows) {
 // finds pushes of the same lengths: the verdicts belong to the actions, not to the order of
 // the questions or to the IK's draws.
 TEST(SurfaceFeasibility, PushLengthsDoNotDependOnTheOrderOrTheSeed) {
-  const TaskContext& ctx = book07().ctx;
-  const Reconfiguration& rec = book07().rec;
+  const TaskContext& ctx = book05().ctx;
+  const Reconfiguration& rec = book05().rec;
   const PushProblem& pb = rec.problem();
-  const SurfaceFeasibility& f = book07Surface();
+  const SurfaceFeasibility& f = book05Surface();
   ArmPushPlanner other(ctx, pb, rec.costToCome(), Fixture::arm_options(), 99);
   int compared = 0;
   for (size_t n = f.cells.size(); n-- > 0;) {

@@ -17,8 +17,8 @@ world:
         - type: 1
           dimensions: [0.12, 0.16, 0.14]
       primitive_poses:
-        - position: {x: 0.6, y: 0.1, z: 0.81}
-          orientation: {x: 0, y: 0, z: 0.1986693, w: 0.9800666}
+        - position: {x: 0.96, y: 0.2, z: 0.81}
+          orientation: {x: 0, y: 0, z: 0.0998334, w: 0.9950042}
       meshes: []
       mesh_poses: []
       planes: []
@@ -36,7 +36,7 @@ world:
         - type: 3
           dimensions: [0.12, 0.045]   # SolidPrimitive CYLINDER: [height, radius]
       primitive_poses:
-        - position: {x: 1.05, y: 0.1, z: 0.8}
+        - position: {x: 1.05, y: 0.5, z: 0.8}
           orientation: {x: 0, y: 0, z: 0, w: 1}
       meshes: []
       mesh_poses: []
@@ -51,7 +51,7 @@ world:
         frame_id: right_wam_base
       id: bottle_2
       pose:
-        position: {x: 0.47, y: 0.72, z: -0.34}
+        position: {x: 0.57, y: 0.88, z: -0.34}
         orientation: {x: 0, y: 0, z: 0, w: 1}
       type: {key: '', db: ''}
       primitives:
@@ -75,7 +75,7 @@ world:
         frame_id: right_wam_base
       id: tall_3
       pose:
-        position: {x: 0.85, y: 0.08, z: -0.34}
+        position: {x: 0.8, y: 0.17, z: -0.34}
         orientation: {x: 0, y: 0, z: 0, w: 1}
       type: {key: '', db: ''}
       primitives:

@@ -1,0 +1,100 @@
+// The computed constraint surface (tasks/constraint_surface.h) against brute force: on a
+// hand-made scene, every side sampled on a grid 2.5 times finer, each sample with many IK
+// restarts from its own generator and no continuation from its neighbour. The graspable
+// stretches found so must be the pieces the scene's context computed, within 1 cm.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "core/rng.h"
+#include "scene/loader.h"
+#include "tasks/constraint_surface.h"
+#include "tasks/context.h"
+
+namespace pgb {
+namespace {
+
+const std::string kScene =
+    std::string(PGB_SOURCE_DIR) + "/tests/tasks/computed_surface/corner.yaml";
+
+struct Stretch {
+  int side = 0;
+  double lo = 0.0, hi = 0.0;
+};
+
+// Brute force: graspable samples every step_m along each side, attempts IK problems each.
+std::vector<Stretch> bruteForce(const TaskContext& ctx, double step_m, int attempts) {
+  const ComputedSurfaceSpec& spec = *ctx.scene().computed_surface;
+  const VecX home = *ctx.scene().robot.home;
+  KinematicsData data(ctx.model());
+  std::vector<Stretch> out;
+  for (size_t s = 0; s < spec.sides.size(); ++s) {
+    const ConstraintSurface& side = spec.sides[s];
+    bool open = false;
+    for (double x = side.free_min.x(); x <= side.free_max.x() + 1e-9; x += step_m) {
+      Iso3 pose = side.frame;
+      pose.translation() += x * side.frame.linear().col(0);
+      Rng rng(deriveSeed(77, "brute/" + side.name + "/" + std::to_string(x)));
+      const bool ok = ctx.solveGrasp(pose, home, rng, data, attempts).collision_free;
+      if (ok && !open) out.push_back({static_cast<int>(s), x, x});
+      if (ok) out.back().hi = x;
+      open = ok;
+    }
+  }
+  return out;
+}
+
+TEST(ComputedSurface, EqualsTheEdgeStretchesFoundByBruteForceIk) {
+  const TaskContext ctx(loadScene(kScene), ContextOptions{});
+  const ComputedSurface& c = ctx.computedSurface();
+  ASSERT_FALSE(c.pieces.empty());
+  // The scene's constraint is the computed pieces.
+  ASSERT_EQ(ctx.scene().constraint.size(), c.pieces.size());
+  // The mug splits the near edge: two pieces there; the left edge is out of reach.
+  EXPECT_EQ(std::count(c.piece_side.begin(), c.piece_side.end(), 0), 2);
+  EXPECT_EQ(std::count(c.piece_side.begin(), c.piece_side.end(), 2), 0);
+
+  const double tol = 0.01;
+  const std::vector<Stretch> brute = bruteForce(ctx, 0.004, 24);
+  std::vector<Stretch> wide;  // stretches at least 2 cm long: the grid cannot miss them
+  for (const Stretch& b : brute)
+    if (b.hi - b.lo >= 0.02) wide.push_back(b);
+  ASSERT_FALSE(wide.empty());
+  // Each computed piece is one brute-force stretch, ends within 1 cm ...
+  for (size_t p = 0; p < c.pieces.size(); ++p) {
+    const ConstraintSurface& piece = c.pieces[p];
+    const auto it = std::find_if(brute.begin(), brute.end(), [&](const Stretch& b) {
+      return b.side == c.piece_side[p] && std::abs(b.lo - piece.free_min.x()) <= tol &&
+             std::abs(b.hi - piece.free_max.x()) <= tol;
+    });
+    EXPECT_NE(it, brute.end()) << piece.name << " [" << piece.free_min.x() << ", "
+                               << piece.free_max.x() << "]";
+  }
+  // ... and each wide brute-force stretch is a computed piece.
+  for (const Stretch& b : wide) {
+    bool found = false;
+    for (size_t p = 0; p < c.pieces.size(); ++p)
+      found |= c.piece_side[p] == b.side && std::abs(b.lo - c.pieces[p].free_min.x()) <= tol &&
+               std::abs(b.hi - c.pieces[p].free_max.x()) <= tol;
+    EXPECT_TRUE(found) << "side " << b.side << " [" << b.lo << ", " << b.hi << "]";
+  }
+  // The summed length is the pieces' sample count times the step.
+  double length = 0.0;
+  for (const ConstraintSurface& piece : c.pieces) length += pieceLength(piece, 0.01);
+  EXPECT_NEAR(c.length_m, length, 1e-9);
+}
+
+TEST(ComputedSurface, AHandEnteredSurfaceIsKeptAsWritten) {
+  const Scene scene = loadScene(std::string(PGB_SOURCE_DIR) + "/tests/tasks/bad_seeds/scene/book_01.yaml");
+  ASSERT_FALSE(scene.computed_surface);
+  const TaskContext ctx(scene, ContextOptions{});
+  EXPECT_TRUE(ctx.computedSurface().pieces.empty());
+  ASSERT_EQ(ctx.scene().constraint.size(), 1u);
+  EXPECT_EQ(ctx.scene().constraint[0].name, "edge_0");
+}
+
+}  // namespace
+}  // namespace pgb
