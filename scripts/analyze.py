@@ -20,7 +20,7 @@ from typing import List, Optional, Sequence
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import pgb_runs as pr  # noqa: E402
+from pgb import groups as grouping, records, stats  # noqa: E402
 
 PAPER = {
     "success": "+29%",
@@ -106,7 +106,7 @@ def success_table(best, algorithms) -> Table:
         runs = list(best.get(a, {}).values())
         n = len(runs)
         k = sum(r.success for r in runs)
-        lo, hi = pr.wilson_interval(k, n)
+        lo, hi = stats.wilson_interval(k, n)
         rate = k / n if n else math.nan
         t.add([a, n, k, rate, lo, hi],
               [a, str(n), str(k), fpct(100 * rate), fpct(100 * lo), fpct(100 * hi)])
@@ -116,20 +116,20 @@ def success_table(best, algorithms) -> Table:
 
 def comparison(best, ref: str, other: str) -> dict:
     """Paired quantities of ref against other on one group."""
-    both = pr.common_cases(best, [ref, other])
+    both = grouping.common_cases(best, [ref, other])
     rb, ob = best.get(ref, {}), best.get(other, {})
     counts = {"both": 0, "ref_only": 0, "other_only": 0, "neither": 0}
     for c in both:
         s1, s2 = rb[c].success, ob[c].success
         counts["both" if s1 and s2 else "ref_only" if s1 else "other_only" if s2 else "neither"] += 1
-    cs = pr.common_successes(best, [ref, other])
+    cs = grouping.common_successes(best, [ref, other])
     ref_cost = [rb[c].cost_total for c in cs]
     other_cost = [ob[c].cost_total for c in cs]
     return {
         "paired_cases": len(both), "counts": counts, "common": cs,
         "ref_cost": ref_cost, "other_cost": other_cost,
-        "cost_t": pr.paired_t(other_cost, ref_cost),
-        "mcnemar_p": pr.mcnemar_exact(counts["ref_only"], counts["other_only"]),
+        "cost_t": stats.paired_t(other_cost, ref_cost),
+        "mcnemar_p": stats.mcnemar_exact(counts["ref_only"], counts["other_only"]),
     }
 
 
@@ -141,13 +141,13 @@ def cost_table(best, algorithms, ref: str) -> Table:
         if other == ref or ref not in best:
             continue
         cmp = comparison(best, ref, other)
-        rm, rs = pr.mean_sd(cmp["ref_cost"])
-        om, osd = pr.mean_sd(cmp["other_cost"])
-        imp = pr.improvement_pct(rm, om)
+        rm, rs = stats.mean_sd(cmp["ref_cost"])
+        om, osd = stats.mean_sd(cmp["other_cost"])
+        imp = stats.improvement_pct(rm, om)
         ct = cmp["cost_t"]
         t.add([ref, other, ct.n, rm, rs, om, osd, imp, ct.t, ct.df, ct.p, ct.report()],
               [ref, other, str(ct.n), f"{fnum(rm)} ± {fnum(rs)}", "", f"{fnum(om)} ± {fnum(osd)}", "",
-               fpct(imp), fnum(ct.t), str(ct.df), pr.format_p(ct.p), ct.report()])
+               fpct(imp), fnum(ct.t), str(ct.df), stats.format_p(ct.p), ct.report()])
     # Markdown folds mean and sd into one column each; the CSV keeps them apart.
     t.md_columns = ["reference", "other", "n_pairs", "reference mean ± sd", "other mean ± sd",
                     "improvement", "t", "df", "p", "report"]
@@ -175,7 +175,7 @@ def paired_success_table(best, algorithms, ref: str) -> Table:
         t.add([ref, other, n, c["both"], c["ref_only"], c["other_only"], c["neither"], rr, orr, diff, rel, p],
               [ref, other, str(n), str(c["both"]), str(c["ref_only"]), str(c["other_only"]),
                str(c["neither"]), fpct(100 * rr), fpct(100 * orr), f"{diff:+.1f}" if n else "n/a",
-               f"{rel:+.1f}%" if math.isfinite(rel) else "n/a", pr.format_p(p)])
+               f"{rel:+.1f}%" if math.isfinite(rel) else "n/a", stats.format_p(p)])
     t.notes.append("Cases where both algorithms have a run. McNemar: two-sided exact binomial test "
                    "on the discordant pairs (reference_only vs other_only, p = 1/2). "
                    "difference_pp: success-rate difference in percentage points; "
@@ -191,14 +191,14 @@ def time_table(best, algorithms, protocol: str) -> Table:
     for a in algorithms:
         runs = list(best.get(a, {}).values())
         times = [r.time_s for r in runs]
-        m, sd = pr.mean_sd(times)
+        m, sd = stats.mean_sd(times)
         med = float(np.median(times)) if times else math.nan
         cm = [r.cost_map_s for r in runs if r.cost_map_s is not None]
         op = [r.optimize_s for r in runs if r.optimize_s is not None]
-        row = [a, len(runs), m, med, sd, pr.mean_sd(cm)[0] if cm else None, pr.mean_sd(op)[0] if op else None]
+        row = [a, len(runs), m, med, sd, stats.mean_sd(cm)[0] if cm else None, stats.mean_sd(op)[0] if op else None]
         if protocol == "time_matched":
             rs = [r.restarts for r in runs if r.restarts is not None]
-            row.append(pr.mean_sd(rs)[0] if rs else None)
+            row.append(stats.mean_sd(rs)[0] if rs else None)
         t.add(row)
     t.notes.append("time_s of each case's recorded run (it includes what the algorithm needs, "
                    "e.g. the cost map); cost_map/optimize: means of time.cost_map_s / time.optimize_s "
@@ -216,14 +216,14 @@ def time_test_table(best, algorithms, baseline: str) -> Table:
     for a in algorithms:
         if a == baseline:
             continue
-        cs = pr.common_successes(best, [a, baseline])
+        cs = grouping.common_successes(best, [a, baseline])
         x = [best[a][c].time_s for c in cs]
         y = [best[baseline][c].time_s for c in cs]
-        pt = pr.paired_t(x, y)
-        t.add([a, baseline, pt.n, pr.mean_sd(x)[0], pr.mean_sd(y)[0], pt.mean_diff, pt.t, pt.df, pt.p,
+        pt = stats.paired_t(x, y)
+        t.add([a, baseline, pt.n, stats.mean_sd(x)[0], stats.mean_sd(y)[0], pt.mean_diff, pt.t, pt.df, pt.p,
                pt.report()],
-              [a, baseline, str(pt.n), fnum(pr.mean_sd(x)[0]), fnum(pr.mean_sd(y)[0]), fnum(pt.mean_diff),
-               fnum(pt.t), str(pt.df), pr.format_p(pt.p), pt.report()])
+              [a, baseline, str(pt.n), fnum(stats.mean_sd(x)[0]), fnum(stats.mean_sd(y)[0]), fnum(pt.mean_diff),
+               fnum(pt.t), str(pt.df), stats.format_p(pt.p), pt.report()])
     t.notes.append("t of algorithm - baseline (positive: the algorithm is slower), df = n_pairs - 1.")
     return t
 
@@ -263,7 +263,7 @@ def failure_table(best, algorithms, task=None) -> Table:
         for r in best.get(a, {}).values():
             if not r.success:
                 counts[a][r.status] = counts[a].get(r.status, 0) + 1
-    statuses = [s for s in pr.STATUSES
+    statuses = [s for s in records.STATUSES
                 if any(s in counts[a] for a in algorithms)
                 or (task == "book" and s in RECONFIGURATION_FAILURES)]
     for s in statuses:
@@ -279,11 +279,11 @@ def failure_table(best, algorithms, task=None) -> Table:
 def alpha_table(runs, task: str) -> Table:
     t = Table("cost_vs_alpha", f"Total cost vs alpha ({task}, cases where all algorithms succeed)",
               ["alpha", "algorithm", "n", "mean", "ci95_lo", "ci95_hi"])
-    curves = pr.alpha_curve(runs, common=True)
+    curves = stats.alpha_curve(runs, common=True)
     for alg, pts in curves.items():
         for (a, n, m, lo, hi) in pts:
             t.add([a, alg, n, m, lo, hi])
-    t.rows.sort(key=lambda r: (r[0], pr.order_algorithms(curves).index(r[1])))
+    t.rows.sort(key=lambda r: (r[0], grouping.order_algorithms(curves).index(r[1])))
     t.md_rows = [[fnum(r[0]), r[1], str(r[2]), fnum(r[3]), fnum(r[4]), fnum(r[5])] for r in t.rows]
     t.notes.append("95% CI: mean ± t(0.975, n-1) sd / sqrt(n).")
     return t
@@ -299,17 +299,17 @@ COUNTERPARTS = {
 
 def common_cost_table(best, algorithms, ref: str) -> Table:
     """Cost of every algorithm on the cases where all of them succeed, as a ratio to ref."""
-    cs = pr.common_successes(best, algorithms)
+    cs = grouping.common_successes(best, algorithms)
     t = Table("common_cost", f"Cost on the {len(cs)} cases where every algorithm succeeds",
               ["algorithm", "n", "cost_mean", "cost_sd", "transport_mean", "reconfiguration_mean",
                "ratio_to_reference", "time_mean_s"])
-    ref_mean = pr.mean_sd([best[ref][c].cost_total for c in cs])[0] if ref in best else math.nan
+    ref_mean = stats.mean_sd([best[ref][c].cost_total for c in cs])[0] if ref in best else math.nan
     for a in algorithms:
         costs = [best[a][c].cost_total for c in cs]
-        m, sd = pr.mean_sd(costs)
-        tr = pr.mean_sd([best[a][c].cost_transport for c in cs])[0]
-        rc = pr.mean_sd([best[a][c].cost_reconfiguration for c in cs])[0]
-        tm = pr.mean_sd([best[a][c].time_s for c in cs])[0]
+        m, sd = stats.mean_sd(costs)
+        tr = stats.mean_sd([best[a][c].cost_transport for c in cs])[0]
+        rc = stats.mean_sd([best[a][c].cost_reconfiguration for c in cs])[0]
+        tm = stats.mean_sd([best[a][c].time_s for c in cs])[0]
         ratio = m / ref_mean if cs and ref_mean and math.isfinite(ref_mean) else math.nan
         t.add([a, len(cs), m, sd, tr, rc, ratio, tm],
               [a, str(len(cs)), f"{fnum(m)} ± {fnum(sd)}", "", fnum(tr), fnum(rc),
@@ -339,17 +339,17 @@ def counterpart_table(best, algorithms) -> Table:
         br = (k["both"] + k["ref_only"]) / n if n else math.nan
         cr = (k["both"] + k["other_only"]) / n if n else math.nan
         cs = cmp["common"]
-        bm, cm = pr.mean_sd(cmp["ref_cost"])[0], pr.mean_sd(cmp["other_cost"])[0]
-        ct = pr.paired_t(cmp["ref_cost"], cmp["other_cost"])  # baseline - chomp
+        bm, cm = stats.mean_sd(cmp["ref_cost"])[0], stats.mean_sd(cmp["other_cost"])[0]
+        ct = stats.paired_t(cmp["ref_cost"], cmp["other_cost"])  # baseline - chomp
         bt = [best[b][x].time_s for x in cs]
         chomp_t = [best[c][x].time_s for x in cs]
-        btm, ctm = pr.mean_sd(bt)[0], pr.mean_sd(chomp_t)[0]
-        tt = pr.paired_t(bt, chomp_t)
+        btm, ctm = stats.mean_sd(bt)[0], stats.mean_sd(chomp_t)[0]
+        tt = stats.paired_t(bt, chomp_t)
         cost_ratio = bm / cm if cs and cm else math.nan
         time_ratio = btm / ctm if cs and ctm else math.nan
         t.add([b, c, n, br, cr, cmp["mcnemar_p"], len(cs), bm, cm, cost_ratio, ct.t, ct.df, ct.p,
                btm, ctm, time_ratio, tt.t, tt.p],
-              [b, c, str(n), fpct(100 * br), fpct(100 * cr), pr.format_p(cmp["mcnemar_p"]),
+              [b, c, str(n), fpct(100 * br), fpct(100 * cr), stats.format_p(cmp["mcnemar_p"]),
                str(len(cs)), fnum(bm), fnum(cm), fnum(cost_ratio, 3), ct.report(), "", "",
                fnum(btm), fnum(ctm), fnum(time_ratio, 3), tt.report(), ""])
     t.md_columns = ["baseline", "chomp", "cases", "baseline success", "chomp success", "McNemar",
@@ -367,10 +367,10 @@ def counterpart_table(best, algorithms) -> Table:
 
 # --------------------------------------------------------------------------- driver
 
-def group_tables(key: pr.GroupKey, runs, baseline: str) -> List[Table]:
-    best = pr.best_per_case(runs)
-    algorithms = pr.order_algorithms(best)
-    ref = pr.REFERENCE_ALGORITHM
+def group_tables(key: grouping.GroupKey, runs, baseline: str) -> List[Table]:
+    best = grouping.best_per_case(runs)
+    algorithms = grouping.order_algorithms(best)
+    ref = records.REFERENCE_ALGORITHM
     tables = [success_table(best, algorithms)]
     if ref in best:
         tables += [cost_table(best, algorithms, ref), paired_success_table(best, algorithms, ref)]
@@ -385,7 +385,7 @@ def group_tables(key: pr.GroupKey, runs, baseline: str) -> List[Table]:
 
 
 def paper_comparison(groups, baseline: str, h1_protocol: str) -> List[str]:
-    ref = pr.REFERENCE_ALGORITHM
+    ref = records.REFERENCE_ALGORITHM
     out = ["## Comparison with the paper (H1, Sec. VI-A1)", ""]
     out.append(f"Ours: protocol `{h1_protocol}`, {ref} against {baseline}; "
                "cost and time on the cases where both succeed.")
@@ -395,7 +395,7 @@ def paper_comparison(groups, baseline: str, h1_protocol: str) -> List[str]:
         out.append(f"No `{h1_protocol}` runs: comparison not available.")
         return out + [""]
     for key, runs in h1:
-        best = pr.best_per_case(runs)
+        best = grouping.best_per_case(runs)
         if ref not in best or baseline not in best:
             out.append(f"{key.title()}: needs both {ref} and {baseline}; not available.")
             out.append("")
@@ -406,13 +406,13 @@ def paper_comparison(groups, baseline: str, h1_protocol: str) -> List[str]:
         br = (c["both"] + c["other_only"]) / n if n else math.nan
         diff = 100 * (rr - br)
         rel = 100 * (rr - br) / br if br > 0 else math.nan
-        rm, om = pr.mean_sd(cmp["ref_cost"])[0], pr.mean_sd(cmp["other_cost"])[0]
-        imp = pr.improvement_pct(rm, om)
+        rm, om = stats.mean_sd(cmp["ref_cost"])[0], stats.mean_sd(cmp["other_cost"])[0]
+        imp = stats.improvement_pct(rm, om)
         cs = cmp["common"]
-        time_t = pr.paired_t([best[ref][x].time_s for x in cs], [best[baseline][x].time_s for x in cs])
+        time_t = stats.paired_t([best[ref][x].time_s for x in cs], [best[baseline][x].time_s for x in cs])
         rel_text = f", relative {rel:+.1f}%" if math.isfinite(rel) else ""
         ours_success = (f"{diff:+.1f} percentage points ({fpct(100 * rr)} vs {fpct(100 * br)}, "
-                        f"n = {n}{rel_text}; McNemar {pr.format_p(cmp['mcnemar_p'])})") if n else "n/a"
+                        f"n = {n}{rel_text}; McNemar {stats.format_p(cmp['mcnemar_p'])})") if n else "n/a"
         if math.isfinite(imp):
             ours_cost = f"{abs(imp):.1f}% {'lower' if imp >= 0 else 'higher'} ({fnum(rm)} vs {fnum(om)})"
         else:
@@ -431,7 +431,7 @@ def paper_comparison(groups, baseline: str, h1_protocol: str) -> List[str]:
 def write_summary(path, run_dir, manifest, runs, warnings, groups, tables_by_group, baseline, h1_protocol):
     lines = ["# pregrasp-bench results", ""]
     lines.append(f"Run directory: `{run_dir}`; {len(runs)} records.")
-    fields = pr.manifest_fields(manifest)
+    fields = records.manifest_fields(manifest)
     if fields:
         lines += ["", "| manifest | value |", "|---|---|"]
         lines += [f"| {k} | `{v}` |" for k, v in fields]
@@ -439,13 +439,13 @@ def write_summary(path, run_dir, manifest, runs, warnings, groups, tables_by_gro
         lines += ["", f"Warnings ({len(warnings)}):", ""] + [f"* {w}" for w in warnings]
     lines += ["", "| task | protocol | alpha | runs | algorithms |", "|---|---|---|---|---|"]
     for key, rs in groups.items():
-        algs = ", ".join(pr.order_algorithms({r.algorithm for r in rs}))
+        algs = ", ".join(grouping.order_algorithms({r.algorithm for r in rs}))
         lines.append(f"| {key.task} | {key.protocol} | {'' if key.alpha is None else f'{key.alpha:g}'} "
                      f"| {len(rs)} | {algs} |")
     lines += [""] + paper_comparison(groups, baseline, h1_protocol)
     for key, tables in tables_by_group:
         lines += [f"## {key.title()}", ""]
-        reduced = pr.repeated_cases(groups[key]) if key in groups else 0
+        reduced = grouping.repeated_cases(groups[key]) if key in groups else 0
         if reduced:
             lines += [f"{reduced} runs repeat a (case, algorithm) and were reduced to the best run.", ""]
         for t in tables:
@@ -462,10 +462,10 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description="Tables and statistics from a pregrasp-bench run directory.")
     parser.add_argument("dir", metavar="DIR", help="run directory holding runs.jsonl")
     parser.add_argument("--out", metavar="OUTDIR", help="output directory (default DIR/tables)")
-    parser.add_argument("--baseline-algorithm", default=pr.DEFAULT_BASELINE,
+    parser.add_argument("--baseline-algorithm", default=records.DEFAULT_BASELINE,
                         help="algorithm the time t-test and the paper comparison use as baseline "
                              "(default %(default)s)")
-    parser.add_argument("--h1-protocol", default=pr.H1_PROTOCOL, choices=pr.PROTOCOLS,
+    parser.add_argument("--h1-protocol", default=records.H1_PROTOCOL, choices=records.PROTOCOLS,
                         help="protocol compared with the paper's H1 figures (default %(default)s)")
     args = parser.parse_args(argv)
 
@@ -473,20 +473,20 @@ def main(argv=None) -> int:
 
     def collect(msg):
         warnings.append(msg)
-        pr.warn(msg)
+        records.warn(msg)
 
     try:
-        runs = pr.load_runs(args.dir, warn_fn=collect)
-    except pr.InputError as e:
+        runs = records.load_runs(args.dir, warn_fn=collect)
+    except records.InputError as e:
         print(f"error: {e}", file=sys.stderr)
-        return pr.EXIT_BAD_INPUT
-    manifest = pr.load_manifest(args.dir, warn_fn=collect)
+        return records.EXIT_BAD_INPUT
+    manifest = records.load_manifest(args.dir, warn_fn=collect)
     run_dir = args.dir if os.path.isdir(args.dir) else (os.path.dirname(args.dir) or ".")
     outdir = args.out or os.path.join(run_dir, "tables")
     if not any(r.algorithm == args.baseline_algorithm for r in runs):
         collect(f"baseline algorithm {args.baseline_algorithm} has no runs")
 
-    groups = pr.split_groups(runs)
+    groups = grouping.split_groups(runs)
     tables_by_group = [(key, group_tables(key, rs, args.baseline_algorithm)) for key, rs in groups.items()]
     try:
         os.makedirs(outdir, exist_ok=True)
@@ -498,7 +498,7 @@ def main(argv=None) -> int:
         for task in sorted({r.task for r in runs if r.protocol == "alpha_sweep"}):
             t = alpha_table([r for r in runs if r.task == task], task)
             t.write(outdir, f"{task}_alpha_sweep")
-            tables_by_group.append((pr.GroupKey(task, "alpha_sweep", None), [t]))
+            tables_by_group.append((grouping.GroupKey(task, "alpha_sweep", None), [t]))
             written += 2
         write_summary(os.path.join(outdir, "summary.md"), args.dir, manifest, runs, warnings, groups,
                       tables_by_group, args.baseline_algorithm, args.h1_protocol)
@@ -506,7 +506,7 @@ def main(argv=None) -> int:
         print(f"error: cannot write to {outdir}: {e}", file=sys.stderr)
         return 1
     print(f"{len(runs)} runs, {len(groups)} groups: wrote {written + 1} files to {outdir}")
-    return pr.EXIT_OK
+    return records.EXIT_OK
 
 
 if __name__ == "__main__":

@@ -25,7 +25,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import pgb_runs as pr  # noqa: E402
+from pgb import groups, records, stats  # noqa: E402
 
 # Figure sizes in inches; the PNG is (width * dpi) x (height * dpi) pixels.
 FIG6_SIZE = (12.0, 4.0)
@@ -64,8 +64,8 @@ def _bar_ci(ax, xs, means, los, his, colors, **kw):
 
 def fig6(runs, task: str, path: str, dpi: float) -> str:
     """Fig. 6 for one task's H1 runs; returns a short description."""
-    best = pr.best_per_case(runs)
-    algorithms = pr.order_algorithms(best)
+    best = groups.best_per_case(runs)
+    algorithms = groups.order_algorithms(best)
     xs = np.arange(len(algorithms))
     cols = [color(a, i) for i, a in enumerate(algorithms)]
     fig, axes = plt.subplots(1, 3, figsize=FIG6_SIZE, dpi=dpi)
@@ -76,7 +76,7 @@ def fig6(runs, task: str, path: str, dpi: float) -> str:
     for a in algorithms:
         rs = list(best[a].values())
         k, n = sum(r.success for r in rs), len(rs)
-        lo, hi = pr.wilson_interval(k, n)
+        lo, hi = stats.wilson_interval(k, n)
         rates.append(100.0 * k / n)
         los.append(100.0 * lo)
         his.append(100.0 * hi)
@@ -87,10 +87,10 @@ def fig6(runs, task: str, path: str, dpi: float) -> str:
 
     # (b) total cost on the cases where every algorithm succeeds, mean with 95% CI
     ax = axes[1]
-    cases = pr.common_successes(best, algorithms)
+    cases = groups.common_successes(best, algorithms)
     means, los, his = [], [], []
     for a in algorithms:
-        m, lo, hi = pr.mean_ci([best[a][c].cost_total for c in cases])
+        m, lo, hi = stats.mean_ci([best[a][c].cost_total for c in cases])
         means.append(m)
         los.append(lo)
         his.append(hi)
@@ -106,7 +106,7 @@ def fig6(runs, task: str, path: str, dpi: float) -> str:
     stacked = False
     for i, a in enumerate(algorithms):
         rs = list(best[a].values())
-        m, lo, hi = pr.mean_ci([r.time_s for r in rs])
+        m, lo, hi = stats.mean_ci([r.time_s for r in rs])
         cm = [r.cost_map_s for r in rs if r.cost_map_s is not None]
         cm_mean = float(np.mean(cm)) if len(cm) == len(rs) and cm else 0.0
         yerr = [[max(0.0, m - lo)], [max(0.0, hi - m)]]
@@ -134,7 +134,7 @@ def fig6(runs, task: str, path: str, dpi: float) -> str:
 
 def fig8(runs, task: str, path: str, dpi: float, common: bool) -> str:
     """Fig. 8 for one task's alpha_sweep runs; returns a short description."""
-    curves = pr.alpha_curve(runs, common=common)
+    curves = stats.alpha_curve(runs, common=common)
     fig, ax = plt.subplots(figsize=FIG8_SIZE, dpi=dpi)
     for i, (alg, pts) in enumerate(curves.items()):
         pts = [p for p in pts if p[1] > 0]
@@ -145,7 +145,7 @@ def fig8(runs, task: str, path: str, dpi: float, common: bool) -> str:
         lo = np.array([p[3] for p in pts])
         hi = np.array([p[4] for p in pts])
         c = color(alg, i)
-        ax.plot(a, m, marker="o", color=c, label=pr.label(alg))
+        ax.plot(a, m, marker="o", color=c, label=groups.label(alg))
         ax.fill_between(a, lo, hi, color=c, alpha=0.2, linewidth=0)
     ns = sorted({p[1] for pts in curves.values() for p in pts})
     ax.set_xlabel(r"$\alpha$ (0: transport cost only, 1: reconfiguration cost only)")
@@ -169,7 +169,7 @@ def main(argv=None) -> int:
     parser.add_argument("--out", metavar="OUTDIR", help="output directory (default DIR/figures)")
     parser.add_argument("--dpi", type=float, default=100.0,
                         help="resolution; Fig. 6 is 12 x 4 in, Fig. 8 is 6 x 4.5 in (default %(default)s)")
-    parser.add_argument("--h1-protocol", default=pr.H1_PROTOCOL, choices=pr.PROTOCOLS,
+    parser.add_argument("--h1-protocol", default=records.H1_PROTOCOL, choices=records.PROTOCOLS,
                         help="protocol Fig. 6 shows (default %(default)s)")
     parser.add_argument("--fig8-cases", default="common", choices=("common", "all"),
                         help="Fig. 8 over the cases where all algorithms succeed at each alpha "
@@ -179,10 +179,10 @@ def main(argv=None) -> int:
         parser.error("--dpi must be positive")
 
     try:
-        runs = pr.load_runs(args.dir)
-    except pr.InputError as e:
+        runs = records.load_runs(args.dir)
+    except records.InputError as e:
         print(f"error: {e}", file=sys.stderr)
-        return pr.EXIT_BAD_INPUT
+        return records.EXIT_BAD_INPUT
     run_dir = args.dir if os.path.isdir(args.dir) else (os.path.dirname(args.dir) or ".")
     outdir = args.out or os.path.join(run_dir, "figures")
     tasks = sorted({r.task for r in runs})
@@ -204,7 +204,7 @@ def main(argv=None) -> int:
     except OSError as e:
         print(f"error: cannot write to {outdir}: {e}", file=sys.stderr)
         return 1
-    return pr.EXIT_OK
+    return records.EXIT_OK
 
 
 if __name__ == "__main__":

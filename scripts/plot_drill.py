@@ -36,8 +36,8 @@ from collections import OrderedDict
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import pgb_runs  # noqa: E402
-from pgb_runs import InputError  # noqa: E402
+from pgb import records  # noqa: E402
+from pgb.records import InputError  # noqa: E402
 
 EXIT_OK = 0
 EXIT_BAD_INPUT = 2
@@ -48,9 +48,9 @@ def wrap(a):
 
 
 def load_traces(directory):
-    return pgb_runs.load_drill_traces(
+    return records.load_drill_traces(
         directory,
-        fields=pgb_runs.DRILL_TRACE_FIELDS + ("steps", "seed_parts", "parts", "torque", "arm_base", "status"),
+        fields=records.DRILL_TRACE_FIELDS + ("steps", "seed_parts", "parts", "torque", "arm_base", "status"),
         hint=f"run `pregrasp-bench run scenes/drill_*.yaml --config configs/drill_beta_f.yaml --out {directory}`")
 
 

@@ -36,8 +36,8 @@ import numpy as np  # noqa: E402
 from matplotlib.patches import Polygon, Rectangle  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import pgb_runs  # noqa: E402
-from pgb_runs import InputError  # noqa: E402
+from pgb import records  # noqa: E402
+from pgb.records import InputError  # noqa: E402
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -608,7 +608,7 @@ def fig_arm(g, out, dpi):
 
 
 def load_drill_traces(run_dir):
-    return pgb_runs.load_drill_traces(run_dir)
+    return records.load_drill_traces(run_dir)
 
 
 def fig_drill(traces, geos, title, out, dpi, max_cases=6):

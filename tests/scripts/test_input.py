@@ -6,8 +6,8 @@ import tempfile
 import unittest
 
 import support
-import pgb_runs as pr
 import synth
+from pgb import groups, records
 
 
 def small_records():
@@ -26,7 +26,7 @@ class LoaderTest(unittest.TestCase):
         recs = small_records()
         synth.write_dir(self.dir, recs, torn_tail='{"schema": 1, "key": "ab')
         warnings = []
-        runs = pr.load_runs(self.dir, warn_fn=warnings.append)
+        runs = records.load_runs(self.dir, warn_fn=warnings.append)
         self.assertEqual(len(runs), len(recs))
         self.assertEqual(len(warnings), 1)
         self.assertIn(f":{len(recs) + 1}:", warnings[0])
@@ -39,8 +39,8 @@ class LoaderTest(unittest.TestCase):
     def test_malformed_middle_line_exits_2_with_line_number(self):
         recs = small_records()
         synth.write_dir(self.dir, recs, raw_lines={4: '{"schema": 1, "key": '})
-        with self.assertRaises(pr.InputError) as ctx:
-            pr.load_runs(self.dir)
+        with self.assertRaises(records.InputError) as ctx:
+            records.load_runs(self.dir)
         self.assertIn("runs.jsonl:5:", str(ctx.exception))
         for script in ("analyze.py", "plot.py"):
             res = support.run_script(script, self.dir)
@@ -77,9 +77,9 @@ class LoaderTest(unittest.TestCase):
             "object": [1, 2, 3],
         }
         for name, obj in cases.items():
-            with self.assertRaises(pr.InputError, msg=name):
-                pr.parse_record(obj, "x:1", 1)
-        ok = pr.parse_record(dict(base, success=False, status="collision", cost=None), "x:1", 1)
+            with self.assertRaises(records.InputError, msg=name):
+                records.parse_record(obj, "x:1", 1)
+        ok = records.parse_record(dict(base, success=False, status="collision", cost=None), "x:1", 1)
         self.assertIsNone(ok.cost_total)
 
     def test_missing_file_and_empty_file(self):
@@ -97,7 +97,7 @@ class LoaderTest(unittest.TestCase):
         again = dict(recs[0], time_s=99.0)
         synth.write_dir(self.dir, recs + [again])
         warnings = []
-        runs = pr.load_runs(self.dir, warn_fn=warnings.append)
+        runs = records.load_runs(self.dir, warn_fn=warnings.append)
         self.assertEqual(len(runs), len(recs))
         self.assertEqual([r.time_s for r in runs if r.key == recs[0]["key"]], [99.0])
         self.assertEqual(len(warnings), 1)
@@ -109,24 +109,24 @@ class LoaderTest(unittest.TestCase):
                      cost={"total": 1e6, "transport": None, "reconfiguration": None})
         fail = dict(first, key="k-fail", success=False, status="timeout", cost=None)
         synth.write_dir(self.dir, recs + [worse, fail])
-        runs = pr.load_runs(self.dir)
-        best = pr.best_per_case(runs)
+        runs = records.load_runs(self.dir)
+        best = groups.best_per_case(runs)
         chosen = best[first["algorithm"]][(first["scene"], first["seed"])]
         if first["success"]:
             self.assertEqual(chosen.key, first["key"])
         else:
             self.assertEqual(chosen.key, "k-worse")
-        self.assertEqual(pr.repeated_cases(runs), 2)
+        self.assertEqual(groups.repeated_cases(runs), 2)
 
     def test_manifest_fields(self):
         synth.write_dir(self.dir, small_records())
-        fields = dict(pr.manifest_fields(pr.load_manifest(self.dir)))
+        fields = dict(records.manifest_fields(records.load_manifest(self.dir)))
         self.assertEqual(fields["git_sha"], "abc1234")
         self.assertEqual(fields["tool_version"], "0.1.0")
         with open(os.path.join(self.dir, "manifest.json"), "w") as f:
             f.write("{not json")
         warnings = []
-        self.assertIsNone(pr.load_manifest(self.dir, warn_fn=warnings.append))
+        self.assertIsNone(records.load_manifest(self.dir, warn_fn=warnings.append))
         self.assertEqual(len(warnings), 1)
 
     def test_bad_usage_exits_2(self):

@@ -1,4 +1,4 @@
-"""Statistics of pgb_runs against hand-computed values and independent formulas."""
+"""Statistics of pgb.stats against hand-computed values and independent formulas."""
 
 import math
 import unittest
@@ -7,7 +7,7 @@ import numpy as np
 from scipy import stats
 
 import support  # noqa: F401  (puts scripts/ on sys.path)
-import pgb_runs as pr
+from pgb import stats as pgb_stats
 
 
 class WilsonTest(unittest.TestCase):
@@ -15,30 +15,30 @@ class WilsonTest(unittest.TestCase):
         # p = 0.8, n = 10, z = 1.959964: denom = 1 + z^2/n = 1.384146,
         # centre = (0.8 + 0.192073) / 1.384146 = 0.716740,
         # half = z sqrt(0.016 + 0.0096036) / 1.384146 = 0.226578  ->  [0.4902, 0.9433]
-        lo, hi = pr.wilson_interval(8, 10)
+        lo, hi = pgb_stats.wilson_interval(8, 10)
         self.assertAlmostEqual(lo, 0.4902, places=4)
         self.assertAlmostEqual(hi, 0.9433, places=4)
 
     def test_hand_computed_edges(self):
-        lo, hi = pr.wilson_interval(0, 10)      # upper = z^2/n / (1 + z^2/n) = 0.2775
+        lo, hi = pgb_stats.wilson_interval(0, 10)      # upper = z^2/n / (1 + z^2/n) = 0.2775
         self.assertEqual(lo, 0.0)
         self.assertAlmostEqual(hi, 0.2775, places=4)
-        lo, hi = pr.wilson_interval(10, 10)
+        lo, hi = pgb_stats.wilson_interval(10, 10)
         self.assertAlmostEqual(lo, 0.7225, places=4)
         self.assertEqual(hi, 1.0)
-        lo, hi = pr.wilson_interval(50, 100)    # 0.5 -/+ 0.0962
+        lo, hi = pgb_stats.wilson_interval(50, 100)    # 0.5 -/+ 0.0962
         self.assertAlmostEqual(lo, 0.4038, places=4)
         self.assertAlmostEqual(hi, 0.5962, places=4)
 
     def test_against_scipy(self):
         for k, n in [(1, 3), (17, 40), (101, 126), (62, 126)]:
             ci = stats.binomtest(k, n).proportion_ci(confidence_level=0.95, method="wilson")
-            lo, hi = pr.wilson_interval(k, n)
+            lo, hi = pgb_stats.wilson_interval(k, n)
             self.assertAlmostEqual(lo, ci.low, places=9)
             self.assertAlmostEqual(hi, ci.high, places=9)
 
     def test_empty(self):
-        self.assertTrue(all(math.isnan(v) for v in pr.wilson_interval(0, 0)))
+        self.assertTrue(all(math.isnan(v) for v in pgb_stats.wilson_interval(0, 0)))
 
 
 class PairedTTest(unittest.TestCase):
@@ -49,7 +49,7 @@ class PairedTTest(unittest.TestCase):
         d = x - y
         t_manual = d.mean() / (d.std(ddof=1) / math.sqrt(d.size))
         p_manual = 2 * stats.t.sf(abs(t_manual), d.size - 1)
-        pt = pr.paired_t(x, y)
+        pt = pgb_stats.paired_t(x, y)
         self.assertEqual(pt.df, 50)
         self.assertEqual(pt.n, 51)
         self.assertAlmostEqual(pt.t, t_manual, places=9)
@@ -57,12 +57,12 @@ class PairedTTest(unittest.TestCase):
         self.assertAlmostEqual(pt.mean_diff, d.mean(), places=12)
 
     def test_report_format(self):
-        self.assertEqual(pr.format_t(pr.PairedT(51, 50, 1.0, 16.5849, 1e-20)), "t(50) = 16.58, p < 0.001")
-        self.assertEqual(pr.format_t(pr.PairedT(10, 9, 1.0, -2.1234, 0.0626)), "t(9) = -2.12, p = 0.063")
-        self.assertIn("n/a", pr.format_t(pr.paired_t([1.0], [2.0])))
+        self.assertEqual(pgb_stats.format_t(pgb_stats.PairedT(51, 50, 1.0, 16.5849, 1e-20)), "t(50) = 16.58, p < 0.001")
+        self.assertEqual(pgb_stats.format_t(pgb_stats.PairedT(10, 9, 1.0, -2.1234, 0.0626)), "t(9) = -2.12, p = 0.063")
+        self.assertIn("n/a", pgb_stats.format_t(pgb_stats.paired_t([1.0], [2.0])))
 
     def test_degenerate(self):
-        pt = pr.paired_t([1.0, 2.0, 3.0], [0.0, 1.0, 2.0])  # constant difference
+        pt = pgb_stats.paired_t([1.0, 2.0, 3.0], [0.0, 1.0, 2.0])  # constant difference
         self.assertTrue(math.isnan(pt.t))
         self.assertEqual(pt.df, 2)
 
@@ -71,23 +71,23 @@ class McNemarTest(unittest.TestCase):
     def test_against_binomtest(self):
         for b, c in [(0, 0), (1, 0), (5, 5), (13, 2), (2, 13), (53, 11), (30, 41), (0, 9)]:
             expected = 1.0 if b + c == 0 else stats.binomtest(b, b + c, 0.5).pvalue
-            self.assertAlmostEqual(pr.mcnemar_exact(b, c), expected, places=12, msg=f"b={b} c={c}")
+            self.assertAlmostEqual(pgb_stats.mcnemar_exact(b, c), expected, places=12, msg=f"b={b} c={c}")
 
 
 class MeansTest(unittest.TestCase):
     def test_improvement(self):
-        self.assertAlmostEqual(pr.improvement_pct(88.0, 100.0), 12.0)
-        self.assertAlmostEqual(pr.improvement_pct(110.0, 100.0), -10.0)
-        self.assertTrue(math.isnan(pr.improvement_pct(1.0, 0.0)))
+        self.assertAlmostEqual(pgb_stats.improvement_pct(88.0, 100.0), 12.0)
+        self.assertAlmostEqual(pgb_stats.improvement_pct(110.0, 100.0), -10.0)
+        self.assertTrue(math.isnan(pgb_stats.improvement_pct(1.0, 0.0)))
 
     def test_mean_ci(self):
         v = [1.0, 2.0, 4.0, 7.0]
-        m, lo, hi = pr.mean_ci(v)
+        m, lo, hi = pgb_stats.mean_ci(v)
         half = stats.t.ppf(0.975, 3) * np.std(v, ddof=1) / 2.0
         self.assertAlmostEqual(m, 3.5)
         self.assertAlmostEqual(lo, 3.5 - half)
         self.assertAlmostEqual(hi, 3.5 + half)
-        self.assertEqual(pr.mean_ci([2.0]), (2.0, 2.0, 2.0))
+        self.assertEqual(pgb_stats.mean_ci([2.0]), (2.0, 2.0, 2.0))
 
 
 if __name__ == "__main__":
