@@ -22,217 +22,17 @@ Writes, into OUTDIR (default DIR):
   trajectory; with ``--derate F``, how many lifts at o_s and at o_tau would stay
   within F times the effort limits (a post-hoc reading of the same ratios).
 
+The work is done by pgb/drill.py.
+
 Exit codes: 0 success, 2 bad input (message on stderr).
 """
 
 import argparse
-import csv
-import json
-import math
 import os
 import sys
-from collections import OrderedDict
-
-import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from pgb import records  # noqa: E402
-from pgb.records import InputError  # noqa: E402
-
-EXIT_OK = 0
-EXIT_BAD_INPUT = 2
-
-
-def wrap(a):
-    return (a + math.pi) % (2 * math.pi) - math.pi
-
-
-def load_traces(directory):
-    return records.load_drill_traces(
-        directory,
-        fields=records.DRILL_TRACE_FIELDS + ("steps", "seed_parts", "parts", "torque", "arm_base", "status"),
-        hint=f"run `pregrasp-bench run scenes/drill_*.yaml --config configs/drill_beta_f.yaml --out {directory}`")
-
-
-def load_scenes(directory):
-    """Table boxes and drill sizes of the scenes in the manifest (None when unreadable)."""
-    out = {}
-    try:
-        import yaml
-    except ImportError:
-        return out
-    manifest = os.path.join(directory, "manifest.json")
-    if not os.path.isfile(manifest):
-        return out
-    with open(manifest, encoding="utf-8") as f:
-        m = json.load(f)
-    for scene_file in m.get("config", {}).get("scenes", []):
-        candidates = [scene_file, os.path.join(os.path.dirname(directory), scene_file)]
-        here = os.path.dirname(os.path.abspath(__file__))
-        candidates.append(os.path.join(here, "..", scene_file))
-        path = next((c for c in candidates if os.path.isfile(c)), None)
-        if path is None:
-            continue
-        with open(path, encoding="utf-8") as f:
-            s = yaml.safe_load(f)
-        name = s.get("name", os.path.splitext(os.path.basename(path))[0])
-        table = None
-        for o in s["world"]["collision_objects"]:
-            if o["id"] == s["support"]:
-                dims = o["primitives"][0]["dimensions"]
-                pos = o["primitive_poses"][0].get("position", [0, 0, 0])
-                off = o.get("pose", {}).get("position", [0, 0, 0])
-                table = (pos[0] + off[0], pos[1] + off[1], dims[0], dims[1])
-        out[name] = {"table": table, "size": s["object"]["size"]}
-    return out
-
-
-def weight_label(t):
-    return f"βf={t['beta_f']:g}, βd={t['beta_d']:g}"
-
-
-def weights_of(traces):
-    seen = OrderedDict()
-    for t in traces:
-        seen[(t["beta_f"], t["beta_d"])] = None
-    return list(seen)
-
-
-def footprint(ax, pose, size, **kw):
-    x, y, th = pose
-    lx, ly = size[0] / 2, size[1] / 2
-    c, s = math.cos(th), math.sin(th)
-    pts = [(-lx, -ly), (lx, -ly), (lx, ly), (-lx, ly), (-lx, -ly)]
-    xs = [x + c * px - s * py for px, py in pts]
-    ys = [y + s * px + c * py for px, py in pts]
-    ax.plot(xs, ys, **kw)
-    # The chuck side (+x) as a short tick.
-    ax.plot([x, x + c * lx], [y, y + s * lx], **kw)
-
-
-def base_distance(t, pose):
-    b = t["arm_base"]
-    return math.hypot(pose[0] - b[0], pose[1] - b[1])
-
-
-def sweep_rows(traces, derate=None):
-    rows = []
-    for w in weights_of(traces):
-        ts = [t for t in traces if (t["beta_f"], t["beta_d"]) == w]
-        ok = [t for t in ts if t["success"]]
-        d0 = [base_distance(t, t["start"]) for t in ts]
-        d1 = [base_distance(t, t["grasp"]) for t in ts]
-        moved = [math.hypot(t["grasp"][0] - t["start"][0], t["grasp"][1] - t["start"][1])
-                 for t in ts]
-        rot = [abs(wrap(t["grasp"][2] - t["start"][2])) for t in ts]
-        closer = sum(1 for a, b in zip(d0, d1) if b < a - 1e-3)
-        rows.append(OrderedDict([
-            ("beta_f", w[0]), ("beta_d", w[1]), ("runs", len(ts)), ("success", len(ok)),
-            ("base_dist_start_m", float(np.mean(d0))), ("base_dist_tau_m", float(np.mean(d1))),
-            ("base_dist_change_m", float(np.mean(np.subtract(d1, d0)))),
-            ("closer_runs", closer),
-            ("translation_m", float(np.mean(moved))),
-            ("translation_median_m", float(np.median(moved))),
-            ("rotation_rad", float(np.mean(rot))),
-            ("rotation_per_translation_rad_per_m",
-             float(np.mean(rot)) / max(float(np.mean(moved)), 1e-9)),
-            ("u_f_start", float(np.mean([t["seed_parts"]["u_f"] for t in ts]))),
-            ("u_f_tau", float(np.mean([t["parts"]["u_f"] for t in ts]))),
-            ("lift_ratio_start", float(np.mean([t.get("seed_lift_ratio", math.nan) for t in ts]))),
-            ("lift_ratio_tau", float(np.mean([t.get("lift_ratio", math.nan) for t in ts]))),
-            ("max_torque_ratio", float(max(t["torque"]["max_ratio"] for t in ts))),
-            ("statuses", ", ".join(sorted({t["status"] for t in ts}))),
-        ]))
-        if derate is not None:
-            rows[-1]["derated_ok_start"] = sum(1 for t in ts
-                                               if t.get("seed_lift_ratio", math.inf) <= derate)
-            rows[-1]["derated_ok_tau"] = sum(1 for t in ts if t.get("lift_ratio", math.inf) <= derate)
-    return rows
-
-
-def write_tables(rows, out, derate=None):
-    with open(os.path.join(out, "drill_sweep.csv"), "w", newline="", encoding="utf-8") as f:
-        w = csv.writer(f)
-        w.writerow(rows[0].keys())
-        for r in rows:
-            w.writerow([f"{v:.6g}" if isinstance(v, float) else v for v in r.values()])
-    head = ("| β_f | β_d | success | dist. to arm base at o_s (m) | at o_τ (m) | change (m) "
-            "| closer | \\|o_τ − o_s\\| mean (median) (m) | rotation (rad) | u_f at o_s → o_τ (N²m²) "
-            "| lift torque ratio at o_s → o_τ | max torque ratio, whole lift |")
-    ncol = 12
-    if derate is not None:
-        head += f" lifts within {derate:g} × limits, o_s → o_τ |"
-        ncol += 1
-    lines = [head, "|" + "---|" * ncol]
-    for r in rows:
-        lines.append(
-            f"| {r['beta_f']:g} | {r['beta_d']:g} | {r['success']}/{r['runs']} "
-            f"| {r['base_dist_start_m']:.3f} | {r['base_dist_tau_m']:.3f} "
-            f"| {r['base_dist_change_m']:+.3f} | {r['closer_runs']}/{r['runs']} "
-            f"| {r['translation_m']:.3f} ({r['translation_median_m']:.3f}) "
-            f"| {r['rotation_rad']:.3f} | {r['u_f_start']:.1f} → {r['u_f_tau']:.1f} "
-            f"| {r['lift_ratio_start']:.3f} → {r['lift_ratio_tau']:.3f} "
-            f"| {r['max_torque_ratio']:.3f} |"
-            + (f" {r['derated_ok_start']} → {r['derated_ok_tau']} of {r['runs']} |"
-               if derate is not None else ""))
-    with open(os.path.join(out, "drill_sweep.md"), "w", encoding="utf-8") as f:
-        f.write("\n".join(lines) + "\n")
-    return "\n".join(lines)
-
-
-def plot(traces, scenes, out, max_cases):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    from matplotlib.patches import Rectangle
-
-    weights = weights_of(traces)
-    cmap = plt.get_cmap("viridis")
-    colours = {w: cmap(i / max(1, len(weights) - 1)) for i, w in enumerate(weights)}
-    files = []
-    for scene in OrderedDict((t["scene"], None) for t in traces):
-        st = [t for t in traces if t["scene"] == scene]
-        seeds = sorted({t["seed"] for t in st})[:max_cases]
-        info = scenes.get(scene, {})
-        size = info.get("size", [0.25, 0.08, 0.25])
-        cols = min(3, len(seeds))
-        rows = int(math.ceil(len(seeds) / cols))
-        fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 4.5 * rows), squeeze=False)
-        for ax, seed in zip(axes.flat, seeds):
-            ts = [t for t in st if t["seed"] == seed]
-            ax.add_patch(Rectangle((-0.25, -0.35), 0.5, 0.7, color="0.8", zorder=0))
-            if info.get("table"):
-                cx, cy, sx, sy = info["table"]
-                ax.add_patch(Rectangle((cx - sx / 2, cy - sy / 2), sx, sy, fill=False,
-                                       edgecolor="0.5", zorder=0))
-            b = ts[0]["arm_base"]
-            ax.plot(b[0], b[1], "k^", ms=8)
-            footprint(ax, ts[0]["start"], size, color="tab:green", lw=2.5)
-            for t in ts:
-                w = (t["beta_f"], t["beta_d"])
-                steps = np.array(t["steps"])
-                ax.plot(steps[:, 0], steps[:, 1], ".", color=colours[w], ms=2)
-                footprint(ax, t["grasp"], size, color=colours[w], lw=1.2,
-                          ls="-" if t["success"] else ":")
-            ax.set_title(f"{scene} seed {seed}", fontsize=9)
-            ax.set_aspect("equal")
-            ax.set_xlim(-0.35, 1.15)
-            ax.set_ylim(-0.85, 0.45)
-            ax.grid(alpha=0.3)
-        for ax in list(axes.flat)[len(seeds):]:
-            ax.axis("off")
-        handles = [plt.Line2D([], [], color="tab:green", lw=2.5, label="o_s")]
-        handles += [plt.Line2D([], [], color=colours[w], lw=1.5,
-                               label=f"β_f={w[0]:g}, β_d={w[1]:g}") for w in weights]
-        handles.append(plt.Line2D([], [], color="k", marker="^", ls="", label="arm base"))
-        fig.legend(handles=handles, loc="lower center", ncol=min(5, len(handles)), fontsize=8)
-        fig.suptitle("Drill: o_τ along the optimisation, top-down (x forward, y left; m)")
-        fig.tight_layout(rect=(0, 0.08, 1, 0.96))
-        path = os.path.join(out, f"fig9_{scene}.png")
-        fig.savefig(path, dpi=110)
-        plt.close(fig)
-        files.append(path)
-    return files
+from pgb import drill  # noqa: E402
 
 
 def main(argv=None):
@@ -242,17 +42,7 @@ def main(argv=None):
     ap.add_argument("--cases", type=int, default=6, help="cases per scene in the figures")
     ap.add_argument("--derate", type=float, help="also count lifts within this share of the limits")
     a = ap.parse_args(argv)
-    try:
-        traces = load_traces(a.dir)
-        out = a.out or a.dir
-        os.makedirs(out, exist_ok=True)
-        print(write_tables(sweep_rows(traces, a.derate), out, a.derate))
-        for f in plot(traces, load_scenes(a.dir), out, a.cases):
-            print(f)
-    except InputError as e:
-        print(f"error: {e}", file=sys.stderr)
-        return EXIT_BAD_INPUT
-    return EXIT_OK
+    return drill.plot_drill(a.dir, a.out, a.cases, a.derate)
 
 
 if __name__ == "__main__":
