@@ -9,83 +9,18 @@ Records are matched by key (the order of runs.jsonl lines does not matter); ever
 what differs; exit 0 when nothing does, 1 otherwise, 2 on unreadable input.
 """
 
-import csv
-import json
 import os
 import sys
 
-TIMING_COLUMNS = ("time_s", "optimize_s", "cost_map_s", "validate_s")
-
-
-def records(d):
-    out = {}
-    with open(os.path.join(d, "runs.jsonl")) as f:
-        for n, line in enumerate(f, 1):
-            if not line.strip():
-                continue
-            r = json.loads(line)
-            r.pop("time_s", None)
-            r.pop("time", None)
-            if r["key"] in out:
-                print(f"{d}/runs.jsonl:{n}: key {r['key']} repeats")
-            out[r["key"]] = r
-    return out
-
-
-def csv_rows(d):
-    with open(os.path.join(d, "runs.csv"), newline="") as f:
-        rows = list(csv.DictReader(f))
-    for row in rows:
-        for c in TIMING_COLUMNS:
-            row.pop(c, None)
-    return rows
-
-
-def summary(d):
-    with open(os.path.join(d, "summary.json")) as f:
-        s = json.load(f)
-    for g in s.get("groups", {}).values():
-        g.pop("time_mean_s", None)
-        g.pop("time_median_s", None)
-    return s
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from pgb import compare  # noqa: E402
 
 
 def main():
     if len(sys.argv) != 3:
         print(__doc__, file=sys.stderr)
         return 2
-    a, b = sys.argv[1:]
-    try:
-        ra, rb = records(a), records(b)
-        ca, cb = csv_rows(a), csv_rows(b)
-        sa, sb = summary(a), summary(b)
-    except (OSError, ValueError, KeyError) as e:
-        print(f"error: {e}", file=sys.stderr)
-        return 2
-    bad = 0
-    for k in sorted(set(ra) - set(rb)):
-        print(f"only in {a}: {k}")
-        bad += 1
-    for k in sorted(set(rb) - set(ra)):
-        print(f"only in {b}: {k}")
-        bad += 1
-    for k in sorted(set(ra) & set(rb)):
-        if ra[k] != rb[k]:
-            fields = sorted(f for f in set(ra[k]) | set(rb[k]) if ra[k].get(f) != rb[k].get(f))
-            print(f"{k} ({ra[k]['scene']} seed {ra[k]['seed']} {ra[k]['algorithm']}): "
-                  f"{', '.join(fields)} differ")
-            bad += 1
-    if ca != cb:
-        print("runs.csv differs beyond the timing columns")
-        bad += 1
-    if sa != sb:
-        print("summary.json differs beyond the timings")
-        bad += 1
-    ok = sum(1 for r in ra.values() if r["success"])
-    print(f"{len(ra)} and {len(rb)} records ({ok} successful in {a}); "
-          f"{len(set(ra) & set(rb))} common keys; {'identical' if not bad else f'{bad} differences'}"
-          " apart from timings")
-    return 0 if not bad else 1
+    return compare.compare(*sys.argv[1:])
 
 
 if __name__ == "__main__":
