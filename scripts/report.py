@@ -30,7 +30,13 @@ from contextlib import redirect_stdout, redirect_stderr
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
-import render  # noqa: E402
+from pgb.records import InputError  # noqa: E402
+from pgb.render.costmap import fig_costmap  # noqa: E402
+from pgb.render.draw import ALGORITHM_ORDER  # noqa: E402
+from pgb.render.geometry import ToolError, binary_path, geometry  # noqa: E402
+from pgb.render.run import render_run  # noqa: E402
+from pgb.render.runs import manifest_plain_lattice, scene_file  # noqa: E402
+from pgb.render.scene import fig_scene  # noqa: E402
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
 
@@ -110,7 +116,7 @@ def run_rows(d):
 
 def status_table(rows):
     algs = list(OrderedDict((str(r["algorithm"]), None) for r in rows))
-    order = {a: i for i, a in enumerate(render.ALGORITHM_ORDER)}
+    order = {a: i for i, a in enumerate(ALGORITHM_ORDER)}
     algs.sort(key=lambda a: (order.get(a, 99), a))
     statuses = sorted({str(r["status"]) for r in rows}, key=lambda s: (s != "ok", s))
     out = ["| algorithm | runs | successes | " + " | ".join(statuses) + " |",
@@ -229,30 +235,30 @@ def main(argv=None):
 
     # --- pictures
     if not a.no_render:
-        binary = render.binary_path(a.bin)
+        binary = binary_path(a.bin)
         if not os.path.isfile(binary):
             notes.append(f"no pictures of scenes and runs: {binary} not found (build it, or give --bin)")
         else:
             buf_out, buf_err = io.StringIO(), io.StringIO()
             try:
                 with redirect_stdout(buf_out), redirect_stderr(buf_err):
-                    files, rnotes = render.render_run(binary, d, figs, a.dpi, a.scenes_dir, a.max_scenes)
+                    files, rnotes = render_run(binary, d, figs, a.dpi, a.scenes_dir, a.max_scenes)
                 notes += rnotes
                 if has["runs.csv"] and not has["runs.jsonl"]:
                     # Scenes of a committed directory without records: the scenes and cost maps.
                     names = list(OrderedDict((str(r["scene"]), None) for r in rows))
-                    scene_files = [render.scene_file(n, a.scenes_dir, d) for n in names]
+                    scene_files = [scene_file(n, a.scenes_dir, d) for n in names]
                     scene_files = [f for f in scene_files if f]
                     book = [f for f, n in zip(scene_files, names) if n.startswith("book")]
-                    plain = render.manifest_plain_lattice(d)
+                    plain = manifest_plain_lattice(d)
                     if book:
-                        geos = render.geometry(binary, book, "--map", plain_lattice=plain)
-                        render.fig_scene(geos, os.path.join(figs, "scenes.png"), a.dpi)
-                        render.fig_costmap(geos, os.path.join(figs, "cost_maps.png"), a.dpi)
+                        geos = geometry(binary, book, "--map", plain_lattice=plain)
+                        fig_scene(geos, os.path.join(figs, "scenes.png"), a.dpi)
+                        fig_costmap(geos, os.path.join(figs, "cost_maps.png"), a.dpi)
                     elif scene_files:
-                        render.fig_scene(render.geometry(binary, scene_files), os.path.join(figs, "scenes.png"),
+                        fig_scene(geometry(binary, scene_files), os.path.join(figs, "scenes.png"),
                                          a.dpi)
-            except (render.InputError, render.ToolError) as e:
+            except (InputError, ToolError) as e:
                 notes.append(f"render.py: {e}")
 
     # --- the page
