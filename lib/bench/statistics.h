@@ -1,6 +1,6 @@
 // Statistics of the summary (paper §VI): Wilson score intervals for success rates, paired
 // t-tests for costs, and the Student t distribution they need. Implemented here so that the
-// tool needs no statistics library; scripts/pgb_runs.py computes the same with scipy.
+// tool needs no statistics library; scripts/pgb/stats.py computes the same with scipy.
 #pragma once
 
 #include <limits>

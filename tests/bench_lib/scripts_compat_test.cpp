@@ -1,4 +1,4 @@
-// The analysis scripts (scripts/pgb_runs.py, scipy) read a run directory written here and
+// The analysis scripts (scripts/pgb/, scipy) read a run directory written here and
 // agree with the summary's statistics: an independent check of the t distribution too.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
