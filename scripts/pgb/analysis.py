@@ -92,7 +92,6 @@ def write_summary(path, run_dir, manifest, runs, warnings, by_group, tables_by_g
         f.write("\n".join(lines).rstrip() + "\n")
 
 
-
 def analyze(path: str, out: str, baseline: str, h1_protocol: str) -> int:
     """Reads the runs of ``path`` (a run directory or its runs.jsonl) and writes the tables and
     summary.md into ``out`` (default DIR/tables); returns the exit code."""

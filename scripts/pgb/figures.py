@@ -151,7 +151,6 @@ def fig8(runs, task: str, path: str, dpi: float, common: bool) -> str:
     return f"{len(curves)} algorithms, n per alpha in [{ns[0] if ns else 0}, {ns[-1] if ns else 0}]"
 
 
-
 def plot(path: str, out: str, dpi: float, h1_protocol: str, fig8_common: bool) -> int:
     """Fig. 6 and Fig. 8 of every task of ``path`` (a run directory or its runs.jsonl) into
     ``out`` (default DIR/figures); a figure without runs of its protocol is skipped with a

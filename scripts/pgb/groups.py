@@ -99,4 +99,3 @@ def common_cases(best: Dict[str, Dict[Case, Run]], algorithms: Sequence[str]) ->
         have = set(best.get(a, {}))
         cases = have if cases is None else cases & have
     return sorted(cases or [])
-

@@ -70,4 +70,3 @@ class Table:
                 w.writerow([csv_value(v) for v in r])
         with open(base + ".md", "w", encoding="utf-8") as f:
             f.write(self.markdown(level=1))
-

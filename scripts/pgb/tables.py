@@ -277,7 +277,7 @@ def counterpart_table(best, algorithms) -> Table:
     return t
 
 
-# --------------------------------------------------------------------------- driver
+# --------------------------------------------------------------------------- per group
 
 def group_tables(key: groups.GroupKey, runs, baseline: str) -> List[Table]:
     best = groups.best_per_case(runs)
@@ -294,4 +294,3 @@ def group_tables(key: groups.GroupKey, runs, baseline: str) -> List[Table]:
         tables.append(budget_table(best, algorithms))
     tables.append(failure_table(best, algorithms, key.task))
     return tables
-

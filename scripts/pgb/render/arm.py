@@ -63,4 +63,3 @@ def fig_arm(g, out, dpi):
     dedup_legend(axes[1], loc="best", fontsize=7)
     fig.tight_layout()
     return save(fig, out, dpi)
-

@@ -31,4 +31,3 @@ def fig_costmap(geos, out, dpi):
         axes[0].set_title(axes[0].get_title() + "\ngrey: not reachable; black: obstacle cells; star: o*", fontsize=9)
         fig.tight_layout()
     return save(fig, out, dpi)
-

@@ -40,6 +40,7 @@ START_COLOR = "#2ca02c"
 GOAL_COLOR = "#9467bd"
 SURFACE_COLOR = "#d62728"
 
+
 def hull(points):
     """Convex hull (Andrew's monotone chain) of 2-D points, counter-clockwise."""
     pts = sorted(set((round(p[0], 9), round(p[1], 9)) for p in points))
@@ -243,4 +244,3 @@ def draw_map(ax, m, alpha=1.0, cmap="viridis"):
         ax.imshow(np.where(occ > 0, 1.0, np.nan), origin="lower", extent=oext, cmap="Greys", vmin=0, vmax=1,
                   zorder=2.7, interpolation="nearest")
     return im
-

@@ -51,4 +51,3 @@ def fig_drill(traces, geos, title, out, dpi, max_cases=6):
     dedup_legend(axes[0][-1], loc="upper left", fontsize=7, bbox_to_anchor=(1.01, 1.0))
     fig.tight_layout()
     return save(fig, out, dpi)
-

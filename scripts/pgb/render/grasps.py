@@ -72,4 +72,3 @@ def fig_grasps(g, case, out, dpi):
     fig.subplots_adjust(left=0.06, right=0.97, bottom=0.2, top=0.93, wspace=0.18)
     fig.legend(list(keep.values()), list(keep.keys()), loc="lower center", ncol=3, fontsize=8, frameon=False)
     return save(fig, out, dpi)
-

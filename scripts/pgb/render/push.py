@@ -60,4 +60,3 @@ def fig_push(g, out, dpi):
     dedup_legend(ax, loc="upper left", fontsize=7, bbox_to_anchor=(1.01, 1.0))
     fig.tight_layout()
     return save(fig, out, dpi)
-

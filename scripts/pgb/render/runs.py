@@ -101,4 +101,3 @@ def pick_record(rs):
 
     cands = [r for r in rs if r.get("trajectory")]
     return sorted(cands, key=rank)[0] if cands else None
-

@@ -20,4 +20,3 @@ def fig_scene(geos, out, dpi):
             small_labels(ax)
     fig.tight_layout()
     return save(fig, out, dpi)
-
