@@ -15,6 +15,7 @@
 #include <ctime>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <set>
 #include <thread>
 
@@ -159,7 +160,23 @@ int executeBatch(const BatchRequest& req) {
   const std::string& dir = req.dir;
   requireOutputDir(dir, "--out");
 
-  // Everything is read before anything is written.
+  // One process per directory, and a second one is told so before it spends time on the
+  // scenes: the lock comes first. Everything else is read before anything is written; a
+  // directory made only to hold the lock is removed again when the input is refused.
+  const bool existed = std::filesystem::exists(dir);
+  createOutputDir(dir, "--out");
+  std::optional<DirLock> lock(std::in_place, dir);
+  struct RemoveIfRefused {
+    std::optional<DirLock>& lock;
+    const std::string& dir;
+    bool existed, armed = true;
+    ~RemoveIfRefused() {
+      if (!armed || existed) return;
+      lock.reset();
+      std::error_code ec;
+      std::filesystem::remove(dir, ec);  // only when empty
+    }
+  } cleanup{lock, dir, existed};
   std::vector<std::unique_ptr<SceneSetup>> setups;
   std::vector<SceneSetup*> scenes;
   std::set<std::string> names;
@@ -198,9 +215,8 @@ int executeBatch(const BatchRequest& req) {
   for (const auto& [k, v] : req.manifest_extra.items()) manifest.extra[k] = v;
   nlohmann::json now = makeManifest(manifest);
 
-  // One process per directory; what it holds is checked under the lock.
-  createOutputDir(dir, "--out");
-  const DirLock lock(dir);
+  // What the directory holds is checked under the lock.
+  cleanup.armed = false;
   if (hasRuns(dir)) {
     if (!req.resume)
       throw InputError(dir +

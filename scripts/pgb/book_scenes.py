@@ -2,8 +2,10 @@
 constraint surface of scenes/book_01.yaml, obstacles and the book's start drawn at random.
 
 Each scene gets 1 to max_obstacles obstacles on the table (tall boxes and mugs, as in the
-bundled scenes), none within 0.25 m of the book's start, and the book's start anywhere on the
-table at least 0.15 m from its edges, at any heading. Draws come from random.Random(seed).
+bundled scenes), none within 0.25 m of the book's start, and the book's start at any heading
+where a hand can stand behind it and push it towards the robot: its centre 0.72 to 0.82 m in
+front of the robot (the strip behind the table's near edge, scenes/README.md) and at least
+0.15 m from the table's left and right edges. Draws come from random.Random(seed).
 """
 
 import math
@@ -16,9 +18,11 @@ from . import SCRIPTS_DIR
 
 TEMPLATE = os.path.join(SCRIPTS_DIR, "..", "scenes", "book_01.yaml")
 
-# The table's top (scenes/book_*.yaml): centre (0.85, 0.2), 0.7 x 0.9 m, at z = 0.74.
-TABLE_X = (0.5, 1.2)
-TABLE_Y = (-0.25, 0.65)
+# The table's top (scenes/book_*.yaml): centre (1.0, 0.25), 0.7 x 0.9 m, at z = 0.74.
+TABLE_X = (0.65, 1.35)
+TABLE_Y = (-0.2, 0.7)
+# Where the book may start: within the hands' pushing reach (scenes/README.md).
+START_X = (0.72, 0.82)
 TOP_Z = 0.74
 
 
@@ -51,7 +55,7 @@ def obstacle(rng, i, taken, region):
 
 
 def scene(template, rng, name, max_obstacles, region):
-    start = (rng.uniform(TABLE_X[0] + 0.15, TABLE_X[1] - 0.15),
+    start = (rng.uniform(*START_X),
              rng.uniform(TABLE_Y[0] + 0.15, TABLE_Y[1] - 0.15),
              rng.uniform(-math.pi, math.pi))
     taken = [(start[0], start[1], 0.25)]

@@ -34,6 +34,7 @@ Usage: batch_cli.py --bin build/pregrasp-bench TEST (run from the source directo
 
 import argparse
 import csv
+import glob
 import io
 import json
 import os
@@ -76,8 +77,8 @@ def config_file():
     return path
 
 
-def run_args(out, *extra, config=None):
-    return [BIN, "run", *SCENES, "--config", config or config_file(), "--out", out, *extra]
+def run_args(out, *extra):
+    return [BIN, "run", *SCENES, "--config", config_file(), "--out", out, *extra]
 
 
 def run(out, *extra, expect=0):
@@ -163,9 +164,9 @@ def same_as_reference(out, ref, ref_records, what):
     check(summary(out) == summary(ref), f"{what}: summary.json differs beyond the timings")
 
 
-def start_and_wait(out, min_lines, *extra, config=None):
+def start_and_wait(out, min_lines, *extra):
     """Starts a run and returns the process once runs.jsonl has min_lines lines."""
-    p = subprocess.Popen(run_args(out, *extra, config=config), stdout=subprocess.DEVNULL,
+    p = subprocess.Popen(run_args(out, *extra), stdout=subprocess.DEVNULL,
                          stderr=subprocess.PIPE, text=True)
     path = os.path.join(out, "runs.jsonl")
     deadline = time.time() + 120
@@ -460,26 +461,31 @@ def test_resume_guard():
 
 def test_lock():
     out = os.path.join(TMP, "locked")
-    # Longer runs than the others', so that the first is still running when the second has
+    # All nine book scenes, so that the first run is still running when the second has
     # read its scenes (every scene's setup comes before the lock).
-    slow = os.path.join(TMP, "config_slow.yaml")
-    with open(slow, "w") as f:
-        f.write(CONFIG.replace("max_iterations: 30", "max_iterations: 400"))
-    first = start_and_wait(out, 1, "--jobs", "1", "--quiet", config=slow)
+    scenes = sorted(glob.glob("scenes/book_*.yaml"))
+    runs = len(scenes) * 3 * 4
+    args = [BIN, "run", *scenes, "--config", config_file(), "--out", out]
+    first = subprocess.Popen(args + ["--jobs", "1", "--quiet"], stdout=subprocess.DEVNULL,
+                             stderr=subprocess.PIPE, text=True)
+    log = os.path.join(out, "runs.jsonl")
+    deadline = time.time() + 300
+    while not (os.path.exists(log) and os.path.getsize(log) > 0):
+        check(first.poll() is None and time.time() < deadline, "the first run wrote no record")
+        time.sleep(0.01)
     t0 = time.time()
-    p = subprocess.run(run_args(out, "--resume", "--quiet", config=slow), capture_output=True,
-                       text=True)
+    p = subprocess.run(args + ["--resume", "--quiet"], capture_output=True, text=True)
     took = time.time() - t0
     check(p.returncode == 2, f"second run: exit {p.returncode}\n{p.stderr}")
     check(f"{out}: in use by another pregrasp-bench process (pid {first.pid} on " in p.stderr,
           p.stderr)
     check(took < 60, f"the second run took {took:.0f} s to give up")
-    _, err = first.communicate(timeout=600)
+    _, err = first.communicate(timeout=900)
     check(first.returncode == 0, f"first run: exit {first.returncode}\n{err}")
     recs = records(out)  # every key once
-    check(len(recs) == RUNS, f"{len(recs)} runs, expected {RUNS}")
+    check(len(recs) == runs, f"{len(recs)} runs, expected {runs}")
     check(not os.path.exists(os.path.join(out, ".lock")), "the lock file was left")
-    print(f"ok: the second run exited 2 after {took:.1f} s; {RUNS} runs, each key once")
+    print(f"ok: the second run exited 2 after {took:.1f} s; {runs} runs, each key once")
 
 
 def test_input_memory():

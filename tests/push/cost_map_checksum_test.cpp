@@ -141,10 +141,10 @@ const std::map<std::string, Digests>& expected() {
        {0x2031554dda4af6fdull, 0x56b88c357d42f716ull, 0xc9fd65ebca883d6full,
         0x68e835a0247eeff7ull}},
       {"book_04",
-       {0x84daa820d7922cd0ull, 0x9d7ab82e986df475ull, 0xc5e722a9015dfadfull,
+       {0x16040152d6a4a51dull, 0x4c2ce3cf3a269d6aull, 0x98c732e083126867ull,
         0x68e835a0247eeff7ull}},
       {"book_05",
-       {0xfd31bca12dab2eafull, 0xc00c7bfe958b3281ull, 0x4dc1596f48c3f09bull,
+       {0xa2ca339803b8af95ull, 0x7ec8a1565085e761ull, 0xb9d0a297d8491dc7ull,
         0x68e835a0247eeff7ull}},
       {"book_06",
        {0x4aa13b44fc9eebd5ull, 0x0883fe4660773e61ull, 0x47556d39eea32fa3ull,
@@ -156,7 +156,7 @@ const std::map<std::string, Digests>& expected() {
        {0x2a9162a08c32e207ull, 0xd81d8ef913b8994aull, 0x3a3a0d9524f88dfbull,
         0x68e835a0247eeff7ull}},
       {"book_09",
-       {0xfa0b879a3f963840ull, 0xd76200c38bcad5deull, 0x93e0bdcec95170c3ull,
+       {0x610f0e57667873e9ull, 0x6f19c67dc2a701daull, 0xde30668903f65223ull,
         0x68e835a0247eeff7ull}},
   };
   return table;

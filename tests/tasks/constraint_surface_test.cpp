@@ -2,6 +2,8 @@
 // hand-made scene, every side sampled on a grid 2.5 times finer, each sample with many IK
 // restarts from its own generator and no continuation from its neighbour. The graspable
 // stretches found so must be the pieces the scene's context computed, within 1 cm.
+#include "tasks/constraint_surface.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,7 +13,6 @@
 
 #include "core/rng.h"
 #include "scene/loader.h"
-#include "tasks/constraint_surface.h"
 #include "tasks/context.h"
 
 namespace pgb {
@@ -88,7 +89,8 @@ TEST(ComputedSurface, EqualsTheEdgeStretchesFoundByBruteForceIk) {
 }
 
 TEST(ComputedSurface, AHandEnteredSurfaceIsKeptAsWritten) {
-  const Scene scene = loadScene(std::string(PGB_SOURCE_DIR) + "/tests/tasks/bad_seeds/scene/book_01.yaml");
+  const Scene scene =
+      loadScene(std::string(PGB_SOURCE_DIR) + "/tests/tasks/bad_seeds/scene/book_01.yaml");
   ASSERT_FALSE(scene.computed_surface);
   const TaskContext ctx(scene, ContextOptions{});
   EXPECT_TRUE(ctx.computedSurface().pieces.empty());
