@@ -188,6 +188,24 @@ def failure_table(best, algorithms, task=None) -> Table:
     return t
 
 
+def scene_failure_table(best, algorithms) -> Table:
+    """The book's failures per scene and algorithm, the reconfiguration's two ways first."""
+    t = Table("failures_by_scene", "Failed cases per scene (book)",
+              ["scene", "algorithm", "cases", "unreachable", "push_arm", "collision", "other"])
+    scenes = sorted({c[0] for a in algorithms for c in best.get(a, {})})
+    for scene in scenes:
+        for a in algorithms:
+            rs = [r for c, r in best.get(a, {}).items() if c[0] == scene]
+            if not rs:
+                continue
+            failed = [r.status for r in rs if not r.success]
+            known = RECONFIGURATION_FAILURES + ("collision",)
+            t.add([scene, a, len(rs)] + [failed.count(k) for k in known]
+                  + [sum(1 for f in failed if f not in known)])
+    t.notes.append("cases = (scene, seed) pairs with a run; other: every other failure status.")
+    return t
+
+
 def alpha_table(runs, task: str) -> Table:
     t = Table("cost_vs_alpha", f"Total cost vs alpha ({task}, cases where all algorithms succeed)",
               ["alpha", "algorithm", "n", "mean", "ci95_lo", "ci95_hi"])
@@ -293,4 +311,6 @@ def group_tables(key: groups.GroupKey, runs, baseline: str) -> List[Table]:
     if key.protocol == "time_matched":
         tables.append(budget_table(best, algorithms))
     tables.append(failure_table(best, algorithms, key.task))
+    if key.task == "book":
+        tables.append(scene_failure_table(best, algorithms))
     return tables

@@ -112,6 +112,18 @@ class KnownDataTest(unittest.TestCase):
         self.assertEqual(rows["push_arm"][BASE], "5")
         self.assertEqual(rows["total"][REF], "2")
 
+    def test_failures_by_scene(self):
+        rows = self.table("failures_by_scene")
+        # Summed over scenes, each algorithm's counts are those of the failure table.
+        totals = {r["status"]: r for r in self.table("failures")}
+        for alg in (REF, BASE):
+            mine = [r for r in rows if r["algorithm"] == alg]
+            for status in ("unreachable", "push_arm"):
+                self.assertEqual(sum(int(r[status]) for r in mine), int(totals[status][alg]))
+            failed = sum(int(r[k]) for r in mine
+                         for k in ("unreachable", "push_arm", "collision", "other"))
+            self.assertEqual(failed, int(totals["total"][alg]))
+
     def test_summary(self):
         with open(os.path.join(self.out, "summary.md")) as f:
             text = f.read()
