@@ -31,8 +31,8 @@ int runOptimize(const OptimizeArgs& a) {
   // time_matched restarts up to the batch's slowest first run: not a property of one case.
   if (!protocol || (*protocol != Protocol::Single && *protocol != Protocol::EqualIterations))
     throw InputError("--protocol: expected single or equal_iterations, got '" + a.protocol + "'");
-  const auto& known = knownAlgorithms();
-  if (a.algorithm == "best_of" || std::find(known.begin(), known.end(), a.algorithm) == known.end())
+  const std::optional<Algorithm> which = algorithmFromName(a.algorithm);
+  if (!which || *which == Algorithm::BestOf)
     throw InputError("--algorithm: expected one of the algorithms of `run` but best_of, got '" +
                      a.algorithm + "'");
   RunnerOptions options = a.config.empty() ? RunnerOptions{} : loadRunnerOptions(a.config);

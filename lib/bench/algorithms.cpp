@@ -171,7 +171,7 @@ RunRecord newRecord(const SceneSetup& setup, int seed, const std::string& algori
   RunRecord r;
   r.options = toJson(echoed);
   r.options.erase("drill");  // not read by the book runs: their keys do not depend on it
-  if (algorithm == "reconfiguration_chomp")
+  if (algorithmFromName(algorithm) == Algorithm::ReconfigurationChomp)
     r.options["chomp"]["start_cost_weight"] =
         startCostWeight(options.alpha, options.cost_scale_per_m);
   r.scene = setup.context().scene().name;
@@ -366,12 +366,11 @@ void runChomp(SceneSetup& setup, const Seed& seed, const std::string& start_key,
   ChompOptions chomp = options.chompFor(protocol);
   double prepare_s = 0.0;  // argmin and IK of the informed start
   r.time.cost_map_s = 0.0;
-  if (algorithm != "reconfiguration_chomp" && algorithm != "startset_chomp" &&
-      algorithm != "pregrasp_chomp")
-    throw InputError("unknown algorithm '" + algorithm + "'");
+  const std::optional<Algorithm> which = algorithmFromName(algorithm);
+  if (!which || !isChompVariant(*which)) throw InputError("unknown algorithm '" + algorithm + "'");
   // The seed trajectory's start: the sampled seed, or (pregrasp_chomp, and everything in
   // alpha_sweep) the optimal reconfiguration pose.
-  const bool informed = algorithm == "pregrasp_chomp" || protocol == Protocol::AlphaSweep;
+  const bool informed = which == Algorithm::PregraspChomp || protocol == Protocol::AlphaSweep;
   // The scene's shared data (built once per scene, perhaps by another thread) first: the run
   // time limit counts from when they are ready.
   setup.reconfiguration();
@@ -396,7 +395,7 @@ void runChomp(SceneSetup& setup, const Seed& seed, const std::string& start_key,
   int surface = seed.point.surface;
   const Reconfiguration& rec = setup.reconfiguration();
   if (informed) {
-    if (algorithm == "pregrasp_chomp" && charge_cost_map)
+    if (which == Algorithm::PregraspChomp && charge_cost_map)
       r.time.cost_map_s = rec.buildTime() + setup.surfaceTime();
     const auto s = informedStart(setup, start_key, seed, options, chomp, r, prepare_s);
     if (!s) return finish();
@@ -404,10 +403,10 @@ void runChomp(SceneSetup& setup, const Seed& seed, const std::string& start_key,
     surface = s->best->point.surface;
   }
   const MatX xi0 = straightLine(start, goal, chomp.n_points);
-  if (algorithm == "pregrasp_chomp") {
+  if (which == Algorithm::PregraspChomp) {
     // o_tau fixed: no free start.
     optimizeAndValidate(transportProblem(ctx, -1, nullptr), xi0, surface);
-  } else if (algorithm == "reconfiguration_chomp") {
+  } else if (which == Algorithm::ReconfigurationChomp) {
     if (charge_cost_map) r.time.cost_map_s = rec.buildTime() + setup.surfaceTime();
     chomp.start_cost_weight = startCostWeight(options.alpha, options.cost_scale_per_m);
     optimizeAndValidate(transportProblem(ctx, surface, &setup.startCost()), xi0, surface);
@@ -437,7 +436,7 @@ void runBaseline(SceneSetup& setup, const Seed& seed, const std::string& start_k
   const ChompOptions chomp = options.chompFor(protocol);
   double prepare_s = 0.0;  // argmin, IK and the start states
   r.time.cost_map_s = 0.0;
-  const bool startset = algorithm == "startset_rrtconnect";
+  const bool startset = algorithmFromName(algorithm) == Algorithm::StartsetRrtConnect;
   const bool informed = !startset || protocol == Protocol::AlphaSweep;
   const Reconfiguration& rec = setup.reconfiguration();
   setup.surface();
@@ -500,8 +499,9 @@ void runBaseline(SceneSetup& setup, const Seed& seed, const std::string& start_k
       return finish();
     }
   }
-  const OmplPlanner planner =
-      algorithm == "pregrasp_rrtstar" ? OmplPlanner::RrtStar : OmplPlanner::RrtConnect;
+  const OmplPlanner planner = algorithmFromName(algorithm) == Algorithm::PregraspRrtStar
+                                  ? OmplPlanner::RrtStar
+                                  : OmplPlanner::RrtConnect;
   const OmplPlanResult plan =
       planOmpl(ctx, starts, goal, planner, options.ompl, chomp.n_points, options.check_step_rad,
                left, deriveSeed(options.master_seed, r.key + "/plan/" + start_key));
@@ -605,7 +605,7 @@ RunRecord runTimeMatched(SceneSetup& setup, int seed, const std::string& algorit
 
 RunRecord bestOf(const SceneSetup& setup, int seed, Protocol protocol, const RunnerOptions& options,
                  const RunRecord& pregrasp, const RunRecord& startset) {
-  RunRecord r = newRecord(setup, seed, "best_of", protocol, options);
+  RunRecord r = newRecord(setup, seed, toString(Algorithm::BestOf), protocol, options);
   const bool use_startset =
       startset.success && (!pregrasp.success || startset.cost.total < pregrasp.cost.total);
   const RunRecord& chosen = use_startset ? startset : pregrasp;
@@ -613,7 +613,8 @@ RunRecord bestOf(const SceneSetup& setup, int seed, Protocol protocol, const Run
   r.status = chosen.status;
   r.message = chosen.success
                   ? ""
-                  : "pregrasp_chomp: " + pregrasp.message + "; startset_chomp: " + startset.message;
+                  : std::string(toString(Algorithm::PregraspChomp)) + ": " + pregrasp.message +
+                        "; " + toString(Algorithm::StartsetChomp) + ": " + startset.message;
   r.cost = chosen.cost;
   r.grasp_pose = chosen.grasp_pose;
   r.trajectory = chosen.trajectory;
@@ -629,8 +630,9 @@ RunRecord bestOf(const SceneSetup& setup, int seed, Protocol protocol, const Run
   r.time.optimize_s = sum(pregrasp.time.optimize_s, startset.time.optimize_s);
   r.time.cost_map_s = sum(pregrasp.time.cost_map_s, startset.time.cost_map_s);
   r.time.validate_s = sum(pregrasp.time.validate_s, startset.time.validate_s);
-  r.options["best_of"] = {{"of", {pregrasp.key, startset.key}},
-                          {"chosen", use_startset ? "startset_chomp" : "pregrasp_chomp"}};
+  r.options["best_of"] = {
+      {"of", {pregrasp.key, startset.key}},
+      {"chosen", toString(use_startset ? Algorithm::StartsetChomp : Algorithm::PregraspChomp)}};
   return r;
 }
 

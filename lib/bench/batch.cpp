@@ -151,12 +151,15 @@ std::vector<CaseRun> runCase(SceneSetup& setup, int seed, const RunnerOptions& o
     // H1: the first run of every algorithm the case needs, then restarts of each until the
     // slowest first run's time has passed. The budget needs every first run, so a case
     // found only partly in the log is run again whole (only its missing records are new).
+    const std::string best_of = toString(Algorithm::BestOf);
+    const std::string pregrasp = toString(Algorithm::PregraspChomp);
+    const std::string startset = toString(Algorithm::StartsetChomp);
     std::vector<std::string> base;
     for (const std::string& a : options.algorithms)
-      if (a != "best_of") base.push_back(a);
-    if (asked("best_of"))
-      for (const char* a : {"pregrasp_chomp", "startset_chomp"})
-        if (std::find(base.begin(), base.end(), a) == base.end()) base.emplace_back(a);
+      if (a != best_of) base.push_back(a);
+    if (asked(best_of))
+      for (const std::string& a : {pregrasp, startset})
+        if (std::find(base.begin(), base.end(), a) == base.end()) base.push_back(a);
     bool all_done = true;
     for (const std::string& a : options.algorithms)
       all_done = all_done && done.count(recordKey(setup, seed, a, protocol, options)) > 0;
@@ -172,10 +175,9 @@ std::vector<CaseRun> runCase(SceneSetup& setup, int seed, const RunnerOptions& o
       for (const std::string& a : base)
         tm[a] = keyed(runTimeMatched(setup, seed, a, options, first[a], budget),
                       recordKey(setup, seed, a, protocol, options));
-      if (asked("best_of"))
-        tm["best_of"] = keyed(
-            bestOf(setup, seed, protocol, options, tm["pregrasp_chomp"], tm["startset_chomp"]),
-            recordKey(setup, seed, "best_of", protocol, options));
+      if (asked(best_of))
+        tm[best_of] = keyed(bestOf(setup, seed, protocol, options, tm[pregrasp], tm[startset]),
+                            recordKey(setup, seed, best_of, protocol, options));
     }
     for (const std::string& a : options.algorithms) {
       CaseRun c;
@@ -201,9 +203,9 @@ std::vector<CaseRun> runCase(SceneSetup& setup, int seed, const RunnerOptions& o
     if (found != done.end()) {
       c.record = found->second;
       c.fresh = false;
-    } else if (algorithm == "best_of") {
-      const RunRecord& pregrasp = get("pregrasp_chomp").record;
-      const RunRecord& startset = get("startset_chomp").record;
+    } else if (algorithmFromName(algorithm) == Algorithm::BestOf) {
+      const RunRecord& pregrasp = get(toString(Algorithm::PregraspChomp)).record;
+      const RunRecord& startset = get(toString(Algorithm::StartsetChomp)).record;
       c.record = keyed(bestOf(setup, seed, protocol, options, pregrasp, startset), key);
     } else {
       c.record = keyed(runAlgorithm(setup, seed, algorithm, protocol, options), key);

@@ -5,35 +5,43 @@
 #include <limits>
 #include <map>
 
+#include "bench/algorithm.h"
 #include "bench/option_io.h"
 #include "core/error.h"
 
 namespace pgb::bench {
 
+namespace {
+
+std::vector<std::string> namesOf(bool (*keep)(Algorithm)) {
+  std::vector<std::string> out;
+  for (Algorithm a : allAlgorithms())
+    if (keep(a)) out.push_back(toString(a));
+  return out;
+}
+
+}  // namespace
+
 const std::vector<std::string>& defaultAlgorithms() {
-  static const std::vector<std::string> names = {"reconfiguration_chomp", "pregrasp_chomp",
-                                                 "startset_chomp", "best_of"};
+  static const std::vector<std::string> names =
+      namesOf([](Algorithm a) { return isChompVariant(a) || a == Algorithm::BestOf; });
   return names;
 }
 
 const std::vector<std::string>& omplBaselines() {
-  static const std::vector<std::string> names = {"pregrasp_rrtconnect", "startset_rrtconnect",
-                                                 "pregrasp_rrtstar"};
+  static const std::vector<std::string> names =
+      namesOf([](Algorithm a) { return isOmplBaseline(a); });
   return names;
 }
 
 const std::vector<std::string>& knownAlgorithms() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> all = defaultAlgorithms();
-    for (const std::string& b : omplBaselines()) all.push_back(b);
-    return all;
-  }();
+  static const std::vector<std::string> names = namesOf([](Algorithm) { return true; });
   return names;
 }
 
 bool isOmplBaseline(const std::string& algorithm) {
-  const auto& b = omplBaselines();
-  return std::find(b.begin(), b.end(), algorithm) != b.end();
+  const std::optional<Algorithm> a = algorithmFromName(algorithm);
+  return a && isOmplBaseline(*a);
 }
 
 namespace {
@@ -409,7 +417,8 @@ nlohmann::json toJson(const RunnerOptions& o) {
   j["context"]["sdf"] = fieldsToJson(o.context.sdf, SdfOptions::fields());
   j["context"]["ik"] = fieldsToJson(o.context.ik, IkOptions::fields());
   // Only with a baseline: the CHOMP runs keep their keys.
-  if (std::any_of(o.algorithms.begin(), o.algorithms.end(), isOmplBaseline))
+  if (std::any_of(o.algorithms.begin(), o.algorithms.end(),
+                  [](const std::string& a) { return isOmplBaseline(a); }))
     j["ompl"] = toJson(o.ompl);
   return j;
 }

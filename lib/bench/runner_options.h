@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/algorithm.h"
 #include "bench/record.h"
 #include "chomp/chomp_options.h"
 #include "push/push_options.h"

@@ -12,6 +12,7 @@
 
 namespace pgb::bench {
 
+/// toString(Algorithm::ReconfigurationChomp) (bench/algorithm.h).
 inline constexpr const char* kReferenceAlgorithm = "reconfiguration_chomp";
 
 /// Runs are grouped by task, protocol and alpha; ordered by task, protocol (enum order), alpha.
