@@ -1,6 +1,8 @@
 // The algorithm names: every enum value round-trips through its name, the config's lists
 // are made of them, and the scripts list the same names in the same order
 // (scripts/pgb/records.py's ALGORITHM_ORDER, which orders tables and figures).
+#include "bench/algorithm.h"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -9,7 +11,6 @@
 #include <string>
 #include <vector>
 
-#include "bench/algorithm.h"
 #include "bench/runner_options.h"
 #include "bench/summary.h"
 
