@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "app/command.h"
+#include "bench/drill_torque_report.h"
 #include "bench/runner_options.h"
 #include "core/error.h"
 #include "scene/loader.h"
@@ -26,6 +27,8 @@ struct ValidateArgs {
   std::vector<std::string> files;
   bool surface = false;
   bool stability = false;
+  bool torque = false;
+  bool torque_optimum = false;
   std::string config;
 };
 
@@ -125,6 +128,12 @@ int runValidate(const ValidateArgs& a) {
       if (s.task == TaskType::Book) printPieces(ctx);
       if ((a.surface || a.stability) && s.task == TaskType::Book)
         printSurface(ctx, options, a.stability);
+      if ((a.torque || a.torque_optimum) && s.task == TaskType::Drill) {
+        bench::DrillTorqueReportOptions t;
+        t.optimum = a.torque_optimum;
+        t.rng_seed = options.master_seed;
+        bench::reportDrillTorques(std::cout, bench::SceneSetup(file, options), t);
+      }
       if ((!g.collision_free || !ins.feasible) && rc == kExitOk) rc = kExitCheckFailed;
     } catch (const InputError& e) {
       std::cerr << "error: " << e.what() << "\n";
@@ -145,6 +154,12 @@ const CommandRegistrar kRegistrar(
       sub.add_flag("--stability", a->stability,
                    "with --surface: how many of the pushes and actions the arm cannot follow "
                    "it follows with 10x the IK attempts or another seed");
+      sub.add_flag("--torque", a->torque,
+                   "drill scenes: the static torque of holding the drill at the goal and at "
+                   "each seed's o_s against the effort limits");
+      sub.add_flag("--torque-optimum", a->torque_optimum,
+                   "with --torque: the brute-force pose of least torque cost for seed 0 (2 cm, "
+                   "15 degrees) and the best pure rotation about its o_s");
       sub.add_option("--config", a->config,
                      "runner options, as for run: the push and push_arm settings of --surface");
       return [a] { return runValidate(*a); };

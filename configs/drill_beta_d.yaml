@@ -3,7 +3,7 @@
 #   pregrasp-bench run scenes/drill_*.yaml --config configs/drill_beta_d.yaml --out DIR
 # A runner config; see configs/drill_beta_f.yaml for the drill map.
 master_seed: 1
-max_seeds: 6   # the first 6 of the 8 committed seeds per scene
+# Every committed seed (8 per scene).
 drill:
   chomp:
     n_points: 101

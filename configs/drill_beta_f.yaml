@@ -4,7 +4,7 @@
 # A runner config (keys as in configs/book.yaml; unknown keys are errors). Drill scenes read
 # the `drill` map; book scenes given with this config would run with the book defaults.
 master_seed: 1
-max_seeds: 6   # the first 6 of the 8 committed seeds per scene
+# Every committed seed (8 per scene).
 drill:
   # The CHOMP options of the drill runs (default: those of configs/book.yaml, lambda 1000).
   chomp:

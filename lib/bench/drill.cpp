@@ -9,6 +9,7 @@
 #include "chomp/optimizer.h"
 #include "core/error.h"
 #include "robot/kinematics.h"
+#include "tasks/drill_holding.h"
 #include "tasks/surface.h"
 #include "tasks/transport.h"
 
@@ -31,14 +32,9 @@ nlohmann::json partsJson(const DrillCostParts& p) {
 
 DrillCostParams drillCostParams(const TaskContext& ctx, const DrillWeights& w, const Pose2& start,
                                 const DrillSettings& settings) {
-  DrillCostParams p;
+  DrillCostParams p = drillParamsOf(ctx, start);
   p.beta_f = w.beta_f;
   p.beta_d = w.beta_d;
-  p.mass_kg = ctx.scene().object.mass_kg;
-  // The drill's centre of mass is its box centre, the object frame's origin: T_g * 0.
-  p.com_in_tip = ctx.grasp().translation();
-  p.tip_link = ctx.tipLink();
-  p.start = start;
   p.distance_smoothing_m = settings.distance_smoothing_m;
   p.fd_step_rad = settings.fd_step_rad;
   return p;
@@ -49,6 +45,7 @@ nlohmann::json toJson(const DrillTrace& t) {
   for (const Pose2& p : t.steps) steps.push_back(poseJson(p));
   return {{"key", t.key},
           {"scene", t.scene},
+          {"robot", t.robot},
           {"seed", t.seed},
           {"beta_f", t.weights.beta_f},
           {"beta_d", t.weights.beta_d},
@@ -241,6 +238,7 @@ DrillRun runDrill(SceneSetup& setup, int seed, const DrillWeights& w, const Runn
   r = newDrillRecord(setup, seed, w, options, protocol);
   out.trace.key = r.key;
   out.trace.scene = r.scene;
+  out.trace.robot = setup.context().model().name();
   out.trace.seed = seed;
   out.trace.weights = w;
   const auto t_run = Clock::now();

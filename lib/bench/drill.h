@@ -46,6 +46,7 @@ DrillCostParams drillCostParams(const TaskContext& ctx, const DrillWeights& w, c
 struct DrillTrace {
   std::string key;  ///< the record's key
   std::string scene;
+  std::string robot;  ///< the robot model's name (the platform the sweep tables group by)
   int seed = 0;
   DrillWeights weights;
   Pose2 start;                ///< o_s

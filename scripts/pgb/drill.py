@@ -89,7 +89,24 @@ def base_distance(t, pose):
     return math.hypot(pose[0] - b[0], pose[1] - b[1])
 
 
+def platforms(traces):
+    """The traces by robot (the trace's ``robot``; one group "" for traces without it)."""
+    out = OrderedDict()
+    for t in traces:
+        out.setdefault(t.get("robot", ""), []).append(t)
+    return out
+
+
 def sweep_rows(traces, derate=None):
+    """Per platform (robot), then per weighting: the sweep's row over that platform's cases."""
+    rows = []
+    for robot, ts in platforms(traces).items():
+        for r in _weighting_rows(ts, derate):
+            rows.append(OrderedDict([("robot", robot)] + list(r.items())))
+    return rows
+
+
+def _weighting_rows(traces, derate):
     rows = []
     for w in weights_of(traces):
         ts = [t for t in traces if (t["beta_f"], t["beta_d"]) == w]
@@ -100,6 +117,9 @@ def sweep_rows(traces, derate=None):
                  for t in ts]
         rot = [abs(wrap(t["grasp"][2] - t["start"][2])) for t in ts]
         closer = sum(1 for a, b in zip(d0, d1) if b < a - 1e-3)
+        # Lifts the arm cannot hold at o_s (the seed's grasp above a URDF effort limit), and of
+        # those the runs whose whole lift is within the limits, and the successful ones.
+        infeasible = [t for t in ts if t.get("seed_lift_ratio", 0.0) > 1.0]
         rows.append(OrderedDict([
             ("beta_f", w[0]), ("beta_d", w[1]), ("runs", len(ts)), ("success", len(ok)),
             ("base_dist_start_m", float(np.mean(d0))), ("base_dist_tau_m", float(np.mean(d1))),
@@ -115,6 +135,9 @@ def sweep_rows(traces, derate=None):
             ("lift_ratio_start", float(np.mean([t.get("seed_lift_ratio", math.nan) for t in ts]))),
             ("lift_ratio_tau", float(np.mean([t.get("lift_ratio", math.nan) for t in ts]))),
             ("max_torque_ratio", float(max(t["torque"]["max_ratio"] for t in ts))),
+            ("infeasible_at_start", len(infeasible)),
+            ("infeasible_made_feasible", sum(1 for t in infeasible if t["torque"]["feasible"])),
+            ("infeasible_succeeded", sum(1 for t in infeasible if t["success"])),
             ("statuses", ", ".join(sorted({t["status"] for t in ts}))),
         ]))
         if derate is not None:
@@ -124,31 +147,49 @@ def sweep_rows(traces, derate=None):
     return rows
 
 
-def write_tables(rows, out, derate=None):
-    with open(os.path.join(out, "drill_sweep.csv"), "w", newline="", encoding="utf-8") as f:
-        w = csv.writer(f)
-        w.writerow(rows[0].keys())
-        for r in rows:
-            w.writerow([f"{v:.6g}" if isinstance(v, float) else v for v in r.values()])
-    head = ("| β_f | β_d | success | dist. to arm base at o_s (m) | at o_τ (m) | change (m) "
-            "| closer | \\|o_τ − o_s\\| mean (median) (m) | rotation (rad) | u_f at o_s → o_τ (N²m²) "
-            "| lift torque ratio at o_s → o_τ | max torque ratio, whole lift |")
-    ncol = 12
-    if derate is not None:
-        head += f" lifts within {derate:g} × limits, o_s → o_τ |"
-        ncol += 1
-    lines = [head, "|" + "---|" * ncol]
-    for r in rows:
-        lines.append(
-            f"| {r['beta_f']:g} | {r['beta_d']:g} | {r['success']}/{r['runs']} "
+TABLE_HEAD = ("| β_f | β_d | success | dist. to arm base at o_s (m) | at o_τ (m) | change (m) "
+              "| closer | \\|o_τ − o_s\\| mean (median) (m) | rotation (rad) "
+              "| u_f at o_s → o_τ (N²m²) | lift torque ratio at o_s → o_τ "
+              "| max torque ratio, whole lift | torque-infeasible at o_s "
+              "| of those, whole lift within the limits | of those, successful |")
+
+
+def _table_line(r, derate):
+    k = r["infeasible_at_start"]
+    return (f"| {r['beta_f']:g} | {r['beta_d']:g} | {r['success']}/{r['runs']} "
             f"| {r['base_dist_start_m']:.3f} | {r['base_dist_tau_m']:.3f} "
             f"| {r['base_dist_change_m']:+.3f} | {r['closer_runs']}/{r['runs']} "
             f"| {r['translation_m']:.3f} ({r['translation_median_m']:.3f}) "
             f"| {r['rotation_rad']:.3f} | {r['u_f_start']:.1f} → {r['u_f_tau']:.1f} "
             f"| {r['lift_ratio_start']:.3f} → {r['lift_ratio_tau']:.3f} "
-            f"| {r['max_torque_ratio']:.3f} |"
+            f"| {r['max_torque_ratio']:.3f} | {k}/{r['runs']} "
+            f"| {r['infeasible_made_feasible']}/{k} | {r['infeasible_succeeded']}/{k} |"
             + (f" {r['derated_ok_start']} → {r['derated_ok_tau']} of {r['runs']} |"
                if derate is not None else ""))
+
+
+def write_tables(rows, out, derate=None, scenes_of=None):
+    """drill_sweep.csv and drill_sweep.md (one table per platform); returns the markdown.
+    ``scenes_of`` maps a robot to its scenes' names, for the tables' headings."""
+    scenes_of = scenes_of or {}
+    with open(os.path.join(out, "drill_sweep.csv"), "w", newline="", encoding="utf-8") as f:
+        w = csv.writer(f)
+        w.writerow(rows[0].keys())
+        for r in rows:
+            w.writerow([f"{v:.6g}" if isinstance(v, float) else v for v in r.values()])
+    head, ncol = TABLE_HEAD, 15
+    if derate is not None:
+        head += f" lifts within {derate:g} × limits, o_s → o_τ |"
+        ncol += 1
+    lines = []
+    for robot in OrderedDict((r["robot"], None) for r in rows):
+        if robot:
+            scenes = ", ".join(sorted(scenes_of.get(robot, ())))
+            lines += ["", f"{robot} ({scenes}):" if scenes else f"{robot}:", ""]
+        lines += [head, "|" + "---|" * ncol]
+        lines += [_table_line(r, derate) for r in rows if r["robot"] == robot]
+    while lines and not lines[0]:
+        lines.pop(0)
     with open(os.path.join(out, "drill_sweep.md"), "w", encoding="utf-8") as f:
         f.write("\n".join(lines) + "\n")
     return "\n".join(lines)
@@ -158,7 +199,6 @@ def _draw_case(ax, ts, title, info, size, colours):
     """One panel of Fig. 9: the runs ``ts`` of one case, every weighting in its colour."""
     from matplotlib.patches import Rectangle
 
-    ax.add_patch(Rectangle((-0.25, -0.35), 0.5, 0.7, color="0.8", zorder=0))
     if info.get("table"):
         cx, cy, sx, sy = info["table"]
         ax.add_patch(Rectangle((cx - sx / 2, cy - sy / 2), sx, sy, fill=False,
@@ -174,8 +214,14 @@ def _draw_case(ax, ts, title, info, size, colours):
                   ls="-" if t["success"] else ":")
     ax.set_title(title, fontsize=9)
     ax.set_aspect("equal")
-    ax.set_xlim(-0.35, 1.15)
-    ax.set_ylim(-0.85, 0.45)
+    # The robot's footprint, the table and every pose drawn, with a margin.
+    xs, ys = [-0.35, 1.15], [-0.85, 0.45]
+    if info.get("table"):
+        cx, cy, sx, sy = info["table"]
+        xs += [cx - sx / 2 - 0.1, cx + sx / 2 + 0.1]
+        ys += [cy - sy / 2 - 0.1, cy + sy / 2 + 0.1]
+    ax.set_xlim(min(xs), max(xs))
+    ax.set_ylim(min(ys), max(ys))
     ax.grid(alpha=0.3)
 
 
@@ -222,7 +268,10 @@ def plot_drill(directory, out, max_cases, derate):
         traces = load_traces(directory)
         out = out or directory
         os.makedirs(out, exist_ok=True)
-        print(write_tables(sweep_rows(traces, derate), out, derate))
+        scenes_of = OrderedDict()
+        for t in traces:
+            scenes_of.setdefault(t.get("robot", ""), set()).add(t["scene"])
+        print(write_tables(sweep_rows(traces, derate), out, derate, scenes_of))
         for f in plot(traces, load_scenes(directory), out, max_cases):
             print(f)
     except InputError as e:

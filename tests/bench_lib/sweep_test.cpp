@@ -116,7 +116,7 @@ TEST(Sweep, TheBundledExampleLoads) {
   EXPECT_EQ(s.points.size(), 6u);
   EXPECT_EQ(s.points.front().name, "alpha=0.25,chomp.lambda=100.0");
   const SweepSpec d = loadSweep(kSource + "/configs/sweep_drill.yaml");
-  EXPECT_EQ(d.scenes.size(), 3u);
+  EXPECT_EQ(d.scenes.size(), 6u);  // drill_01 to drill_06
   EXPECT_EQ(d.points.size(), 4u);
 }
 

@@ -72,6 +72,34 @@ class PlotDrillTest(unittest.TestCase):
         self.assertGreater(os.path.getsize(png), 1000)
         self.assertIn("| 1 | 20 | 2/2 |", open(os.path.join(self.dir, "drill_sweep.md")).read())
 
+    def test_a_table_per_platform_and_the_lifts_made_feasible(self):
+        # Platform "wam": seed 0 cannot be held at o_s (ratio 1.3); at beta_f = 1 its whole lift
+        # is within the limits and the run succeeds, at beta_f = 0 it fails on torque. Seed 1 can
+        # be held (0.9). Platform "iiwa": nothing infeasible.
+        def wam(key, seed, beta_f, ratio, feasible):
+            t = trace(key, "drill_w", seed, beta_f, [0.8, 0.0, 0.0], [0.6, 0.0, 0.0],
+                      success=feasible)
+            t.update(robot="wam", seed_lift_ratio=ratio, status="ok" if feasible else "torque")
+            t["torque"]["feasible"] = feasible
+            return t
+        iiwa = trace("i", "drill_i", 0, 0.0, [0.6, 0.0, 0.0], [0.6, 0.0, 0.0])
+        iiwa["robot"] = "iiwa"
+        self.write([iiwa, wam("a", 0, 0.0, 1.3, False), wam("b", 1, 0.0, 0.9, True),
+                    wam("c", 0, 1.0, 1.3, True), wam("d", 1, 1.0, 0.9, True)])
+        res = support.run_script("plot_drill.py", self.dir)
+        self.assertEqual(res.returncode, 0, res.stderr)
+        with open(os.path.join(self.dir, "drill_sweep.csv"), encoding="utf-8") as f:
+            rows = list(csv.DictReader(f))
+        self.assertEqual([(r["robot"], r["beta_f"]) for r in rows],
+                         [("iiwa", "0"), ("wam", "0"), ("wam", "1")])
+        got = [(r["infeasible_at_start"], r["infeasible_made_feasible"], r["infeasible_succeeded"])
+               for r in rows]
+        self.assertEqual(got, [("0", "0", "0"), ("1", "0", "0"), ("1", "1", "1")])
+        md = open(os.path.join(self.dir, "drill_sweep.md"), encoding="utf-8").read()
+        self.assertIn("wam (drill_w):", md)
+        self.assertIn("iiwa (drill_i):", md)
+        self.assertIn("| 1/2 | 1/1 | 1/1 |", md)
+
     def test_missing_and_bad_input(self):
         res = support.run_script("plot_drill.py", self.dir)
         self.assertEqual(res.returncode, 2)
