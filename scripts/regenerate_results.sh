@@ -101,7 +101,7 @@ for step in "${steps[@]}"; do
       for beta in beta_f beta_d; do
         run "drill-$beta" "results/drill/$beta" scenes/drill_*.yaml \
           --config "configs/drill_$beta.yaml"
-        "$PY" scripts/plot_drill.py "results/drill/$beta" --derate 0.3
+        "$PY" scripts/plot_drill.py "results/drill/$beta"
         finish "drill-$beta" "results/drill/$beta"
       done
       ;;
@@ -109,7 +109,7 @@ for step in "${steps[@]}"; do
       rm -rf "$OUT/pictures"
       timed pictures-book "$BIN" run scenes/book_*.yaml --config configs/book_pictures.yaml \
         --out "$OUT/pictures/book"
-      timed pictures-drill "$BIN" run scenes/drill_0{1,2,3}.yaml \
+      timed pictures-drill "$BIN" run scenes/drill_0{1,4}.yaml \
         --config configs/drill_pictures.yaml --out "$OUT/pictures/drill"
       R="$PY scripts/render.py"
       F=results/figures
@@ -121,7 +121,8 @@ for step in "${steps[@]}"; do
       $R grasps scenes/book_06.yaml --run "$P/book" --seed 1 --out $F/book_06_grasps.png
       $R arm scenes/book_06.yaml --run "$P/book" --seed 1 --out $F/book_06_arm.png
       $R arm scenes/drill_01.yaml --run "$P/drill" --seed 0 --out $F/drill_01_arm.png
-      $R scene scenes/drill_0{1,2,3}.yaml --out $F/drill_scenes.png
+      $R arm scenes/drill_04.yaml --run "$P/drill" --seed 0 --out $F/drill_04_arm.png
+      $R scene scenes/drill_0*.yaml --out $F/drill_scenes.png
       $R drill results/drill/beta_f --out $F/drill_beta_f_sweep.png
       $R drill results/drill/beta_d --out $F/drill_beta_d_sweep.png
       ;;

@@ -171,6 +171,29 @@ TEST(Cli, ProtocolHelpNamesEveryProtocol) {
     EXPECT_NE(out.find(protocol), std::string::npos) << protocol << " not in\n" << out;
 }
 
+// `validate --torque` prints what scenes/README.md reports of the drill scenes: on the iiwa no
+// seed grasp at o_s is beyond the effort limits; on HERB's WAM (drill_04, a 3 kg tool) all are.
+TEST(Cli, ValidateTorqueCountsTheLiftsBeyondTheEffortLimits) {
+  const std::string cmd = "cd '" PGB_SOURCE_DIR "' && '" PGB_CLI
+                          "' validate --torque scenes/drill_01.yaml scenes/drill_04.yaml";
+  std::FILE* p = popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  std::string out;
+  std::array<char, 4096> buf{};
+  std::size_t n = 0;
+  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
+  EXPECT_EQ(pclose(p), 0);
+  const std::size_t wam = out.find("drill_04.yaml");
+  ASSERT_NE(wam, std::string::npos) << out;
+  const std::string iiwa_part = out.substr(0, wam), wam_part = out.substr(wam);
+  EXPECT_NE(iiwa_part.find("1.8 kg held"), std::string::npos) << out;
+  EXPECT_NE(iiwa_part.find("the seeds' grasps at o_s above the limits: 0 of 8"), std::string::npos)
+      << out;
+  EXPECT_NE(wam_part.find("3 kg held"), std::string::npos) << out;
+  EXPECT_NE(wam_part.find("the seeds' grasps at o_s above the limits: 8 of 8"), std::string::npos)
+      << out;
+}
+
 TEST(Cli, VersionExitsWithCode0) {
   const Result r = runCli("--version");
   EXPECT_EQ(r.exit_code, 0) << r.err;

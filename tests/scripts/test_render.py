@@ -204,7 +204,8 @@ class RenderTest(unittest.TestCase):
             shutil.copy(os.path.join(support.ROOT, "results", "drill", "beta_d", f), d)
         text, links = self.check_report(d)
         self.assertIn("figures/drill_sweep.png", links)
-        self.check_png(os.path.join(d, "figures", "drill_sweep.png"), (1200, 450))
+        # The six committed drill scenes: two rows of three, each row 450 px.
+        self.check_png(os.path.join(d, "figures", "drill_sweep.png"), (1200, 900))
         self.assertIn("Drill sweep", text)
 
     def test_report_of_book_and_drill_runs(self):

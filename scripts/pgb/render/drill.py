@@ -12,10 +12,16 @@ def fig_drill(traces, geos, title, out, dpi, max_cases=6):
     names = list(OrderedDict((t["scene"], None) for t in traces))
     by_name = {g["scene"]: g for g in geos}
     weights = list(OrderedDict(((t["beta_f"], t["beta_d"]), None) for t in traces))
-    fig, axes = plt.subplots(1, len(names), figsize=SIZES["drill"], squeeze=False)
+    # Three scenes to a row, each row of the kind's fixed size.
+    cols = min(3, max(1, len(names)))
+    rows = -(-len(names) // cols) if names else 1
+    w, h = SIZES["drill"]
+    fig, axes = plt.subplots(rows, cols, figsize=(w, h * rows), squeeze=False)
+    for ax in axes.flat[len(names):]:
+        ax.set_visible(False)
     cmap = plt.get_cmap("plasma")
     vary_f = len({w[0] for w in weights}) >= len({w[1] for w in weights})
-    for ax, name in zip(axes[0], names):
+    for ax, name in zip(axes.flat, names):
         g = by_name.get(name)
         if g is None:
             ax.text(0.5, 0.5, f"{name}: scene file not found", ha="center", transform=ax.transAxes)
@@ -48,6 +54,6 @@ def fig_drill(traces, geos, title, out, dpi, max_cases=6):
     fixed = f"β_d = {weights[0][1]:g}" if vary_f else f"β_f = {weights[0][0]:g}"
     fig.suptitle(f"{title}: the drill's o_s (green) and o_τ of every weighting ({fixed}); "
                  "the +x tick points to the chuck; dotted: a failed run", fontsize=10)
-    dedup_legend(axes[0][-1], loc="upper left", fontsize=7, bbox_to_anchor=(1.01, 1.0))
+    dedup_legend(axes[0][cols - 1], loc="upper left", fontsize=7, bbox_to_anchor=(1.01, 1.0))
     fig.tight_layout()
     return save(fig, out, dpi)
