@@ -8,6 +8,7 @@
 
 #include "bench/ompl_baselines.h"
 #include "bench/option_io.h"
+#include "bench/run_checks.h"
 #include "chomp/joint_limits.h"
 #include "chomp/optimizer.h"
 #include "chomp/start_projection.h"
@@ -230,12 +231,9 @@ void validate(SceneSetup& setup, const ChompResult& res, int surface, const Runn
                                : std::numeric_limits<double>::quiet_NaN();
   double push_arm_s = 0.0;
   const auto finish = [&] { r.time.validate_s = since(t0) + push_arm_s; };
-  if (res.status == ChompStatus::Numerical || !res.trajectory.allFinite() ||
-      !std::isfinite(transport)) {
+  if (!passesNumericalCheck(res, transport, r)) {
     // A non-finite trajectory cannot be written (records hold finite numbers only).
     r.trajectory = MatX();
-    failRun(r, RunStatus::Numerical,
-            res.message.empty() ? "non-finite trajectory or cost" : res.message);
     return finish();
   }
   KinematicsData data(ctx.model());
@@ -245,38 +243,7 @@ void validate(SceneSetup& setup, const ChompResult& res, int surface, const Runn
   r.cost.reconfiguration = options.cost_scale_per_m * u;
   r.cost.transport = transport;
   r.cost.total = totalCost(options.alpha, r.cost.reconfiguration, r.cost.transport);
-
-  if (res.status == ChompStatus::Timeout) {
-    failRun(r, RunStatus::Timeout, res.message);
-    return finish();
-  }
-  int segment = -1;
-  const CollisionReport coll =
-      ctx.checker().checkTrajectory(res.trajectory, data, options.check_step_rad, &segment);
-  if (coll.collision) {
-    failRun(r, RunStatus::Collision,
-            "collision " + coll.pair + " on segment " + std::to_string(segment));
-    return finish();
-  }
-  const double limits =
-      maxLimitViolation(res.trajectory, ctx.model().lowerLimits(), ctx.model().upperLimits(), 0);
-  if (limits > options.joint_tolerance_rad) {
-    failRun(r, RunStatus::JointLimits, "joint limit violated by " + formatNumber(limits) + " rad");
-    return finish();
-  }
-  forwardKinematics(ctx.model(), data, q0);
-  const double residual = constraintResidual(ctx.model(), data, startConstraint(ctx, surface));
-  if (!(residual <= options.constraint_tolerance)) {
-    failRun(r, RunStatus::Constraint, "start constraint residual " + formatNumber(residual));
-    return finish();
-  }
-  const VecX& goal = ctx.goal().q;
-  const double goal_err =
-      (res.trajectory.row(res.trajectory.rows() - 1).transpose() - goal).cwiseAbs().maxCoeff();
-  if (goal_err > options.joint_tolerance_rad) {
-    failRun(r, RunStatus::Goal, "last waypoint is " + formatNumber(goal_err) + " rad off the goal");
-    return finish();
-  }
+  if (!passesTrajectoryChecks(ctx, res, surface, options, data, r)) return finish();
   if (!ctx.insertion().feasible) {
     failRun(r, RunStatus::Goal, "insertion: " + ctx.insertion().message);
     return finish();

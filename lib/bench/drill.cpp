@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 
+#include "bench/run_checks.h"
 #include "chomp/joint_limits.h"
 #include "chomp/optimizer.h"
 #include "core/error.h"
@@ -127,12 +128,7 @@ void runOne(SceneSetup& setup, int seed_index, const DrillWeights& w, const Runn
   const double transport = res.trajectory.allFinite()
                                ? transportCosts(ctx, chomp, res.trajectory).total()
                                : std::numeric_limits<double>::quiet_NaN();
-  if (res.status == ChompStatus::Numerical || !res.trajectory.allFinite() ||
-      !std::isfinite(transport)) {
-    failRun(r, RunStatus::Numerical,
-            res.message.empty() ? "non-finite trajectory or cost" : res.message);
-    return finish();
-  }
+  if (!passesNumericalCheck(res, transport, r)) return finish();
   r.trajectory = res.trajectory;
   const VecX q0 = res.trajectory.row(0).transpose();
   forwardKinematics(model, data, q0);
@@ -148,38 +144,7 @@ void runOne(SceneSetup& setup, int seed_index, const DrillWeights& w, const Runn
   tr.lift_ratio = checkLiftTorques(model, data, res.trajectory.topRows(1), params).max_ratio;
   tr.seed_lift_ratio = checkLiftTorques(model, data, seed.start.transpose(), params).max_ratio;
 
-  const RunnerOptions& ro = options;
-  if (res.status == ChompStatus::Timeout) {
-    failRun(r, RunStatus::Timeout, res.message);
-    return finish();
-  }
-  int segment = -1;
-  const CollisionReport coll =
-      ctx.checker().checkTrajectory(res.trajectory, data, ro.check_step_rad, &segment);
-  if (coll.collision) {
-    failRun(r, RunStatus::Collision,
-            "collision " + coll.pair + " on segment " + std::to_string(segment));
-    return finish();
-  }
-  const double limits =
-      maxLimitViolation(res.trajectory, model.lowerLimits(), model.upperLimits(), 0);
-  if (limits > ro.joint_tolerance_rad) {
-    failRun(r, RunStatus::JointLimits, "joint limit violated by " + formatNumber(limits) + " rad");
-    return finish();
-  }
-  forwardKinematics(model, data, q0);
-  const double residual = constraintResidual(model, data, startConstraint(ctx, seed.point.surface));
-  if (!(residual <= ro.constraint_tolerance)) {
-    failRun(r, RunStatus::Constraint, "start constraint residual " + formatNumber(residual));
-    return finish();
-  }
-  const double goal_err = (res.trajectory.row(res.trajectory.rows() - 1).transpose() - ctx.goal().q)
-                              .cwiseAbs()
-                              .maxCoeff();
-  if (goal_err > ro.joint_tolerance_rad) {
-    failRun(r, RunStatus::Goal, "last waypoint is " + formatNumber(goal_err) + " rad off the goal");
-    return finish();
-  }
+  if (!passesTrajectoryChecks(ctx, res, seed.point.surface, options, data, r)) return finish();
   if (!tr.torque.feasible) {
     failRun(r, RunStatus::Torque,
             "joint " + std::to_string(tr.torque.joint + 1) + " needs " +
