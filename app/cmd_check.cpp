@@ -1,12 +1,12 @@
 // `pregrasp-bench check SUMMARY --baseline BASELINE [--tolerances FILE.yaml]`: compares a
-// summary.json with a baseline summary.json (lib/bench/check.h). Exit 0 when every statistic
+// summary.json with a baseline summary.json (lib/analysis/check.h). Exit 0 when every statistic
 // is within tolerance, 1 when one is not (each printed), 2 for a malformed file or an entry
 // present on one side only.
 #include <iostream>
 #include <memory>
 
+#include "analysis/check.h"
 #include "app/command.h"
-#include "bench/check.h"
 
 namespace pgb::app {
 namespace {

@@ -1,11 +1,11 @@
 // `pregrasp-bench export-ompl DIR --out FILE.log`: a run directory (runs.jsonl and
 // manifest.json) as OMPL benchmark logs, for ompl_benchmark_statistics.py and Planner
-// Arena (lib/bench/README.md "OMPL export"). One log per (scene, protocol, alpha): FILE
+// Arena (lib/records/README.md "OMPL export"). One log per (scene, protocol, alpha): FILE
 // itself when there is one, else FILE's stem with the experiment appended.
 #include <iostream>
 
+#include "analysis/ompl_export.h"
 #include "app/command.h"
-#include "bench/ompl_export.h"
 #include "core/error.h"
 
 namespace pgb::app {

@@ -8,9 +8,9 @@
 #include <iostream>
 
 #include "app/command.h"
-#include "bench/merge.h"
-#include "bench/run_dir.h"
+#include "batch/merge.h"
 #include "core/error.h"
+#include "records/run_dir.h"
 
 namespace pgb::app {
 namespace {

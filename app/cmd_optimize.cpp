@@ -9,10 +9,10 @@
 
 #include "app/command.h"
 #include "app/json_output.h"
-#include "bench/algorithms.h"
-#include "bench/batch.h"
-#include "bench/record.h"
+#include "batch/batch.h"
 #include "core/error.h"
+#include "experiment/algorithms.h"
+#include "records/record.h"
 #include "scene/yaml_reader.h"
 
 namespace pgb::app {

@@ -5,8 +5,8 @@
 #include <iostream>
 
 #include "app/command.h"
-#include "bench/option_io.h"
-#include "bench/runner_options.h"
+#include "records/option_io.h"
+#include "records/runner_options.h"
 
 namespace pgb::app {
 namespace {

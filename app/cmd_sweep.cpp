@@ -1,5 +1,5 @@
 // `pregrasp-bench sweep SWEEP.yaml [--out DIR] [--jobs N] [--shard I/N] [--resume
-//  [--allow-version-change]] [--quiet]`: every point of the sweep file's grid (lib/bench/sweep.h)
+//  [--allow-version-change]] [--quiet]`: every point of the sweep file's grid (lib/batch/sweep.h)
 //  run as a batch of its
 // own in DIR/<point>/ (runs.jsonl, runs.csv, summary.json, manifest.json with the point's
 // overrides), and DIR/sweep.json, the index of the points. The whole file is read and checked
@@ -11,13 +11,13 @@
 #include <iostream>
 #include <optional>
 
+#include "analysis/outputs.h"
 #include "app/batch_request.h"
 #include "app/command.h"
 #include "app/json_output.h"
-#include "bench/outputs.h"
-#include "bench/run_dir.h"
-#include "bench/sweep.h"
+#include "batch/sweep.h"
 #include "core/error.h"
+#include "records/run_dir.h"
 
 namespace pgb::app {
 namespace {
@@ -94,7 +94,7 @@ const CommandRegistrar kRegistrar(
     [](CLI::App& sub) -> std::function<int()> {
       auto a = std::make_shared<SweepArgs>();
       sub.add_option("sweep", a->file,
-                     "sweep file (lib/bench/sweep.h; e.g. configs/sweep_example.yaml)")
+                     "sweep file (lib/batch/sweep.h; e.g. configs/sweep_example.yaml)")
           ->required();
       sub.add_option("--out", a->out, "sweep directory (default out/sweep-<UTC timestamp>)");
       CLI::Option* jobs = sub.add_option("--jobs,-j", a->jobs,

@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "app/command.h"
-#include "bench/drill_torque_report.h"
-#include "bench/runner_options.h"
 #include "core/error.h"
+#include "experiment/drill_torque_report.h"
+#include "records/runner_options.h"
 #include "scene/loader.h"
 #include "scene/yaml_reader.h"
 #include "tasks/context.h"

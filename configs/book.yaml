@@ -1,7 +1,7 @@
 # Runner options of the book experiments (paper §VI-A), mapped one-to-one onto
-# pgb::bench::RunnerOptions (lib/bench/runner_options.h); unknown keys are errors.
+# pgb::bench::RunnerOptions (lib/records/runner_options.h); unknown keys are errors.
 # CHOMP's start_cost_weight is not set here: Reconfiguration CHOMP derives it from
-# alpha and cost_scale_per_m (lib/bench/algorithms.h).
+# alpha and cost_scale_per_m (lib/experiment/algorithms.h).
 chomp:
   n_points: 101
   smoothness: velocity

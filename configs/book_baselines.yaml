@@ -2,9 +2,9 @@
 # "OMPL baselines"). Everything but `algorithms` and `ompl` is configs/book.yaml's.
 #
 # Runner options of the book experiments (paper §VI-A), mapped one-to-one onto
-# pgb::bench::RunnerOptions (lib/bench/runner_options.h); unknown keys are errors.
+# pgb::bench::RunnerOptions (lib/records/runner_options.h); unknown keys are errors.
 # CHOMP's start_cost_weight is not set here: Reconfiguration CHOMP derives it from
-# alpha and cost_scale_per_m (lib/bench/algorithms.h).
+# alpha and cost_scale_per_m (lib/experiment/algorithms.h).
 chomp:
   n_points: 101
   smoothness: velocity
@@ -32,7 +32,7 @@ alphas: [0.0, 0.25, 0.5, 0.75, 1.0]
 # (results/README.md "OMPL baselines").
 algorithms: [reconfiguration_chomp, pregrasp_chomp, startset_chomp, best_of,
              pregrasp_rrtconnect, startset_rrtconnect]
-# The OMPL baselines (lib/bench/README.md "OMPL baselines"): RRT-Connect stops at its first
+# The OMPL baselines (lib/records/README.md "OMPL baselines"): RRT-Connect stops at its first
 # solution (at most max_iterations), RRT* runs rrtstar_iterations; time_limit_s is a
 # wall-clock backstop only. startset_rrtconnect plans from start_states starts at once.
 ompl:

@@ -1,7 +1,7 @@
 # The runs the committed pictures show (results/figures/, results/README.md "Pictures"):
 # configs/book.yaml on the first 2 seeds of every scene. Keys as pgb::bench::RunnerOptions.
 # CHOMP's start_cost_weight is not set here: Reconfiguration CHOMP derives it from
-# alpha and cost_scale_per_m (lib/bench/algorithms.h).
+# alpha and cost_scale_per_m (lib/experiment/algorithms.h).
 chomp:
   n_points: 101
   smoothness: velocity

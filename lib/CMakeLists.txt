@@ -26,13 +26,17 @@ pgb_library(scene DEPS pgb_world pgb_robot pgb_core yaml-cpp urdfdom::urdfdom_mo
 pgb_library(push DEPS pgb_scene pgb_robot pgb_core)
 pgb_library(chomp DEPS pgb_world pgb_robot pgb_core)
 pgb_library(tasks DEPS pgb_scene pgb_push pgb_chomp Threads::Threads)
-pgb_library(bench DEPS pgb_tasks nlohmann_json::nlohmann_json Threads::Threads)
-# The OMPL baselines (bench/ompl_baselines.cpp).
-target_link_libraries(pgb_bench PUBLIC pgb_ompl)
+# The experiment tool (lib/README.md): the record schema, its analysis, the OMPL baselines,
+# the runs themselves and the batches of them.
+pgb_library(records DEPS pgb_tasks nlohmann_json::nlohmann_json)
+pgb_library(analysis DEPS pgb_records)
+pgb_library(baselines DEPS pgb_records pgb_tasks pgb_ompl)
+pgb_library(experiment DEPS pgb_baselines pgb_analysis pgb_records Threads::Threads)
+pgb_library(batch DEPS pgb_experiment pgb_analysis pgb_records Threads::Threads)
 
 # Everything, for the app and the tests.
 add_library(pregrasp INTERFACE)
-foreach(l core robot world scene push chomp tasks bench)
+foreach(l core robot world scene push chomp tasks records analysis baselines experiment batch)
   if(TARGET pgb_${l})
     target_link_libraries(pregrasp INTERFACE pgb_${l})
   endif()
@@ -40,9 +44,9 @@ endforeach()
 target_link_libraries(pregrasp INTERFACE nlohmann_json::nlohmann_json Threads::Threads)
 
 # The fuzz targets (tests/fuzz/) read scenes (core, scene) and JSON records and summaries
-# (bench): coverage hooks there only.
+# (records, analysis): coverage hooks there only.
 if(PGB_FUZZ)
-  foreach(l core scene bench)
+  foreach(l core scene records analysis)
     target_compile_options(pgb_${l} PRIVATE -fsanitize=fuzzer-no-link)
   endforeach()
 endif()

@@ -3,7 +3,7 @@
 
 Reads DIR/drill.jsonl, written by ``pregrasp-bench run`` for drill scenes (one trace per run:
 the drill's initial pose o_s, o_tau after every CHOMP iteration, the cost parts
-and the torque check; lib/bench/drill.h), and the scene files named in
+and the torque check; lib/experiment/drill.h), and the scene files named in
 DIR/manifest.json for the table and the drill's footprint.
 
     /usr/bin/python3 scripts/plot_drill.py DIR [--out OUTDIR] [--cases N] [--derate F]

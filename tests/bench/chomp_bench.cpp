@@ -7,8 +7,8 @@
 
 #include <vector>
 
-#include "bench/drill.h"
 #include "chomp/optimizer.h"
+#include "experiment/drill.h"
 #include "scene/loader.h"
 #include "tasks/drill_cost.h"
 #include "tasks/seeds.h"

@@ -1,7 +1,7 @@
 // The algorithm names: every enum value round-trips through its name, the config's lists
 // are made of them, and the scripts list the same names in the same order
 // (scripts/pgb/records.py's ALGORITHM_ORDER, which orders tables and figures).
-#include "bench/algorithm.h"
+#include "records/algorithm.h"
 
 #include <gtest/gtest.h>
 
@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "bench/runner_options.h"
-#include "bench/summary.h"
+#include "analysis/summary.h"
+#include "records/runner_options.h"
 
 namespace pgb::bench {
 namespace {

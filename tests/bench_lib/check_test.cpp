@@ -1,5 +1,5 @@
 // `pregrasp-bench check`: the library function and the built command.
-#include "bench/check.h"
+#include "analysis/check.h"
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "bench/summary.h"
+#include "analysis/summary.h"
 #include "core/error.h"
 #include "fixtures.h"
 

@@ -9,7 +9,7 @@
 #include <sstream>
 #include <string>
 
-#include "bench/record.h"
+#include "records/record.h"
 
 namespace pgb::bench::testing {
 

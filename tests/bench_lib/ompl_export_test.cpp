@@ -1,7 +1,7 @@
 // export-ompl: a synthetic run directory exported as an OMPL benchmark log, read back by
 // a parser of the grammar in OMPL's doc/markdown/benchmark.md ("The benchmark logfile
 // format") that follows ompl_benchmark_statistics.py where the grammar leaves room.
-#include "bench/ompl_export.h"
+#include "analysis/ompl_export.h"
 
 #include <gtest/gtest.h>
 
@@ -12,12 +12,12 @@
 #include <string>
 #include <vector>
 
-#include "bench/outputs.h"
-#include "bench/run_log.h"
-#include "bench/runner_options.h"
+#include "analysis/outputs.h"
 #include "core/error.h"
 #include "core/version.h"
 #include "fixtures.h"
+#include "records/run_log.h"
+#include "records/runner_options.h"
 
 namespace pgb::bench {
 namespace {

@@ -1,16 +1,16 @@
 // runs.csv, summary.json and manifest.json of a run directory.
-#include "bench/outputs.h"
+#include "analysis/outputs.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
-#include "bench/run_log.h"
 #include "core/error.h"
 #include "core/input_file.h"
 #include "core/rng.h"
 #include "core/version.h"
 #include "fixtures.h"
+#include "records/run_log.h"
 
 namespace pgb::bench {
 namespace {

@@ -1,5 +1,5 @@
 // Run records: exact JSON round trip, null for undefined costs, strict reading, run keys.
-#include "bench/record.h"
+#include "records/record.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Run directories between invocations: the lock, and what --resume compares.
-#include "bench/run_dir.h"
+#include "records/run_dir.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

@@ -1,5 +1,5 @@
 // runs.jsonl: concurrent appends, torn last lines, malformed lines, repeated keys.
-#include "bench/run_log.h"
+#include "records/run_log.h"
 
 #include <gtest/gtest.h>
 

@@ -8,9 +8,9 @@
 #include <map>
 #include <sstream>
 
-#include "bench/outputs.h"
-#include "bench/run_log.h"
+#include "analysis/outputs.h"
 #include "fixtures.h"
+#include "records/run_log.h"
 
 namespace pgb::bench {
 namespace {

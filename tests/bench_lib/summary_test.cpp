@@ -1,5 +1,5 @@
 // Summary statistics: Wilson interval, Student t, paired t, pairing on common successes.
-#include "bench/summary.h"
+#include "analysis/summary.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Sweep files: the grid's cartesian product, the overrides applied on the base config, and
 // bad files named with file:line:column and key.
-#include "bench/sweep.h"
+#include "batch/sweep.h"
 
 #include <gtest/gtest.h>
 

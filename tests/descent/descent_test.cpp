@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <thread>
 
-#include "bench/batch.h"
+#include "batch/batch.h"
 #include "chomp/optimizer.h"
 #include "tasks/transport.h"
 

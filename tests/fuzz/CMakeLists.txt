@@ -8,6 +8,6 @@ set_target_properties(scene_loader_fuzz PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CM
 
 # The JSON readers: summary.json (check) and runs.jsonl records (merge, run --resume).
 add_executable(json_readers_fuzz json_readers_fuzz.cpp)
-target_link_libraries(json_readers_fuzz PRIVATE pgb_bench)
+target_link_libraries(json_readers_fuzz PRIVATE pgb_analysis pgb_records)
 target_link_options(json_readers_fuzz PRIVATE -fsanitize=fuzzer)
 set_target_properties(json_readers_fuzz PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

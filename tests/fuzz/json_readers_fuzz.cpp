@@ -10,9 +10,9 @@
 #include <string>
 #include <string_view>
 
-#include "bench/check.h"
-#include "bench/run_log.h"
+#include "analysis/check.h"
 #include "core/error.h"
+#include "records/run_log.h"
 
 namespace {
 

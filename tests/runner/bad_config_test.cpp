@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <string>
 
-#include "bench/runner_options.h"
 #include "common/bad_files.h"
 #include "core/error.h"
+#include "records/runner_options.h"
 
 namespace pgb::bench {
 namespace {

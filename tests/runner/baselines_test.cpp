@@ -1,4 +1,4 @@
-// The OMPL baselines (lib/bench/ompl_baselines.h) in the runner, on book_01: their paths are
+// The OMPL baselines (lib/baselines/ompl_baselines.h) in the runner, on book_01: their paths are
 // free of collision by the exact checker (checked here more finely than the validation does)
 // and within the joint limits, their reported costs are the shared cost function applied to
 // the returned trajectory, their records do not depend on repetition or threads, and they
@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <thread>
 
-#include "bench/batch.h"
-#include "bench/merge.h"
-#include "bench/ompl_baselines.h"
+#include "baselines/ompl_baselines.h"
+#include "batch/batch.h"
+#include "batch/merge.h"
 #include "core/error.h"
 #include "robot/kinematics.h"
 #include "tasks/transport.h"

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "bench/drill.h"
 #include "core/error.h"
+#include "experiment/drill.h"
 
 namespace pgb::bench {
 namespace {

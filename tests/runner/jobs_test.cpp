@@ -11,9 +11,9 @@
 #include <sstream>
 #include <thread>
 
-#include "bench/batch.h"
-#include "bench/merge.h"
-#include "bench/progress.h"
+#include "batch/batch.h"
+#include "batch/merge.h"
+#include "batch/progress.h"
 
 namespace pgb::bench {
 namespace {

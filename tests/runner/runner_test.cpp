@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "bench/batch.h"
+#include "batch/batch.h"
 #include "core/error.h"
 
 namespace pgb::bench {
@@ -222,7 +222,7 @@ TEST(RunnerOptions, MalformedConfigsNameTheKey) {
 namespace pgb::bench {
 namespace {
 
-// Reconfiguration CHOMP minimises U_T + w u_R = total / (1 - alpha) (lib/bench/algorithms.h).
+// Reconfiguration CHOMP minimises U_T + w u_R = total / (1 - alpha) (lib/experiment/algorithms.h).
 TEST(RunnerWeighting, StartCostWeightIsTheTotalOverTheTransportShare) {
   EXPECT_DOUBLE_EQ(startCostWeight(0.5, 100.0), 100.0);
   EXPECT_DOUBLE_EQ(startCostWeight(0.0, 100.0), 0.0);

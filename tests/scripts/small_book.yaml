@@ -1,8 +1,8 @@
 # A small book run for the picture tests (tests/scripts/test_render.py): one seed per
 # scene, 30 iterations, the lattice not restricted to the arms' reach (its reach map takes
-# seconds to build); otherwise configs/book.yaml (lib/bench/runner_options.h).
+# seconds to build); otherwise configs/book.yaml (lib/records/runner_options.h).
 # CHOMP's start_cost_weight is not set here: Reconfiguration CHOMP derives it from
-# alpha and cost_scale_per_m (lib/bench/algorithms.h).
+# alpha and cost_scale_per_m (lib/experiment/algorithms.h).
 chomp:
   n_points: 101
   smoothness: velocity
