@@ -21,6 +21,7 @@
 #include <memory>
 #include <mutex>
 
+#include "core/clock.h"
 #include "core/error.h"
 #include "core/rng.h"
 #include "robot/kinematics.h"
@@ -31,12 +32,7 @@ namespace {
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
-using Clock = std::chrono::steady_clock;
 constexpr double kCheckRefinement = 0.25;
-
-double since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 double* values(ob::State* s) { return s->as<ob::RealVectorStateSpace::StateType>()->values; }
 const double* values(const ob::State* s) {

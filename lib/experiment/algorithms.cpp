@@ -10,7 +10,9 @@
 #include "chomp/joint_limits.h"
 #include "chomp/optimizer.h"
 #include "chomp/start_projection.h"
+#include "core/clock.h"
 #include "core/error.h"
+#include "experiment/book_run_steps.h"
 #include "experiment/run_checks.h"
 #include "records/option_io.h"
 #include "robot/kinematics.h"
@@ -21,11 +23,6 @@
 namespace pgb::bench {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 // Share of U_T kept at alpha = 1 (header comment).
 constexpr double kMinTransportShare = 1e-3;
@@ -51,117 +48,6 @@ OptimizerTrace traceOf(const ChompResult& res) {
   t.objective_min = *std::min_element(h.begin(), h.end());
   for (size_t i = 1; i < h.size(); ++i) t.rises += h[i] > h[i - 1] ? 1 : 0;
   return t;
-}
-
-ContextOptions contextOptionsFor(TaskType task) {
-  ContextOptions o;
-  if (task == TaskType::Book) {
-    // The links that do not move with the transport arm (the other arm, the torso) are
-    // obstacles to it: a grasp at the table's near edge puts the elbow beside the other
-    // arm's shoulder. The base's box, below both arms' shoulders, is left out: covered to
-    // 2 cm it would add hundreds of spheres the arm does not approach over the table.
-    o.spheres.include_static = true;
-    o.spheres.overrides["herb_base"] = {};
-  }
-  if (task == TaskType::Drill) {
-    o.spheres.include_static = true;
-    // The pedestal's box below the arm bases, covered to 2 cm, would add some thousand
-    // spheres (and self-collision pairs) that the arm does not approach.
-    o.spheres.overrides["iiwa_base"] = {};
-  }
-  return o;
-}
-
-SceneSetup::SceneSetup(const std::string& scene_file, const RunnerOptions& options,
-                       const std::string& seeds_file, const std::optional<ContextOptions>& context)
-    : scene_file_(scene_file),
-      master_seed_(options.master_seed),
-      arm_aware_(options.arm_aware_push),
-      push_(options.push),
-      push_arm_options_(options.push_arm) {
-  Scene scene = loadScene(scene_file);
-  ContextOptions c = context ? *context : contextOptionsFor(scene.task);
-  if (!context) {
-    // The config's fields over the task's defaults (spheres' overrides, static links).
-    copyFields(options.context, c, ContextOptions::fields());
-    copyFields(options.context.spheres, c.spheres, SphereOptions::fields());
-    copyFields(options.context.sdf, c.sdf, SdfOptions::fields());
-    copyFields(options.context.ik, c.ik, IkOptions::fields());
-  }
-  ctx_ = std::make_unique<TaskContext>(std::move(scene), c);
-  seeds_file_ = seeds_file.empty() ? (std::filesystem::path(scene_file).parent_path() / "seeds" /
-                                      (ctx_->scene().name + ".yaml"))
-                                         .string()
-                                   : seeds_file;
-  seeds_ = loadSeeds(seeds_file_, *ctx_);
-  if (options.max_seeds > 0 && static_cast<int>(seeds_.seeds.size()) > options.max_seeds)
-    seeds_.seeds.resize(static_cast<size_t>(options.max_seeds));
-}
-
-const Reconfiguration& SceneSetup::reconfiguration() {
-  // arm_aware_push false, as the paper: the lattice knows nothing of the arm, which is
-  // checked afterwards along the push. (A throwing build leaves the flag unset: the next
-  // caller tries again.)
-  std::call_once(rec_once_, [&] {
-    PushArmOptions arm = push_arm_options_;
-    arm.threads = precompute_threads_;
-    rec_ = std::make_unique<Reconfiguration>(*ctx_, push_, arm_aware_ ? &arm : nullptr);
-  });
-  return *rec_;
-}
-
-ArmPushPlanner& SceneSetup::planner() {
-  std::call_once(planner_once_, [&] {
-    const Reconfiguration& rec = reconfiguration();
-    planner_ = std::make_unique<ArmPushPlanner>(
-        *ctx_, rec.problem(), rec.costToCome(), push_arm_options_,
-        deriveSeed(master_seed_, "push_arm/" + ctx_->scene().name));
-  });
-  return *planner_;
-}
-
-const SurfaceFeasibility& SceneSetup::surface() {
-  std::call_once(surface_once_, [&] {
-    const Reconfiguration& rec = reconfiguration();
-    ArmPushPlanner& p = planner();
-    const auto t0 = Clock::now();
-    surface_ = computeSurfaceFeasibility(*ctx_, rec, p, master_seed_);
-    start_cost_ = std::make_unique<ArmFeasibleStartCost>(
-        ctx_->scene(), surface_, rec.costMap(), rec.problem().options().unreachable_penalty_per_m);
-    if (const SurfaceCell* c = leastCostFeasibleCell(surface_)) {
-      Reconfiguration::Best b;
-      b.point = c->point;
-      b.pose = surfacePose(ctx_->scene(), c->point);
-      b.cost = c->feasible_cost_m;
-      b.q = c->grasp;
-      argmin_ = b;
-    }
-    surface_time_s_ = since(t0);
-  });
-  return surface_;
-}
-
-const StartCost& SceneSetup::startCost() {
-  surface();
-  return *start_cost_;
-}
-
-const std::optional<Reconfiguration::Best>& SceneSetup::argmin() {
-  surface();
-  return argmin_;
-}
-
-const PushArmResult& SceneSetup::pushArm(StateId goal) {
-  ArmPushPlanner& p = planner();
-  PushArmEntry* entry = nullptr;
-  {
-    const std::lock_guard<std::mutex> lock(push_arm_mutex_);
-    auto& slot = push_arm_[goal];
-    if (!slot) slot = std::make_unique<PushArmEntry>();
-    entry = slot.get();  // stable: entries are never removed
-  }
-  std::call_once(entry->once, [&] { entry->result = p.plan(goal); });
-  return entry->result;
 }
 
 RunRecord newRecord(const SceneSetup& setup, int seed, const std::string& algorithm,
@@ -215,10 +101,10 @@ std::vector<Pose2> pathPoses(const PushProblem& pb, const PushPath& path) {
   return out;
 }
 
-// Fills cost, grasp pose, push path and status of an optimised trajectory (success
-// criteria of the runner's header; the first failure found sets the status).
-void validate(SceneSetup& setup, const ChompResult& res, int surface, const RunnerOptions& options,
-              RunRecord& r) {
+}  // namespace
+
+void validateBookRun(SceneSetup& setup, const ChompResult& res, int surface,
+                     const RunnerOptions& options, RunRecord& r) {
   const auto t0 = Clock::now();
   const TaskContext& ctx = setup.context();
   const Reconfiguration& rec = setup.reconfiguration();
@@ -274,10 +160,6 @@ void validate(SceneSetup& setup, const ChompResult& res, int surface, const Runn
 // start_key "<scene>/<seed>" for a case's first run, so all algorithms of a case get the same
 // configuration), put on the constraint piece by Newton steps. On failure fills r and returns
 // nullopt.
-struct InformedStart {
-  MatX q;  ///< 1 x dof
-  const Reconfiguration::Best* best = nullptr;
-};
 std::optional<InformedStart> informedStart(SceneSetup& setup, const std::string& start_key,
                                            const Seed& seed, const RunnerOptions& options,
                                            const ChompOptions& chomp, RunRecord& r,
@@ -323,6 +205,8 @@ std::optional<InformedStart> informedStart(SceneSetup& setup, const std::string&
   return out;
 }
 
+namespace {
+
 // One CHOMP run from `seed`. charge_cost_map: the cost map's build time is part of this
 // run's time (a first run; not a restart, which reuses it).
 void runChomp(SceneSetup& setup, const Seed& seed, const std::string& start_key,
@@ -355,7 +239,7 @@ void runChomp(SceneSetup& setup, const Seed& seed, const std::string& start_key,
     const ChompResult res = optimizeTrajectory(problem, chomp, xi0);
     r.time.optimize_s = res.time_total_s;
     r.optimizer = traceOf(res);
-    validate(setup, res, surface, options, r);
+    validateBookRun(setup, res, surface, options, r);
   };
   const auto finish = [&] { finishRun(r, prepare_s, t_run, limit); };
   VecX start = seed.start;
@@ -378,122 +262,9 @@ void runChomp(SceneSetup& setup, const Seed& seed, const std::string& start_key,
     chomp.start_cost_weight = startCostWeight(options.alpha, options.cost_scale_per_m);
     optimizeAndValidate(transportProblem(ctx, surface, &setup.startCost()), xi0, surface);
   } else {
-    // startset_chomp: u_R* = 0 in eq. 5; charged alpha s u_R(o_tau) by validate().
+    // startset_chomp: u_R* = 0 in eq. 5; charged alpha s u_R(o_tau) by validateBookRun().
     optimizeAndValidate(transportProblem(ctx, surface, nullptr), xi0, surface);
   }
-  finish();
-}
-
-// One run of an OMPL baseline (lib/baselines/ompl_baselines.h) from `seed`, scored and validated
-// as runChomp's: the same validate(), the cost by transportCosts() (the terms CHOMP reports;
-// waypoint 0 charged as its CHOMP counterpart charges it), the same time accounting.
-//   pregrasp_rrtconnect, pregrasp_rrtstar: the start is Pre-Grasp CHOMP's (the IK solution at
-//     o* = argmin u_R*, informedStart), one start state.
-//   startset_rrtconnect: the seed's start (in alpha_sweep the informed start) plus
-//     ompl.start_states - 1 starts drawn uniformly on the surface
-//     (Rng(deriveSeed(master_seed, "<key>/starts/<start_key>"))); each is put on its
-//     constraint piece by Newton steps and kept when collision-free with o_tau reachable by
-//     pushing. The start the planner reached is charged alpha s u_R(o_tau).
-// The planner draws from deriveSeed(master_seed, "<key>/plan/<start_key>").
-void runBaseline(SceneSetup& setup, const Seed& seed, const std::string& start_key,
-                 const std::string& algorithm, Protocol protocol, const RunnerOptions& options,
-                 bool charge_cost_map, RunRecord& r) {
-  const TaskContext& ctx = setup.context();
-  const VecX& goal = setup.seeds().goal;
-  const ChompOptions chomp = options.chompFor(protocol);
-  double prepare_s = 0.0;  // argmin, IK and the start states
-  r.time.cost_map_s = 0.0;
-  const bool startset = algorithmFromName(algorithm) == Algorithm::StartsetRrtConnect;
-  const bool informed = !startset || protocol == Protocol::AlphaSweep;
-  const Reconfiguration& rec = setup.reconfiguration();
-  setup.surface();
-  const auto t_run = Clock::now();
-  const double limit = options.run_time_limit_s;
-  const auto finish = [&] { finishRun(r, prepare_s, t_run, limit); };
-  // Both kinds use the cost map: Pre-Grasp for o*, Start-Set to keep reachable starts.
-  if (charge_cost_map) r.time.cost_map_s = rec.buildTime() + setup.surfaceTime();
-  std::vector<VecX> starts;
-  std::vector<int> surfaces;
-  KinematicsData data(ctx.model());
-  if (informed) {
-    const auto s = informedStart(setup, start_key, seed, options, chomp, r, prepare_s);
-    if (!s) return finish();
-    starts.push_back(s->q.row(0).transpose());
-    surfaces.push_back(s->best->point.surface);
-  }
-  if (startset) {
-    const auto t0 = Clock::now();
-    // A start on its piece of the surface (Newton steps of eq. 11c) and within the joint
-    // limits (the steps may leave them: clamped, then the residual checked again),
-    // collision-free, with o_tau reachable by pushing.
-    const RobotModel& model = ctx.model();
-    const auto add = [&](const VecX& q, int surface) {
-      MatX row = q.transpose();
-      const StartConstraint constraint = startConstraint(ctx, surface);
-      correctOffset(model, data, constraint, VecX::Ones(1), row, chomp.constraint_tolerance, 10);
-      const VecX p =
-          row.row(0).transpose().cwiseMax(model.lowerLimits()).cwiseMin(model.upperLimits());
-      forwardKinematics(model, data, p);
-      if (!(constraintResidual(model, data, constraint) <= options.constraint_tolerance)) return;
-      if (ctx.checker().check(p, data).collision) return;
-      if (!rec.costMap().reachable(planarOf(ctx.objectPose(p, data)))) return;
-      starts.push_back(p);
-      surfaces.push_back(surface);
-    };
-    if (!informed) add(seed.start, seed.point.surface);
-    Rng rng(deriveSeed(options.master_seed, r.key + "/starts/" + start_key));
-    const VecX home =
-        ctx.scene().robot.home ? *ctx.scene().robot.home : VecX::Zero(ctx.model().dof());
-    for (int k = 1; k < options.ompl.start_states; ++k) {
-      const std::optional<Seed> s = sampleSeed(ctx, rng, home, data, options.ompl.start_draws);
-      if (s) add(s->start, s->point.surface);
-    }
-    prepare_s += since(t0);
-    if (starts.empty()) {
-      failRun(r, RunStatus::Unreachable,
-              "no collision-free start with o_tau reachable by pushing among " +
-                  std::to_string(options.ompl.start_states) + " drawn");
-      return finish();
-    }
-  }
-  r.grasp_pose = planarOf(ctx.objectPose(starts.front(), data));
-  double left = 1e300;
-  if (limit > 0) {
-    left = limit - since(t_run);
-    if (!(left > 0)) {
-      failRun(r, RunStatus::Timeout,
-              "run_time_limit_s " + formatNumber(limit) + " reached before planning");
-      return finish();
-    }
-  }
-  const OmplPlanner planner = algorithmFromName(algorithm) == Algorithm::PregraspRrtStar
-                                  ? OmplPlanner::RrtStar
-                                  : OmplPlanner::RrtConnect;
-  const OmplPlanResult plan =
-      planOmpl(ctx, starts, goal, planner, options.ompl, chomp.n_points, options.check_step_rad,
-               left, deriveSeed(options.master_seed, r.key + "/plan/" + start_key));
-  r.time.optimize_s = plan.plan_s + plan.simplify_s;
-  r.iterations = plan.iterations;
-  r.options["ompl_run"] = {{"starts", starts.size()},
-                           {"start_reached", plan.start_index},
-                           {"raw_states", plan.raw_states},
-                           {"simplified_states", plan.simplified_states}};
-  if (!plan.found) {
-    // No valid start: unreachable; out of iterations or time: timeout; a path lost by the
-    // resampling: collision.
-    failRun(r,
-            plan.invalid_start    ? RunStatus::Unreachable
-            : plan.raw_states > 0 ? RunStatus::Collision
-                                  : RunStatus::Timeout,
-            plan.message);
-    return finish();
-  }
-  const int surface = surfaces.at(static_cast<size_t>(plan.start_index));
-  ChompResult res;
-  res.status = ChompStatus::Converged;
-  res.trajectory = plan.trajectory;
-  res.iterations = plan.iterations;
-  validate(setup, res, surface, options, r);
   finish();
 }
 

@@ -7,6 +7,7 @@
 
 #include "chomp/joint_limits.h"
 #include "chomp/optimizer.h"
+#include "core/clock.h"
 #include "core/error.h"
 #include "experiment/run_checks.h"
 #include "robot/kinematics.h"
@@ -17,11 +18,6 @@
 namespace pgb::bench {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 nlohmann::json poseJson(const Pose2& p) { return {p.x, p.y, p.theta}; }
 

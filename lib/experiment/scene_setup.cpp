@@ -1,0 +1,123 @@
+#include "experiment/scene_setup.h"
+
+#include <filesystem>
+
+#include "core/clock.h"
+#include "core/error.h"
+#include "records/option_io.h"
+#include "scene/loader.h"
+
+namespace pgb::bench {
+
+ContextOptions contextOptionsFor(TaskType task) {
+  ContextOptions o;
+  if (task == TaskType::Book) {
+    // The links that do not move with the transport arm (the other arm, the torso) are
+    // obstacles to it: a grasp at the table's near edge puts the elbow beside the other
+    // arm's shoulder. The base's box, below both arms' shoulders, is left out: covered to
+    // 2 cm it would add hundreds of spheres the arm does not approach over the table.
+    o.spheres.include_static = true;
+    o.spheres.overrides["herb_base"] = {};
+  }
+  if (task == TaskType::Drill) {
+    o.spheres.include_static = true;
+    // The pedestal's box below the arm bases, covered to 2 cm, would add some thousand
+    // spheres (and self-collision pairs) that the arm does not approach.
+    o.spheres.overrides["iiwa_base"] = {};
+  }
+  return o;
+}
+
+SceneSetup::SceneSetup(const std::string& scene_file, const RunnerOptions& options,
+                       const std::string& seeds_file, const std::optional<ContextOptions>& context)
+    : scene_file_(scene_file),
+      master_seed_(options.master_seed),
+      arm_aware_(options.arm_aware_push),
+      push_(options.push),
+      push_arm_options_(options.push_arm) {
+  Scene scene = loadScene(scene_file);
+  ContextOptions c = context ? *context : contextOptionsFor(scene.task);
+  if (!context) {
+    // The config's fields over the task's defaults (spheres' overrides, static links).
+    copyFields(options.context, c, ContextOptions::fields());
+    copyFields(options.context.spheres, c.spheres, SphereOptions::fields());
+    copyFields(options.context.sdf, c.sdf, SdfOptions::fields());
+    copyFields(options.context.ik, c.ik, IkOptions::fields());
+  }
+  ctx_ = std::make_unique<TaskContext>(std::move(scene), c);
+  seeds_file_ = seeds_file.empty() ? (std::filesystem::path(scene_file).parent_path() / "seeds" /
+                                      (ctx_->scene().name + ".yaml"))
+                                         .string()
+                                   : seeds_file;
+  seeds_ = loadSeeds(seeds_file_, *ctx_);
+  if (options.max_seeds > 0 && static_cast<int>(seeds_.seeds.size()) > options.max_seeds)
+    seeds_.seeds.resize(static_cast<size_t>(options.max_seeds));
+}
+
+const Reconfiguration& SceneSetup::reconfiguration() {
+  // arm_aware_push false, as the paper: the lattice knows nothing of the arm, which is
+  // checked afterwards along the push. (A throwing build leaves the flag unset: the next
+  // caller tries again.)
+  std::call_once(rec_once_, [&] {
+    PushArmOptions arm = push_arm_options_;
+    arm.threads = precompute_threads_;
+    rec_ = std::make_unique<Reconfiguration>(*ctx_, push_, arm_aware_ ? &arm : nullptr);
+  });
+  return *rec_;
+}
+
+ArmPushPlanner& SceneSetup::planner() {
+  std::call_once(planner_once_, [&] {
+    const Reconfiguration& rec = reconfiguration();
+    planner_ = std::make_unique<ArmPushPlanner>(
+        *ctx_, rec.problem(), rec.costToCome(), push_arm_options_,
+        deriveSeed(master_seed_, "push_arm/" + ctx_->scene().name));
+  });
+  return *planner_;
+}
+
+const SurfaceFeasibility& SceneSetup::surface() {
+  std::call_once(surface_once_, [&] {
+    const Reconfiguration& rec = reconfiguration();
+    ArmPushPlanner& p = planner();
+    const auto t0 = Clock::now();
+    surface_ = computeSurfaceFeasibility(*ctx_, rec, p, master_seed_);
+    start_cost_ = std::make_unique<ArmFeasibleStartCost>(
+        ctx_->scene(), surface_, rec.costMap(), rec.problem().options().unreachable_penalty_per_m);
+    if (const SurfaceCell* c = leastCostFeasibleCell(surface_)) {
+      Reconfiguration::Best b;
+      b.point = c->point;
+      b.pose = surfacePose(ctx_->scene(), c->point);
+      b.cost = c->feasible_cost_m;
+      b.q = c->grasp;
+      argmin_ = b;
+    }
+    surface_time_s_ = since(t0);
+  });
+  return surface_;
+}
+
+const StartCost& SceneSetup::startCost() {
+  surface();
+  return *start_cost_;
+}
+
+const std::optional<Reconfiguration::Best>& SceneSetup::argmin() {
+  surface();
+  return argmin_;
+}
+
+const PushArmResult& SceneSetup::pushArm(StateId goal) {
+  ArmPushPlanner& p = planner();
+  PushArmEntry* entry = nullptr;
+  {
+    const std::lock_guard<std::mutex> lock(push_arm_mutex_);
+    auto& slot = push_arm_[goal];
+    if (!slot) slot = std::make_unique<PushArmEntry>();
+    entry = slot.get();  // stable: entries are never removed
+  }
+  std::call_once(entry->once, [&] { entry->result = p.plan(goal); });
+  return entry->result;
+}
+
+}  // namespace pgb::bench
