@@ -24,8 +24,9 @@ class ChompWorkspace {
   ChompWorkspace(const ChompWorkspace&) = delete;  // the cost terms point into it
   ChompWorkspace& operator=(const ChompWorkspace&) = delete;
 
-  const ChompProblem& problem;
-  const ChompOptions& options;
+  // Copies (a few pointers and small vectors): a workspace made from temporaries stays valid.
+  const ChompProblem problem;
+  const ChompOptions options;
   const RobotModel& model;
   SmoothnessMetric metric;
   /// The metric with the start held, when the start is free: the fallback direction.

@@ -1,10 +1,12 @@
-// The per-waypoint work (kinematics, obstacle, self-collision and smoothness terms) must not
-// allocate: counted with a replaced global operator new.
+// The per-waypoint work of a cost and gradient evaluation (kinematics, obstacle,
+// self-collision and smoothness terms) must not allocate: every malloc of the process is
+// counted.
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <cstdlib>
 #include <new>
+#include <vector>
 
 #include "chomp_fixture.h"
 
@@ -12,31 +14,52 @@ namespace {
 std::atomic<long> g_allocations{0};
 }  // namespace
 
-// Every form of new and delete that malloc / free back is replaced, so that no memory from
-// one allocator is given back to another (the library's std::stable_sort, for one, takes
-// its buffer with the nothrow form). The over-aligned forms are left as they are, in pairs.
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
+// Every heap allocation of the process is counted: Eigen takes its dynamic matrices from
+// malloc directly (the platform's malloc is 16-byte aligned), the library's containers from
+// operator new, which takes them from malloc. malloc, calloc, realloc and free are replaced by
+// counting wrappers around glibc's own (glibc: "Replacing malloc"); the other allocation
+// functions stay glibc's, whose blocks free() gives back to the same allocator. The
+// sanitizers replace malloc themselves: there the tests are skipped (PGB_COUNTS_MALLOC 0).
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define PGB_COUNTS_MALLOC 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(memory_sanitizer) || \
+    __has_feature(thread_sanitizer)
+#define PGB_COUNTS_MALLOC 0
+#endif
+#endif
+#ifndef PGB_COUNTS_MALLOC
+#define PGB_COUNTS_MALLOC 1
+#endif
+
+#if PGB_COUNTS_MALLOC
+extern "C" {
+void* __libc_malloc(std::size_t n);
+void* __libc_calloc(std::size_t count, std::size_t n);
+void* __libc_realloc(void* p, std::size_t n);
+void __libc_free(void* p);
+
+void* malloc(std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(n);
 }
-void* operator new[](std::size_t n) { return operator new(n); }
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-  ++g_allocations;
-  return std::malloc(n ? n : 1);
+void* calloc(std::size_t count, std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_calloc(count, n);
 }
-void* operator new[](std::size_t n, const std::nothrow_t& t) noexcept { return operator new(n, t); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void* realloc(void* p, std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_realloc(p, n);
+}
+void free(void* p) { __libc_free(p); }
+}
+#endif
 
 namespace pgb {
 namespace {
 
 TEST(ChompWorkspace, CostAndGradientEvaluationDoesNotAllocate) {
+  if (!PGB_COUNTS_MALLOC) GTEST_SKIP() << "the sanitizers replace malloc";
   const RobotModel model = testing::chompArm();
   const auto spheres = testing::armSpheres(model);
   const DistanceField sdf =
@@ -53,6 +76,12 @@ TEST(ChompWorkspace, CostAndGradientEvaluationDoesNotAllocate) {
   const ChompOptions o;
   ChompWorkspace ws(p, o);
   const MatX xi = testing::curvedTrajectory(a, b, o.n_points, 0.2);
+  {  // the count sees an Eigen matrix and a container (else the test could not fail)
+    const long start = g_allocations.load();
+    MatX m(10, 10);
+    std::vector<int> v(10);
+    EXPECT_EQ(g_allocations.load() - start, 2);
+  }
   ws.evaluate(xi, &ws.grad);
   const long before = g_allocations.load();
   const ChompCosts c = ws.evaluate(xi, &ws.grad);

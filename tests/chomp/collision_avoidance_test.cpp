@@ -175,7 +175,7 @@ TEST(SupportContact, LiftingOffTheSupportCostsNoMoreThanTheRestingPenalty) {
   const ChompOptions o = SupportSetup::options();
   const ChompProblem with = s.problem(f_table, &f_none, &f_table);
   const ChompProblem without = s.problem(f_table, nullptr, nullptr);
-  ChompWorkspace ws(with, o), plain(without, o);  // they keep references to the problems
+  ChompWorkspace ws(with, o), plain(without, o);
   const MatX xi = s.lift();
   const double c = ws.evaluate(xi, nullptr).obstacle;
   const double c_plain = plain.evaluate(xi, nullptr).obstacle;
