@@ -68,7 +68,9 @@ namespace {
 
 // Largest first-order motion of the object at the start for a step d of row 0 (dof): its
 // position in the plane plus its heading change times its reach (ChompOptions).
-double startTravel(const ChompWorkspace& ws, const VecX& d) {
+// d is taken as the row it is (a copy into a VecX would allocate).
+template <typename Row>
+double startTravel(const ChompWorkspace& ws, const Row& d) {
   const Eigen::Matrix<double, 6, 1> v = ws.start_jacobian * d;
   return v.head<2>().norm() + std::abs(v[5]) * ws.start_reach_m;
 }

@@ -29,11 +29,12 @@ Vec6 constraintPose(const RobotModel& model, const KinematicsData& data, const S
   const Vec6 p = pose6(c.frame.inverse() * object);
   if (jacobian) {
     // Object-frame Jacobian in the world, rotated into T_c, angles by the rate map.
-    const Mat6X J = frameJacobian(model, data, tip, c.grasp);
+    thread_local Mat6X J;  // one thread's scratch: no allocation once sized
+    frameJacobian(model, data, tip, c.grasp, J);
     const Mat3 Rc = c.frame.linear().transpose();
     jacobian->resize(6, model.dof());
-    jacobian->topRows<3>() = Rc * J.topRows<3>();
-    jacobian->bottomRows<3>() = angleRateMap(p.tail<3>()) * Rc * J.bottomRows<3>();
+    jacobian->topRows<3>().noalias() = Rc * J.topRows<3>();
+    jacobian->bottomRows<3>().noalias() = angleRateMap(p.tail<3>()) * Rc * J.bottomRows<3>();
   }
   return p;
 }
@@ -45,7 +46,7 @@ constexpr int kFreeIndex[3] = {0, 1, 5};
 
 int constraintRows(const RobotModel& model, const KinematicsData& data, const StartConstraint& c,
                    Vec6& h, Mat6X& C) {
-  Mat6X J;
+  thread_local Mat6X J;  // one thread's scratch: no allocation once sized
   const Vec6 p = constraintPose(model, data, c, &J);
   C.resize(6, model.dof());
   int m = 0;
@@ -68,7 +69,7 @@ int constraintRows(const RobotModel& model, const KinematicsData& data, const St
 double constraintResidual(const RobotModel& model, const KinematicsData& data,
                           const StartConstraint& c) {
   Vec6 h;
-  Mat6X C;
+  thread_local Mat6X C;  // one thread's scratch: no allocation once sized
   const int m = constraintRows(model, data, c, h, C);
   return headNorm(h, m);
 }

@@ -162,6 +162,12 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string&
                        "expected lower <= upper");
     m.joints_.push_back(ji);
   }
+  m.lower_.resize(m.dof());
+  m.upper_.resize(m.dof());
+  for (int i = 0; i < m.dof(); ++i) {
+    m.lower_[i] = m.joints_[static_cast<size_t>(i)].lower;
+    m.upper_[i] = m.joints_[static_cast<size_t>(i)].upper;
+  }
   return m;
 }
 
@@ -169,18 +175,6 @@ int RobotModel::linkIndex(const std::string& name) const {
   for (size_t i = 0; i < links_.size(); ++i)
     if (links_[i].name == name) return static_cast<int>(i);
   return -1;
-}
-
-VecX RobotModel::lowerLimits() const {
-  VecX v(dof());
-  for (int i = 0; i < dof(); ++i) v[i] = joints_[static_cast<size_t>(i)].lower;
-  return v;
-}
-
-VecX RobotModel::upperLimits() const {
-  VecX v(dof());
-  for (int i = 0; i < dof(); ++i) v[i] = joints_[static_cast<size_t>(i)].upper;
-  return v;
 }
 
 VecX RobotModel::velocityLimits() const {

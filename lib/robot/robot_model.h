@@ -61,8 +61,9 @@ class RobotModel {
   int baseLink() const { return base_link_; }
   int tipLink() const { return tip_link_; }
 
-  VecX lowerLimits() const;
-  VecX upperLimits() const;
+  /// The joints' limits (built once with the model: reading them allocates nothing).
+  const VecX& lowerLimits() const { return lower_; }
+  const VecX& upperLimits() const { return upper_; }
   VecX velocityLimits() const;
   VecX effortLimits() const;
   /// True when every joint of q lies within its limits (tolerance tol).
@@ -79,6 +80,7 @@ class RobotModel {
  private:
   std::string name_;
   std::vector<JointInfo> joints_;
+  VecX lower_, upper_;  ///< joints_' limits
   std::vector<LinkInfo> links_;
   int base_link_ = 0;
   int tip_link_ = 0;

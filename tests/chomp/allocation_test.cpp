@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
 #include <cstdlib>
 #include <new>
 #include <vector>
@@ -87,6 +88,46 @@ TEST(ChompWorkspace, CostAndGradientEvaluationDoesNotAllocate) {
   const ChompCosts c = ws.evaluate(xi, &ws.grad);
   EXPECT_EQ(g_allocations.load() - before, 0);
   EXPECT_GT(c.obstacle, 0.0);
+}
+
+// A whole iteration of constrained CHOMP (the start free on a level surface, the object
+// carried): the search direction, the line search with its trial evaluations and the
+// projection onto the surface (eqs. 11b-c) and into the joint limits.
+TEST(ChompWorkspace, AConstrainedIterationDoesNotAllocate) {
+  if (!PGB_COUNTS_MALLOC) GTEST_SKIP() << "the sanitizers replace malloc";
+  const RobotModel model = testing::chompArm();
+  const auto spheres = testing::armSpheres(model);
+  const DistanceField sdf =
+      testing::fieldOf({testing::boxObject("box", Vec3(0.3, 0.3, 0.3), Vec3(0.45, 0.0, 0.75))});
+  VecX a(7), b(7);
+  a << 0.3, 0.7, -0.2, 1.4, 0.1, 0.6, 0.2;
+  b << -0.4, 0.2, 0.3, 0.8, -0.3, 0.4, -0.2;
+  KinematicsData d(model);
+  forwardKinematics(model, d, a);
+  const Iso3 tip = linkPose(model, d, model.tipLink());
+  Iso3 level = Iso3::Identity();
+  level.translation() = tip.translation();
+  StartConstraint constraint;
+  constraint.grasp = tip.inverse() * level;
+  constraint.frame = makePose(0, 0, tip.translation().z());
+  constraint.select = {false, false, true, true, true, false};  // z, roll and pitch fixed
+  ChompProblem p;
+  p.model = &model;
+  p.spheres = &spheres;
+  p.sdf = &sdf;
+  p.goal = b;
+  p.constraint = constraint;
+  p.object = CarriedObject{Vec3(0.2, 0.15, 0.04), constraint.grasp, -1, {}};
+  const ChompOptions o;
+  ChompWorkspace ws(p, o);
+  MatX xi = testing::curvedTrajectory(a, b, o.n_points, 0.2);
+  ChompCosts costs = prepareIterations(ws, xi);
+  chompIteration(ws, xi, costs);  // the first iteration may size what it keeps
+  const long before = g_allocations.load();
+  const IterationOutcome out = chompIteration(ws, xi, costs);
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_TRUE(out.accepted);
+  EXPECT_TRUE(std::isfinite(costs.total()));
 }
 
 }  // namespace
