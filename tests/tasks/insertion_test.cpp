@@ -1,0 +1,59 @@
+// The straight insertion of a book scene into its shelf slot.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "book_context.h"
+#include "robot/kinematics.h"
+#include "scene/loader.h"
+
+namespace pgb {
+namespace {
+
+// The insertion of a book scene: starts at the transport's goal, ends with the book at
+// goal.object_pose, and every waypoint holds the book on the straight approach line, with
+// small joint steps; an approach blocked by an obstacle is reported infeasible.
+TEST(Insertion, FollowsTheStraightApproachIntoTheSlot) {
+  const TaskContext& ctx = testing::bookContext();
+  const Scene& s = ctx.scene();
+  ASSERT_TRUE(s.goal.approach.has_value());
+  const InsertionPlan& ins = ctx.insertion();
+  ASSERT_TRUE(ins.feasible) << ins.message;
+  const MatX& w = ins.waypoints;
+  ASSERT_GE(w.rows(), 2);
+  EXPECT_EQ((w.row(0).transpose() - ctx.goal().q).norm(), 0.0);
+  KinematicsData data(ctx.model());
+  const Vec3 end = s.goal.object_pose.translation();
+  const Vec3 dir = s.goal.approach->direction;
+  for (int k = 0; k < w.rows(); ++k) {
+    const Iso3 o = ctx.objectPose(w.row(k).transpose(), data);
+    const Vec3 off = o.translation() - end;
+    // Distance from the line through the goal along the approach.
+    EXPECT_LT((off - off.dot(dir) * dir).norm(), 2e-4) << "waypoint " << k;
+    EXPECT_LT(rotationLog(o.linear() * s.goal.object_pose.linear().transpose()).norm(), 2e-3);
+    if (k > 0) {
+      EXPECT_LE((w.row(k) - w.row(k - 1)).cwiseAbs().maxCoeff(),
+                TaskContext::kInsertionJointStepRad);
+    }
+  }
+  EXPECT_NEAR((ctx.objectPose(w.row(0).transpose(), data).translation() - end).norm(),
+              s.goal.approach->distance_m, 2e-4);
+  EXPECT_NEAR((ctx.objectPose(w.row(w.rows() - 1).transpose(), data).translation() - end).norm(),
+              0.0, 2e-4);
+  EXPECT_FALSE(ctx.checker().checkTrajectory(w, data).collision);
+
+  // A box across the approach, between the pre-insertion pose and the slot.
+  Scene blocked = loadScene(std::string(PGB_SOURCE_DIR) + "/scenes/book_01.yaml");
+  Iso3 at = Iso3::Identity();
+  at.translation() = end + 0.5 * s.goal.approach->distance_m * dir;
+  CollisionObject wall;
+  wall.id = "wall";
+  wall.shapes.push_back(Shape::box(Vec3(0.3, 0.01, 0.3), at));
+  blocked.world.push_back(wall);
+  const TaskContext bad(blocked, ContextOptions{});
+  EXPECT_FALSE(bad.insertion().feasible);
+  EXPECT_FALSE(bad.insertion().message.empty());
+}
+
+}  // namespace
+}  // namespace pgb

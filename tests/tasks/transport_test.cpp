@@ -1,0 +1,40 @@
+// Start-Set CHOMP end to end on book_01's committed seeds.
+#include "tasks/transport.h"
+
+#include <gtest/gtest.h>
+
+#include "book_context.h"
+#include "chomp/optimizer.h"
+#include "tasks/seeds.h"
+
+namespace pgb {
+namespace {
+
+// End to end on a bundled scene: CHOMP from each committed seed keeps the start on the
+// edge constraint and lowers the cost; with 100 iterations (half the runs') some
+// runs end free of collision by the exact checker (6 of 14 when written: a regression
+// guard on the experiment, not a property of the mathematics).
+TEST(Transport, StartSetChompOnTheBookSeedsStaysOnTheSurface) {
+  const TaskContext& ctx = testing::bookContext();
+  const SeedSet set = loadSeeds(std::string(PGB_SOURCE_DIR) + "/scenes/seeds/book_01.yaml", ctx);
+  KinematicsData data(ctx.model());
+  int free = 0, seed_collides = 0;
+  for (const Seed& seed : set.seeds) {
+    const ChompProblem p = transportProblem(ctx, seed.point.surface, nullptr);
+    ChompOptions o;
+    o.max_iterations = 100;
+    const MatX xi0 = straightLine(seed.start, set.goal, o.n_points);
+    const ChompResult r = optimizeTrajectory(p, o, xi0);
+    EXPECT_LE(r.constraint_residual, 1e-6) << "seed " << seed.id;
+    EXPECT_LT(r.cost_history.back(), r.cost_history.front()) << "seed " << seed.id;
+    EXPECT_TRUE(ctx.model().withinLimits(r.trajectory.row(0).transpose(), 1e-9));
+    free += !ctx.checker().checkTrajectory(r.trajectory, data).collision;
+    seed_collides += ctx.checker().checkTrajectory(xi0, data).collision;
+  }
+  // The straight seeds drive the book into the table: the optimizer had work to do.
+  EXPECT_EQ(seed_collides, static_cast<int>(set.seeds.size()));
+  EXPECT_GE(free, static_cast<int>(set.seeds.size()) / 3) << free << " collision-free";
+}
+
+}  // namespace
+}  // namespace pgb
