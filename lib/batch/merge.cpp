@@ -61,9 +61,9 @@ json withoutTimings(const RunRecord& r) {
   return j;
 }
 
-MergeResult mergeRunDirs(const std::vector<std::string>& dirs,
-                         const std::vector<std::string>& command_line, std::ostream& report) {
-  if (dirs.empty()) throw InputError("merge: expected at least one run directory");
+namespace {
+
+std::vector<Part> readParts(const std::vector<std::string>& dirs, std::ostream& report) {
   std::vector<Part> parts;
   for (const std::string& dir : dirs) {
     Part p;
@@ -74,7 +74,11 @@ MergeResult mergeRunDirs(const std::vector<std::string>& dirs,
     for (const std::string& w : p.log.warnings) report << "warning: " << w << "\n";
     parts.push_back(std::move(p));
   }
-  // One configuration, one build, the same scenes.
+  return parts;
+}
+
+// One configuration, one build, the same scenes.
+void requireSameInputs(const std::vector<Part>& parts) {
   const Part& first = parts.front();
   for (const Part& p : parts) {
     for (const char* field : {"tool", "schema", "tool_version", "git_sha", "config_hash"}) {
@@ -94,9 +98,10 @@ MergeResult mergeRunDirs(const std::vector<std::string>& dirs,
                                            : ": " + scenes[0]) +
                            ": runs of different scenes cannot be merged");
   }
+}
 
-  MergeResult out;
-  // Shards given, missing and repeated.
+// Shards given, missing and repeated.
+void checkShards(const std::vector<Part>& parts, MergeResult& out, std::ostream& report) {
   std::map<int, std::set<int>> shards_by_count;  // count -> indices given
   std::map<std::pair<int, int>, int> times_given;
   for (const Part& p : parts) {
@@ -120,8 +125,12 @@ MergeResult mergeRunDirs(const std::vector<std::string>& dirs,
       report << "warning: shard " << shard.first << "/" << shard.second << " is given " << n
              << " times\n";
   }
+}
 
-  // Records, first directory first; a key seen again is a duplicate.
+// Records, first directory first; a key seen again is a duplicate. Returns where each key's
+// record is in out.records.
+std::map<std::string, std::size_t> collectRecords(const std::vector<Part>& parts, MergeResult& out,
+                                                  std::ostream& report) {
   std::map<std::string, std::size_t> where;  // key -> index into out.records
   std::vector<std::string> from;             // directory of each kept record
   int shown = 0;
@@ -160,7 +169,13 @@ MergeResult mergeRunDirs(const std::vector<std::string>& dirs,
   }
   if (shown > 10) report << "... " << shown - 10 << " more duplicates\n";
 
-  // Expected runs: the union of the manifests' expected cases (when every one has them).
+  return where;
+}
+
+// Expected runs: the union of the manifests' expected cases (when every one has them), and
+// the missing ones; returns the expected cases, empty and *known false when not known.
+json countExpected(const std::vector<Part>& parts, const std::map<std::string, std::size_t>& where,
+                   MergeResult& out, bool& known_out, std::ostream& report) {
   json expected_cases = json::array();
   bool known = true;
   std::set<std::string> expected_keys;
@@ -209,6 +224,12 @@ MergeResult mergeRunDirs(const std::vector<std::string>& dirs,
   for (const std::string& s : out.missing_shards)
     report << "missing: shard " << s << " (none of the directories holds it)\n";
 
+  known_out = known;
+  return expected_cases;
+}
+
+// The records in the batch's order: the first manifest's algorithm order.
+void sortMerged(const Part& first, MergeResult& out) {
   std::vector<std::string> algorithms;
   if (first.manifest.contains("algorithm_order") && first.manifest["algorithm_order"].is_array())
     for (const json& a : first.manifest["algorithm_order"])
@@ -217,9 +238,13 @@ MergeResult mergeRunDirs(const std::vector<std::string>& dirs,
     for (const json& a : first.manifest["config"]["algorithms"])
       algorithms.push_back(a.get<std::string>());
   sortRecords(out.records, algorithms);
+}
 
-  // The merged manifest: the first one's, with the merge's command line and date, and where
-  // the runs came from.
+// The merged manifest: the first one's, with the merge's command line and date, and where
+// the runs came from.
+json mergedManifest(const std::vector<Part>& parts, const std::vector<std::string>& command_line,
+                    json expected_cases, bool known, const MergeResult& out) {
+  const Part& first = parts.front();
   json m = first.manifest;
   json merged_from = json::array();
   for (const Part& p : parts) {
@@ -244,7 +269,23 @@ MergeResult mergeRunDirs(const std::vector<std::string>& dirs,
   else
     m.erase("expected_cases");
   m["complete"] = known && out.complete();
-  out.manifest = std::move(m);
+  return m;
+}
+
+}  // namespace
+
+MergeResult mergeRunDirs(const std::vector<std::string>& dirs,
+                         const std::vector<std::string>& command_line, std::ostream& report) {
+  if (dirs.empty()) throw InputError("merge: expected at least one run directory");
+  const std::vector<Part> parts = readParts(dirs, report);
+  requireSameInputs(parts);
+  MergeResult out;
+  checkShards(parts, out, report);
+  const std::map<std::string, std::size_t> where = collectRecords(parts, out, report);
+  bool known = false;
+  json expected_cases = countExpected(parts, where, out, known, report);
+  sortMerged(parts.front(), out);
+  out.manifest = mergedManifest(parts, command_line, std::move(expected_cases), known, out);
   report << "merged: " << out.records.size() << " runs";
   if (out.expected >= 0)
     report << " of " << out.expected << " expected, " << out.missing << " missing";
