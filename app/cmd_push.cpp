@@ -5,7 +5,6 @@
 // the arm can follow the push, 1 (the JSON still written) when the pose is not reachable by
 // pushing or no arm can follow the push.
 #include <algorithm>
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <thread>
@@ -14,14 +13,11 @@
 #include "app/command.h"
 #include "app/json_output.h"
 #include "core/error.h"
-#include "experiment/algorithms.h"
-#include "push/push_model.h"
-#include "push/push_summary.h"
+#include "experiment/push_report.h"
+#include "experiment/scene_setup.h"
 #include "records/runner_options.h"
 #include "scene/loader.h"
 #include "scene/yaml_reader.h"
-#include "tasks/push_arm.h"
-#include "tasks/reconfiguration.h"
 
 namespace pgb::app {
 namespace {
@@ -54,10 +50,8 @@ int runPush(const PushArgs& a) {
       namingFile(a.scene, [&] { return std::make_unique<bench::SceneSetup>(a.scene, options); });
   // The reach map is the same for any thread count: use every core.
   setup->setPrecomputeThreads(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
-  const TaskContext& ctx = setup->context();
-  const Reconfiguration& rec = setup->reconfiguration();
   nlohmann::json j;
-  j["scene"] = ctx.scene().name;
+  j["scene"] = setup->context().scene().name;
   Pose2 target;
   if (!a.to.empty()) {
     if (a.to.size() != 3)
@@ -79,59 +73,20 @@ int runPush(const PushArgs& a) {
     j["target_source"] = "argmin of u_R* on the constraint surface";
     j["grasp_configuration"] = std::vector<double>(best->q.data(), best->q.data() + best->q.size());
   }
-  const PushProblem& pb = rec.problem();
-  const StateId goal = pb.nearestState(target);
-  const PushSummary sum = summarize(pb, rec.costToCome(), goal);
-  j["target"] = {{"x", target.x}, {"y", target.y}, {"theta", target.theta}};
-  j["cost_map"] = {{"status", sum.status},
-                   {"states", sum.states},
-                   {"reachable", sum.reachable},
-                   {"max_cost_m", sum.max_cost_m},
-                   {"search_time_s", sum.time_s},
-                   {"build_time_s", rec.buildTime()},
-                   {"reach_map_time_s", rec.reachMapTime()},
-                   {"turning_radius_m", sum.turning_radius_m}};
-  // u_R as the runs score it (the least-cost push the arm follows), and the lattice's own.
-  j["cost_m"] = setup->startCost().value(target, nullptr);
-  j["lattice_cost_m"] = rec.costMap().value(target);
-  j["reachable"] = sum.path_found;
-  j["path_length_m"] = sum.path_length_m;
-  for (const PushWaypoint& w : sum.path) j["push_path"].push_back({w.x, w.y, w.theta, w.side});
-  bool arm_follows = false;
-  std::string arm_message;
-  if (sum.path_found) {
-    const PushArmResult& arm = setup->pushArm(goal);
-    arm_follows = arm.feasible;
-    arm_message = arm.message;
-    j["push_arm"] = {{"feasible", arm.feasible},
-                     {"message", arm.message},
-                     {"replans", arm.replans},
-                     {"time_s", arm.time_s}};
-    for (size_t i = 0; i < arm.arm.size(); ++i) {
-      const VecX& q = arm.arm[i];
-      j["push_arm"]["trajectory"].push_back(std::vector<double>(q.data(), q.data() + q.size()));
-      j["push_arm"]["arm"].push_back(
-          ctx.pushArms()[static_cast<size_t>(arm.arm_index[i])].tip_link);
-    }
-    if (arm.replans > 0) {
-      j["push_arm"]["path"] = nlohmann::json::array();
-      for (const PathSample& s : arm.samples)
-        j["push_arm"]["path"].push_back({s.object.x, s.object.y, s.object.theta, toString(s.side)});
-    }
-  }
+  const bench::PushVerdict v = bench::addPushReport(*setup, target, j);
   writeJson(j, a.out);
   if (!a.out.empty())
-    std::cerr << a.out << ": " << sum.reachable << " reachable states in " << rec.buildTime()
-              << " s\n";
+    std::cerr << a.out << ": " << v.reachable_states << " reachable states in "
+              << setup->reconfiguration().buildTime() << " s\n";
   // The verdict of the run records: a push the arm cannot follow is no push.
-  if (!sum.path_found) {
+  if (!v.reachable) {
     std::cerr << "no push path: the pose is not reachable by pushing\n";
-  } else if (!arm_follows) {
-    std::cerr << "push path found, but no arm can follow it: " << arm_message << "\n";
+  } else if (!v.arm_follows) {
+    std::cerr << "push path found, but no arm can follow it: " << v.arm_message << "\n";
   } else {
     std::cerr << "push path found and followed by the arm\n";
   }
-  return sum.path_found && arm_follows ? kExitOk : kExitCheckFailed;
+  return v.reachable && v.arm_follows ? kExitOk : kExitCheckFailed;
 }
 
 const CommandRegistrar kRegistrar(
