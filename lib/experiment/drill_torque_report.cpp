@@ -53,7 +53,10 @@ int reportDrillTorques(std::ostream& out, const SceneSetup& setup,
   const SeedSet& seeds = setup.seeds();
   KinematicsData data(ctx.model());
   const DrillCostParams p0 = drillParamsOf(ctx, Pose2{});
-  const double goal = holdingRatio(ctx.model(), data, ctx.goal().q, p0);
+  // An unreachable goal has no configuration to hold the tool in.
+  const bool has_goal = ctx.goal().reachable && ctx.goal().q.size() == ctx.model().dof();
+  const std::string goal =
+      has_goal ? r3(holdingRatio(ctx.model(), data, ctx.goal().q, p0)) : "- (goal unreachable)";
   int over = 0, over_any = 0;
   HoldingOptions h;
   for (const Seed& s : seeds.seeds) {
@@ -63,7 +66,7 @@ int reportDrillTorques(std::ostream& out, const SceneSetup& setup,
     over_any += !holdingTorque(ctx, p, s.point, {s.start}, h, rng).feasible();
   }
   out << "  torque: " << formatNumber(ctx.scene().object.mass_kg)
-      << " kg held; largest |tau| / effort at the goal " << r3(goal)
+      << " kg held; largest |tau| / effort at the goal " << goal
       << "; the seeds' grasps at o_s above the limits: " << over << " of " << seeds.seeds.size()
       << "; o_s where none of " << h.attempts
       << " IK problems finds a grasp within them: " << over_any << "\n";
