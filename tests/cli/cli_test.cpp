@@ -16,18 +16,28 @@ struct Result {
   std::string err;  ///< stderr
 };
 
-// Runs the binary from the source directory with `args` (shell words), stdout discarded.
-Result runCli(const std::string& args) {
-  const std::string cmd = "cd '" PGB_SOURCE_DIR "' && '" PGB_CLI "' " + args + " 2>&1 >/dev/null";
-  Result r;
+// Runs the shell command `cmd`: its exit code and what it wrote to the pipe (stdout).
+struct Output {
+  int exit_code = -1;
+  std::string text;
+};
+Output shellOutput(const std::string& cmd) {
+  Output o;
   std::FILE* p = popen(cmd.c_str(), "r");
-  if (p == nullptr) return r;
+  if (p == nullptr) return o;
   std::array<char, 4096> buf{};
   std::size_t n = 0;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.err.append(buf.data(), n);
+  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) o.text.append(buf.data(), n);
   const int status = pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return r;
+  o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return o;
+}
+
+// Runs the binary from the source directory with `args` (shell words), stdout discarded.
+Result runCli(const std::string& args) {
+  const Output o =
+      shellOutput("cd '" PGB_SOURCE_DIR "' && '" PGB_CLI "' " + args + " 2>&1 >/dev/null");
+  return Result{o.exit_code, o.text};
 }
 
 // A run directory that must not come into existence.
@@ -159,14 +169,9 @@ std::string misuseName(const ::testing::TestParamInfo<Misuse>& p) { return p.par
 INSTANTIATE_TEST_SUITE_P(Cli, CliMisuse, ::testing::ValuesIn(kMisuses), misuseName);
 
 TEST(Cli, ProtocolHelpNamesEveryProtocol) {
-  const std::string cmd = "'" PGB_CLI "' run --help";
-  std::FILE* p = popen(cmd.c_str(), "r");
-  ASSERT_NE(p, nullptr);
-  std::string out;
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
-  EXPECT_EQ(pclose(p), 0);
+  const Output o = shellOutput("'" PGB_CLI "' run --help");
+  EXPECT_EQ(o.exit_code, 0);
+  const std::string& out = o.text;
   for (const char* protocol : {"single", "time_matched", "alpha_sweep", "equal_iterations"})
     EXPECT_NE(out.find(protocol), std::string::npos) << protocol << " not in\n" << out;
 }
@@ -174,15 +179,10 @@ TEST(Cli, ProtocolHelpNamesEveryProtocol) {
 // `validate --torque` prints what scenes/README.md reports of the drill scenes: on the iiwa no
 // seed grasp at o_s is beyond the effort limits; on HERB's WAM (drill_04, a 3 kg tool) all are.
 TEST(Cli, ValidateTorqueCountsTheLiftsBeyondTheEffortLimits) {
-  const std::string cmd = "cd '" PGB_SOURCE_DIR "' && '" PGB_CLI
-                          "' validate --torque scenes/drill_01.yaml scenes/drill_04.yaml";
-  std::FILE* p = popen(cmd.c_str(), "r");
-  ASSERT_NE(p, nullptr);
-  std::string out;
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
-  EXPECT_EQ(pclose(p), 0);
+  const Output o = shellOutput("cd '" PGB_SOURCE_DIR "' && '" PGB_CLI
+                               "' validate --torque scenes/drill_01.yaml scenes/drill_04.yaml");
+  EXPECT_EQ(o.exit_code, 0);
+  const std::string& out = o.text;
   const std::size_t wam = out.find("drill_04.yaml");
   ASSERT_NE(wam, std::string::npos) << out;
   const std::string iiwa_part = out.substr(0, wam), wam_part = out.substr(wam);
