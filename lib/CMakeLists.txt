@@ -33,10 +33,12 @@ pgb_library(analysis DEPS pgb_records)
 pgb_library(baselines DEPS pgb_records pgb_tasks pgb_ompl)
 pgb_library(experiment DEPS pgb_baselines pgb_analysis pgb_records Threads::Threads)
 pgb_library(batch DEPS pgb_experiment pgb_analysis pgb_records Threads::Threads)
+pgb_library(export DEPS pgb_experiment pgb_records)
 
 # Everything, for the app and the tests.
 add_library(pregrasp INTERFACE)
-foreach(l core robot world scene push chomp tasks records analysis baselines experiment batch)
+foreach(l core robot world scene push chomp tasks records analysis baselines experiment batch
+          export)
   if(TARGET pgb_${l})
     target_link_libraries(pregrasp INTERFACE pgb_${l})
   endif()

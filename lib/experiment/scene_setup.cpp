@@ -28,23 +28,42 @@ ContextOptions contextOptionsFor(TaskType task) {
   return o;
 }
 
+namespace {
+
+// The scene's task context: `context`, or the task's defaults with the config's fields over
+// them (spheres' overrides, static links).
+std::unique_ptr<TaskContext> makeContext(const std::string& scene_file,
+                                         const RunnerOptions& options,
+                                         const std::optional<ContextOptions>& context) {
+  Scene scene = loadScene(scene_file);
+  ContextOptions c = context ? *context : contextOptionsFor(scene.task);
+  if (!context) {
+    copyFields(options.context, c, ContextOptions::fields());
+    copyFields(options.context.spheres, c.spheres, SphereOptions::fields());
+    copyFields(options.context.sdf, c.sdf, SdfOptions::fields());
+    copyFields(options.context.ik, c.ik, IkOptions::fields());
+  }
+  return std::make_unique<TaskContext>(std::move(scene), c);
+}
+
+}  // namespace
+
+SceneSetup::SceneSetup(const std::string& scene_file, const RunnerOptions& options, NoSeeds)
+    : scene_file_(scene_file),
+      master_seed_(options.master_seed),
+      arm_aware_(options.arm_aware_push),
+      push_(options.push),
+      push_arm_options_(options.push_arm),
+      ctx_(makeContext(scene_file, options, std::nullopt)) {}
+
 SceneSetup::SceneSetup(const std::string& scene_file, const RunnerOptions& options,
                        const std::string& seeds_file, const std::optional<ContextOptions>& context)
     : scene_file_(scene_file),
       master_seed_(options.master_seed),
       arm_aware_(options.arm_aware_push),
       push_(options.push),
-      push_arm_options_(options.push_arm) {
-  Scene scene = loadScene(scene_file);
-  ContextOptions c = context ? *context : contextOptionsFor(scene.task);
-  if (!context) {
-    // The config's fields over the task's defaults (spheres' overrides, static links).
-    copyFields(options.context, c, ContextOptions::fields());
-    copyFields(options.context.spheres, c.spheres, SphereOptions::fields());
-    copyFields(options.context.sdf, c.sdf, SdfOptions::fields());
-    copyFields(options.context.ik, c.ik, IkOptions::fields());
-  }
-  ctx_ = std::make_unique<TaskContext>(std::move(scene), c);
+      push_arm_options_(options.push_arm),
+      ctx_(makeContext(scene_file, options, context)) {
   seeds_file_ = seeds_file.empty() ? (std::filesystem::path(scene_file).parent_path() / "seeds" /
                                       (ctx_->scene().name + ".yaml"))
                                          .string()

@@ -35,6 +35,10 @@ class SceneSetup {
   SceneSetup(const std::string& scene_file, const RunnerOptions& options,
              const std::string& seeds_file = "",
              const std::optional<ContextOptions>& context = std::nullopt);
+  struct NoSeeds {};
+  /// The same without a seed file (seeds() is empty), for what needs only the scene's
+  /// lattice, surface and pushes (`geometry`).
+  SceneSetup(const std::string& scene_file, const RunnerOptions& options, NoSeeds);
 
   const std::string& sceneFile() const { return scene_file_; }
   const std::string& seedsFile() const { return seeds_file_; }
