@@ -20,6 +20,7 @@
 // against every other obstacle the sphere keeps its full radius.
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include "chomp/trajectory.h"
@@ -100,6 +101,33 @@ class ObstacleCost {
   std::vector<double> rho_;              ///< per sphere: |c_u - C| of its group
   std::vector<GroupState> group_state_;  ///< per group at the last two waypoints
   Eigen::Matrix3Xd J_;
+
+  // evaluate()'s steps (obstacle_cost.cpp explains the bounds).
+  /// The interpolation error a straight line may pick up where it crosses the grid's faces.
+  double jump() const;
+  /// The penalty of sphere u at x, its gradient (into dir) and the clearance there (into d).
+  double penalty(int u, const Vec3& x, Vec3* dir, double* d) const;
+  /// The groups' states at waypoint t (now) and t - 1 (before).
+  std::pair<GroupState*, const GroupState*> advanceGroups(const TrajectoryKinematics& kin, int t);
+  /// Pass 1: the value, and what pass 2 reads.
+  double costPass(const TrajectoryKinematics& kin);
+  /// Pass 1 for sphere u at waypoint t > 0 known clear of every margin there and at the
+  /// midpoint of [t-1, t] (`far` the second bound): segment [t-1, t]'s charge only.
+  double passClearSphere(const TrajectoryKinematics& kin, int t, int u, const GroupState& now,
+                         double far);
+  /// Pass 1 for sphere u at waypoint t otherwise: its penalty where the bounds allow no
+  /// skipping, and segment [t-1, t]'s charge (returned).
+  double lookUpSphere(const TrajectoryKinematics& kin, int t, int u, const GroupState& now,
+                      const GroupState& before);
+  /// Pass 2 at free waypoint t: the gradient rows.
+  void gradientPass(const TrajectoryKinematics& kin, int t, MatX* exact_out, MatX* functional_out);
+  /// Sphere u's part of pass 2 at waypoint t; true when it added a force to pull back.
+  bool sphereGradient(const TrajectoryKinematics& kin, int t, int u, MatX* exact_out,
+                      MatX* functional_out);
+  /// The Euler-Lagrange form of the functional gradient of sphere u at interior waypoint t.
+  Vec3 functionalTerm(const TrajectoryKinematics& kin, int t, int u) const;
+  /// The forces and moments of waypoint t's frames pulled back onto the joints, into row t.
+  void pullBack(const KinematicsData& data, int t, MatX& exact_out);
 };
 
 }  // namespace pgb
