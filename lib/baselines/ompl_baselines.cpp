@@ -141,19 +141,31 @@ MatX resampleByLength(const MatX& p, int n) {
 
 }  // namespace
 
-OmplPlanResult planOmpl(const TaskContext& ctx, const std::vector<VecX>& starts, const VecX& goal,
-                        OmplPlanner planner, const OmplOptions& options, int n_points,
-                        double check_step_rad, double time_limit_s, std::uint64_t seed) {
-  quietOmpl();
-  OmplPlanResult out;
+namespace {
+
+ob::ScopedState<> toState(const ob::StateSpacePtr& space, const VecX& q) {
+  ob::ScopedState<> st(space);
+  for (int i = 0; i < q.size(); ++i) st[static_cast<unsigned>(i)] = q[i];
+  return st;
+}
+
+MatX toMat(const og::PathGeometric& g, int dof) {
+  MatX m(static_cast<Eigen::Index>(g.getStateCount()), dof);
+  for (std::size_t k = 0; k < g.getStateCount(); ++k) {
+    const double* v = values(g.getState(k));
+    for (int i = 0; i < dof; ++i) m(static_cast<Eigen::Index>(k), i) = v[i];
+  }
+  return m;
+}
+
+// The joint space within the limits, its sampler seeded per allocation, and the exact
+// collision check at a quarter of the validation's step (the validation checks other points
+// along the resampled segments, and near the start the hand passes the table closely).
+ob::SpaceInformationPtr spaceInformation(const TaskContext& ctx, double check_step_rad,
+                                         std::uint64_t seed) {
   const RobotModel& model = ctx.model();
   const int dof = model.dof();
   const VecX lo = model.lowerLimits(), hi = model.upperLimits();
-  if (!lo.allFinite() || !hi.allFinite())
-    throw InputError("OMPL baselines: every joint needs finite limits");
-  if (starts.empty()) throw InputError("OMPL baselines: no start state");
-  if (n_points < 2) throw InputError("OMPL baselines: n_points must be >= 2");
-
   auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(dof));
   ob::RealVectorBounds bounds(static_cast<unsigned>(dof));
   for (int i = 0; i < dof; ++i) {
@@ -168,39 +180,85 @@ OmplPlanResult planOmpl(const TaskContext& ctx, const std::vector<VecX>& starts,
   });
   auto si = std::make_shared<ob::SpaceInformation>(space);
   si->setStateValidityChecker(std::make_shared<ExactValidity>(si, ctx));
-  // A quarter of the validation's step: the validation checks other points along the
-  // resampled segments, and near the start the hand passes the table closely.
   si->setStateValidityCheckingResolution(
       std::min(1.0, kCheckRefinement * check_step_rad / space->getMaximumExtent()));
   si->setup();
+  return si;
+}
 
-  const auto toState = [&](const VecX& q) {
-    ob::ScopedState<> st(space);
-    for (int i = 0; i < dof; ++i) st[static_cast<unsigned>(i)] = q[i];
-    return st;
-  };
-  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  for (const VecX& q : starts) pdef->addStartState(toState(q));
-  pdef->setGoalState(toState(goal));
-  pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
-
+// The planner on the problem, seeded; *max_iterations its iteration budget.
+ob::PlannerPtr makePlanner(OmplPlanner planner, const ob::SpaceInformationPtr& si,
+                           const ob::ProblemDefinitionPtr& pdef, const OmplOptions& options,
+                           std::uint64_t seed, int* max_iterations) {
   ob::PlannerPtr p;
-  int max_iterations = options.max_iterations;
+  *max_iterations = options.max_iterations;
+  const auto configure = [&](auto rrt) {
+    if (options.range_rad > 0) rrt->setRange(options.range_rad);
+    rrt->setProblemDefinition(pdef);
+    rrt->template setNearestNeighbors<ompl::NearestNeighborsLinear>();
+    p = rrt;
+  };
   if (planner == OmplPlanner::RrtConnect) {
-    auto rrt = std::make_shared<SeededRrtConnect>(si, seed32(seed, "planner"));
-    if (options.range_rad > 0) rrt->setRange(options.range_rad);
-    rrt->setProblemDefinition(pdef);
-    rrt->setNearestNeighbors<ompl::NearestNeighborsLinear>();
-    p = rrt;
+    configure(std::make_shared<SeededRrtConnect>(si, seed32(seed, "planner")));
   } else {
-    auto rrt = std::make_shared<SeededRrtStar>(si, seed32(seed, "planner"));
-    if (options.range_rad > 0) rrt->setRange(options.range_rad);
-    rrt->setProblemDefinition(pdef);
-    rrt->setNearestNeighbors<ompl::NearestNeighborsLinear>();
-    max_iterations = options.rrtstar_iterations;
-    p = rrt;
+    configure(std::make_shared<SeededRrtStar>(si, seed32(seed, "planner")));
+    *max_iterations = options.rrtstar_iterations;
   }
   p->setup();
+  return p;
+}
+
+// The found path simplified (when asked) and made n_points waypoints: interpolated when it has
+// no more states, else resampled by length, every resampled segment checked. Fills out's
+// trajectory, or its message when resampling cut into a collision.
+void finishPath(og::PathGeometric& path, const ob::SpaceInformationPtr& si,
+                const OmplOptions& options, int n_points, std::uint64_t seed, OmplPlanResult& out) {
+  const int dof = static_cast<int>(si->getStateDimension());
+  const auto t1 = Clock::now();
+  if (options.simplify) {
+    SeededSimplifier simplifier(si, seed32(seed, "simplifier"));
+    simplifier.simplifyMax(path);
+  }
+  out.simplified_states = static_cast<int>(path.getStateCount());
+  if (static_cast<int>(path.getStateCount()) <= n_points) {
+    path.interpolate(static_cast<unsigned>(n_points));  // keeps every vertex
+    out.trajectory = toMat(path, dof);
+  } else {
+    out.trajectory = resampleByLength(toMat(path, dof), n_points);
+    const ob::StateSpacePtr& space = si->getStateSpace();
+    for (Eigen::Index k = 0; k + 1 < out.trajectory.rows(); ++k) {
+      const ob::ScopedState<> a = toState(space, out.trajectory.row(k).transpose());
+      const ob::ScopedState<> b = toState(space, out.trajectory.row(k + 1).transpose());
+      if (!si->checkMotion(a.get(), b.get())) {
+        out.message = "resampling the simplified path (" + std::to_string(out.simplified_states) +
+                      " states) to " + std::to_string(n_points) + " waypoints cut into a collision";
+        out.trajectory = MatX();
+        break;
+      }
+    }
+  }
+  out.simplify_s = since(t1);
+}
+
+}  // namespace
+
+OmplPlanResult planOmpl(const TaskContext& ctx, const std::vector<VecX>& starts, const VecX& goal,
+                        OmplPlanner planner, const OmplOptions& options, int n_points,
+                        double check_step_rad, double time_limit_s, std::uint64_t seed) {
+  quietOmpl();
+  OmplPlanResult out;
+  const RobotModel& model = ctx.model();
+  if (!model.lowerLimits().allFinite() || !model.upperLimits().allFinite())
+    throw InputError("OMPL baselines: every joint needs finite limits");
+  if (starts.empty()) throw InputError("OMPL baselines: no start state");
+  if (n_points < 2) throw InputError("OMPL baselines: n_points must be >= 2");
+  const ob::SpaceInformationPtr si = spaceInformation(ctx, check_step_rad, seed);
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  for (const VecX& q : starts) pdef->addStartState(toState(si->getStateSpace(), q));
+  pdef->setGoalState(toState(si->getStateSpace(), goal));
+  pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
+  int max_iterations = 0;
+  const ob::PlannerPtr p = makePlanner(planner, si, pdef, options, seed, &max_iterations);
 
   const double limit = std::min(options.time_limit_s, time_limit_s);
   const auto t0 = Clock::now();
@@ -225,40 +283,8 @@ OmplPlanResult planOmpl(const TaskContext& ctx, const std::vector<VecX>& starts,
   }
   og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
   out.raw_states = static_cast<int>(path.getStateCount());
-
-  const auto t1 = Clock::now();
-  if (options.simplify) {
-    SeededSimplifier simplifier(si, seed32(seed, "simplifier"));
-    simplifier.simplifyMax(path);
-  }
-  out.simplified_states = static_cast<int>(path.getStateCount());
-  const auto toMat = [&](const og::PathGeometric& g) {
-    MatX m(static_cast<Eigen::Index>(g.getStateCount()), dof);
-    for (std::size_t k = 0; k < g.getStateCount(); ++k) {
-      const double* v = values(g.getState(k));
-      for (int i = 0; i < dof; ++i) m(static_cast<Eigen::Index>(k), i) = v[i];
-    }
-    return m;
-  };
-  if (static_cast<int>(path.getStateCount()) <= n_points) {
-    path.interpolate(static_cast<unsigned>(n_points));  // keeps every vertex
-    out.trajectory = toMat(path);
-  } else {
-    out.trajectory = resampleByLength(toMat(path), n_points);
-    ob::ScopedState<> a(space), b(space);
-    for (Eigen::Index k = 0; k + 1 < out.trajectory.rows(); ++k) {
-      a = toState(out.trajectory.row(k).transpose());
-      b = toState(out.trajectory.row(k + 1).transpose());
-      if (!si->checkMotion(a.get(), b.get())) {
-        out.simplify_s = since(t1);
-        out.message = "resampling the simplified path (" + std::to_string(out.simplified_states) +
-                      " states) to " + std::to_string(n_points) + " waypoints cut into a collision";
-        out.trajectory = MatX();
-        return out;
-      }
-    }
-  }
-  out.simplify_s = since(t1);
+  finishPath(path, si, options, n_points, seed, out);
+  if (out.trajectory.rows() == 0) return out;
   // The path's first state is one of the starts, copied exactly.
   for (std::size_t i = 0; i < starts.size() && out.start_index < 0; ++i)
     if (out.trajectory.row(0).transpose() == starts[i]) out.start_index = static_cast<int>(i);

@@ -174,17 +174,10 @@ json toJson(const RunRecord& r) {
   return j;
 }
 
-RunRecord recordFromJson(const json& j, const std::string& file, int line) {
-  const Reader in(file, line);
-  in.checkFields(
-      j, "", {"schema",    "key",        "scene",  "task",     "seed", "algorithm",  "protocol",
-              "alpha",     "success",    "status", "message",  "cost", "grasp_pose", "trajectory",
-              "push_path", "iterations", "time_s", "restarts", "time", "options"},
-      {"drill", "optimizer"});
-  if (j["schema"] != json(kSchemaVersion)) {
-    in.expected("schema", "schema version " + std::to_string(kSchemaVersion), j["schema"]);
-  }
-  RunRecord r;
+namespace {
+
+// recordFromJson's parts, in the order the fields are checked.
+void readIdentity(const Reader& in, const json& j, RunRecord& r) {
   r.key = in.string(j["key"], "key", false);
   r.scene = in.string(j["scene"], "scene", false);
   if (r.scene.find('/') != std::string::npos)
@@ -202,6 +195,9 @@ RunRecord recordFromJson(const json& j, const std::string& file, int line) {
   r.protocol = *protocol;
   r.alpha = in.number(j["alpha"], "alpha");
   if (!(r.alpha >= 0.0 && r.alpha <= 1.0)) in.expected("alpha", "a number in [0, 1]", j["alpha"]);
+}
+
+void readOutcome(const Reader& in, const json& j, RunRecord& r) {
   if (!j["success"].is_boolean()) in.expected("success", "true or false", j["success"]);
   r.success = j["success"].get<bool>();
   const auto status = statusFromString(in.string(j["status"], "status", false));
@@ -226,7 +222,10 @@ RunRecord recordFromJson(const json& j, const std::string& file, int line) {
   if (r.success && !std::isfinite(r.cost.total)) {
     in.fail("cost.total", "a successful run needs a total cost, got null");
   }
+}
 
+// The grasp pose, the trajectory and the push path.
+void readPaths(const Reader& in, const json& j, RunRecord& r) {
   const json& g = j["grasp_pose"];
   in.checkFields(g, "grasp_pose", {"x", "y", "theta"});
   r.grasp_pose = {in.number(g["x"], "grasp_pose.x"), in.number(g["y"], "grasp_pose.y"),
@@ -259,7 +258,10 @@ RunRecord recordFromJson(const json& j, const std::string& file, int line) {
     r.push_path.push_back(
         {in.number(p[0], key + "[0]"), in.number(p[1], key + "[1]"), in.number(p[2], key + "[2]")});
   }
+}
 
+// Iterations, restarts, times, options and the drill's trace.
+void readEffort(const Reader& in, const json& j, RunRecord& r) {
   r.iterations = in.integer(j["iterations"], "iterations", 0);
   r.time_s = in.nonNegative(j["time_s"], "time_s");
   r.restarts = in.integer(j["restarts"], "restarts", 0);
@@ -274,22 +276,42 @@ RunRecord recordFromJson(const json& j, const std::string& file, int line) {
     if (!j["drill"].is_object()) in.expected("drill", "a JSON object", j["drill"]);
     r.drill = j["drill"];
   }
-  if (j.contains("optimizer")) {
-    const json& o = j["optimizer"];
-    in.checkFields(
-        o, "optimizer",
-        {"converged", "objective_seed", "objective", "objective_min", "rises", "backtracks"});
-    if (!o["converged"].is_boolean())
-      in.expected("optimizer.converged", "true or false", o["converged"]);
-    OptimizerTrace ot;
-    ot.converged = o["converged"].get<bool>();
-    ot.objective_seed = in.numberOrNull(o["objective_seed"], "optimizer.objective_seed", false);
-    ot.objective = in.numberOrNull(o["objective"], "optimizer.objective", false);
-    ot.objective_min = in.numberOrNull(o["objective_min"], "optimizer.objective_min", false);
-    ot.rises = in.integer(o["rises"], "optimizer.rises", 0);
-    ot.backtracks = in.integer(o["backtracks"], "optimizer.backtracks", 0);
-    r.optimizer = ot;
+}
+
+OptimizerTrace readOptimizer(const Reader& in, const json& o) {
+  in.checkFields(
+      o, "optimizer",
+      {"converged", "objective_seed", "objective", "objective_min", "rises", "backtracks"});
+  if (!o["converged"].is_boolean())
+    in.expected("optimizer.converged", "true or false", o["converged"]);
+  OptimizerTrace ot;
+  ot.converged = o["converged"].get<bool>();
+  ot.objective_seed = in.numberOrNull(o["objective_seed"], "optimizer.objective_seed", false);
+  ot.objective = in.numberOrNull(o["objective"], "optimizer.objective", false);
+  ot.objective_min = in.numberOrNull(o["objective_min"], "optimizer.objective_min", false);
+  ot.rises = in.integer(o["rises"], "optimizer.rises", 0);
+  ot.backtracks = in.integer(o["backtracks"], "optimizer.backtracks", 0);
+  return ot;
+}
+
+}  // namespace
+
+RunRecord recordFromJson(const json& j, const std::string& file, int line) {
+  const Reader in(file, line);
+  in.checkFields(
+      j, "", {"schema",    "key",        "scene",  "task",     "seed", "algorithm",  "protocol",
+              "alpha",     "success",    "status", "message",  "cost", "grasp_pose", "trajectory",
+              "push_path", "iterations", "time_s", "restarts", "time", "options"},
+      {"drill", "optimizer"});
+  if (j["schema"] != json(kSchemaVersion)) {
+    in.expected("schema", "schema version " + std::to_string(kSchemaVersion), j["schema"]);
   }
+  RunRecord r;
+  readIdentity(in, j, r);
+  readOutcome(in, j, r);
+  readPaths(in, j, r);
+  readEffort(in, j, r);
+  if (j.contains("optimizer")) r.optimizer = readOptimizer(in, j["optimizer"]);
   return r;
 }
 
