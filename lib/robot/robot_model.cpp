@@ -54,25 +54,15 @@ RobotModel RobotModel::fromUrdfFile(const std::string& path, const std::string& 
   return fromUrdfString(readInputFile(path), base_link, tip_link, path);
 }
 
-RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string& base_link,
-                                      const std::string& tip_link, const std::string& source_name) {
-  const urdf::ModelInterfaceSharedPtr urdf_model = urdf::parseURDF(xml);
-  if (!urdf_model) throw InputError(SourceLocation{source_name, 0, 0, ""}, "not a valid URDF");
-  const auto base = urdf_model->getLink(base_link);
-  if (!base)
-    throw InputError(SourceLocation{source_name, 0, 0, "base_link"},
-                     "expected a link of the URDF, got '" + base_link + "'");
-  const auto tip = urdf_model->getLink(tip_link);
-  if (!tip)
-    throw InputError(SourceLocation{source_name, 0, 0, "tip_link"},
-                     "expected a link of the URDF, got '" + tip_link + "'");
+namespace {
 
-  RobotModel m;
-  m.name_ = urdf_model->getName();
-
-  // The chain: walk up from the tip to the base, collecting movable joints.
+// The movable joints from base_link down to tip_link, in order.
+std::vector<urdf::JointConstSharedPtr> movableChain(const urdf::ModelInterface& urdf_model,
+                                                    const std::string& base_link,
+                                                    const std::string& tip_link,
+                                                    const std::string& source_name) {
   std::vector<urdf::JointConstSharedPtr> chain;
-  for (auto l = tip; l->name != base_link; l = l->getParent()) {
+  for (auto l = urdf_model.getLink(tip_link); l->name != base_link; l = l->getParent()) {
     if (!l->getParent())
       throw InputError(SourceLocation{source_name, 0, 0, "tip_link"},
                        "expected a link below '" + base_link + "', got '" + tip_link + "'");
@@ -85,27 +75,78 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string&
       throw InputError(SourceLocation{source_name, 0, 0, "joint " + j->name},
                        "expected a revolute, continuous or prismatic joint in the chain");
   }
-  std::map<std::string, int> chain_child;  // child link name -> frame index (1-based)
-  for (size_t k = 0; k < chain.size(); ++k)
-    chain_child[chain[k]->child_link_name] = static_cast<int>(k) + 1;
+  return chain;
+}
 
-  // Root-frame poses of every link with every joint at 0.
-  std::vector<urdf::LinkSharedPtr> all_links;
-  urdf_model->getLinks(all_links);
+// Root-frame poses of every link with every joint at 0.
+std::map<std::string, Iso3> rootPoses(const urdf::ModelInterface& urdf_model) {
   std::map<std::string, Iso3> root_pose;
-  std::vector<urdf::LinkConstSharedPtr> stack{urdf_model->getRoot()};
-  root_pose[urdf_model->getRoot()->name] = Iso3::Identity();
+  std::vector<urdf::LinkConstSharedPtr> stack{urdf_model.getRoot()};
+  root_pose[urdf_model.getRoot()->name] = Iso3::Identity();
   while (!stack.empty()) {
     const auto l = stack.back();
     stack.pop_back();
     for (const auto& j : l->child_joints) {
       root_pose[j->child_link_name] =
           root_pose[l->name] * toIso(j->parent_to_joint_origin_transform);
-      stack.push_back(urdf_model->getLink(j->child_link_name));
+      stack.push_back(urdf_model.getLink(j->child_link_name));
     }
   }
+  return root_pose;
+}
+
+// The joint of the chain, its origin in the previous frame (the parent link's offset, then the
+// joint's own origin) and its limits.
+JointInfo jointInfo(const urdf::Joint& j, const LinkInfo& parent, const std::string& source_name) {
+  JointInfo ji;
+  ji.name = j.name;
+  ji.type =
+      j.type == urdf::Joint::PRISMATIC ? JointInfo::Type::Prismatic : JointInfo::Type::Revolute;
+  ji.origin = parent.offset * toIso(j.parent_to_joint_origin_transform);
+  ji.axis = Vec3(j.axis.x, j.axis.y, j.axis.z).normalized();
+  ji.continuous = j.type == urdf::Joint::CONTINUOUS;
+  if (ji.continuous) {
+    ji.lower = -M_PI;
+    ji.upper = M_PI;
+  } else if (j.limits) {
+    ji.lower = j.limits->lower;
+    ji.upper = j.limits->upper;
+  }
+  if (j.limits) {
+    ji.velocity = j.limits->velocity;
+    ji.effort = j.limits->effort;
+  }
+  if (!(ji.lower <= ji.upper))
+    throw InputError(SourceLocation{source_name, 0, 0, "joint " + j.name + ".limit"},
+                     "expected lower <= upper");
+  return ji;
+}
+
+}  // namespace
+
+RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string& base_link,
+                                      const std::string& tip_link, const std::string& source_name) {
+  const urdf::ModelInterfaceSharedPtr urdf_model = urdf::parseURDF(xml);
+  if (!urdf_model) throw InputError(SourceLocation{source_name, 0, 0, ""}, "not a valid URDF");
+  if (!urdf_model->getLink(base_link))
+    throw InputError(SourceLocation{source_name, 0, 0, "base_link"},
+                     "expected a link of the URDF, got '" + base_link + "'");
+  if (!urdf_model->getLink(tip_link))
+    throw InputError(SourceLocation{source_name, 0, 0, "tip_link"},
+                     "expected a link of the URDF, got '" + tip_link + "'");
+
+  RobotModel m;
+  m.name_ = urdf_model->getName();
+  const std::vector<urdf::JointConstSharedPtr> chain =
+      movableChain(*urdf_model, base_link, tip_link, source_name);
+  std::map<std::string, int> chain_child;  // child link name -> frame index (1-based)
+  for (size_t k = 0; k < chain.size(); ++k)
+    chain_child[chain[k]->child_link_name] = static_cast<int>(k) + 1;
+  std::map<std::string, Iso3> root_pose = rootPoses(*urdf_model);
 
   // Link order: URDF order sorted by name for determinism.
+  std::vector<urdf::LinkSharedPtr> all_links;
+  urdf_model->getLinks(all_links);
   std::sort(all_links.begin(), all_links.end(),
             [](const auto& a, const auto& b) { return a->name < b->name; });
   std::map<std::string, int> index;
@@ -134,34 +175,9 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string&
   }
   m.base_link_ = index[base_link];
   m.tip_link_ = index[tip_link];
-
-  for (size_t k = 0; k < chain.size(); ++k) {
-    const auto& j = chain[k];
-    JointInfo ji;
-    ji.name = j->name;
-    ji.type =
-        j->type == urdf::Joint::PRISMATIC ? JointInfo::Type::Prismatic : JointInfo::Type::Revolute;
-    // Parent link's pose in the previous frame, then the joint's own origin.
-    const LinkInfo& parent = m.links_[static_cast<size_t>(index[j->parent_link_name])];
-    ji.origin = parent.offset * toIso(j->parent_to_joint_origin_transform);
-    ji.axis = Vec3(j->axis.x, j->axis.y, j->axis.z).normalized();
-    ji.continuous = j->type == urdf::Joint::CONTINUOUS;
-    if (ji.continuous) {
-      ji.lower = -M_PI;
-      ji.upper = M_PI;
-    } else if (j->limits) {
-      ji.lower = j->limits->lower;
-      ji.upper = j->limits->upper;
-    }
-    if (j->limits) {
-      ji.velocity = j->limits->velocity;
-      ji.effort = j->limits->effort;
-    }
-    if (!(ji.lower <= ji.upper))
-      throw InputError(SourceLocation{source_name, 0, 0, "joint " + j->name + ".limit"},
-                       "expected lower <= upper");
-    m.joints_.push_back(ji);
-  }
+  for (const auto& j : chain)
+    m.joints_.push_back(
+        jointInfo(*j, m.links_[static_cast<size_t>(index[j->parent_link_name])], source_name));
   m.lower_.resize(m.dof());
   m.upper_.resize(m.dof());
   for (int i = 0; i < m.dof(); ++i) {
