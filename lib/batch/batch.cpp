@@ -119,106 +119,121 @@ RunRecord keyed(RunRecord r, const std::string& key) {
   return r;
 }
 
-}  // namespace
-
-std::vector<CaseRun> runCase(SceneSetup& setup, int seed, const RunnerOptions& options,
-                             Protocol protocol, const std::map<std::string, RunRecord>& done,
-                             const std::function<void(const CaseRun&)>& on_finished) {
-  if (isDrill(setup)) {
-    // Every weighting of options.drill, independently (no best_of, no time matching).
-    std::vector<CaseRun> out;
-    for (const DrillWeights& w : options.drill.weights()) {
-      CaseRun c;
-      const auto found = done.find(newDrillRecord(setup, seed, w, options, protocol).key);
-      if (found != done.end()) {
-        c.record = found->second;
-        c.fresh = false;
-      } else {
-        c.record = runDrill(setup, seed, w, options, protocol).record;
-        if (on_finished) on_finished(c);
-      }
-      out.push_back(std::move(c));
-    }
-    return out;
+// The run of `key`: the log's record when it has one, else run() (and on_finished called).
+template <typename Run>
+CaseRun fromLogOr(const std::map<std::string, RunRecord>& done, const std::string& key, Run run,
+                  const std::function<void(const CaseRun&)>& on_finished) {
+  CaseRun c;
+  const auto found = done.find(key);
+  if (found != done.end()) {
+    c.record = found->second;
+    c.fresh = false;
+  } else {
+    c.record = run();
+    if (on_finished) on_finished(c);
   }
-  const auto asked = [&](const std::string& a) {
-    return std::find(options.algorithms.begin(), options.algorithms.end(), a) !=
-           options.algorithms.end();
-  };
+  return c;
+}
+
+// Every weighting of options.drill, independently (no best_of, no time matching).
+std::vector<CaseRun> runDrillCase(SceneSetup& setup, int seed, const RunnerOptions& options,
+                                  Protocol protocol, const std::map<std::string, RunRecord>& done,
+                                  const std::function<void(const CaseRun&)>& on_finished) {
+  std::vector<CaseRun> out;
+  for (const DrillWeights& w : options.drill.weights())
+    out.push_back(fromLogOr(
+        done, newDrillRecord(setup, seed, w, options, protocol).key,
+        [&] { return runDrill(setup, seed, w, options, protocol).record; }, on_finished));
+  return out;
+}
+
+bool asked(const RunnerOptions& options, const std::string& a) {
+  return std::find(options.algorithms.begin(), options.algorithms.end(), a) !=
+         options.algorithms.end();
+}
+
+// H1: the first run of every algorithm the case needs, then restarts of each until the slowest
+// first run's time has passed. The budget needs every first run, so a case found only partly in
+// the log is run again whole (only its missing records are new).
+std::vector<CaseRun> runTimeMatchedCase(SceneSetup& setup, int seed, const RunnerOptions& options,
+                                        const std::map<std::string, RunRecord>& done,
+                                        const std::function<void(const CaseRun&)>& on_finished) {
+  const Protocol protocol = Protocol::TimeMatched;
+  const std::string best_of = toString(Algorithm::BestOf);
+  const std::string pregrasp = toString(Algorithm::PregraspChomp);
+  const std::string startset = toString(Algorithm::StartsetChomp);
+  std::vector<std::string> base;
+  for (const std::string& a : options.algorithms)
+    if (a != best_of) base.push_back(a);
+  if (asked(options, best_of))
+    for (const std::string& a : {pregrasp, startset})
+      if (std::find(base.begin(), base.end(), a) == base.end()) base.push_back(a);
+  bool all_done = true;
+  for (const std::string& a : options.algorithms)
+    all_done = all_done && done.count(recordKey(setup, seed, a, protocol, options)) > 0;
+  std::map<std::string, RunRecord> tm;
+  if (!all_done) {
+    std::map<std::string, RunRecord> first;
+    double budget = 0.0;
+    for (const std::string& a : base) {
+      first[a] = runAlgorithm(setup, seed, a, protocol, options);
+      budget = std::max(budget, first[a].time_s);
+    }
+    // The restarts draw from the first runs' keys (newRecord's); the records get theirs.
+    for (const std::string& a : base)
+      tm[a] = keyed(runTimeMatched(setup, seed, a, options, first[a], budget),
+                    recordKey(setup, seed, a, protocol, options));
+    if (asked(options, best_of))
+      tm[best_of] = keyed(bestOf(setup, seed, protocol, options, tm[pregrasp], tm[startset]),
+                          recordKey(setup, seed, best_of, protocol, options));
+  }
+  std::vector<CaseRun> out;
+  for (const std::string& a : options.algorithms)
+    out.push_back(fromLogOr(
+        done, recordKey(setup, seed, a, protocol, options), [&] { return tm.at(a); }, on_finished));
+  return out;
+}
+
+// Each algorithm once; best_of from Pre-Grasp's and Start-Set's runs, which are passed on only
+// when they were asked for.
+std::vector<CaseRun> runEachAlgorithm(SceneSetup& setup, int seed, const RunnerOptions& options,
+                                      Protocol protocol,
+                                      const std::map<std::string, RunRecord>& done,
+                                      const std::function<void(const CaseRun&)>& on_finished) {
   std::map<std::string, CaseRun> of_case;
   std::vector<CaseRun> out;
-  if (protocol == Protocol::TimeMatched) {
-    // H1: the first run of every algorithm the case needs, then restarts of each until the
-    // slowest first run's time has passed. The budget needs every first run, so a case
-    // found only partly in the log is run again whole (only its missing records are new).
-    const std::string best_of = toString(Algorithm::BestOf);
-    const std::string pregrasp = toString(Algorithm::PregraspChomp);
-    const std::string startset = toString(Algorithm::StartsetChomp);
-    std::vector<std::string> base;
-    for (const std::string& a : options.algorithms)
-      if (a != best_of) base.push_back(a);
-    if (asked(best_of))
-      for (const std::string& a : {pregrasp, startset})
-        if (std::find(base.begin(), base.end(), a) == base.end()) base.push_back(a);
-    bool all_done = true;
-    for (const std::string& a : options.algorithms)
-      all_done = all_done && done.count(recordKey(setup, seed, a, protocol, options)) > 0;
-    std::map<std::string, RunRecord> tm;
-    if (!all_done) {
-      std::map<std::string, RunRecord> first;
-      double budget = 0.0;
-      for (const std::string& a : base) {
-        first[a] = runAlgorithm(setup, seed, a, protocol, options);
-        budget = std::max(budget, first[a].time_s);
-      }
-      // The restarts draw from the first runs' keys (newRecord's); the records get theirs.
-      for (const std::string& a : base)
-        tm[a] = keyed(runTimeMatched(setup, seed, a, options, first[a], budget),
-                      recordKey(setup, seed, a, protocol, options));
-      if (asked(best_of))
-        tm[best_of] = keyed(bestOf(setup, seed, protocol, options, tm[pregrasp], tm[startset]),
-                            recordKey(setup, seed, best_of, protocol, options));
-    }
-    for (const std::string& a : options.algorithms) {
-      CaseRun c;
-      const auto found = done.find(recordKey(setup, seed, a, protocol, options));
-      if (found != done.end()) {
-        c.record = found->second;
-        c.fresh = false;
-      } else {
-        c.record = tm.at(a);
-        if (on_finished) on_finished(c);
-      }
-      out.push_back(std::move(c));
-    }
-    return out;
-  }
   std::function<const CaseRun&(const std::string&)> get =
       [&](const std::string& algorithm) -> const CaseRun& {
     auto it = of_case.find(algorithm);
     if (it != of_case.end()) return it->second;
     const std::string key = recordKey(setup, seed, algorithm, protocol, options);
-    const auto found = done.find(key);
-    CaseRun c;
-    if (found != done.end()) {
-      c.record = found->second;
-      c.fresh = false;
-    } else if (algorithmFromName(algorithm) == Algorithm::BestOf) {
-      const RunRecord& pregrasp = get(toString(Algorithm::PregraspChomp)).record;
-      const RunRecord& startset = get(toString(Algorithm::StartsetChomp)).record;
-      c.record = keyed(bestOf(setup, seed, protocol, options, pregrasp, startset), key);
-    } else {
-      c.record = keyed(runAlgorithm(setup, seed, algorithm, protocol, options), key);
-    }
-    // best_of's parts are passed on only when they were asked for.
-    if (asked(algorithm)) {
-      if (c.fresh && on_finished) on_finished(c);
-      out.push_back(c);
-    }
+    const bool want = asked(options, algorithm);
+    CaseRun c = fromLogOr(
+        done, key,
+        [&] {
+          if (algorithmFromName(algorithm) != Algorithm::BestOf)
+            return keyed(runAlgorithm(setup, seed, algorithm, protocol, options), key);
+          const RunRecord& pregrasp = get(toString(Algorithm::PregraspChomp)).record;
+          const RunRecord& startset = get(toString(Algorithm::StartsetChomp)).record;
+          return keyed(bestOf(setup, seed, protocol, options, pregrasp, startset), key);
+        },
+        want ? on_finished : std::function<void(const CaseRun&)>());
+    if (want) out.push_back(c);
     return of_case.emplace(algorithm, std::move(c)).first->second;
   };
   for (const std::string& a : options.algorithms) get(a);
   return out;
+}
+
+}  // namespace
+
+std::vector<CaseRun> runCase(SceneSetup& setup, int seed, const RunnerOptions& options,
+                             Protocol protocol, const std::map<std::string, RunRecord>& done,
+                             const std::function<void(const CaseRun&)>& on_finished) {
+  if (isDrill(setup)) return runDrillCase(setup, seed, options, protocol, done, on_finished);
+  if (protocol == Protocol::TimeMatched)
+    return runTimeMatchedCase(setup, seed, options, done, on_finished);
+  return runEachAlgorithm(setup, seed, options, protocol, done, on_finished);
 }
 
 nlohmann::json toJson(const ExpectedCase& c) {
@@ -284,6 +299,51 @@ BatchPlan planBatch(const std::vector<SceneSetup*>& scenes, const RunnerOptions&
   return plan;
 }
 
+namespace {
+
+struct Case {
+  SceneSetup* setup;
+  int seed;
+  const RunnerOptions* options;
+};
+
+// Runs run_case(i) for every case i on `jobs` threads, each taking the next case until none is
+// left or *stop is set; finished[i] says whether case i ran. The first exception (a failed
+// append: disk full, ...) stops every worker and is rethrown after they are joined.
+void runOnThreads(std::size_t cases, int jobs, const std::atomic<bool>* stop,
+                  const std::function<void(std::size_t)>& run_case, std::vector<char>& finished) {
+  finished.assign(cases, 0);
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> failed{false};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  const auto worker = [&] {
+    try {
+      for (;;) {
+        if (failed.load() || (stop && stop->load())) return;
+        const std::size_t i = next.fetch_add(1);
+        if (i >= cases) return;
+        run_case(i);
+        finished[i] = 1;
+      }
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(error_mutex);
+      if (!error) error = std::current_exception();
+      failed = true;
+    }
+  };
+  if (jobs == 1) {
+    worker();
+  } else {
+    std::vector<std::thread> threads;
+    for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
+    for (std::thread& t : threads) t.join();
+  }
+  if (error) std::rethrow_exception(error);
+}
+
+}  // namespace
+
 BatchResult runBatch(const std::vector<SceneSetup*>& scenes, const RunnerOptions& options,
                      Protocol protocol, RunLog& log, const BatchOptions& batch) {
   requireProtocolFits(scenes, protocol);
@@ -293,11 +353,6 @@ BatchResult runBatch(const std::vector<SceneSetup*>& scenes, const RunnerOptions
 
   // The cases of this shard, in the order scene, seed within each alpha.
   const std::vector<RunnerOptions> per_alpha = optionsPerAlpha(options, batch);
-  struct Case {
-    SceneSetup* setup;
-    int seed;
-    const RunnerOptions* options;
-  };
   std::vector<Case> cases;
   BatchResult result;
   int runs_total = 0;
@@ -323,45 +378,21 @@ BatchResult runBatch(const std::vector<SceneSetup*>& scenes, const RunnerOptions
   };
 
   std::vector<std::vector<CaseRun>> runs(cases.size());
-  std::vector<char> finished(cases.size(), 0);
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> failed{false};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  const auto worker = [&] {
-    try {
-      for (;;) {
-        if (failed.load() || (batch.stop && batch.stop->load())) return;
-        const std::size_t i = next.fetch_add(1);
-        if (i >= cases.size()) return;
-        const Case& c = cases[i];
-        runs[i] = runCase(*c.setup, c.seed, *c.options, protocol, done, [&](const CaseRun& run) {
-          log.append(run.record);
-          report(run);
-        });
-        for (const CaseRun& run : runs[i])
-          if (!run.fresh) report(run);
-        finished[i] = 1;
-      }
-    } catch (...) {
-      // A failed append (disk full, ...): stop every worker and rethrow after joining.
-      const std::lock_guard<std::mutex> lock(error_mutex);
-      if (!error) error = std::current_exception();
-      failed = true;
-    }
+  const auto run_case = [&](std::size_t i) {
+    const Case& c = cases[i];
+    runs[i] = runCase(*c.setup, c.seed, *c.options, protocol, done, [&](const CaseRun& run) {
+      log.append(run.record);
+      report(run);
+    });
+    for (const CaseRun& run : runs[i])
+      if (!run.fresh) report(run);
   };
-  const int jobs = std::max(1, std::min<int>(batch.jobs, static_cast<int>(cases.size())));
   // The first case of a scene may build the per-robot reach map while the other workers
   // wait for it: let it use their threads.
   for (SceneSetup* s : scenes) s->setPrecomputeThreads(batch.jobs);
-  if (jobs == 1) {
-    worker();
-  } else {
-    std::vector<std::thread> threads;
-    for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
-    for (std::thread& t : threads) t.join();
-  }
-  if (error) std::rethrow_exception(error);
+  std::vector<char> finished;
+  runOnThreads(cases.size(), std::max(1, std::min<int>(batch.jobs, static_cast<int>(cases.size()))),
+               batch.stop, run_case, finished);
 
   for (std::size_t i = 0; i < cases.size(); ++i) {
     if (!finished[i]) continue;
