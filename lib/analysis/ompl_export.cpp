@@ -161,11 +161,12 @@ double timeLimit(const Group& g, const Manifest& m) {
   return 0.0;
 }
 
-std::string logText(const Group& g, const Manifest& m, const std::string& experiment) {
-  std::ostringstream out;
+// The experiment's header: version, properties, host, the setup block (how the runs were made,
+// from the manifest), the limits and the status enum.
+void writeHeader(std::ostream& out, const Group& g, const Manifest& m,
+                 const std::string& experiment) {
   out << "pregrasp-bench version " << token(m.string("tool_version"), false) << "\n";
   out << "Experiment " << experiment << "\n";
-
   std::set<int> seeds;
   double total_time = 0;
   for (const RunRecord* r : g.records) {
@@ -183,8 +184,6 @@ std::string logText(const Group& g, const Manifest& m, const std::string& experi
 
   out << "Running on " << token(m.string("host"), false) << "\n";
   out << "Starting at " << oneLine(m.string("date")) << "\n";
-
-  // Setup: how the runs were made, from the manifest.
   out << "<<<|\n";
   out << "tool pregrasp-bench " << oneLine(m.string("tool_version")) << " (git "
       << oneLine(m.string("git_sha", "unknown")) << ")\n";
@@ -217,8 +216,25 @@ std::string logText(const Group& g, const Manifest& m, const std::string& experi
   out << "status";
   for (int s = 0; s < kStatusCount; ++s) out << "|" << toString(static_cast<RunStatus>(s));
   out << "\n";
+}
 
-  // Planners: the algorithms in the order they first appear; runs by seed.
+// The options every run of a planner used alike.
+std::map<std::string, std::string> commonProperties(const std::vector<const RunRecord*>& rs) {
+  std::map<std::string, std::string> common;
+  flatten(rs.front()->options, "", &common);
+  for (std::size_t i = 1; i < rs.size(); ++i) {
+    std::map<std::string, std::string> other;
+    flatten(rs[i]->options, "", &other);
+    for (auto it = common.begin(); it != common.end();) {
+      const auto o = other.find(it->first);
+      it = (o == other.end() || o->second != it->second) ? common.erase(it) : std::next(it);
+    }
+  }
+  return common;
+}
+
+// Planners: the algorithms in the order they first appear; runs by seed.
+void writePlanners(std::ostream& out, const Group& g) {
   std::vector<std::string> planners;
   std::map<std::string, std::vector<const RunRecord*>> runs;
   for (const RunRecord* r : g.records) {
@@ -231,17 +247,7 @@ std::string logText(const Group& g, const Manifest& m, const std::string& experi
     std::stable_sort(rs.begin(), rs.end(),
                      [](const RunRecord* a, const RunRecord* b) { return a->seed < b->seed; });
     out << token(p, false) << "\n";
-    // Common properties: the options every run of the planner used alike.
-    std::map<std::string, std::string> common;
-    flatten(rs.front()->options, "", &common);
-    for (std::size_t i = 1; i < rs.size(); ++i) {
-      std::map<std::string, std::string> other;
-      flatten(rs[i]->options, "", &other);
-      for (auto it = common.begin(); it != common.end();) {
-        const auto o = other.find(it->first);
-        it = (o == other.end() || o->second != it->second) ? common.erase(it) : std::next(it);
-      }
-    }
+    const std::map<std::string, std::string> common = commonProperties(rs);
     out << common.size() << " common properties\n";
     for (const auto& [name, value] : common) out << name << " = " << value << "\n";
     out << runProperties().size() << " properties for each run\n";
@@ -253,6 +259,12 @@ std::string logText(const Group& g, const Manifest& m, const std::string& experi
     }
     out << ".\n";
   }
+}
+
+std::string logText(const Group& g, const Manifest& m, const std::string& experiment) {
+  std::ostringstream out;
+  writeHeader(out, g, m, experiment);
+  writePlanners(out, g);
   return out.str();
 }
 
