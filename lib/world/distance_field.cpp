@@ -109,6 +109,69 @@ void SdfOptions::validate() const {
   }
 }
 
+namespace {
+
+// The voxels per axis of a grid over `box` at the options' resolution, at least 2 each; an
+// InputError when there are more than kMaxVoxels in all.
+Eigen::Vector3i gridSize(const Eigen::AlignedBox3d& box, const SdfOptions& options) {
+  const double inv_res = 1.0 / options.resolution_m;
+  Eigen::Vector3i n;
+  long long total = 1;
+  double voxels = 1.0;  // of the whole grid, not cut short, for the message
+  for (int i = 0; i < 3; ++i) {
+    const double cells = std::ceil(box.sizes()[i] * inv_res - 1e-9);
+    n[i] = std::max(2, static_cast<int>(std::min(cells, 1e9)) + 1);
+    voxels *= std::max(2.0, cells + 1.0);
+    if (total <= kMaxVoxels) total *= n[i];
+  }
+  if (total <= kMaxVoxels) return n;
+  std::ostringstream os;
+  os << "expected objects whose distance field has at most " << kMaxVoxels
+     << " voxels, got a bounding box of " << box.sizes().x() << " x " << box.sizes().y() << " x "
+     << box.sizes().z() << " m";
+  if (options.bounds.isEmpty()) os << " (padding " << options.padding_m << " m included)";
+  os << ", " << voxels << " voxels at SdfOptions.resolution_m " << options.resolution_m
+     << " (an object too large or too far away?)";
+  // The key of the scene section these objects come from; the caller adds the file.
+  throw InputError(SourceLocation{"", 0, 0, "world.collision_objects"}, os.str());
+}
+
+// The voxels [lo, hi) of a grid of n voxels from `origin` at `res`, from the shapes that can be
+// nearest anywhere in them. Each shape's signed distance d_s is 1-Lipschitz, so within a brick
+// of centre c and half diagonal h it lies in [d_s(c) - h, d_s(c) + h]. With
+// U = min_s d_s(c) + h, a shape whose lower bound d_s(c) - h >= U can never be the minimum
+// anywhere in the brick: skipping it leaves every voxel value exactly the min over all shapes.
+void sampleBrick(const std::vector<Prepared>& prims, const Eigen::Vector3i& lo,
+                 const Eigen::Vector3i& hi, const Eigen::Vector3i& n, const Vec3& origin,
+                 double res, std::vector<float>& values) {
+  std::vector<double> centre_dist(prims.size());
+  const Vec3 span = (hi - lo - Eigen::Vector3i::Ones()).cast<double>() * res;
+  const Vec3 centre = origin + lo.cast<double>() * res + 0.5 * span;
+  const double half_diag = 0.5 * span.norm();
+  double upper = kInf;
+  for (size_t s = 0; s < prims.size(); ++s) {
+    centre_dist[s] = prims[s].distance(centre);
+    upper = std::min(upper, centre_dist[s] + half_diag);
+  }
+  std::vector<const Prepared*> candidates;
+  for (size_t s = 0; s < prims.size(); ++s)
+    if (centre_dist[s] - half_diag < upper) candidates.push_back(&prims[s]);
+  for (int k = lo.z(); k < hi.z(); ++k) {
+    for (int j = lo.y(); j < hi.y(); ++j) {
+      const size_t row =
+          static_cast<size_t>(n.x()) * (static_cast<size_t>(j) + static_cast<size_t>(n.y()) * k);
+      for (int i = lo.x(); i < hi.x(); ++i) {
+        const Vec3 p = origin + Vec3(i, j, k) * res;
+        double d = kInf;
+        for (const Prepared* s : candidates) d = std::min(d, s->distance(p));
+        values[row + static_cast<size_t>(i)] = static_cast<float>(d);
+      }
+    }
+  }
+}
+
+}  // namespace
+
 DistanceField DistanceField::build(const std::vector<CollisionObject>& objects,
                                    const SdfOptions& options) {
   options.validate();
@@ -132,71 +195,23 @@ DistanceField DistanceField::build(const std::vector<CollisionObject>& objects,
     box.min().array() -= options.padding_m;
     box.max().array() += options.padding_m;
   }
-  long long total = 1;
-  double voxels = 1.0;  // of the whole grid, not cut short, for the message
-  for (int i = 0; i < 3; ++i) {
-    const double cells = std::ceil(box.sizes()[i] * f.inv_res_ - 1e-9);
-    f.n_[i] = std::max(2, static_cast<int>(std::min(cells, 1e9)) + 1);
-    voxels *= std::max(2.0, cells + 1.0);
-    if (total <= kMaxVoxels) total *= f.n_[i];
-  }
-  if (total > kMaxVoxels) {
-    std::ostringstream os;
-    os << "expected objects whose distance field has at most " << kMaxVoxels
-       << " voxels, got a bounding box of " << box.sizes().x() << " x " << box.sizes().y() << " x "
-       << box.sizes().z() << " m";
-    if (options.bounds.isEmpty()) os << " (padding " << options.padding_m << " m included)";
-    os << ", " << voxels << " voxels at SdfOptions.resolution_m " << options.resolution_m
-       << " (an object too large or too far away?)";
-    // The key of the scene section these objects come from; the caller adds the file.
-    throw InputError(SourceLocation{"", 0, 0, "world.collision_objects"}, os.str());
-  }
+  f.n_ = gridSize(box, options);
   f.bounds_ = Eigen::AlignedBox3d(
       box.min(), box.min() + (f.n_ - Eigen::Vector3i::Ones()).cast<double>() * f.res_);
-  f.values_.assign(static_cast<size_t>(total), static_cast<float>(kInf));
+  f.values_.assign(
+      static_cast<size_t>(f.n_.x()) * static_cast<size_t>(f.n_.y()) * static_cast<size_t>(f.n_.z()),
+      static_cast<float>(kInf));
   if (f.shapes_.empty()) return f;
-
-  // Exact culling per brick of kBrick^3 voxels. Each shape's signed distance d_s is
-  // 1-Lipschitz, so within a brick of centre c and half diagonal h it lies in
-  // [d_s(c) - h, d_s(c) + h]. With U = min_s d_s(c) + h, a shape whose lower bound
-  // d_s(c) - h >= U can never be the minimum anywhere in the brick: skipping it
-  // leaves every voxel value exactly the min over all shapes.
+  // Exact culling per brick of kBrick^3 voxels (sampleBrick).
   std::vector<Prepared> prims;
   for (const auto& s : f.shapes_) prims.emplace_back(s);
-  std::vector<const Prepared*> candidates;
-  std::vector<double> centre_dist(prims.size());
-  for (int bk = 0; bk < f.n_.z(); bk += kBrick) {
-    for (int bj = 0; bj < f.n_.y(); bj += kBrick) {
+  for (int bk = 0; bk < f.n_.z(); bk += kBrick)
+    for (int bj = 0; bj < f.n_.y(); bj += kBrick)
       for (int bi = 0; bi < f.n_.x(); bi += kBrick) {
         const Eigen::Vector3i lo(bi, bj, bk);
         const Eigen::Vector3i hi = (lo + Eigen::Vector3i::Constant(kBrick)).cwiseMin(f.n_);
-        const Vec3 span = (hi - lo - Eigen::Vector3i::Ones()).cast<double>() * f.res_;
-        const Vec3 centre = f.bounds_.min() + lo.cast<double>() * f.res_ + 0.5 * span;
-        const double half_diag = 0.5 * span.norm();
-        double upper = kInf;
-        for (size_t s = 0; s < prims.size(); ++s) {
-          centre_dist[s] = prims[s].distance(centre);
-          upper = std::min(upper, centre_dist[s] + half_diag);
-        }
-        candidates.clear();
-        for (size_t s = 0; s < prims.size(); ++s)
-          if (centre_dist[s] - half_diag < upper) candidates.push_back(&prims[s]);
-
-        for (int k = lo.z(); k < hi.z(); ++k) {
-          for (int j = lo.y(); j < hi.y(); ++j) {
-            const size_t row = static_cast<size_t>(f.n_.x()) *
-                               (static_cast<size_t>(j) + static_cast<size_t>(f.n_.y()) * k);
-            for (int i = lo.x(); i < hi.x(); ++i) {
-              const Vec3 p = f.bounds_.min() + Vec3(i, j, k) * f.res_;
-              double d = kInf;
-              for (const Prepared* s : candidates) d = std::min(d, s->distance(p));
-              f.values_[row + static_cast<size_t>(i)] = static_cast<float>(d);
-            }
-          }
-        }
+        sampleBrick(prims, lo, hi, f.n_, f.bounds_.min(), f.res_, f.values_);
       }
-    }
-  }
   return f;
 }
 
