@@ -5,6 +5,7 @@
 #include <cmath>
 #include <exception>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <map>
 #include <mutex>
@@ -90,8 +91,9 @@ struct ReachMap {
   std::vector<std::uint64_t> bits;  // per cell
 };
 
-ReachMap buildReachMap(const TaskContext& ctx, const PushProblem& pb, const PushArmOptions& o,
-                       double res, const std::string& key) {
+// The map's grid: contact positions over the support, padded by half the object's diagonal,
+// and the lattice's headings as push directions; nothing reached yet.
+ReachMap reachGrid(const PushProblem& pb, double res) {
   ReachMap m;
   const SupportSpec& sup = pb.support();
   const double pad = 0.5 * pb.objectSize().head<2>().norm();
@@ -100,59 +102,66 @@ ReachMap buildReachMap(const TaskContext& ctx, const PushProblem& pb, const Push
   m.y0 = sup.min.y() - pad;
   m.nx = static_cast<int>(std::ceil((sup.max.x() - sup.min.x() + 2 * pad) / res)) + 1;
   m.ny = static_cast<int>(std::ceil((sup.max.y() - sup.min.y() + 2 * pad) / res)) + 1;
-  const int K = pb.numHeadings();
-  for (int k = 0; k < K; ++k) m.angles.push_back(pb.lattice().angle(k));
+  for (int k = 0; k < pb.numHeadings(); ++k) m.angles.push_back(pb.lattice().angle(k));
   m.bits.assign(static_cast<size_t>(m.nx * m.ny), 0u);
+  return m;
+}
+
+// Heading k's cells, reached by any arm at any tilt. Its own generator, seeded by what the map
+// depends on (restrictToArmReach) and by k, not by the scene: the map is shared by every scene
+// of the same key, whichever of them (in whatever order or shard, and wherever the files are)
+// builds it, and does not depend on how the headings are spread over threads.
+std::vector<std::uint8_t> reachOfHeading(const TaskContext& ctx, const PushProblem& pb,
+                                         const PushArmOptions& o, const ReachMap& m, int k,
+                                         const std::string& key) {
   IkOptions ik = ctx.options().ik;
   ik.free_axis = Vec3::UnitZ();
   ik.restarts = 4;
-  const double z = sup.top_z + 0.5 * pb.objectSize().z();
+  const double z = pb.support().top_z + 0.5 * pb.objectSize().z();
   std::vector<double> tilts{o.tilt_rad};
   tilts.insert(tilts.end(), o.tilt_alternatives_rad.begin(), o.tilt_alternatives_rad.end());
-  // Heading k's cells, reached by any arm at any tilt. Its own generator, seeded by what the
-  // map depends on (restrictToArmReach) and by k, not by the scene: the map is shared by
-  // every scene of the same key, whichever of them (in whatever order or shard, and wherever
-  // the files are) builds it, and does not depend on how the headings are spread over threads.
-  const auto build_heading = [&](int k) {
-    std::vector<std::uint8_t> reached(m.bits.size(), 0);
-    Rng rng(deriveSeed(1, "reach/" + key + "/" + std::to_string(k)));
-    const double ang = m.angles[static_cast<size_t>(k)];
-    const Vec3 d(std::cos(ang), std::sin(ang), 0.0);
-    for (const TaskContext::PushArm& arm : ctx.pushArms()) {
-      KinematicsData data(arm.model);
-      // IK's restarts are not spent on targets beyond the arm's reach (armReachBound).
-      forwardKinematics(arm.model, data, arm.home);
-      const Vec3 base = data.origins_world[0];
-      const double reach = armReachBound(arm.model, arm.home);
-      for (double tilt : tilts) {
-        PushArmOptions at_tilt = o;
-        at_tilt.tilt_rad = tilt;
-        VecX q = arm.home;
-        for (int iy = 0; iy < m.ny; ++iy)
-          for (int j = 0; j < m.nx; ++j) {
-            const int ix = iy % 2 ? m.nx - 1 - j : j;  // serpentine: each seed is a neighbour
-            std::uint8_t& cell = reached[static_cast<size_t>(iy * m.nx + ix)];
-            if (cell) continue;
-            const Iso3 T = pushToolPoseAt(Vec3(m.x0 + ix * res, m.y0 + iy * res, z), d, at_tilt);
-            if ((T.translation() - base).norm() > reach + 1e-6) continue;
-            const IkResult r =
-                solveIk(arm.model, data, arm.model.tipLink(), Iso3::Identity(), T, q, ik, rng);
-            if (!r.success) continue;
-            q = r.q;
-            cell = 1;
-          }
-      }
+  std::vector<std::uint8_t> reached(m.bits.size(), 0);
+  Rng rng(deriveSeed(1, "reach/" + key + "/" + std::to_string(k)));
+  const double ang = m.angles[static_cast<size_t>(k)];
+  const Vec3 d(std::cos(ang), std::sin(ang), 0.0);
+  for (const TaskContext::PushArm& arm : ctx.pushArms()) {
+    KinematicsData data(arm.model);
+    // IK's restarts are not spent on targets beyond the arm's reach (armReachBound).
+    forwardKinematics(arm.model, data, arm.home);
+    const Vec3 base = data.origins_world[0];
+    const double reach = armReachBound(arm.model, arm.home);
+    for (double tilt : tilts) {
+      PushArmOptions at_tilt = o;
+      at_tilt.tilt_rad = tilt;
+      VecX q = arm.home;
+      for (int iy = 0; iy < m.ny; ++iy)
+        for (int j = 0; j < m.nx; ++j) {
+          const int ix = iy % 2 ? m.nx - 1 - j : j;  // serpentine: each seed is a neighbour
+          std::uint8_t& cell = reached[static_cast<size_t>(iy * m.nx + ix)];
+          if (cell) continue;
+          const Iso3 T = pushToolPoseAt(Vec3(m.x0 + ix * m.res, m.y0 + iy * m.res, z), d, at_tilt);
+          if ((T.translation() - base).norm() > reach + 1e-6) continue;
+          const IkResult r =
+              solveIk(arm.model, data, arm.model.tipLink(), Iso3::Identity(), T, q, ik, rng);
+          if (!r.success) continue;
+          q = r.q;
+          cell = 1;
+        }
     }
-    return reached;
-  };
-  std::vector<std::vector<std::uint8_t>> per_heading(static_cast<size_t>(K));
+  }
+  return reached;
+}
+
+// fn(k) for k in [0, n) on up to `threads` threads (this one included); the first exception is
+// rethrown after every thread is joined.
+void forEachOnThreads(int n, int threads, const std::function<void(int)>& fn) {
   std::atomic<int> next{0};
   std::exception_ptr failure;
   std::mutex failure_mutex;
   const auto worker = [&] {
-    for (int k = next++; k < K; k = next++) {
+    for (int k = next++; k < n; k = next++) {
       try {
-        per_heading[static_cast<size_t>(k)] = build_heading(k);
+        fn(k);
       } catch (...) {
         const std::lock_guard<std::mutex> lock(failure_mutex);
         if (!failure) failure = std::current_exception();
@@ -160,16 +169,16 @@ ReachMap buildReachMap(const TaskContext& ctx, const PushProblem& pb, const Push
     }
   };
   std::vector<std::thread> helpers;
-  for (int t = 1; t < std::min(o.threads, K); ++t) helpers.emplace_back(worker);
+  for (int t = 1; t < std::min(threads, n); ++t) helpers.emplace_back(worker);
   worker();
   for (std::thread& t : helpers) t.join();
   if (failure) std::rethrow_exception(failure);
-  for (int k = 0; k < K; ++k)
-    for (size_t c = 0; c < m.bits.size(); ++c)
-      if (per_heading[static_cast<size_t>(k)][c]) m.bits[c] |= std::uint64_t{1} << k;
-  // Erode by one cell: a contact position is trusted only when its four neighbours are
-  // reachable too, since lookups round to the nearest cell and reach changes sharply at
-  // the workspace boundary.
+}
+
+// Erode by one cell: a contact position is trusted only when its four neighbours are reachable
+// too, since lookups round to the nearest cell and reach changes sharply at the workspace
+// boundary.
+void erode(ReachMap& m) {
   std::vector<std::uint64_t> eroded(m.bits.size(), 0);
   for (int iy = 1; iy + 1 < m.ny; ++iy)
     for (int ix = 1; ix + 1 < m.nx; ++ix) {
@@ -178,6 +187,20 @@ ReachMap buildReachMap(const TaskContext& ctx, const PushProblem& pb, const Push
           at(ix, iy) & at(ix - 1, iy) & at(ix + 1, iy) & at(ix, iy - 1) & at(ix, iy + 1);
     }
   m.bits = std::move(eroded);
+}
+
+ReachMap buildReachMap(const TaskContext& ctx, const PushProblem& pb, const PushArmOptions& o,
+                       double res, const std::string& key) {
+  ReachMap m = reachGrid(pb, res);
+  const int K = pb.numHeadings();
+  std::vector<std::vector<std::uint8_t>> per_heading(static_cast<size_t>(K));
+  forEachOnThreads(K, o.threads, [&](int k) {
+    per_heading[static_cast<size_t>(k)] = reachOfHeading(ctx, pb, o, m, k, key);
+  });
+  for (int k = 0; k < K; ++k)
+    for (size_t c = 0; c < m.bits.size(); ++c)
+      if (per_heading[static_cast<size_t>(k)][c]) m.bits[c] |= std::uint64_t{1} << k;
+  erode(m);
   return m;
 }
 
@@ -265,7 +288,7 @@ double restrictToArmReach(const TaskContext& ctx, PushProblem& pb, const PushArm
           pushGeometry(pb, o, static_cast<PushSide>(side), d, c);
           // The lattice headings are symmetric under quarter turns (lattice.h), so side s
           // at heading k pushes along heading k + s K/4.
-          const int best = (k + side * K / 4) % K;
+          const int best = pb.lattice().motionHeading(k, side);
           const int cx = static_cast<int>(std::lround((c.x() - map->x0) / map->res));
           const int cy = static_cast<int>(std::lround((c.y() - map->y0) / map->res));
           if (cx < 0 || cy < 0 || cx >= map->nx || cy >= map->ny) continue;
