@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <functional>
 #include <set>
 
 #include "core/error.h"
@@ -89,6 +90,76 @@ std::vector<std::string> sweepableKeys() {
   return keys;
 }
 
+namespace {
+
+// The scene files of the `scenes` list, patterns expanded, each once, in order.
+std::vector<std::string> sweepScenes(
+    const YamlNode& root, const std::function<std::string(const std::string&)>& resolve) {
+  const YamlNode scenes = root.get("scenes", "a list of scene files or patterns");
+  if (!scenes.isSequence() || scenes.size() == 0)
+    scenes.fail("a non-empty list of scene files or patterns");
+  std::vector<std::string> out;
+  std::set<std::string> seen;
+  for (const YamlNode& n : scenes.items()) {
+    const std::vector<std::string> files = globFiles(resolve(n.string()));
+    if (files.empty())
+      n.fail("a scene file or a pattern matching one (relative to the sweep file)");
+    for (const std::string& f : files)
+      if (seen.insert(f).second) out.push_back(f);
+  }
+  return out;
+}
+
+// Each key's values, every value checked on its own as the config reader checks it (over
+// `base`), placed in this file.
+std::vector<std::vector<YamlNode>> gridValues(const YamlNode& grid,
+                                              const std::vector<std::string>& keys,
+                                              const RunnerOptions& base, const std::string& file) {
+  std::vector<std::vector<YamlNode>> values;
+  for (const std::string& key : keys) {
+    const YamlNode list = grid.get(key);
+    if (!list.isSequence() || list.size() == 0) list.fail("a non-empty list of values");
+    std::set<std::string> written;
+    for (const YamlNode& v : list.items()) {
+      if (!written.insert(render(v.raw())).second) v.fail("values that are all different");
+      try {
+        runnerOptionsFromYaml(
+            YamlNode::parse(overrideDocument({{key, v.raw()}}), file + " (grid value)"), base);
+      } catch (const InputError& e) {
+        v.error(e.message());
+      }
+    }
+    values.push_back(list.items());
+  }
+  return values;
+}
+
+// The grid point of one value per key (index[k] of key k): its name, directory and options.
+SweepPoint sweepPoint(const std::vector<std::string>& keys,
+                      const std::vector<std::vector<YamlNode>>& values,
+                      const std::vector<std::size_t>& index, const RunnerOptions& base,
+                      const std::string& file, const YamlNode& grid) {
+  SweepPoint point;
+  std::vector<std::pair<std::string, YAML::Node>> overrides;
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    const YamlNode& v = values[k][index[k]];
+    overrides.emplace_back(keys[k], v.raw());
+    point.overrides.emplace_back(keys[k], render(v.raw()));
+    point.name += (k ? "," : "") + keys[k] + "=" + render(v.raw());
+    point.dir += (k ? "__" : "") + safeName(keys[k] + "=" + render(v.raw()));
+  }
+  try {
+    point.options = runnerOptionsFromYaml(
+        YamlNode::parse(overrideDocument(overrides), file + " (" + point.name + ")"), base);
+  } catch (const InputError& e) {
+    throw InputError(SourceLocation{file, grid.line(), grid.column(), "grid"},
+                     "point " + point.name + ": " + e.message());
+  }
+  return point;
+}
+
+}  // namespace
+
 SweepSpec loadSweep(const std::string& path) {
   const YamlNode root = YamlNode::load(path);
   if (!root.isMap()) root.fail("a map {scenes, config, protocol, grid}");
@@ -99,19 +170,7 @@ SweepSpec loadSweep(const std::string& path) {
   };
   SweepSpec spec;
   spec.file = path;
-
-  const YamlNode scenes = root.get("scenes", "a list of scene files or patterns");
-  if (!scenes.isSequence() || scenes.size() == 0)
-    scenes.fail("a non-empty list of scene files or patterns");
-  std::set<std::string> seen;
-  for (const YamlNode& n : scenes.items()) {
-    const std::vector<std::string> files = globFiles(resolve(n.string()));
-    if (files.empty())
-      n.fail("a scene file or a pattern matching one (relative to the sweep file)");
-    for (const std::string& f : files)
-      if (seen.insert(f).second) spec.scenes.push_back(f);
-  }
-
+  spec.scenes = sweepScenes(root, resolve);
   RunnerOptions base;
   if (auto c = root.find("config")) {
     spec.config = resolve(c->string());
@@ -124,50 +183,16 @@ SweepSpec loadSweep(const std::string& path) {
     if (!protocol) p->fail("single, time_matched, equal_iterations or alpha_sweep");
     spec.protocol = *protocol;
   }
-
   const YamlNode grid = root.get("grid", "a map of option -> list of values");
   if (!grid.isMap() || grid.keys().empty())
     grid.fail("a non-empty map of option -> list of values");
   grid.checkKeys(sweepableKeys());
-  // Each value on its own: checked as the config reader checks it, placed in this file.
-  std::vector<std::string> keys = grid.keys();
-  std::vector<std::vector<YamlNode>> values;
-  for (const std::string& key : keys) {
-    const YamlNode list = grid.get(key);
-    if (!list.isSequence() || list.size() == 0) list.fail("a non-empty list of values");
-    std::set<std::string> written;
-    for (const YamlNode& v : list.items()) {
-      if (!written.insert(render(v.raw())).second) v.fail("values that are all different");
-      try {
-        runnerOptionsFromYaml(
-            YamlNode::parse(overrideDocument({{key, v.raw()}}), spec.file + " (grid value)"), base);
-      } catch (const InputError& e) {
-        v.error(e.message());
-      }
-    }
-    values.push_back(list.items());
-  }
-
+  const std::vector<std::string> keys = grid.keys();
+  const std::vector<std::vector<YamlNode>> values = gridValues(grid, keys, base, spec.file);
   // The cartesian product, last key fastest.
   std::vector<std::size_t> index(keys.size(), 0);
   while (true) {
-    SweepPoint point;
-    std::vector<std::pair<std::string, YAML::Node>> overrides;
-    for (std::size_t k = 0; k < keys.size(); ++k) {
-      const YamlNode& v = values[k][index[k]];
-      overrides.emplace_back(keys[k], v.raw());
-      point.overrides.emplace_back(keys[k], render(v.raw()));
-      point.name += (k ? "," : "") + keys[k] + "=" + render(v.raw());
-      point.dir += (k ? "__" : "") + safeName(keys[k] + "=" + render(v.raw()));
-    }
-    try {
-      point.options = runnerOptionsFromYaml(
-          YamlNode::parse(overrideDocument(overrides), spec.file + " (" + point.name + ")"), base);
-    } catch (const InputError& e) {
-      throw InputError(SourceLocation{spec.file, grid.line(), grid.column(), "grid"},
-                       "point " + point.name + ": " + e.message());
-    }
-    spec.points.push_back(std::move(point));
+    spec.points.push_back(sweepPoint(keys, values, index, base, spec.file, grid));
     std::size_t k = keys.size();
     while (k > 0 && ++index[k - 1] == values[k - 1].size()) index[--k] = 0;
     if (k == 0) break;

@@ -68,16 +68,37 @@ PushProblem::PushProblem(const PushOptions& options, const Vec3& size, int symme
     throw InputError("object.symmetry: expected 1, 2 or 4, got " + std::to_string(symmetry));
   if (symmetry == 4 && std::abs(size.x() - size.y()) > 1e-9)
     throw InputError("object.symmetry: 4 needs a square footprint");
+  sizeStates();
+  buildEdges();
+  const double h = options_.resolution_m;
+  border_ = primitives_->border();
+  GridFrame occ;
+  occ.resolution_m = h;
+  occ.origin_x = states_.origin_x - border_ * h, occ.origin_y = states_.origin_y - border_ * h;
+  occ.nx = states_.nx + 2 * border_, occ.ny = states_.ny + 2 * border_;
+  obstacles_ = rasterizeObstacles(world, support.id, support.top_z,
+                                  support.top_z + size.z() + options_.layer_margin_m, occ);
+  const int K = lattice().numHeadings();
+  search_edges_.reserve(edges_.size());
+  for (int k = 0; k < K; ++k)
+    for (int s = 0; s < kNumPushSides; ++s)
+      for (int p = 0; p < kNumPrimitives; ++p)
+        search_edges_.push_back(searchEdge(k, s, static_cast<PrimitiveKind>(p), occ.nx));
+}
+
+void PushProblem::sizeStates() {
   const double h = options_.resolution_m, m = options_.support_margin_m;
-  const Eigen::Vector2d lo = support.min + Eigen::Vector2d(m, m);
-  const Eigen::Vector2d hi = support.max - Eigen::Vector2d(m, m);
+  const Eigen::Vector2d lo = support_.min + Eigen::Vector2d(m, m);
+  const Eigen::Vector2d hi = support_.max - Eigen::Vector2d(m, m);
   if (!(hi.x() > lo.x() && hi.y() > lo.y()))
     throw InputError("support: top face smaller than twice support_margin_m");
   states_.resolution_m = h;
   states_.origin_x = lo.x(), states_.origin_y = lo.y();
   states_.nx = static_cast<int>(std::floor((hi.x() - lo.x()) / h + 1e-9)) + 1;
   states_.ny = static_cast<int>(std::floor((hi.y() - lo.y()) / h + 1e-9)) + 1;
+}
 
+void PushProblem::buildEdges() {
   const Lattice& lat = lattice();
   const int K = lat.numHeadings();
   edges_.reserve(static_cast<std::size_t>(K) * kNumPushSides * kNumPrimitives);
@@ -88,57 +109,48 @@ PushProblem::PushProblem(const PushOptions& options, const Vec3& size, int symme
         edges_.push_back(
             {prim.di, prim.dj, lat.wrap(k + prim.dk), options_.sides[s] ? prim.length_m : -1.0});
       }
-  border_ = primitives_->border();
-  GridFrame occ;
-  occ.resolution_m = h;
-  occ.origin_x = states_.origin_x - border_ * h, occ.origin_y = states_.origin_y - border_ * h;
-  occ.nx = states_.nx + 2 * border_, occ.ny = states_.ny + 2 * border_;
-  obstacles_ = rasterizeObstacles(world, support.id, support.top_z,
-                                  support.top_z + size.z() + options_.layer_margin_m, occ);
+}
 
-  // The search's edge table: the same tests as edgeTarget and edgeClear, with the
-  // support test as integer ranges (x = origin + i h is monotone in i, so each bound
-  // holds on an interval) and the swept cells as obstacle-grid offsets.
-  search_edges_.reserve(edges_.size());
-  for (int k = 0; k < K; ++k)
-    for (int s = 0; s < kNumPushSides; ++s)
-      for (int p = 0; p < kNumPrimitives; ++p) {
-        const PrimitiveKind kind = static_cast<PrimitiveKind>(p);
-        const EdgeInfo& e = edgeInfo(k, s, kind);
-        const SweptRegion& r = swept(k, s, kind);
-        SearchEdge se;
-        const auto xr = validRange(states_.nx, [&](int ix) {
-          const double x = states_.origin_x + ix * h;
-          return ix + e.di >= 0 && ix + e.di < states_.nx &&
-                 !(x + r.com_min_x < support_.min.x() + m - 1e-9 ||
-                   x + r.com_max_x > support_.max.x() - m + 1e-9);
-        });
-        const auto yr = validRange(states_.ny, [&](int iy) {
-          const double y = states_.origin_y + iy * h;
-          return iy + e.dj >= 0 && iy + e.dj < states_.ny &&
-                 !(y + r.com_min_y < support_.min.y() + m - 1e-9 ||
-                   y + r.com_max_y > support_.max.y() - m + 1e-9);
-        });
-        se.ix_lo = xr.first, se.ix_hi = xr.second, se.iy_lo = yr.first, se.iy_hi = yr.second;
-        if (e.length_m < 0) se.ix_lo = 0, se.ix_hi = -1;
-        se.dstate = (e.dj * states_.nx + e.di) * K + (e.k_to - k);
-        se.length_m = e.length_m;
-        se.reach_thr = r.reach_m + 1e-6;
-        if (r.discs.size() != 3) throw std::logic_error("PushProblem: expected 3 discs");
-        for (int d = 0; d < 3; ++d) {
-          se.disc_off[d] = r.discs[d].dy * occ.nx + r.discs[d].dx;
-          se.disc_thr[d] = r.discs[d].radius_m + 1e-6;
-        }
-        se.probe_begin = static_cast<int>(search_probes_.size());
-        for (const SweptRegion::Probe& q : r.probes)
-          search_probes_.push_back({q.dy * occ.nx + q.dx, rejectBelow(q.reject_below_m)});
-        se.probe_end = static_cast<int>(search_probes_.size());
-        se.row_begin = static_cast<int>(search_rows_.size());
-        for (const RowInterval& row : r.residual)
-          search_rows_.push_back({row.dy * occ.nx + row.x0, row.x1 - row.x0 + 1});
-        se.row_end = static_cast<int>(search_rows_.size());
-        search_edges_.push_back(se);
-      }
+// The same tests as edgeTarget and edgeClear, with the support test as integer ranges
+// (x = origin + i h is monotone in i, so each bound holds on an interval) and the swept cells
+// as obstacle-grid offsets.
+PushProblem::SearchEdge PushProblem::searchEdge(int k, int s, PrimitiveKind kind, int occ_nx) {
+  const double h = options_.resolution_m, m = options_.support_margin_m;
+  const int K = lattice().numHeadings();
+  const EdgeInfo& e = edgeInfo(k, s, kind);
+  const SweptRegion& r = swept(k, s, kind);
+  SearchEdge se;
+  const auto xr = validRange(states_.nx, [&](int ix) {
+    const double x = states_.origin_x + ix * h;
+    return ix + e.di >= 0 && ix + e.di < states_.nx &&
+           !(x + r.com_min_x < support_.min.x() + m - 1e-9 ||
+             x + r.com_max_x > support_.max.x() - m + 1e-9);
+  });
+  const auto yr = validRange(states_.ny, [&](int iy) {
+    const double y = states_.origin_y + iy * h;
+    return iy + e.dj >= 0 && iy + e.dj < states_.ny &&
+           !(y + r.com_min_y < support_.min.y() + m - 1e-9 ||
+             y + r.com_max_y > support_.max.y() - m + 1e-9);
+  });
+  se.ix_lo = xr.first, se.ix_hi = xr.second, se.iy_lo = yr.first, se.iy_hi = yr.second;
+  if (e.length_m < 0) se.ix_lo = 0, se.ix_hi = -1;
+  se.dstate = (e.dj * states_.nx + e.di) * K + (e.k_to - k);
+  se.length_m = e.length_m;
+  se.reach_thr = r.reach_m + 1e-6;
+  if (r.discs.size() != 3) throw std::logic_error("PushProblem: expected 3 discs");
+  for (int d = 0; d < 3; ++d) {
+    se.disc_off[d] = r.discs[d].dy * occ_nx + r.discs[d].dx;
+    se.disc_thr[d] = r.discs[d].radius_m + 1e-6;
+  }
+  se.probe_begin = static_cast<int>(search_probes_.size());
+  for (const SweptRegion::Probe& q : r.probes)
+    search_probes_.push_back({q.dy * occ_nx + q.dx, rejectBelow(q.reject_below_m)});
+  se.probe_end = static_cast<int>(search_probes_.size());
+  se.row_begin = static_cast<int>(search_rows_.size());
+  for (const RowInterval& row : r.residual)
+    search_rows_.push_back({row.dy * occ_nx + row.x0, row.x1 - row.x0 + 1});
+  se.row_end = static_cast<int>(search_rows_.size());
+  return se;
 }
 
 void PushProblem::coords(StateId s, int& ix, int& iy, int& k) const {

@@ -148,6 +148,15 @@ class PushProblem {
   std::vector<SearchRow> search_rows_;
   std::vector<SearchProbe> search_probes_;
   std::vector<std::uint8_t> side_mask_;
+
+  // The constructor's steps.
+  /// The state grid over the support, shrunk by the support margin.
+  void sizeStates();
+  /// edges_: every heading's, side's and primitive's edge (length -1 for a side not pushed).
+  void buildEdges();
+  /// The search's edge of (k, side, kind), its probes and rows appended to search_probes_
+  /// and search_rows_; occ_nx the obstacle grid's width.
+  SearchEdge searchEdge(int k, int side, PrimitiveKind kind, int occ_nx);
 };
 
 /// The problem of a scene: object size, symmetry and start pose, the support's top face,
