@@ -26,18 +26,19 @@ pgb_library(scene DEPS pgb_world pgb_robot pgb_core yaml-cpp urdfdom::urdfdom_mo
 pgb_library(push DEPS pgb_scene pgb_robot pgb_core)
 pgb_library(chomp DEPS pgb_world pgb_robot pgb_core)
 pgb_library(tasks DEPS pgb_scene pgb_push pgb_chomp Threads::Threads)
+pgb_library(drill DEPS pgb_tasks pgb_chomp pgb_robot)
 # The experiment tool (lib/README.md): the record schema, its analysis, the OMPL baselines,
 # the runs themselves and the batches of them.
 pgb_library(records DEPS pgb_tasks nlohmann_json::nlohmann_json)
 pgb_library(analysis DEPS pgb_records)
 pgb_library(baselines DEPS pgb_records pgb_tasks pgb_ompl)
-pgb_library(experiment DEPS pgb_baselines pgb_analysis pgb_records Threads::Threads)
+pgb_library(experiment DEPS pgb_baselines pgb_analysis pgb_records pgb_drill Threads::Threads)
 pgb_library(batch DEPS pgb_experiment pgb_analysis pgb_records Threads::Threads)
 pgb_library(export DEPS pgb_experiment pgb_records)
 
 # Everything, for the app and the tests.
 add_library(pregrasp INTERFACE)
-foreach(l core robot world scene push chomp tasks records analysis baselines experiment batch
+foreach(l core robot world scene push chomp tasks drill records analysis baselines experiment batch
           export)
   if(TARGET pgb_${l})
     target_link_libraries(pregrasp INTERFACE pgb_${l})

@@ -26,7 +26,7 @@ class StartCost {
   /// at q_0; the object at linkPose(tip_link) * grasp), with its gradient w.r.t. q_0 (dof)
   /// into *grad when non-null. The default is the lifted planar cost liftedStartCost(). A
   /// cost that depends on the arm's configuration and not only on the object's planar pose
-  /// (the drill's joint-torque cost, tasks/drill_cost.h) overrides it; `scratch` is a
+  /// (the drill's joint-torque cost, drill/drill_cost.h) overrides it; `scratch` is a
   /// kinematics workspace of the same model it may overwrite (e.g. for finite differences).
   virtual double valueAtStart(const RobotModel& model, const KinematicsData& data,
                               KinematicsData& scratch, int tip_link, const Iso3& grasp,

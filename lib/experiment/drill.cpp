@@ -9,9 +9,9 @@
 #include "chomp/optimizer.h"
 #include "core/clock.h"
 #include "core/error.h"
+#include "drill/drill_holding.h"
 #include "experiment/run_checks.h"
 #include "robot/kinematics.h"
-#include "tasks/drill_holding.h"
 #include "tasks/surface.h"
 #include "tasks/transport.h"
 

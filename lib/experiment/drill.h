@@ -1,6 +1,6 @@
 // The drill experiment of paper §VI-B on one case: Reconfiguration CHOMP with the start on
 // the table plane (z, roll, pitch fixed) and the drill's start cost u_R* = beta_f u_f +
-// beta_d u_d (tasks/drill_cost.h) from a seed that grasps the drill where it lies (o_s), and
+// beta_d u_d (drill/drill_cost.h) from a seed that grasps the drill where it lies (o_s), and
 // the validation of the lift.
 //
 // A case is (scene, seed): the seed file's start poses are the drill's initial poses o_s
@@ -28,10 +28,10 @@
 #include <string>
 #include <vector>
 
+#include "drill/drill_cost.h"
 #include "experiment/algorithms.h"
 #include "records/record.h"
 #include "records/runner_options.h"
-#include "tasks/drill_cost.h"
 
 namespace pgb::bench {
 

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "core/error.h"
-#include "tasks/drill_holding.h"
+#include "drill/drill_holding.h"
 
 namespace pgb::bench {
 

@@ -1,5 +1,5 @@
 // `validate --torque` for a drill scene: whether the arm can hold the drill at its goal and at
-// each seed's initial pose o_s within the URDF's effort limits (tasks/drill_holding.h), and,
+// each seed's initial pose o_s within the URDF's effort limits (drill/drill_holding.h), and,
 // with `optimum`, the brute-force pose of least torque for the first seed beside the best pure
 // rotation about o_s.
 #pragma once

@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "chomp/optimizer.h"
+#include "drill/drill_cost.h"
 #include "experiment/drill.h"
 #include "scene/loader.h"
-#include "tasks/drill_cost.h"
 #include "tasks/seeds.h"
 #include "tasks/transport.h"
 #include "world/distance_field.h"

@@ -1,4 +1,4 @@
-#include "tasks/drill_holding.h"
+#include "drill/drill_holding.h"
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
 // and weight of the drill make it impossible to find a valid grasp due to joint torque
 // limits").
 //
-// Torques are liftTorques (tasks/drill_cost.h): the arm's links plus the drill, static, at
+// Torques are liftTorques (drill/drill_cost.h): the arm's links plus the drill, static, at
 // g = 9.81 m/s^2. The ratio of a configuration is max_j |tau_j| / effort_j over the joints
 // with an effort limit; above 1 the arm cannot hold the drill there. u_f is the paper's torque
 // cost of the drill's weight alone (F^T J J^T F).
@@ -13,8 +13,8 @@
 #include <limits>
 #include <vector>
 
+#include "drill/drill_cost.h"
 #include "tasks/context.h"
-#include "tasks/drill_cost.h"
 #include "tasks/surface.h"
 
 namespace pgb {

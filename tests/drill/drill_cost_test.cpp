@@ -1,7 +1,7 @@
 // The drill task's cost (eq. 16-17) and lift feasibility, against references computed
 // here independently: the kinematic Hessian by hand, a recursive Newton-Euler pass over the
 // URDF's joints and a two-link arm whose torques are written in closed form.
-#include "tasks/drill_cost.h"
+#include "drill/drill_cost.h"
 
 #include <gtest/gtest.h>
 

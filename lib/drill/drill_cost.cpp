@@ -1,4 +1,4 @@
-#include "tasks/drill_cost.h"
+#include "drill/drill_cost.h"
 
 #include <cmath>
 

@@ -1,7 +1,7 @@
-// Holding the drill on HERB's WAM (tasks/drill_holding.h): the gravity torques against a hand
+// Holding the drill on HERB's WAM (drill/drill_holding.h): the gravity torques against a hand
 // computation from the URDF's published masses, the holding ratio against the effort limits,
 // and the brute-force torque optimum against a re-evaluation of what it returns.
-#include "tasks/drill_holding.h"
+#include "drill/drill_holding.h"
 
 #include <gtest/gtest.h>
 
