@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "core/enum_names.h"
 #include "core/error.h"
 
 namespace pgb {
@@ -55,32 +56,19 @@ const OptionTable<ChompOptions>& ChompOptions::fields() {
 void ChompOptions::validate() const { validateFields(*this, fields(), "ChompOptions"); }
 
 namespace {
-constexpr ChompStatus kAll[] = {
-    ChompStatus::Converged, ChompStatus::MaxIterations,      ChompStatus::Timeout,
-    ChompStatus::Collision, ChompStatus::ConstraintViolated, ChompStatus::Numerical};
+constexpr EnumName<ChompStatus> kStatusNames[] = {
+    {ChompStatus::Converged, "converged"},
+    {ChompStatus::MaxIterations, "max_iterations"},
+    {ChompStatus::Timeout, "timeout"},
+    {ChompStatus::Collision, "collision"},
+    {ChompStatus::ConstraintViolated, "constraint_violated"},
+    {ChompStatus::Numerical, "numerical"}};
 }  // namespace
 
-const char* toString(ChompStatus s) {
-  switch (s) {
-    case ChompStatus::Converged:
-      return "converged";
-    case ChompStatus::MaxIterations:
-      return "max_iterations";
-    case ChompStatus::Timeout:
-      return "timeout";
-    case ChompStatus::Collision:
-      return "collision";
-    case ChompStatus::ConstraintViolated:
-      return "constraint_violated";
-    case ChompStatus::Numerical:
-      return "numerical";
-  }
-  return "unknown";
-}
+const char* toString(ChompStatus s) { return nameIn(kStatusNames, s, "unknown"); }
 
 ChompStatus chompStatusFromString(const std::string& s) {
-  for (ChompStatus c : kAll)
-    if (s == toString(c)) return c;
+  if (const auto c = valueIn(kStatusNames, s)) return *c;
   throw InputError("status: unknown CHOMP status \"" + s + "\"");
 }
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/enum_names.h"
+
 namespace pgb {
 
 double wrapAngle(double a) {
@@ -84,17 +86,13 @@ double Shape::boundingRadius() const {
   return 0.0;
 }
 
-const char* toString(Shape::Type t) {
-  switch (t) {
-    case Shape::Type::Box:
-      return "box";
-    case Shape::Type::Sphere:
-      return "sphere";
-    case Shape::Type::Cylinder:
-      return "cylinder";
-  }
-  return "?";
-}
+namespace {
+constexpr EnumName<Shape::Type> kShapeNames[] = {{Shape::Type::Box, "box"},
+                                                 {Shape::Type::Sphere, "sphere"},
+                                                 {Shape::Type::Cylinder, "cylinder"}};
+}  // namespace
+
+const char* toString(Shape::Type t) { return nameIn(kShapeNames, t); }
 
 namespace {
 // Signed distance of a point to an axis-aligned box centred at the origin.

@@ -7,6 +7,8 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "core/enum_names.h"
+
 namespace pgb {
 namespace {
 
@@ -45,17 +47,13 @@ int sampleCount(double length, double spacing) {
 
 }  // namespace
 
-const char* toString(PrimitiveKind k) {
-  switch (k) {
-    case PrimitiveKind::Straight:
-      return "straight";
-    case PrimitiveKind::Left:
-      return "left";
-    case PrimitiveKind::Right:
-      return "right";
-  }
-  return "?";
-}
+namespace {
+constexpr EnumName<PrimitiveKind> kKindNames[] = {{PrimitiveKind::Straight, "straight"},
+                                                  {PrimitiveKind::Left, "left"},
+                                                  {PrimitiveKind::Right, "right"}};
+}  // namespace
+
+const char* toString(PrimitiveKind k) { return nameIn(kKindNames, k); }
 
 std::vector<Eigen::Vector2i> latticeHeadingVectors(int K) {
   if (K < 8 || K % 8 != 0) throw std::invalid_argument("num_headings must be a multiple of 8");

@@ -3,28 +3,21 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/enum_names.h"
 #include "core/error.h"
 
 namespace pgb {
 
-const char* toString(PushSide s) {
-  switch (s) {
-    case PushSide::PosX:
-      return "+x";
-    case PushSide::PosY:
-      return "+y";
-    case PushSide::NegX:
-      return "-x";
-    case PushSide::NegY:
-      return "-y";
-  }
-  return "?";
-}
+namespace {
+constexpr EnumName<PushSide> kSideNames[] = {
+    {PushSide::PosX, "+x"}, {PushSide::PosY, "+y"}, {PushSide::NegX, "-x"}, {PushSide::NegY, "-y"}};
+}  // namespace
+
+const char* toString(PushSide s) { return nameIn(kSideNames, s); }
 
 PushSide pushSideFromString(const std::string& s) {
-  for (int i = 0; i < kNumPushSides; ++i)
-    if (s == toString(static_cast<PushSide>(i))) return static_cast<PushSide>(i);
-  throw InputError("push side: expected one of +x, +y, -x, -y, got '" + s + "'");
+  if (const auto side = valueIn(kSideNames, s)) return *side;
+  throw InputError("push side: expected one of " + namesIn(kSideNames) + ", got '" + s + "'");
 }
 
 Eigen::Vector2d pushDirection(PushSide s) {

@@ -1,5 +1,7 @@
 #include "records/algorithm.h"
 
+#include "core/enum_names.h"
+
 namespace pgb::bench {
 
 const std::vector<Algorithm>& allAlgorithms() {
@@ -11,31 +13,20 @@ const std::vector<Algorithm>& allAlgorithms() {
   return all;
 }
 
-const char* toString(Algorithm a) {
-  switch (a) {
-    case Algorithm::ReconfigurationChomp:
-      return "reconfiguration_chomp";
-    case Algorithm::PregraspChomp:
-      return "pregrasp_chomp";
-    case Algorithm::StartsetChomp:
-      return "startset_chomp";
-    case Algorithm::BestOf:
-      return "best_of";
-    case Algorithm::PregraspRrtConnect:
-      return "pregrasp_rrtconnect";
-    case Algorithm::StartsetRrtConnect:
-      return "startset_rrtconnect";
-    case Algorithm::PregraspRrtStar:
-      return "pregrasp_rrtstar";
-  }
-  return "?";
-}
+namespace {
+constexpr EnumName<Algorithm> kNames[] = {
+    {Algorithm::ReconfigurationChomp, "reconfiguration_chomp"},
+    {Algorithm::PregraspChomp, "pregrasp_chomp"},
+    {Algorithm::StartsetChomp, "startset_chomp"},
+    {Algorithm::BestOf, "best_of"},
+    {Algorithm::PregraspRrtConnect, "pregrasp_rrtconnect"},
+    {Algorithm::StartsetRrtConnect, "startset_rrtconnect"},
+    {Algorithm::PregraspRrtStar, "pregrasp_rrtstar"}};
+}  // namespace
 
-std::optional<Algorithm> algorithmFromName(std::string_view name) {
-  for (Algorithm a : allAlgorithms())
-    if (name == toString(a)) return a;
-  return std::nullopt;
-}
+const char* toString(Algorithm a) { return nameIn(kNames, a); }
+
+std::optional<Algorithm> algorithmFromName(std::string_view name) { return valueIn(kNames, name); }
 
 bool isChompVariant(Algorithm a) {
   return a == Algorithm::ReconfigurationChomp || a == Algorithm::PregraspChomp ||

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "core/enum_names.h"
 #include "core/rng.h"
 
 namespace pgb {
@@ -20,14 +21,10 @@ std::string Scene::contentHash() const {
   return hex16(stableHash(text));
 }
 
-const char* toString(TaskType t) {
-  switch (t) {
-    case TaskType::Book:
-      return "book";
-    case TaskType::Drill:
-      return "drill";
-  }
-  return "?";
-}
+namespace {
+constexpr EnumName<TaskType> kTaskNames[] = {{TaskType::Book, "book"}, {TaskType::Drill, "drill"}};
+}  // namespace
+
+const char* toString(TaskType t) { return nameIn(kTaskNames, t); }
 
 }  // namespace pgb
