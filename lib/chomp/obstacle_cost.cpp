@@ -4,6 +4,10 @@
 
 #include "chomp/penalty.h"
 
+// The steps of evaluate() are inlined into it: called once per sphere and waypoint, a call
+// each would cost a fifth of an iteration.
+#define PGB_HOT_INLINE [[gnu::always_inline]] inline
+
 namespace pgb {
 
 namespace {
@@ -127,9 +131,11 @@ double ObstacleCost::evaluate(const TrajectoryKinematics& kin, int first_free, M
   return cfg_.weight * f;
 }
 
-double ObstacleCost::jump() const { return 0.5 * kLipschitz * cfg_.sdf->resolution() + 1e-6; }
+PGB_HOT_INLINE double ObstacleCost::jump() const {
+  return 0.5 * kLipschitz * cfg_.sdf->resolution() + 1e-6;
+}
 
-double ObstacleCost::penalty(int u, const Vec3& x, Vec3* dir, double* d) const {
+PGB_HOT_INLINE double ObstacleCost::penalty(int u, const Vec3& x, Vec3* dir, double* d) const {
   Vec3 g;
   double slope = 0.0;
   *d = clearance(u, x, &g);
@@ -138,8 +144,8 @@ double ObstacleCost::penalty(int u, const Vec3& x, Vec3* dir, double* d) const {
   return c;
 }
 
-std::pair<ObstacleCost::GroupState*, const ObstacleCost::GroupState*> ObstacleCost::advanceGroups(
-    const TrajectoryKinematics& kin, int t) {
+PGB_HOT_INLINE std::pair<ObstacleCost::GroupState*, const ObstacleCost::GroupState*>
+ObstacleCost::advanceGroups(const TrajectoryKinematics& kin, int t) {
   const DistanceField& field = *cfg_.sdf;
   GroupState* now = &group_state_[static_cast<size_t>(t % 2) * groups_.size()];
   const GroupState* before = &group_state_[static_cast<size_t>((t + 1) % 2) * groups_.size()];
@@ -170,8 +176,9 @@ std::pair<ObstacleCost::GroupState*, const ObstacleCost::GroupState*> ObstacleCo
 // continued by its step's bound) and whether that waypoint is known to be inside the grid. Only
 // what pass 2 reads is written: dir_ where slope_ is set, mid_dir_ where mid_slope_ is, a
 // segment's length and charge where active_ is.
-double ObstacleCost::costPass(const TrajectoryKinematics& kin) {
-  const int S = static_cast<int>(spheres_.size());
+PGB_HOT_INLINE double ObstacleCost::costPass(const TrajectoryKinematics& kin) {
+  const PassConstants c{static_cast<int>(spheres_.size()), cfg_.epsilon_m, jump(), cfg_.sdf};
+  const int S = c.S;
   double f = 0.0;
   for (int t = 0; t <= n_ - 1; ++t) {
     const auto [now, before] = advanceGroups(kin, t);
@@ -180,24 +187,25 @@ double ObstacleCost::costPass(const TrajectoryKinematics& kin) {
       if (g < 0) continue;  // static: constant cost
       const size_t us = static_cast<size_t>(u), gs = static_cast<size_t>(g);
       const double far = key_[us] - now[gs].a - rho_[us] * now[gs].b - kRound;
-      f += t > 0 && far > cfg_.epsilon_m ? passClearSphere(kin, t, u, now[gs], far)
-                                         : lookUpSphere(kin, t, u, now[gs], before[gs]);
+      f += t > 0 && far > c.eps ? passClearSphere(c, kin, t, u, now[gs], far)
+                                : lookUpSphere(c, kin, t, u, now[gs], before[gs], far);
     }
   }
   return f;
 }
 
-double ObstacleCost::passClearSphere(const TrajectoryKinematics& kin, int t, int u,
-                                     const GroupState& now, double far) {
-  const int S = static_cast<int>(spheres_.size());
+PGB_HOT_INLINE double ObstacleCost::passClearSphere(const PassConstants& c,
+                                                    const TrajectoryKinematics& kin, int t, int u,
+                                                    const GroupState& now, double far) {
+  const int S = c.S;
   const size_t us = static_cast<size_t>(u), k = static_cast<size_t>(t * S + u);
   const size_t j = k - static_cast<size_t>(S);  // the segment [t-1, t]
   const Vec3& x = kin.center(t, u);
   // The first bound goes on along the step.
   const double len = (x - kin.center(t - 1, u)).norm();
-  const bool in = now.inside || cfg_.sdf->covers(x);
+  const bool in = now.inside || c.field->covers(x);
   bound_[us] =
-      std::max(bound_[us] - kLipschitz * len - crossings(inside_[us] != 0, in) * jump(), far);
+      std::max(bound_[us] - kLipschitz * len - crossings(inside_[us] != 0, in) * c.jump, far);
   inside_[us] = in ? 1 : 0;
   cost_[k] = 0.0;
   slope_[k] = 0;
@@ -212,14 +220,15 @@ double ObstacleCost::passClearSphere(const TrajectoryKinematics& kin, int t, int
   return seg_charge_[j] * len;
 }
 
-double ObstacleCost::lookUpSphere(const TrajectoryKinematics& kin, int t, int u,
-                                  const GroupState& now, const GroupState& before) {
-  const int S = static_cast<int>(spheres_.size());
-  const double eps = cfg_.epsilon_m, jmp = jump();
+PGB_HOT_INLINE double ObstacleCost::lookUpSphere(const PassConstants& c,
+                                                 const TrajectoryKinematics& kin, int t, int u,
+                                                 const GroupState& now, const GroupState& before,
+                                                 double far) {
+  const int S = c.S;
+  const double eps = c.eps, jmp = c.jump;
   const size_t us = static_cast<size_t>(u), k = static_cast<size_t>(t * S + u);
   const Vec3& x = kin.center(t, u);
-  const bool in = cfg_.sdf->covers(x);
-  const double far = key_[us] - now.a - rho_[us] * now.b - kRound;
+  const bool in = c.field->covers(x);
   double& bound = bound_[us];
   double prev_bound = -1.0, prev_far = -1.0;
   bool prev_in = false;
@@ -265,17 +274,17 @@ double ObstacleCost::lookUpSphere(const TrajectoryKinematics& kin, int t, int u,
   return charge * len;
 }
 
-void ObstacleCost::gradientPass(const TrajectoryKinematics& kin, int t, MatX* exact_out,
-                                MatX* functional_out) {
+PGB_HOT_INLINE void ObstacleCost::gradientPass(const TrajectoryKinematics& kin, int t,
+                                               MatX* exact_out, MatX* functional_out) {
   bool touched = false;
-  for (int u = 0; u < static_cast<int>(spheres_.size()); ++u)
-    touched = sphereGradient(kin, t, u, exact_out, functional_out) || touched;
+  const int S = static_cast<int>(spheres_.size());
+  for (int u = 0; u < S; ++u)
+    touched = sphereGradient(S, kin, t, u, exact_out, functional_out) || touched;
   if (touched) pullBack(kin.data[static_cast<size_t>(t)], t, *exact_out);
 }
 
-bool ObstacleCost::sphereGradient(const TrajectoryKinematics& kin, int t, int u, MatX* exact_out,
-                                  MatX* functional_out) {
-  const int S = static_cast<int>(spheres_.size());
+PGB_HOT_INLINE bool ObstacleCost::sphereGradient(int S, const TrajectoryKinematics& kin, int t,
+                                                 int u, MatX* exact_out, MatX* functional_out) {
   const BodySphere& sp = spheres_[static_cast<size_t>(u)];
   if (sp.frame == 0) return false;
   const size_t k = static_cast<size_t>(t * S + u);
@@ -325,7 +334,8 @@ bool ObstacleCost::sphereGradient(const TrajectoryKinematics& kin, int t, int u,
 
 // |v| [(I - vhat vhat^T) grad c - c kappa], kappa = |v|^-2 (I - vhat vhat^T) a, v and a by
 // central differences; zero where |v| = 0 (the cost and its gradient vanish with |v|).
-Vec3 ObstacleCost::functionalTerm(const TrajectoryKinematics& kin, int t, int u) const {
+PGB_HOT_INLINE Vec3 ObstacleCost::functionalTerm(const TrajectoryKinematics& kin, int t,
+                                                 int u) const {
   const double dt = 1.0 / (n_ - 1);
   const size_t k = static_cast<size_t>(t * static_cast<int>(spheres_.size()) + u);
   const Vec3 vel = (kin.center(t + 1, u) - kin.center(t - 1, u)) / (2.0 * dt);
@@ -341,7 +351,7 @@ Vec3 ObstacleCost::functionalTerm(const TrajectoryKinematics& kin, int t, int u)
 }
 
 // Suffix sums: joint k moves every sphere of frame > k.
-void ObstacleCost::pullBack(const KinematicsData& data, int t, MatX& exact_out) {
+PGB_HOT_INLINE void ObstacleCost::pullBack(const KinematicsData& data, int t, MatX& exact_out) {
   const auto& joints = model_.joints();
   Vec3 F = Vec3::Zero(), M = Vec3::Zero();
   for (int k = model_.dof() - 1; k >= 0; --k) {

@@ -103,6 +103,13 @@ class ObstacleCost {
   Eigen::Matrix3Xd J_;
 
   // evaluate()'s steps (obstacle_cost.cpp explains the bounds).
+  /// What every step of a pass reads, as values: held in registers rather than read again
+  /// from members after every store to the scratch arrays.
+  struct PassConstants {
+    int S;                       ///< spheres
+    double eps, jump;            ///< the margin; jump()
+    const DistanceField* field;  ///< cfg_.sdf
+  };
   /// The interpolation error a straight line may pick up where it crosses the grid's faces.
   double jump() const;
   /// The penalty of sphere u at x, its gradient (into dir) and the clearance there (into d).
@@ -113,16 +120,16 @@ class ObstacleCost {
   double costPass(const TrajectoryKinematics& kin);
   /// Pass 1 for sphere u at waypoint t > 0 known clear of every margin there and at the
   /// midpoint of [t-1, t] (`far` the second bound): segment [t-1, t]'s charge only.
-  double passClearSphere(const TrajectoryKinematics& kin, int t, int u, const GroupState& now,
-                         double far);
+  double passClearSphere(const PassConstants& c, const TrajectoryKinematics& kin, int t, int u,
+                         const GroupState& now, double far);
   /// Pass 1 for sphere u at waypoint t otherwise: its penalty where the bounds allow no
   /// skipping, and segment [t-1, t]'s charge (returned).
-  double lookUpSphere(const TrajectoryKinematics& kin, int t, int u, const GroupState& now,
-                      const GroupState& before);
+  double lookUpSphere(const PassConstants& c, const TrajectoryKinematics& kin, int t, int u,
+                      const GroupState& now, const GroupState& before, double far);
   /// Pass 2 at free waypoint t: the gradient rows.
   void gradientPass(const TrajectoryKinematics& kin, int t, MatX* exact_out, MatX* functional_out);
   /// Sphere u's part of pass 2 at waypoint t; true when it added a force to pull back.
-  bool sphereGradient(const TrajectoryKinematics& kin, int t, int u, MatX* exact_out,
+  bool sphereGradient(int S, const TrajectoryKinematics& kin, int t, int u, MatX* exact_out,
                       MatX* functional_out);
   /// The Euler-Lagrange form of the functional gradient of sphere u at interior waypoint t.
   Vec3 functionalTerm(const TrajectoryKinematics& kin, int t, int u) const;
