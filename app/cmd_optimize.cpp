@@ -12,6 +12,7 @@
 #include "batch/batch.h"
 #include "core/error.h"
 #include "experiment/algorithms.h"
+#include "records/algorithm.h"
 #include "records/record.h"
 #include "scene/yaml_reader.h"
 
@@ -19,7 +20,8 @@ namespace pgb::app {
 namespace {
 
 struct OptimizeArgs {
-  std::string scene, seeds, out, config, algorithm = "startset_chomp", protocol = "single";
+  std::string scene, seeds, out, config;
+  std::string algorithm = bench::toString(bench::Algorithm::StartsetChomp), protocol = "single";
   int seed = 0;
   double alpha = 0.5;
   bool alpha_given = false;

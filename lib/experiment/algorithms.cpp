@@ -368,7 +368,7 @@ RunRecord bestOf(const SceneSetup& setup, int seed, Protocol protocol, const Run
   r.time.optimize_s = sum(pregrasp.time.optimize_s, startset.time.optimize_s);
   r.time.cost_map_s = sum(pregrasp.time.cost_map_s, startset.time.cost_map_s);
   r.time.validate_s = sum(pregrasp.time.validate_s, startset.time.validate_s);
-  r.options["best_of"] = {
+  r.options[toString(Algorithm::BestOf)] = {
       {"of", {pregrasp.key, startset.key}},
       {"chosen", toString(use_startset ? Algorithm::StartsetChomp : Algorithm::PregraspChomp)}};
   return r;
