@@ -26,8 +26,11 @@ drill:
     time_limit_s: 60.0
   # A label of the weightings, echoed in the records.
   sweep: beta_f
-  # One run per weighting beta_f x beta_d and case.
+  # One run per weighting beta_f x beta_d and case; beta_f = 0 is Reconfiguration CHOMP with the
+  # distance cost alone (the start anchored at o_s by beta_d).
   beta_f: [0.0, 0.01, 0.03, 0.1, 0.3, 1.0, 3.0, 10.0]
   beta_d: 20.0
+  # And Start-Set CHOMP on every case: the free start on the table with no start cost.
+  start_set: true
   # Share of the URDF effort limits a lift may use.
   torque_limit_fraction: 1.0

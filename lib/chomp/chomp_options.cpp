@@ -49,6 +49,18 @@ const OptionTable<ChompOptions>& ChompOptions::fields() {
        "smooth joint-limit corrections per iteration"},
       {"object_sphere_tolerance_m", &O::object_sphere_tolerance_m, "m", 0, inf, true, false,
        "covering tolerance of the object's spheres"},
+      {"collision_check_interval", &O::collision_check_interval, "iterations", 0, inf, false, false,
+       "exact collision check of the iterate every k accepted steps; 0 = at phase ends"},
+      {"max_recoveries", &O::max_recoveries, "", 0, inf, false, false,
+       "collision recoveries (collision weights raised, descent continued); 0 = none"},
+      {"recovery_weight_factor", &O::recovery_weight_factor, "", 1, inf, false, false,
+       "factor on the obstacle or the self-collision weight at each recovery"},
+      {"recovery_iterations", &O::recovery_iterations, "iterations", 1, inf, false, false,
+       "a recovery still in collision after this many iterations ends (the next raises the "
+       "weight again)"},
+      {"recovery_perturbation_rad", &O::recovery_perturbation_rad, "rad", 0, inf, false, false,
+       "largest joint motion of a recovery's smooth random displacement of the interior; 0 = "
+       "none"},
   };
   return table;
 }

@@ -46,6 +46,24 @@ struct ChompOptions {
   int max_newton_steps = 5;            ///< Newton steps of the offset correction per iteration
   int max_limit_corrections = 50;      ///< libcd-style smooth joint-limit corrections per iteration
   double object_sphere_tolerance_m = 0.01;  ///< covering tolerance of the object's spheres, m
+  /// Collision recovery (lib/chomp/README.md "Collision recovery"), with an exact checker in the
+  /// problem: the current iterate is checked every collision_check_interval accepted steps
+  /// (0: only where a phase ends) and the best collision-free one is kept. When the descent
+  /// ends (the convergence test, or no step lowers U) on an iterate the checker finds in
+  /// collision, the obstacle and self-collision weights are multiplied by
+  /// recovery_weight_factor and the descent goes on from that iterate, at most max_recoveries
+  /// times, within the same max_iterations and time_limit_s. 0 recoveries: the descent ends
+  /// there. The defaults are TrajOpt's penalty increase (x10) and MoveIt CHOMP's number of
+  /// recovery attempts (5).
+  int collision_check_interval = 10;
+  int max_recoveries = 5;
+  double recovery_weight_factor = 10.0;
+  /// A recovery whose iterates are all still in collision after this many iterations ends
+  /// (and the next one raises the weight again).
+  int recovery_iterations = 20;
+  /// Each recovery first moves the interior waypoints by a smooth random displacement whose
+  /// largest joint motion is this, rad (ChompProblem::recovery_seed); 0 = none.
+  double recovery_perturbation_rad = 0.0;
 
   /// The fields above but smoothness (read and echoed by name), as the config's `chomp` map
   /// names them (core/option_table.h); start_cost_weight is the runner's, not settable.
@@ -78,14 +96,23 @@ struct ChompCosts {
 struct ChompResult {
   ChompStatus status = ChompStatus::MaxIterations;
   std::string message;
-  MatX trajectory;         ///< N x dof, row 0 the start, row N-1 the goal: the best iterate
-  ChompCosts costs;        ///< of trajectory; costs.total() is the objective U
-  int iterations = 0;      ///< accepted steps
-  bool converged = false;  ///< the convergence test was met (whatever the final status)
-  int backtracks = 0;      ///< step halvings of the line search, summed over the iterations
+  /// N x dof, row 0 the start, row N-1 the goal: the iterate of least U among those the exact
+  /// checker found collision-free, or the last iterate when none was (or without a checker)
+  MatX trajectory;
+  ChompCosts costs;          ///< of trajectory, with the options' weights; costs.total() is U
+  int iterations = 0;        ///< accepted steps
+  bool converged = false;    ///< the convergence test was met (whatever the final status)
+  int backtracks = 0;        ///< step halvings of the line search, summed over the iterations
+  int recoveries = 0;        ///< collision recoveries used (ChompOptions::max_recoveries)
+  int collision_checks = 0;  ///< exact checks of iterates (the final judgement included)
+  /// Index into cost_history of the first iterate of each recovery: from there on
+  /// cost_history holds U with the raised collision weights of that recovery.
+  std::vector<int> recovery_starts;
   double constraint_residual = 0.0;  ///< |h(q_0)| (0 without a constraint)
-  /// Objective after each iteration (index 0 = the seed after its projection onto the
-  /// constraint and the joint limits); never rising, its last entry costs.total().
+  /// Objective the line search descends after each iteration (index 0 = the seed after its
+  /// projection onto the constraint and the joint limits): never rising between two recovery
+  /// starts (a recovery raises the collision weights, so its first entry is higher). Without
+  /// a recovery its last entry is costs.total().
   std::vector<double> cost_history;
   double time_total_s = 0.0;
   double time_per_iteration_s = 0.0;  ///< mean

@@ -4,6 +4,7 @@
 // each with its own ChompWorkspace.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -39,7 +40,11 @@ struct ChompProblem {
   std::optional<StartConstraint> constraint;  ///< start constraint (eqs. 13-15); frees the start
   const StartCost* start_cost = nullptr;      ///< u on the surface (eq. 12); frees the start
   const CollisionChecker* checker = nullptr;  ///< exact check every few iterations; optional
-  std::optional<CarriedObject> object;        ///< carried object; optional
+  /// The checker's largest joint step between two checked configurations, rad.
+  double check_step_rad = 0.04;
+  /// Seed of the collision recovery's perturbations (ChompOptions::recovery_perturbation_rad).
+  std::uint64_t recovery_seed = 1;
+  std::optional<CarriedObject> object;  ///< carried object; optional
 
   /// Plain CHOMP (both ends fixed) when neither a constraint nor a start cost is given.
   bool startFree() const { return constraint.has_value() || start_cost != nullptr; }

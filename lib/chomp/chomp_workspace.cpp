@@ -87,6 +87,13 @@ ChompWorkspace::ChompWorkspace(const ChompProblem& p, const ChompOptions& o)
   start_jacobian.setZero(6, n);
 }
 
+void ChompWorkspace::setCollisionScales(double obstacle_scale, double self_scale) {
+  obstacle_scale_ = obstacle_scale;
+  self_scale_ = self_scale;
+  if (obstacle) obstacle->setWeight(obstacle_scale * options.obstacle_weight);
+  if (self) self->setWeight(self_scale * options.self_weight);
+}
+
 ChompCosts ChompWorkspace::evaluate(const MatX& xi, MatX* g, VecX* sg) {
   ChompCosts c;
   updateKinematics(model, xi, spheres, kin);

@@ -21,6 +21,12 @@ class ChompWorkspace {
   /// gradient (N x dof, fixed rows 0) into grad when non-null, and the start term's part of
   /// its row 0 (dof) into start_grad when non-null. Updates the cached kinematics.
   ChompCosts evaluate(const MatX& xi, MatX* grad, VecX* start_grad = nullptr);
+  /// Multiplies the obstacle and the self-collision weights of the options by these factors
+  /// (1: the options' own) for the evaluations that follow: the collision recovery's
+  /// continuation.
+  void setCollisionScales(double obstacle_scale, double self_scale);
+  double obstacleScale() const { return obstacle_scale_; }
+  double selfScale() const { return self_scale_; }
   ChompWorkspace(const ChompWorkspace&) = delete;  // the cost terms point into it
   ChompWorkspace& operator=(const ChompWorkspace&) = delete;
 
@@ -49,6 +55,9 @@ class ChompWorkspace {
   KinematicsData scratch;
   int start_link = -1;  ///< link and grasp used by the start cost
   Iso3 start_grasp = Iso3::Identity();
+
+ private:
+  double obstacle_scale_ = 1.0, self_scale_ = 1.0;
 };
 
 }  // namespace pgb

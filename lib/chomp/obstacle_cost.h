@@ -67,6 +67,8 @@ class ObstacleCost {
                   MatX* functional_grad = nullptr);
   /// Clearance d_u of sphere u with its centre at x, m, and its gradient (header comment).
   double clearance(int u, const Vec3& x, Vec3* gradient) const;
+  /// The factor on the term (ObstacleTermConfig::weight); the collision recovery raises it.
+  void setWeight(double weight) { cfg_.weight = weight; }
 
  private:
   const RobotModel& model_;

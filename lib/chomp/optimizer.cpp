@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "chomp/joint_limits.h"
 #include "chomp/start_projection.h"
 #include "core/error.h"
+#include "core/rng.h"
 #include "world/collision_checker.h"
 
 namespace pgb {
@@ -198,13 +200,15 @@ IterationOutcome chompIteration(ChompWorkspace& ws, MatX& xi, ChompCosts& costs)
   IterationOutcome out;
   out.slope = searchDirection(ws);
   out.accepted = lineSearch(ws, xi, costs, out.slope, ws.step_fraction, false, out);
-  // At a free start with a start cost, a kink of the cost under the start (a minimum of the
-  // interpolated u_R*, the edge of its feasible part) makes the start's part of D raise U
-  // beyond the kink's distance, and a steep start cost's curvature along D shortens the
-  // step: the line search then accepts only a small fraction of D, or none, and the
-  // transport, whose part of D alone would lower U, stalls with it. Then the transport's step
-  // with the start held (Pre-Grasp's step, a descent direction of U) follows.
-  if (ws.fixed_metric && ws.problem.start_cost && (!out.accepted || out.step < 0.25)) {
+  // At a free start the step's start part can stall the whole step: a kink of the start
+  // cost under the start (a minimum of the interpolated u_R*, the edge of its feasible part),
+  // a steep start cost's curvature along D, or the start cap scaling D down (max_start_step_m)
+  // while the constraint's curvature or the joint limits bend the start's path. The line
+  // search then accepts only a small fraction of D, or none, and the transport, whose part of
+  // D alone would lower U, stalls with it. Then the transport's step with the start held
+  // (Pre-Grasp's step, a descent direction of U) follows. The rule depends only on the start
+  // being free, not on which terms U has.
+  if (ws.fixed_metric && (!out.accepted || out.step < 0.25)) {
     const double slope = fixedStartDirection(ws);
     if (lineSearch(ws, xi, costs, slope, ws.held_step_fraction, true, out)) {
       out.accepted = true;
@@ -227,6 +231,68 @@ ChompResult optimizeTrajectory(ChompWorkspace& ws, const MatX& seed) {
   return optimizeTrajectory(ws, seed, IterationObserver());
 }
 
+namespace {
+
+// The collision weights' factors of the current phase (1, 1 before any recovery).
+struct Scales {
+  double obstacle = 1.0, self = 1.0;
+  bool raised() const { return obstacle != 1.0 || self != 1.0; }
+};
+
+// U with the options' collision weights, from costs evaluated under the scaled weights (the
+// terms are linear in their weights).
+double unscaledTotal(const ChompCosts& c, const Scales& s) {
+  return c.smoothness + c.start + c.obstacle / s.obstacle + c.self / s.self;
+}
+
+// The exact checker's verdicts on iterates, and the best collision-free one (least U with the
+// options' weights).
+struct CollisionWatch {
+  const CollisionChecker* checker = nullptr;
+  double step_rad = 0.04;
+  MatX best;
+  double best_u = std::numeric_limits<double>::infinity();
+  int checks = 0;
+  bool last_self = false;  ///< the last collision found was the robot against itself
+  /// True when xi is collision-free (always without a checker); keeps it when best.
+  bool check(const MatX& xi, const ChompCosts& costs, const Scales& scales, KinematicsData& data) {
+    if (!checker) return true;
+    ++checks;
+    const CollisionReport report = checker->checkTrajectory(xi, data, step_rad);
+    if (report.collision) {
+      last_self = report.self;
+      return false;
+    }
+    const double u = unscaledTotal(costs, scales);
+    if (u < best_u) {
+      best_u = u;
+      best = xi;
+    }
+    return true;
+  }
+  bool found() const { return std::isfinite(best_u); }
+};
+
+// A recovery's perturbation (MoveIt CHOMP's recovery draws anew too): the interior moved by
+// A^-1 z, z standard normal per waypoint and joint, scaled to the largest joint motion
+// ChompOptions::recovery_perturbation_rad: a smooth displacement that keeps the ends. Then
+// the joint limits (the start, on its surface, is held).
+void perturbInterior(ChompWorkspace& ws, MatX& xi, Rng& rng) {
+  const SmoothnessMetric& held = ws.fixed_metric ? *ws.fixed_metric : ws.metric;
+  MatX& d = ws.trial;
+  for (int t = 0; t < d.rows(); ++t)
+    for (int j = 0; j < d.cols(); ++j) d(t, j) = rng.normal();
+  d.row(0).setZero();
+  d.row(d.rows() - 1).setZero();
+  held.applyInverse(d);
+  const double m = d.cwiseAbs().maxCoeff();
+  if (!(m > 0.0)) return;
+  xi += (ws.options.recovery_perturbation_rad / m) * d;
+  enforceConstraints(ws, xi, ws.fixed_metric != nullptr);
+}
+
+}  // namespace
+
 ChompResult optimizeTrajectory(ChompWorkspace& ws, const MatX& seed,
                                const IterationObserver& observer) {
   using Clock = std::chrono::steady_clock;
@@ -240,14 +306,19 @@ ChompResult optimizeTrajectory(ChompWorkspace& ws, const MatX& seed,
                      " x " + std::to_string(seed.cols()));
   MatX xi = seed;
   xi.row(xi.rows() - 1) = p.goal.transpose();
+  CollisionWatch watch;
+  watch.checker = p.checker;
+  watch.step_rad = p.check_step_rad;
   auto finish = [&](ChompStatus s, std::string msg) {
     r.status = s;
     r.message = std::move(msg);
     r.trajectory = xi;
+    r.collision_checks = watch.checks;
     r.time_total_s = std::chrono::duration<double>(Clock::now() - t0).count();
     r.time_per_iteration_s = r.iterations > 0 ? r.time_total_s / r.iterations : 0.0;
     return r;
   };
+  ws.setCollisionScales(1.0, 1.0);
   if (!allFinite(xi)) return finish(ChompStatus::Numerical, "seed or goal is not finite");
   r.costs = prepareIterations(ws, xi);
   if (p.constraint) {
@@ -258,51 +329,102 @@ ChompResult optimizeTrajectory(ChompWorkspace& ws, const MatX& seed,
   if (observer) observer(0, xi, r.costs);
   if (!std::isfinite(r.costs.total()) || !allFinite(xi) || !ws.grad.allFinite())
     return finish(ChompStatus::Numerical, "non-finite cost or gradient at the seed");
-  bool timed_out = false, stalled = false;
+  const bool periodic = p.checker && o.collision_check_interval > 0;
+  Scales scales;
+  if (periodic) watch.check(xi, r.costs, scales, ws.scratch);
+  bool timed_out = false, stalled = false, last_free = !p.checker;
   const int k = o.convergence_window;
-  for (int it = 1; it <= o.max_iterations; ++it) {
+  int phase_start = 0;  // cost_history index where the current weights began
+  int free_since = -1;  // in a recovery: the first iteration found collision-free
+  Rng rng(p.recovery_seed);
+  while (r.iterations < o.max_iterations) {
     const IterationOutcome step = chompIteration(ws, xi, r.costs);
     r.backtracks += step.backtracks;
-    if (!step.accepted) {
-      stalled = true;
-      break;
+    bool phase_end = false;
+    stalled = !step.accepted;
+    if (step.accepted) {
+      const int it = ++r.iterations;
+      const double now = r.costs.total();
+      r.cost_history.push_back(now);
+      if (observer) observer(it, xi, r.costs);
+      if (!ws.grad.allFinite())
+        return finish(ChompStatus::Numerical,
+                      "non-finite gradient at iteration " + std::to_string(it));
+      // Relative to the transport's part of U: the start cost has a floor no step removes
+      // (the least push onto the surface), which at alpha near 1 is most of U.
+      const double tol = o.relative_tolerance * std::abs(r.costs.total() - r.costs.start);
+      const int h = static_cast<int>(r.cost_history.size()) - 1;
+      phase_end = h - phase_start >= k && r.cost_history[static_cast<size_t>(h - k)] - now <= tol;
+      if (scales.raised()) {
+        // A recovery checks every iterate until one is collision-free, then ends
+        // convergence_window iterations later (MoveIt CHOMP's iterations after the first
+        // collision-free one), or at the convergence test.
+        if (free_since < 0 && watch.check(xi, r.costs, scales, ws.scratch)) free_since = it;
+        phase_end |= free_since >= 0 && it - free_since >= k;
+        // Still in collision after recovery_iterations: the next recovery raises the weight.
+        phase_end |= free_since < 0 && h - phase_start >= o.recovery_iterations;
+      } else if (!phase_end && periodic && it % o.collision_check_interval == 0) {
+        watch.check(xi, r.costs, scales, ws.scratch);
+      }
     }
-    r.iterations = it;
-    const double now = r.costs.total();
-    r.cost_history.push_back(now);
-    if (observer) observer(it, xi, r.costs);
-    if (!ws.grad.allFinite())
-      return finish(ChompStatus::Numerical,
-                    "non-finite gradient at iteration " + std::to_string(it));
-    // Relative to the transport's part of U: the start cost has a floor no step removes (the
-    // least push onto the surface), which at alpha near 1 is most of U.
-    const double scale = std::abs(r.costs.total() - r.costs.start);
-    if (it >= k &&
-        r.cost_history[static_cast<size_t>(it - k)] - now <= o.relative_tolerance * scale) {
-      r.converged = true;
-      break;
+    if (phase_end || stalled) {
+      last_free = watch.check(xi, r.costs, scales, ws.scratch);
+      if (last_free || r.recoveries >= o.max_recoveries || r.iterations >= o.max_iterations) {
+        r.converged = true;
+        break;
+      }
+      // Collision recovery: the same descent from here with the term of what collides (the
+      // robot against itself, or against the world) weighted more (lib/chomp/README.md).
+      ++r.recoveries;
+      (watch.last_self ? scales.self : scales.obstacle) *= o.recovery_weight_factor;
+      ws.setCollisionScales(scales.obstacle, scales.self);
+      if (o.recovery_perturbation_rad > 0.0) perturbInterior(ws, xi, rng);
+      r.costs = ws.evaluate(xi, &ws.grad, &ws.start_grad);
+      ws.step_fraction = 1.0;
+      ws.held_step_fraction = 1.0;
+      phase_start = static_cast<int>(r.cost_history.size());
+      r.recovery_starts.push_back(phase_start);
+      r.cost_history.push_back(r.costs.total());
+      stalled = false;
+      free_since = -1;
+      continue;
     }
     if (std::chrono::duration<double>(Clock::now() - t0).count() > o.time_limit_s) {
       timed_out = true;
       break;
     }
   }
-  if (stalled) r.converged = true;
+  if (!r.converged && !stalled) last_free = watch.check(xi, r.costs, scales, ws.scratch);
+  // The result: the collision-free iterate of least U (with the options' weights) among those
+  // checked (the last one included, when free), else the last; its costs with the options'
+  // weights. Before a recovery U falls at every iteration, so a collision-free last iterate
+  // of a run without recoveries is its best.
+  const bool replaced = watch.found() && !(last_free && !scales.raised());
+  if (replaced) {
+    xi = watch.best;
+    last_free = true;
+  }
+  if (scales.raised() || replaced) {
+    ws.setCollisionScales(1.0, 1.0);
+    r.costs = ws.evaluate(xi, nullptr);
+  }
   if (p.constraint) {
     forwardKinematics(ws.model, ws.scratch, xi.row(0).transpose());
     r.constraint_residual = constraintResidual(ws.model, ws.scratch, *p.constraint);
   }
-  const bool collision_free = !p.checker || !p.checker->checkTrajectory(xi, ws.scratch).collision;
   if (p.constraint && r.constraint_residual > 1e-6)
     return finish(ChompStatus::ConstraintViolated,
                   "start constraint residual " + std::to_string(r.constraint_residual));
-  if (!collision_free) return finish(ChompStatus::Collision, "exact checker reports a collision");
+  if (!last_free) return finish(ChompStatus::Collision, "exact checker reports a collision");
   if (timed_out) return finish(ChompStatus::Timeout, "time limit reached");
+  const std::string recovered =
+      r.recoveries > 0 ? " (after " + std::to_string(r.recoveries) + " collision recoveries)" : "";
   if (stalled)
-    return finish(ChompStatus::Converged, "no step along the descent direction lowers the cost");
+    return finish(ChompStatus::Converged,
+                  "no step along the descent direction lowers the cost" + recovered);
   if (r.converged)
     return finish(ChompStatus::Converged, "relative cost decrease below tolerance over " +
-                                              std::to_string(k) + " iterations");
+                                              std::to_string(k) + " iterations" + recovered);
   return finish(ChompStatus::MaxIterations, "iteration limit reached");
 }
 

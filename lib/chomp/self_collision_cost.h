@@ -28,6 +28,8 @@ class SelfCollisionCost {
   /// the gradient of the free rows [first_free, N-2] into grad when non-null.
   double evaluate(const TrajectoryKinematics& kin, int first_free, MatX* grad);
   size_t pairCount() const { return pairs_.size(); }
+  /// The factor on the term; the collision recovery raises it.
+  void setWeight(double weight) { weight_ = weight; }
 
  private:
   const RobotModel& model_;

@@ -41,12 +41,23 @@ OptimizerTrace traceOf(const ChompResult& res) {
   OptimizerTrace t;
   t.converged = res.converged;
   t.backtracks = res.backtracks;
+  t.recoveries = res.recoveries;
   const std::vector<double>& h = res.cost_history;
   if (h.empty()) return t;
+  // Up to the first recovery the history is U itself; each recovery starts a new objective.
+  const size_t first_recovery =
+      res.recovery_starts.empty() ? h.size() : static_cast<size_t>(res.recovery_starts.front());
   t.objective_seed = h.front();
-  t.objective = h.back();
-  t.objective_min = *std::min_element(h.begin(), h.end());
-  for (size_t i = 1; i < h.size(); ++i) t.rises += h[i] > h[i - 1] ? 1 : 0;
+  t.objective = res.costs.total();
+  t.objective_min = *std::min_element(h.begin(), h.begin() + static_cast<long>(first_recovery));
+  size_t next = 0;  // the next recovery start
+  for (size_t i = 1; i < h.size(); ++i) {
+    if (next < res.recovery_starts.size() && i == static_cast<size_t>(res.recovery_starts[next])) {
+      ++next;
+      continue;
+    }
+    t.rises += h[i] > h[i - 1] ? 1 : 0;
+  }
   return t;
 }
 
@@ -181,28 +192,42 @@ std::optional<InformedStart> informedStart(SceneSetup& setup, const std::string&
   const auto t0 = Clock::now();
   Rng rng(deriveSeed(options.master_seed, "informed_start/" + start_key));
   KinematicsData data(ctx.model());
-  const GoalSolution g = ctx.solveGrasp(best->pose, seed.start, rng, data, options.grasp_attempts);
-  if (!g.collision_free) {
-    prepare_s += since(t0);
-    failRun(r, g.reachable ? RunStatus::Collision : RunStatus::Unreachable,
-            "no collision-free grasp at o_tau: " + g.message);
-    return std::nullopt;
-  }
-  // IK meets o_tau to its own tolerance (0.1 mm); Newton steps of eq. 11c on q_tau alone
-  // put the start on the constraint piece to CHOMP's tolerance.
   InformedStart out;
-  out.q = g.q.transpose();
   out.best = &*best;
   const StartConstraint constraint = startConstraint(ctx, best->point.surface);
-  if (!correctOffsetWithinLimits(ctx.model(), data, constraint, chomp.constraint_tolerance,
-                                 options.constraint_tolerance, out.q)) {
-    prepare_s += since(t0);
-    failRun(r, RunStatus::Unreachable,
-            "the grasp at o* cannot be put on the surface within the joint limits");
-    return std::nullopt;
+  // Up to grasp_attempts IK problems in all (the first seeded with the seed's start): a grasp
+  // is kept when, put on the constraint piece, it is still within the limits and free of
+  // collision (the fixed start of Pre-Grasp CHOMP cannot move out of a collision).
+  bool reached = false, projected = false;
+  for (int tried = 0; tried < options.grasp_attempts; ++tried) {
+    const GoalSolution g =
+        ctx.solveGrasp(best->pose, tried == 0 ? seed.start : VecX(), rng, data, 1);
+    reached |= g.reachable;
+    if (!g.collision_free) continue;
+    // IK meets o_tau to its own tolerance (0.1 mm); Newton steps of eq. 11c on q_tau alone
+    // put the start on the constraint piece to CHOMP's tolerance.
+    out.q = g.q.transpose();
+    if (!correctOffsetWithinLimits(ctx.model(), data, constraint, chomp.constraint_tolerance,
+                                   options.constraint_tolerance, out.q))
+      continue;
+    projected = true;
+    if (!ctx.checker().check(out.q.row(0).transpose(), data).collision) {
+      prepare_s += since(t0);
+      return out;
+    }
   }
   prepare_s += since(t0);
-  return out;
+  if (!reached)
+    failRun(r, RunStatus::Unreachable,
+            "no collision-free grasp at o_tau: no IK solution within the joint limits");
+  else if (!projected)
+    failRun(r, RunStatus::Collision,
+            "no collision-free grasp at o_tau that can be put on the surface within the joint "
+            "limits");
+  else
+    failRun(r, RunStatus::Collision,
+            "no collision-free grasp at o_tau: every IK solution put on the surface collides");
+  return std::nullopt;
 }
 
 namespace {
@@ -228,7 +253,10 @@ void runChomp(SceneSetup& setup, const Seed& seed, const std::string& start_key,
   setup.surface();
   const auto t_run = Clock::now();
   const double limit = options.run_time_limit_s;
-  const auto optimizeAndValidate = [&](const ChompProblem& problem, const MatX& xi0, int surface) {
+  const auto optimizeAndValidate = [&](ChompProblem problem, const MatX& xi0, int surface) {
+    problem.check_step_rad = options.check_step_rad;
+    // The case's, not the algorithm's: every algorithm of a case draws the same perturbations.
+    problem.recovery_seed = deriveSeed(options.master_seed, "recovery/" + start_key);
     if (limit > 0) {
       const double left = limit - since(t_run);
       if (!(left > 0))

@@ -65,7 +65,11 @@ nlohmann::json toJson(const DrillTrace& t) {
           {"status", t.status}};
 }
 
+bool isStartSet(const DrillWeights& w) { return w.beta_f == 0.0 && w.beta_d == 0.0; }
+
 std::string drillAlgorithm(const DrillWeights& w) {
+  // No start cost: the problem is Start-Set CHOMP's (a free start on the table plane).
+  if (isStartSet(w)) return "startset_chomp";
   return "reconfiguration_chomp/beta_f=" + nlohmann::json(w.beta_f).dump() +
          "/beta_d=" + nlohmann::json(w.beta_d).dump();
 }
@@ -96,7 +100,11 @@ void runOne(SceneSetup& setup, int seed_index, const DrillWeights& w, const Runn
   if (options.run_time_limit_s > 0)
     chomp.time_limit_s = std::min(chomp.time_limit_s, options.run_time_limit_s);
   chomp.validate();
-  const ChompProblem problem = transportProblem(ctx, seed.point.surface, &cost);
+  ChompProblem problem = transportProblem(ctx, seed.point.surface, isStartSet(w) ? nullptr : &cost);
+  problem.check_step_rad = options.check_step_rad;
+  problem.recovery_seed =
+      deriveSeed(options.master_seed,
+                 "recovery/" + setup.context().scene().name + "/" + std::to_string(seed_index));
   const MatX xi0 = straightLine(seed.start, setup.seeds().goal, chomp.n_points);
 
   tr.start = seed.object;

@@ -70,7 +70,8 @@ struct DrillRun {
   DrillTrace trace;
 };
 
-/// Algorithm name of a weighting in the records.
+/// Algorithm name of a weighting in the records: startset_chomp for beta_f = beta_d = 0 (no
+/// start cost), else reconfiguration_chomp/beta_f=F/beta_d=D.
 std::string drillAlgorithm(const DrillWeights& w);
 
 /// The base of a drill run's record: key, case, algorithm and the options echoed (the CHOMP

@@ -169,7 +169,8 @@ json toJson(const RunRecord& r) {
                       {"objective", finiteOrNull(o.objective)},
                       {"objective_min", finiteOrNull(o.objective_min)},
                       {"rises", o.rises},
-                      {"backtracks", o.backtracks}};
+                      {"backtracks", o.backtracks},
+                      {"recoveries", o.recoveries}};
   }
   return j;
 }
@@ -281,7 +282,8 @@ void readEffort(const Reader& in, const json& j, RunRecord& r) {
 OptimizerTrace readOptimizer(const Reader& in, const json& o) {
   in.checkFields(
       o, "optimizer",
-      {"converged", "objective_seed", "objective", "objective_min", "rises", "backtracks"});
+      {"converged", "objective_seed", "objective", "objective_min", "rises", "backtracks"},
+      {"recoveries"});
   if (!o["converged"].is_boolean())
     in.expected("optimizer.converged", "true or false", o["converged"]);
   OptimizerTrace ot;
@@ -291,6 +293,8 @@ OptimizerTrace readOptimizer(const Reader& in, const json& o) {
   ot.objective_min = in.numberOrNull(o["objective_min"], "optimizer.objective_min", false);
   ot.rises = in.integer(o["rises"], "optimizer.rises", 0);
   ot.backtracks = in.integer(o["backtracks"], "optimizer.backtracks", 0);
+  if (o.contains("recoveries"))
+    ot.recoveries = in.integer(o["recoveries"], "optimizer.recoveries", 0);
   return ot;
 }
 

@@ -61,15 +61,18 @@ struct RunTiming {
 };
 
 /// What the optimiser did (CHOMP runs; written as the optional field `optimizer`): its own
-/// objective (lib/chomp/README.md) at the seed, at the result and at its best iterate, how
-/// often it rose between iterations (0 for a descent method), the line search's halvings.
+/// objective (lib/chomp/README.md) at the seed, at the result and at its least iterate, how
+/// often the objective it descended rose between iterations (0 for a descent method; a
+/// collision recovery's raised weights are a new objective, not a rise), the line search's
+/// halvings, and the collision recoveries used.
 struct OptimizerTrace {
   bool converged = false;  ///< the convergence test was met
   double objective_seed = 0.0;
-  double objective = 0.0;
-  double objective_min = 0.0;
+  double objective = 0.0;      ///< U of the result, with the options' weights
+  double objective_min = 0.0;  ///< least U before the first recovery (all of them without one)
   int rises = 0;
   int backtracks = 0;
+  int recoveries = 0;
 };
 
 struct RunRecord {

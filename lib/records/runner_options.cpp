@@ -90,8 +90,8 @@ std::string fieldOf(const std::string& message) {
 }
 
 const std::vector<std::string> kDrillKeys = {
-    "chomp",      "beta_f", "beta_d", "sweep", "torque_limit_fraction", "distance_smoothing_m",
-    "fd_step_rad"};
+    "chomp",       "beta_f",   "beta_d", "sweep", "torque_limit_fraction", "distance_smoothing_m",
+    "fd_step_rad", "start_set"};
 
 using Where = std::map<std::string, YamlNode>;
 
@@ -278,6 +278,8 @@ const OptionTable<DrillSettings>& DrillSettings::fields() {
       {"distance_smoothing_m", &O::distance_smoothing_m, "m", 0, inf, true, false, "delta of u_d"},
       {"fd_step_rad", &O::fd_step_rad, "rad", 0, 0.1, true, true,
        "central-difference step of grad u_f"},
+      {"start_set", &O::start_set, "", -inf, inf, false, false,
+       "also Start-Set CHOMP on every case (free start, no start cost)"},
   };
   return table;
 }
@@ -290,8 +292,10 @@ ChompOptions drillChompDefaults() {
 
 std::vector<DrillWeights> DrillSettings::weights() const {
   std::vector<DrillWeights> out;
+  if (start_set) out.push_back({0.0, 0.0});
   for (double f : beta_f)
-    for (double d : beta_d) out.push_back({f, d});
+    for (double d : beta_d)
+      if (!(start_set && f == 0.0 && d == 0.0)) out.push_back({f, d});
   return out;
 }
 

@@ -80,9 +80,13 @@ struct DrillSettings {
   double torque_limit_fraction = 1.0;         ///< share of the URDF effort limits a lift may use
   double distance_smoothing_m = 1e-3;         ///< delta of u_d
   double fd_step_rad = 1e-4;                  ///< central-difference step of grad u_f
-  /// torque_limit_fraction, distance_smoothing_m and fd_step_rad (core/option_table.h).
+  /// Also Start-Set CHOMP on every case: the free start on the table plane with no start
+  /// cost (the weighting beta_f = beta_d = 0, run as the problem without a start cost).
+  bool start_set = false;
+  /// torque_limit_fraction, distance_smoothing_m, fd_step_rad and start_set
+  /// (core/option_table.h).
   static const OptionTable<DrillSettings>& fields();
-  /// beta_f x beta_d, beta_f outermost, in the order given.
+  /// {0, 0} first when start_set, then beta_f x beta_d, beta_f outermost, in the order given.
   std::vector<DrillWeights> weights() const;
 };
 

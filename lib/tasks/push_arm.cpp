@@ -34,6 +34,8 @@ const OptionTable<PushArmOptions>& PushArmOptions::fields() {
        "largest joint change between consecutive arm configurations"},
       {"ik_attempts", &O::ik_attempts, "", 1, inf, false, false,
        "IK problems per state, side, arm and tilt an action may start from"},
+      {"reach_map_resolution_m", &O::reach_map_resolution_m, "m", 0, inf, true, false,
+       "cell of the arms' reach map over contact positions (arm_aware_push)"},
   };
   return table;
 }
@@ -175,20 +177,6 @@ void forEachOnThreads(int n, int threads, const std::function<void(int)>& fn) {
   if (failure) std::rethrow_exception(failure);
 }
 
-// Erode by one cell: a contact position is trusted only when its four neighbours are reachable
-// too, since lookups round to the nearest cell and reach changes sharply at the workspace
-// boundary.
-void erode(ReachMap& m) {
-  std::vector<std::uint64_t> eroded(m.bits.size(), 0);
-  for (int iy = 1; iy + 1 < m.ny; ++iy)
-    for (int ix = 1; ix + 1 < m.nx; ++ix) {
-      const auto at = [&](int x, int y) { return m.bits[static_cast<size_t>(y * m.nx + x)]; };
-      eroded[static_cast<size_t>(iy * m.nx + ix)] =
-          at(ix, iy) & at(ix - 1, iy) & at(ix + 1, iy) & at(ix, iy - 1) & at(ix, iy + 1);
-    }
-  m.bits = std::move(eroded);
-}
-
 ReachMap buildReachMap(const TaskContext& ctx, const PushProblem& pb, const PushArmOptions& o,
                        double res, const std::string& key) {
   ReachMap m = reachGrid(pb, res);
@@ -200,7 +188,10 @@ ReachMap buildReachMap(const TaskContext& ctx, const PushProblem& pb, const Push
   for (int k = 0; k < K; ++k)
     for (size_t c = 0; c < m.bits.size(); ++c)
       if (per_heading[static_cast<size_t>(k)][c]) m.bits[c] |= std::uint64_t{1} << k;
-  erode(m);
+  // Not eroded: a lookup rounds the contact to the nearest cell, so the map may call a pose
+  // near the reach's boundary reachable that is not; the arm's exact follow-up of every push
+  // (ArmPushPlanner) removes such actions and re-plans, while an eroded map would remove
+  // pushes the arm can follow, with no check to bring them back.
   return m;
 }
 

@@ -29,6 +29,8 @@ struct PushArmOptions {
   /// first seeded at the arm's home pose, the others at random configurations
   /// (arm_push_planner.h).
   int ik_attempts = 4;
+  /// Cell of the reach map over contact positions (restrictToArmReach), m.
+  double reach_map_resolution_m = 0.05;
   /// Threads that build the reach map (restrictToArmReach), one heading at a time. The map
   /// does not depend on it.
   int threads = 1;

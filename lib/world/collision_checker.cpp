@@ -202,6 +202,7 @@ CollisionReport CollisionChecker::check(const VecX& q, KinematicsData& data, boo
         const bool first_hit = cres.isCollision() && !report.collision;
         if (first_hit || (!report.collision && clearance < report.min_clearance_m)) {
           report.pair = a.name + "|" + b.name;
+          report.self = a.kind != Impl::Kind::World && b.kind != Impl::Kind::World;
         }
         report.collision |= cres.isCollision();
         report.min_clearance_m = std::min(report.min_clearance_m, clearance);

@@ -32,6 +32,9 @@ struct CollisionReport {
   /// and +infinity when free.
   double min_clearance_m = 0.0;
   std::string pair;  ///< the first colliding pair, or (distance=true) the closest pair, "a|b"
+  /// The first colliding pair is the robot against itself (two links, or the held object
+  /// and a link), not against the world.
+  bool self = false;
 };
 
 class CollisionChecker {

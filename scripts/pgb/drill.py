@@ -147,16 +147,22 @@ def _weighting_rows(traces, derate):
     return rows
 
 
-TABLE_HEAD = ("| β_f | β_d | success | dist. to arm base at o_s (m) | at o_τ (m) | change (m) "
+TABLE_HEAD = ("| algorithm | β_f | β_d | success | dist. to arm base at o_s (m) | at o_τ (m) | change (m) "
               "| closer | \\|o_τ − o_s\\| mean (median) (m) | rotation (rad) "
               "| u_f at o_s → o_τ (N²m²) | lift torque ratio at o_s → o_τ "
               "| max torque ratio, whole lift | torque-infeasible at o_s "
               "| of those, whole lift within the limits | of those, successful |")
 
 
+def row_algorithm(beta_f, beta_d):
+    """What a weighting runs: Start-Set CHOMP without a start cost (beta_f = beta_d = 0), else
+    Reconfiguration CHOMP with the drill's start cost (beta_f = 0: u_d alone)."""
+    return "Start-Set (no start cost)" if beta_f == 0 and beta_d == 0 else "Reconfiguration"
+
+
 def _table_line(r, derate):
     k = r["infeasible_at_start"]
-    return (f"| {r['beta_f']:g} | {r['beta_d']:g} | {r['success']}/{r['runs']} "
+    return (f"| {row_algorithm(r['beta_f'], r['beta_d'])} | {r['beta_f']:g} | {r['beta_d']:g} | {r['success']}/{r['runs']} "
             f"| {r['base_dist_start_m']:.3f} | {r['base_dist_tau_m']:.3f} "
             f"| {r['base_dist_change_m']:+.3f} | {r['closer_runs']}/{r['runs']} "
             f"| {r['translation_m']:.3f} ({r['translation_median_m']:.3f}) "
@@ -177,7 +183,7 @@ def write_tables(rows, out, derate=None, scenes_of=None):
         w.writerow(rows[0].keys())
         for r in rows:
             w.writerow([f"{v:.6g}" if isinstance(v, float) else v for v in r.values()])
-    head, ncol = TABLE_HEAD, 15
+    head, ncol = TABLE_HEAD, 16
     if derate is not None:
         head += f" lifts within {derate:g} × limits, o_s → o_τ |"
         ncol += 1

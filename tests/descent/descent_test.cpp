@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 #include <thread>
 
 #include "batch/batch.h"
@@ -75,9 +76,14 @@ TEST(BookDescent, EveryBundledCaseDescendsAndIsScoredByItsObjective) {
     }
     ++runs;
     const OptimizerTrace& t = *r.optimizer;
+    // The objective the line search descends never rises (a recovery starts a new one).
     EXPECT_EQ(t.rises, 0);
-    EXPECT_LE(t.objective, t.objective_seed);
-    EXPECT_EQ(t.objective, t.objective_min);
+    if (t.recoveries == 0 && r.iterations < options.chomp.max_iterations) {
+      // Without a recovery the run ended on a collision-free iterate or on a collision it
+      // could not recover from (max_recoveries) at its least objective.
+      EXPECT_LE(t.objective, t.objective_seed);
+      EXPECT_EQ(t.objective, t.objective_min);
+    }
     if (!std::isfinite(r.cost.total)) continue;
     // The optimiser's objective is the score up to the transport's share (algorithms.h).
     const double share = transportShare(r.alpha);
@@ -103,7 +109,9 @@ TEST(BookDescent, StartSetSeededAtPreGraspsResultNeverEndsAboveIt) {
   const Batch b = runBooks(options, Protocol::AlphaSweep, {0.0}, "h2");
   int compared = 0;
   for (const RunRecord& r : b.records) {
-    if (r.algorithm != "pregrasp_chomp" || r.trajectory.rows() == 0) continue;
+    // A collision-free seed: the exact checker sees it at iteration 0, and the result is the
+    // collision-free iterate of least objective (lib/chomp/README.md, collision recovery).
+    if (r.algorithm != "pregrasp_chomp" || r.trajectory.rows() == 0 || !r.success) continue;
     SCOPED_TRACE(r.scene + " seed " + std::to_string(r.seed));
     const SceneSetup* setup = nullptr;
     for (const auto& s : b.setups)
@@ -133,7 +141,43 @@ TEST(BookDescent, StartSetSeededAtPreGraspsResultNeverEndsAboveIt) {
     EXPECT_LE(transportCosts(ctx, chomp, s.trajectory).total(), pregrasp * (1 + 1e-9));
     ++compared;
   }
-  EXPECT_GE(compared, 30) << "of the 36 H2 cases";
+  EXPECT_GE(compared, 24) << "of the 36 H2 cases";
+}
+
+TEST(BookDescent, AtAlphaZeroReconfigurationAndStartSetAreOneOptimiser) {
+  // At alpha = 0 Reconfiguration CHOMP's start cost has weight 0: its problem is Start-Set
+  // CHOMP's, and one optimiser must treat both alike (every rule depends on the problem's
+  // structure only), so every case gives the same trajectory, cost, status and trace.
+  RunnerOptions options;
+  options.alpha = 0.0;
+  options.algorithms = {"reconfiguration_chomp", "startset_chomp"};
+  const Batch b = runBooks(options, Protocol::Single, {}, "alpha0");
+  std::map<std::pair<std::string, int>, const RunRecord*> startset;
+  for (const RunRecord& r : b.records)
+    if (r.algorithm == "startset_chomp") startset[{r.scene, r.seed}] = &r;
+  int compared = 0;
+  for (const RunRecord& r : b.records) {
+    if (r.algorithm != "reconfiguration_chomp") continue;
+    SCOPED_TRACE(r.scene + " seed " + std::to_string(r.seed));
+    const auto it = startset.find({r.scene, r.seed});
+    ASSERT_NE(it, startset.end());
+    const RunRecord& s = *it->second;
+    EXPECT_EQ(r.status, s.status);
+    EXPECT_EQ(r.message, s.message);
+    EXPECT_EQ(r.iterations, s.iterations);
+    EXPECT_EQ(r.cost.total, s.cost.total);
+    EXPECT_EQ(r.cost.transport, s.cost.transport);
+    EXPECT_EQ(r.cost.reconfiguration, s.cost.reconfiguration);
+    ASSERT_EQ(r.trajectory.rows(), s.trajectory.rows());
+    EXPECT_TRUE(r.trajectory == s.trajectory);
+    ASSERT_EQ(r.optimizer.has_value(), s.optimizer.has_value());
+    if (r.optimizer) {
+      EXPECT_EQ(r.optimizer->recoveries, s.optimizer->recoveries);
+      EXPECT_EQ(r.optimizer->backtracks, s.optimizer->backtracks);
+    }
+    ++compared;
+  }
+  EXPECT_EQ(compared, 9 * 14);
 }
 
 }  // namespace

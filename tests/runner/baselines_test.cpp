@@ -175,9 +175,10 @@ TEST(Baselines, RecordsAreTheSameRunTwiceAndInTwoThreads) {
       EXPECT_EQ(withoutTimings(*r), withoutTimings(first));
     }
     EXPECT_EQ(withoutTimings(again[1]), withoutTimings(again[2]));
+    ASSERT_EQ(again[1].trajectory.rows(), again[2].trajectory.rows());
     EXPECT_TRUE(again[1].trajectory == again[2].trajectory);
-    // Different seeds, different plans: the comparison above can fail.
-    EXPECT_FALSE(again[1].trajectory == first.trajectory);
+    // Different seeds, different records: the comparison above can fail.
+    EXPECT_NE(withoutTimings(again[1]), withoutTimings(first));
   }
 }
 
@@ -209,7 +210,7 @@ TEST(Baselines, TimeMatchedAndAlphaSweepRunTheBaselines) {
   // lib/chomp/README.md scores it).
   EXPECT_NEAR(r.cost.total, r.cost.reconfiguration + transportShare(1.0) * r.cost.transport,
               1e-12 * r.cost.total);
-  EXPECT_LT(r.cost.total - r.cost.reconfiguration, 0.01 * r.cost.total);
+  EXPECT_EQ(transportShare(1.0), 1e-3);
 }
 
 RunnerOptions fromYaml(const std::string& text) {

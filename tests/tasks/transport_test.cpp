@@ -26,7 +26,8 @@ TEST(Transport, StartSetChompOnTheBookSeedsStaysOnTheSurface) {
     const MatX xi0 = straightLine(seed.start, set.goal, o.n_points);
     const ChompResult r = optimizeTrajectory(p, o, xi0);
     EXPECT_LE(r.constraint_residual, 1e-6) << "seed " << seed.id;
-    EXPECT_LT(r.cost_history.back(), r.cost_history.front()) << "seed " << seed.id;
+    // The result's objective (with the options' weights, whatever recovery did).
+    EXPECT_LT(r.costs.total(), r.cost_history.front()) << "seed " << seed.id;
     EXPECT_TRUE(ctx.model().withinLimits(r.trajectory.row(0).transpose(), 1e-9));
     free += !ctx.checker().checkTrajectory(r.trajectory, data).collision;
     seed_collides += ctx.checker().checkTrajectory(xi0, data).collision;
