@@ -213,6 +213,7 @@ IterationOutcome chompIteration(ChompWorkspace& ws, MatX& xi, ChompCosts& costs)
     if (lineSearch(ws, xi, costs, slope, ws.held_step_fraction, true, out)) {
       out.accepted = true;
       out.start_held = true;
+      out.slope = slope;
     }
   }
   // No step lowered U: the kinematics cache holds the last trial, not xi.

@@ -80,7 +80,7 @@ double searchDirection(ChompWorkspace& ws);
 struct IterationOutcome {
   bool accepted = false;    ///< a step lowered the objective (else xi is unchanged)
   int backtracks = 0;       ///< step halvings
-  double slope = 0.0;       ///< <grad U, step> of the full step
+  double slope = 0.0;       ///< <grad U, step> of the full step (of the accepted search's)
   double step = 0.0;        ///< the accepted fraction of the step (the last line search's)
   bool start_held = false;  ///< the accepted step held a free start (no step along D lowered U)
 };

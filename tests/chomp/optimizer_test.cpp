@@ -361,6 +361,49 @@ TEST(ChompDescent, ObjectiveNeverRisesAndTheResultIsTheBestIterate) {
   }
 }
 
+TEST(ChompDescent, EveryAcceptedStepMeetsTheArmijoCondition) {
+  // chompIteration's line search, read from outside: every accepted step lowers U by at least
+  // sufficient_decrease times the decrease its slope predicts for the accepted fraction t of
+  // the step, t is in (0, 1], an unaccepted iteration leaves xi as it was, and the halvings
+  // it reports are counted (a steep start cost makes some).
+  DescentSetup s;
+  Rng rng(31);
+  int accepted = 0, backtracks = 0, held = 0;
+  for (int trial = 0; trial < 8; ++trial) {
+    ChompOptions o;
+    o.n_points = 31;
+    o.start_cost_weight = trial % 2 ? 200.0 : 1.0;
+    const ChompProblem p = s.problem(true);
+    ChompWorkspace ws(p, o);
+    MatX xi = s.randomSeed(rng, o.n_points);
+    ChompCosts costs = prepareIterations(ws, xi);
+    for (int it = 0; it < 60; ++it) {
+      const double before = costs.total();
+      const MatX xi_before = xi;
+      const IterationOutcome out = chompIteration(ws, xi, costs);
+      backtracks += out.backtracks;
+      if (!out.accepted) {
+        EXPECT_TRUE(xi == xi_before);
+        EXPECT_EQ(costs.total(), before);
+        break;
+      }
+      ++accepted;
+      held += out.start_held;
+      SCOPED_TRACE("trial " + std::to_string(trial) + " iteration " + std::to_string(it));
+      EXPECT_LT(out.slope, 0.0);
+      EXPECT_GT(out.step, 0.0);
+      EXPECT_LE(out.step, 1.0);
+      EXPECT_LE(costs.total(), before + o.sufficient_decrease * out.step * out.slope);
+      // The costs handed back are those of the new iterate.
+      EXPECT_NEAR(ws.evaluate(xi, nullptr).total(), costs.total(), 1e-9 * std::abs(before));
+      ws.evaluate(xi, &ws.grad, &ws.start_grad);
+    }
+  }
+  EXPECT_GT(accepted, 100);
+  EXPECT_GT(backtracks, 0);
+  EXPECT_GT(held, 0) << "the start-held step must be among the accepted ones";
+}
+
 TEST(ChompDescent, StartStepIsCappedApartFromTheTransport) {
   // A very steep start cost (alpha near 1): the start moves at most max_start_step_m a step,
   // while the transport's own step is not scaled down with it.

@@ -63,7 +63,7 @@ TEST(BookDescent, EveryBundledCaseDescendsAndIsScoredByItsObjective) {
   options.algorithms = {"reconfiguration_chomp", "pregrasp_chomp", "startset_chomp"};
   const Batch b = runBooks(options, Protocol::Single, {}, "single");
   ASSERT_EQ(b.setups.size(), 9u);
-  int runs = 0, scored = 0;
+  int runs = 0, scored = 0, no_trace = 0;
   for (const RunRecord& r : b.records) {
     if (!isChomp(r.algorithm)) continue;
     SCOPED_TRACE(r.scene + " seed " + std::to_string(r.seed) + " " + r.algorithm + " (" +
@@ -72,6 +72,7 @@ TEST(BookDescent, EveryBundledCaseDescendsAndIsScoredByItsObjective) {
       // Only a run that failed before CHOMP started (no grasp at o_tau) has no trace.
       EXPECT_EQ(r.algorithm, "pregrasp_chomp");
       EXPECT_FALSE(r.success);
+      ++no_trace;
       continue;
     }
     ++runs;
@@ -92,8 +93,10 @@ TEST(BookDescent, EveryBundledCaseDescendsAndIsScoredByItsObjective) {
     EXPECT_NEAR(t.objective, expected, 1e-9 * std::abs(expected));
     ++scored;
   }
-  // Reconfiguration and Start-Set CHOMP always run; Pre-Grasp does where it has an o*.
-  EXPECT_GE(runs, 9 * 14 * 2);
+  // Every case of the three algorithms ran CHOMP but the Pre-Grasp runs that failed before it
+  // (no grasp at o*), and those are fewer than a third of its cases.
+  EXPECT_EQ(runs + no_trace, 9 * 14 * 3);
+  EXPECT_LT(no_trace, 9 * 14 / 3);
   EXPECT_GE(scored, runs * 9 / 10);
 }
 

@@ -4,9 +4,14 @@
 // gradients, of every edge's validity from every state, and of the primitives and swept
 // regions, for the nine bundled book scenes and variants of the benchmark scene.
 //
-// The expected digests were recorded before the search, the swept regions and the
-// rasterisation were optimised (book_04 and book_08: recorded by that earlier code on the
-// scenes as they are now): any change of a result, however small, changes them.
+// Where the expected digests come from. The benchmark scene's variants ("bench*") were
+// recorded by the implementation before the search, the swept regions and the
+// rasterisation were optimised (commit 70b688d), so for them the test compares the optimised
+// code with that earlier one. The nine book scenes' digests were recorded again by the
+// optimised search each time the scenes were remade (book_04 and book_08 in ceaa4da by the
+// earlier search; all nine in 3333cb6 and 28b3cef by the current one): for them the test is
+// a regression guard of the code as it is, not a check against another implementation. Any
+// change of a result, however small, changes them.
 // A change that is meant to alter results must update the table (the test prints the
 // actual digests; PGB_PRINT_CHECKSUMS=1 prints them all).
 #include <gtest/gtest.h>
@@ -109,8 +114,7 @@ Digests digestOf(const PushProblem& pb) {
   return out;
 }
 
-// Recorded on the implementation before optimisation (commit "push tests: cost map
-// checksums of the book scenes").
+// The provenance of each entry is in the header comment.
 const std::map<std::string, Digests>& expected() {
   static const std::map<std::string, Digests> table = {
       {"bench",

@@ -143,8 +143,27 @@ TEST(Baselines, PregraspStartsAtTheArgminAndStartSetAtOneOfItsStarts) {
   EXPECT_GE(starts, 2);
   EXPECT_LE(starts, 4);
   const int reached = ss.options["ompl_run"]["start_reached"].get<int>();
-  EXPECT_GE(reached, 0);
   EXPECT_LT(reached, starts);
+  // The path leaves from a start of the kind drawn: the seed's own start (index 0) or one put
+  // on a piece of the surface, collision-free, with its pose reachable by pushing.
+  const TaskContext& ctx = setup().context();
+  const VecX q0 = ss.trajectory.row(0).transpose();
+  // (the seed's start put on its piece by Newton steps moves by micro-radians; a drawn start
+  // is elsewhere on the surface)
+  const double from_seed = (q0 - setup().seeds().seeds.at(0).start).cwiseAbs().maxCoeff();
+  if (reached == 0)
+    EXPECT_LT(from_seed, 1e-4);
+  else
+    EXPECT_GT(from_seed, 1e-2);
+  KinematicsData data(ctx.model());
+  double residual = 1e300;
+  for (int i = 0; i < static_cast<int>(ctx.scene().constraint.size()); ++i) {
+    forwardKinematics(ctx.model(), data, q0);
+    residual = std::min(residual, constraintResidual(ctx.model(), data, startConstraint(ctx, i)));
+  }
+  EXPECT_LE(residual, baselineOptions().constraint_tolerance);
+  EXPECT_FALSE(ctx.checker().check(q0, data).collision);
+  EXPECT_TRUE(setup().reconfiguration().costMap().reachable(ss.grasp_pose));
   // Start-Set's start is not Pre-Grasp's: it is charged another reconfiguration cost.
   EXPECT_NE(ss.cost.reconfiguration, pre.cost.reconfiguration);
 }

@@ -85,7 +85,8 @@ TEST(DrillRun, DeratedLimitsGiveStatusTorque) {
   RunnerOptions o = smallOptions();
   o.drill.torque_limit_fraction = 0.1;  // the shoulder alone needs more than 10 % of its limit
   const DrillRun r = runDrill(setup(), 0, o.drill.weights()[0], o);
-  if (r.record.status == RunStatus::Collision) GTEST_SKIP() << "collision comes first";
+  // The case reaches the torque check: its lift is collision-free (the check runs last).
+  ASSERT_NE(r.record.status, RunStatus::Collision) << r.record.message;
   EXPECT_EQ(r.record.status, RunStatus::Torque) << r.record.message;
   EXPECT_FALSE(r.record.success);
   EXPECT_FALSE(r.trace.torque.feasible);

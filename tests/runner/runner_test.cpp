@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 
 #include "batch/batch.h"
@@ -177,6 +178,12 @@ TEST(Runner, ResumeSkipsRunsInTheLog) {
   RunLog log(dir);
   const auto rs = runBatch({&s}, o, Protocol::EqualIterations, log);
   ASSERT_EQ(rs.size(), 1u);
+  // The log's lines, not its records (readRunLog keeps one per key): a resume that ran the
+  // case again would have appended a second line.
+  std::ifstream in(log.path());
+  int lines = 0;
+  for (std::string line; std::getline(in, line);) lines += !line.empty();
+  EXPECT_EQ(lines, 1);
   EXPECT_EQ(readRunLog(log.path()).records.size(), 1u);
 }
 

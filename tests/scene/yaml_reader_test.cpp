@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -167,18 +166,21 @@ TEST(YamlReader, NumberSyntaxWithoutRecursion) {
 
 // Placing the entries of a long list is linear in the file's length: 100 000 empty entries
 // (each placed at its dash) once took 29 s.
-TEST(YamlReader, LongListsOfEmptyEntriesAreLinear) {
-  std::string text = "list:\n";
-  for (int i = 0; i < 100000; ++i) text += "  -\n";
-  text += "end: 1\n";
-  const auto t0 = std::chrono::steady_clock::now();
-  const YamlNode n = YamlNode::parse(text, "l.yaml");
-  const std::vector<YamlNode> items = n.get("list").items();
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  ASSERT_EQ(items.size(), 100000u);
-  EXPECT_EQ(items[99999].line(), 100001);
-  EXPECT_EQ(items[99999].column(), 3);
-  EXPECT_LT(s, 3.0);
+// Long lists of empty entries parse with every entry and its position, at two sizes; the
+// time per entry is measured by BM_YamlEmptyEntries (pregrasp-microbench), not here.
+TEST(YamlReader, LongListsOfEmptyEntriesKeepEveryEntryAndItsPosition) {
+  for (const int n : {1000, 100000}) {
+    std::string text = "list:\n";
+    for (int i = 0; i < n; ++i) text += "  -\n";
+    text += "end: 1\n";
+    const YamlNode node = YamlNode::parse(text, "l.yaml");
+    const std::vector<YamlNode> items = node.get("list").items();
+    ASSERT_EQ(items.size(), static_cast<size_t>(n));
+    EXPECT_EQ(items[0].line(), 2);
+    EXPECT_EQ(items[static_cast<size_t>(n - 1)].line(), n + 1);
+    EXPECT_EQ(items[static_cast<size_t>(n - 1)].column(), 3);
+    EXPECT_EQ(node.get("end").line(), n + 2);
+  }
 }
 
 TEST(YamlReader, DescribeTruncatesLongValues) {

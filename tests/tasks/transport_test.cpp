@@ -11,9 +11,11 @@ namespace pgb {
 namespace {
 
 // End to end on a bundled scene: CHOMP from each committed seed keeps the start on the
-// edge constraint and lowers the cost; with 100 iterations (half the runs') some
-// runs end free of collision by the exact checker (6 of 14 when written: a regression
-// guard on the experiment, not a property of the mathematics).
+// edge constraint and lowers the cost. How many runs end free of collision by the exact
+// checker with 100 iterations (half the runs' budget, collision recovery included) is a
+// regression guard against a recorded figure, not a property of the mathematics: 6 of 14,
+// recorded with the collision recovery of lib/chomp/README.md (also 6 before it; a third
+// of the seeds was the guard before that).
 TEST(Transport, StartSetChompOnTheBookSeedsStaysOnTheSurface) {
   const TaskContext& ctx = testing::bookContext();
   const SeedSet set = loadSeeds(std::string(PGB_SOURCE_DIR) + "/scenes/seeds/book_01.yaml", ctx);
@@ -34,7 +36,7 @@ TEST(Transport, StartSetChompOnTheBookSeedsStaysOnTheSurface) {
   }
   // The straight seeds drive the book into the table: the optimizer had work to do.
   EXPECT_EQ(seed_collides, static_cast<int>(set.seeds.size()));
-  EXPECT_GE(free, static_cast<int>(set.seeds.size()) / 3) << free << " collision-free";
+  EXPECT_GE(free, 6) << free << " collision-free: below the recorded figure";
 }
 
 }  // namespace
