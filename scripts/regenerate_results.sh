@@ -2,8 +2,8 @@
 # Makes every committed result directory again with the build in build/, by the commands
 # results/README.md gives for each, and prints each step's wall time. Usage:
 #   scripts/regenerate_results.sh [STEP...]
-# STEP: default book book-tm book-h2 baselines baselines-tm unshipped drill pictures (all when
-# none).
+# STEP: default book book-tm book-h2 baselines baselines-tm unshipped drill robustness pictures
+# (all when none).
 # Each directory is made afresh; runs.jsonl is left out of results/ (as committed) and kept
 # under out/regenerate/ for inspection.
 set -euo pipefail
@@ -13,7 +13,7 @@ PY=/usr/bin/python3
 OUT=out/regenerate
 mkdir -p "$OUT"
 steps=("$@")
-[ ${#steps[@]} -eq 0 ] && steps=(default book book-tm book-h2 baselines baselines-tm unshipped drill pictures)
+[ ${#steps[@]} -eq 0 ] && steps=(default book book-tm book-h2 baselines baselines-tm unshipped drill robustness pictures)
 
 timed() {
   local name="$1"
@@ -104,6 +104,15 @@ for step in "${steps[@]}"; do
         "$PY" scripts/plot_drill.py "results/drill/$beta"
         finish "drill-$beta" "results/drill/$beta"
       done
+      ;;
+    robustness)
+      # H1 under the reach map's cell, the arm-aware lattice and the cost scale, both protocols
+      # (results/README.md, "H1 robustness"); the sweeps' records stay in out/regenerate/.
+      rm -rf "$OUT/robustness" "$OUT/robustness-tm"
+      timed robustness "$BIN" sweep configs/h1_robustness.yaml --out "$OUT/robustness" --jobs 2 --quiet
+      timed robustness-tm "$BIN" sweep configs/h1_robustness_tm.yaml --out "$OUT/robustness-tm" \
+        --jobs 2 --quiet
+      "$PY" scripts/robustness.py "$OUT/robustness" "$OUT/robustness-tm" --out results/robustness.md
       ;;
     pictures)
       rm -rf "$OUT/pictures"
