@@ -24,7 +24,9 @@
 # GeometryJson.TheMapIsZeroAtTheStartAndNoMoreThanTheCheapestGraspablePush,
 # GeometryJson.APushIsAChainFromTheStartToTheTargetWhoseLengthsAddUp and
 # Geometry.SeveralScenesAreWrittenInTheirOrder (a book scene's lattice and surface, or two scene
-# contexts: about 2 min each; the geometry JSON's other tests run under the sanitizers).
+# contexts: about 2 min each; the geometry JSON's other tests run under the sanitizers), and
+# ArmPushPlanner.* (book_04's reach map, surface and every graspable cell's followed push, twice:
+# 17 s in Release).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 JOBS="${PGB_JOBS:-$(nproc 2>/dev/null || echo 2)}"
@@ -38,6 +40,6 @@ export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:dete
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$SUPP/ubsan.supp"
 export LSAN_OPTIONS="suppressions=$SUPP/lsan.supp:print_suppressions=0"
 EXCLUDE=()
-SLOW='^(IncludedWorlds\.SeedFilesFitTheScenes|ComputedSurface\.EqualsTheEdgeStretchesFoundByBruteForceIk|Transport\.StartSetChompOnTheBookSeedsStaysOnTheSurface|PushArm\.ReachMapDoesNotDependOnTheThreadCount|PushArm\.ReachMapHasABitForEachOf64Headings|Runner\..*|Jobs\..*|DrillRun\..*|Baselines\..*|.*EveryRrtConnect\..*|cli_.*|Seeds\.SampledStartsHoldTheObjectOnTheSurfaceAndRoundTrip|BadSeedsTable\.CommittedSeedFilesLoad|BookDescent\..*|SurfaceFeasibility\..*|GeometryJson\.TheMapIsZeroAtTheStartAndNoMoreThanTheCheapestGraspablePush|GeometryJson\.APushIsAChainFromTheStartToTheTargetWhoseLengthsAddUp|Geometry\.SeveralScenesAreWrittenInTheirOrder)$'
+SLOW='^(IncludedWorlds\.SeedFilesFitTheScenes|ComputedSurface\.EqualsTheEdgeStretchesFoundByBruteForceIk|Transport\.StartSetChompOnTheBookSeedsStaysOnTheSurface|PushArm\.ReachMapDoesNotDependOnTheThreadCount|PushArm\.ReachMapHasABitForEachOf64Headings|Runner\..*|Jobs\..*|DrillRun\..*|Baselines\..*|.*EveryRrtConnect\..*|cli_.*|Seeds\.SampledStartsHoldTheObjectOnTheSurfaceAndRoundTrip|BadSeedsTable\.CommittedSeedFilesLoad|BookDescent\..*|SurfaceFeasibility\..*|GeometryJson\.TheMapIsZeroAtTheStartAndNoMoreThanTheCheapestGraspablePush|GeometryJson\.APushIsAChainFromTheStartToTheTargetWhoseLengthsAddUp|Geometry\.SeveralScenesAreWrittenInTheirOrder|ArmPushPlanner\..*)$'
 if [[ "${PGB_SANITIZE_ALL:-0}" != "1" ]]; then EXCLUDE=(-E "$SLOW"); fi
 (cd "$BUILD" && ctest --output-on-failure -j"$JOBS" "${EXCLUDE[@]}")
