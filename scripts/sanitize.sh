@@ -39,7 +39,45 @@ cmake --build "$BUILD" -j"$JOBS"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1:detect_invalid_pointer_pairs=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$SUPP/ubsan.supp"
 export LSAN_OPTIONS="suppressions=$SUPP/lsan.supp:print_suppressions=0"
-EXCLUDE=()
-SLOW='^(IncludedWorlds\.SeedFilesFitTheScenes|ComputedSurface\.EqualsTheEdgeStretchesFoundByBruteForceIk|Transport\.StartSetChompOnTheBookSeedsStaysOnTheSurface|PushArm\.ReachMapDoesNotDependOnTheThreadCount|PushArm\.ReachMapHasABitForEachOf64Headings|Runner\..*|Jobs\..*|DrillRun\..*|Baselines\..*|.*EveryRrtConnect\..*|cli_.*|Seeds\.SampledStartsHoldTheObjectOnTheSurfaceAndRoundTrip|BadSeedsTable\.CommittedSeedFilesLoad|BookDescent\..*|SurfaceFeasibility\..*|GeometryJson\.TheMapIsZeroAtTheStartAndNoMoreThanTheCheapestGraspablePush|GeometryJson\.APushIsAChainFromTheStartToTheTargetWhoseLengthsAddUp|Geometry\.SeveralScenesAreWrittenInTheirOrder|ArmPushPlanner\..*)$'
-if [[ "${PGB_SANITIZE_ALL:-0}" != "1" ]]; then EXCLUDE=(-E "$SLOW"); fi
-(cd "$BUILD" && ctest --output-on-failure -j"$JOBS" "${EXCLUDE[@]}")
+# The tests run by binary, each binary in PGB_SANITIZE_SHARDS gtest shards (default 2), JOBS
+# processes at a time: one process per test (as CTest runs them) would build a scene's context,
+# distance fields and reach map again for every test, which under the sanitizers is most of
+# the time. The slow tests above are left out by gtest's negative filter.
+SLOW='IncludedWorlds.SeedFilesFitTheScenes:ComputedSurface.EqualsTheEdgeStretchesFoundByBruteForceIk:Transport.StartSetChompOnTheBookSeedsStaysOnTheSurface:PushArm.ReachMapDoesNotDependOnTheThreadCount:PushArm.ReachMapHasABitForEachOf64Headings:Runner.*:Jobs.*:DrillRun.*:Baselines.*:*EveryRrtConnect.*:Seeds.SampledStartsHoldTheObjectOnTheSurfaceAndRoundTrip:BadSeedsTable.CommittedSeedFilesLoad:BookDescent.*:SurfaceFeasibility.*:GeometryJson.TheMapIsZeroAtTheStartAndNoMoreThanTheCheapestGraspablePush:GeometryJson.APushIsAChainFromTheStartToTheTargetWhoseLengthsAddUp:Geometry.SeveralScenesAreWrittenInTheirOrder:ArmPushPlanner.*'
+FILTER="-$SLOW"
+if [[ "${PGB_SANITIZE_ALL:-0}" == "1" ]]; then FILTER='*'; fi
+SHARDS="${PGB_SANITIZE_SHARDS:-2}"
+LOGS="$BUILD/sanitize-logs"
+rm -rf "$LOGS"
+mkdir -p "$LOGS"
+export FILTER SHARDS LOGS
+run_shard() {
+  local bin="$1" index="$2" log
+  log="$LOGS/$(basename "$bin").$index.log"
+  local t0=$SECONDS rc=0
+  GTEST_TOTAL_SHARDS="$SHARDS" GTEST_SHARD_INDEX="$index" timeout 1800 "$bin" \
+    --gtest_filter="$FILTER" --gtest_brief=1 >"$log" 2>&1 || rc=$?
+  echo "$rc" >"$log.rc"
+  echo "sanitize: $(basename "$bin") shard $index/$SHARDS: exit $rc, $((SECONDS - t0)) s" >&2
+}
+export -f run_shard
+for bin in "$BUILD"/tests/test_*; do
+  [[ -f "$bin" && -x "$bin" ]] || continue
+  for ((i = 0; i < SHARDS; ++i)); do echo "$bin $i"; done
+done | xargs -P "$JOBS" -L 1 bash -c 'run_shard "$@"' _
+passed=0
+failed=0
+status=0
+for log in "$LOGS"/*.log; do
+  p=$(sed -n 's/^\[  PASSED  \] \([0-9]*\) tests\{0,1\}\..*/\1/p' "$log" | tail -1)
+  f=$(sed -n 's/^\[  FAILED  \] \([0-9]*\) tests\{0,1\}, listed below:.*/\1/p' "$log" | tail -1)
+  passed=$((passed + ${p:-0}))
+  failed=$((failed + ${f:-0}))
+  if [[ "$(cat "$log.rc")" != "0" ]]; then
+    status=1
+    echo "---- $log (exit $(cat "$log.rc"))" >&2
+    tail -n 60 "$log" >&2
+  fi
+done
+echo "sanitize: $passed passed, $failed failed"
+exit "$status"
