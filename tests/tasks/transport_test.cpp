@@ -31,7 +31,11 @@ TEST(Transport, StartSetChompOnTheBookSeedsStaysOnTheSurface) {
     // The result's objective (with the options' weights, whatever recovery did).
     EXPECT_LT(r.costs.total(), r.cost_history.front()) << "seed " << seed.id;
     EXPECT_TRUE(ctx.model().withinLimits(r.trajectory.row(0).transpose(), 1e-9));
-    free += !ctx.checker().checkTrajectory(r.trajectory, data).collision;
+    // The optimiser's verdict is the exact checker's on the trajectory it returns (its
+    // collision recovery keeps the best collision-free iterate: lib/chomp/README.md).
+    const bool collides = ctx.checker().checkTrajectory(r.trajectory, data).collision;
+    EXPECT_EQ(r.status == ChompStatus::Collision, collides) << "seed " << seed.id;
+    free += !collides;
     seed_collides += ctx.checker().checkTrajectory(xi0, data).collision;
   }
   // The straight seeds drive the book into the table: the optimizer had work to do.
