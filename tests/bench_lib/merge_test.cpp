@@ -42,8 +42,12 @@ TEST(Merge, ConflictingDuplicatesAreCountedReportedAndKeepTheFirst) {
   EXPECT_EQ(m.conflicting, 1);
   EXPECT_FALSE(m.complete());
   for (const RunRecord& r : m.records) {
-    if (r.key == c.key) EXPECT_EQ(r.cost.total, c.cost.total) << "the first directory's record";
-    if (r.key == b.key) EXPECT_EQ(r.time_s, b.time_s);
+    if (r.key == c.key) {
+      EXPECT_EQ(r.cost.total, c.cost.total) << "the first directory's record";
+    }
+    if (r.key == b.key) {
+      EXPECT_EQ(r.time_s, b.time_s);
+    }
   }
   const std::string text = report.str();
   EXPECT_NE(text.find("conflicting duplicate: " + c.key), std::string::npos) << text;

@@ -31,7 +31,7 @@ std::vector<double> bruteForce(const std::vector<std::uint8_t>& mask, int nx, in
 TEST(DistanceTransform, EqualsTheBruteForceOnRandomMasks) {
   Rng rng(20261223);
   int compared = 0;
-  for (const auto [nx, ny] : {std::pair{1, 1}, {1, 17}, {23, 1}, {7, 5}, {31, 29}, {64, 9}}) {
+  for (const auto& [nx, ny] : {std::pair{1, 1}, {1, 17}, {23, 1}, {7, 5}, {31, 29}, {64, 9}}) {
     for (const double density : {0.0, 0.002, 0.05, 0.3, 0.9}) {
       std::vector<std::uint8_t> mask(static_cast<size_t>(nx * ny));
       for (auto& m : mask) m = rng.uniform() < density ? 1 : 0;
@@ -40,10 +40,11 @@ TEST(DistanceTransform, EqualsTheBruteForceOnRandomMasks) {
       ASSERT_EQ(got.size(), want.size());
       for (size_t i = 0; i < got.size(); ++i) {
         SCOPED_TRACE(std::to_string(nx) + "x" + std::to_string(ny) + " cell " + std::to_string(i));
-        if (want[i] >= 1e20)
+        if (want[i] >= 1e20) {
           EXPECT_GE(got[i], 1e19);  // an empty mask: "a huge value"
-        else
+        } else {
           EXPECT_EQ(got[i], want[i]);  // squared distances of cells are integers, exact
+        }
       }
       compared += static_cast<int>(got.size());
     }

@@ -151,10 +151,11 @@ TEST(Baselines, PregraspStartsAtTheArgminAndStartSetAtOneOfItsStarts) {
   // (the seed's start put on its piece by Newton steps moves by micro-radians; a drawn start
   // is elsewhere on the surface)
   const double from_seed = (q0 - setup().seeds().seeds.at(0).start).cwiseAbs().maxCoeff();
-  if (reached == 0)
+  if (reached == 0) {
     EXPECT_LT(from_seed, 1e-4);
-  else
+  } else {
     EXPECT_GT(from_seed, 1e-2);
+  }
   KinematicsData data(ctx.model());
   double residual = 1e300;
   for (int i = 0; i < static_cast<int>(ctx.scene().constraint.size()); ++i) {

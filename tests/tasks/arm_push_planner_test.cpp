@@ -51,15 +51,21 @@ TEST(ArmPushPlanner, RemovesExactlyWhatTheArmCannotFollowAndAgreesWithASearchAvo
   }
   EXPECT_TRUE(planner.removed() == expected)
       << planner.removed().size() << " removed, " << expected.size() << " expected";
-  for (const auto& [key, verdict] : planner.actions())
-    if (verdict.ok) EXPECT_EQ(planner.removed().count(key), 0u);
+  for (const auto& [key, verdict] : planner.actions()) {
+    if (verdict.ok) {
+      EXPECT_EQ(planner.removed().count(key), 0u) << "key " << key;
+    }
+  }
   ASSERT_GT(infeasible, 0) << "book_04 must exercise the re-planning";
   EXPECT_GT(planner.searches(), 0);
 
   // The same verdicts from a fresh planner asking each action alone.
   ArmPushPlanner fresh(ctx, pb, rec.costToCome(), options.push_arm, seed);
-  for (const auto& [key, verdict] : planner.actions())
-    if (!verdict.ok) EXPECT_FALSE(fresh.action(verdict.segment).ok);
+  for (const auto& [key, verdict] : planner.actions()) {
+    if (!verdict.ok) {
+      EXPECT_FALSE(fresh.action(verdict.segment).ok);
+    }
+  }
 
   // An independent search with exactly the removed actions blocked.
   const CostToCome avoiding = computeCostToCome(pb, planner.removed());
