@@ -11,13 +11,16 @@
 //   6. line search                     xi + t D (t <= 1, shortened by a safeguarded
 //                                      quadratic) after 4-5 is accepted when U falls by the
 //                                      Armijo fraction of t <grad U, D>
-//   7. start held                      with a start cost, when 6 took less than a quarter of
+//   7. start held                      at a free start, when 6 took less than a quarter of
 //                                      D or nothing: the same search along the transport's
 //                                      step with row 0 held (lib/chomp/README.md)
-// so U never rises and the result is the best iterate. It stops when U fell by less than
-// relative_tolerance |U_T| (U without the start cost) over convergence_window iterations,
-// when no step lowers U, at the iteration or time limit; the exact checker (if any) judges
-// the result.
+// so U never rises within a phase. A phase ends when U fell by less than
+// relative_tolerance |U_T| (U without the start cost) over convergence_window iterations, or
+// when no step lowers U. With an exact checker the iterate is checked every
+// collision_check_interval iterations and at every phase end; a phase that ends in collision
+// starts a recovery (the colliding term's weight raised, lib/chomp/README.md "Collision
+// recovery"), and the result is the collision-free iterate of least U, else the last one.
+// Every phase counts in the iteration and time limits.
 // Plain single-goal CHOMP is the same loop with the start fixed (no constraint, no start
 // cost).
 //
