@@ -31,12 +31,19 @@ endforeach()
 # SIGTERM, shards and merge, jobs, the run time limit, usage errors, sweeps, time matching,
 # book and drill scenes in one batch, resume against other inputs, the directory lock, the
 # memory of validate on a large scene, optimize and push reproducing run's records.
+# The uninterrupted run they compare with is made once, by cli_reference (a CTest fixture).
 set(PGB_PYTHON3 /usr/bin/python3 CACHE FILEPATH "Python 3 of the script tests")
-foreach(t kill_resume interrupt_int interrupt_term shards_merge jobs time_limit usage sweep
-          time_matched drill resume_guard lock input_memory single_runs)
+set(PGB_CLI_REF ${CMAKE_CURRENT_BINARY_DIR}/cli_reference)
+foreach(t reference kill_resume interrupt_int interrupt_term shards_merge jobs time_limit usage
+          sweep time_matched drill resume_guard lock input_memory single_runs)
   add_test(NAME cli_${t}
            COMMAND ${PGB_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cli/batch_cli.py
-                   --bin $<TARGET_FILE:pregrasp-bench> ${t}
+                   --bin $<TARGET_FILE:pregrasp-bench> --ref ${PGB_CLI_REF} ${t}
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(cli_${t} PROPERTIES TIMEOUT 600)
+  if(t STREQUAL "reference")
+    set_tests_properties(cli_${t} PROPERTIES FIXTURES_SETUP pgb_cli_reference)
+  else()
+    set_tests_properties(cli_${t} PROPERTIES FIXTURES_REQUIRED pgb_cli_reference)
+  endif()
 endforeach()

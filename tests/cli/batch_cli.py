@@ -29,7 +29,10 @@ compares its records with those of an uninterrupted run, timings aside:
                   scene with its trace, drill.jsonl, the same records for 1 and 2 jobs and
                   for two shards merged; time_matched with a drill scene exits 2
 
-Usage: batch_cli.py --bin build/pregrasp-bench TEST (run from the source directory).
+  reference       makes the uninterrupted run in --ref DIR, which the tests above then compare
+                  with (each makes its own when DIR holds none)
+
+Usage: batch_cli.py --bin build/pregrasp-bench [--ref DIR] TEST (run from the source directory).
 """
 
 import argparse
@@ -46,17 +49,22 @@ import tempfile
 import time
 
 SCENES = ["scenes/book_01.yaml", "scenes/book_02.yaml"]
+# The arms' reach map at 10 cm (5 cm by default): the batch machinery is under test here, and the
+# map is built again by every process.
 CONFIG = """\
 chomp:
   n_points: 31
   max_iterations: 30
 max_seeds: 3
+push_arm:
+  reach_map_resolution_m: 0.1
 """
 RUNS = 2 * 3 * 4  # scenes x seeds x algorithms
 TIMING_COLUMNS = {"time_s", "optimize_s", "cost_map_s", "validate_s"}
 
 BIN = None
 TMP = None
+REF = None  # --ref: the uninterrupted run made once by the `reference` test (a CTest fixture)
 
 
 def fail(message):
@@ -70,10 +78,14 @@ def check(condition, message):
 
 
 def config_file():
-    path = os.path.join(TMP, "config.yaml")
-    if not os.path.exists(path):
-        with open(path, "w") as f:
+    """CONFIG's file: beside --ref when given (the config's path is part of a run's inputs, so
+    every test compares with the reference through the same file), else in this test's TMP."""
+    path = os.path.join(os.path.dirname(REF) if REF else TMP, "cli_config.yaml")
+    if not os.path.exists(path) or open(path).read() != CONFIG:
+        tmp = f"{path}.{os.getpid()}"
+        with open(tmp, "w") as f:
             f.write(CONFIG)
+        os.replace(tmp, path)  # tests running at once see the whole file or none
     return path
 
 
@@ -145,8 +157,12 @@ def manifest(out):
 
 
 def reference():
-    ref = os.path.join(TMP, "ref")
-    run(ref, "--jobs", "2", "--quiet")
+    """The uninterrupted run: --ref's when the `reference` test has made it, else made here."""
+    if REF and os.path.exists(os.path.join(REF, "manifest.json")):
+        ref = REF
+    else:
+        ref = os.path.join(TMP, "ref")
+        run(ref, "--jobs", "2", "--quiet")
     recs = records(ref)
     check(len(recs) == RUNS, f"reference: {len(recs)} runs, expected {RUNS}")
     return ref, recs
@@ -345,8 +361,7 @@ def test_usage():
         check(f.read() == "x", "--out file was changed")
     # A run directory whose runs.jsonl is a directory is no empty log; one whose runs.jsonl
     # holds deeply nested JSON is refused naming the line (it once overflowed the stack).
-    ref = os.path.join(TMP, "ref")
-    run(ref, "--quiet")
+    ref, _ = reference()
     for name, make in (("log_is_dir", lambda path: os.mkdir(path)),
                        ("log_is_deep", lambda path: open(path, "a").write(
                            "[" * 1000000 + "]" * 1000000 + "\n"))):
@@ -593,12 +608,12 @@ drill:
 """
 
 
+# CONFIG ends in its push_arm map.
 SINGLE_CONFIG = CONFIG.replace("max_seeds: 3", "max_seeds: 2") + """\
+  ik_attempts: 6
 push:
   pusher_friction: 0.6
   unreachable_penalty_per_m: 12.0
-push_arm:
-  ik_attempts: 6
 context:
   goal_attempts: 15
   ik:
@@ -716,7 +731,17 @@ def test_drill():
     print(f"ok: {len(book)} book and {len(drill)} drill runs; jobs, shards and resume agree")
 
 
+def test_reference():
+    check(REF, "reference: --ref DIR is required")
+    shutil.rmtree(REF, ignore_errors=True)
+    os.makedirs(os.path.dirname(os.path.abspath(REF)), exist_ok=True)
+    run(REF, "--jobs", "2", "--quiet")
+    check(len(records(REF)) == RUNS, f"reference: expected {RUNS} runs")
+    print(f"ok: the uninterrupted run of {RUNS} runs in {REF}")
+
+
 TESTS = {
+    "reference": test_reference,
     "kill_resume": test_kill_resume,
     "interrupt_int": lambda: test_interrupt(signal.SIGINT),
     "interrupt_term": lambda: test_interrupt(signal.SIGTERM),
@@ -735,12 +760,14 @@ TESTS = {
 
 
 def main():
-    global BIN, TMP
+    global BIN, TMP, REF
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--bin", required=True)
+    ap.add_argument("--ref", help="directory of the uninterrupted run (made by `reference`)")
     ap.add_argument("test", choices=sorted(TESTS))
     args = ap.parse_args()
     BIN = os.path.abspath(args.bin)
+    REF = os.path.abspath(args.ref) if args.ref else None
     TMP = tempfile.mkdtemp(prefix=f"pgb_cli_{args.test}_")
     try:
         TESTS[args.test]()
