@@ -1,6 +1,5 @@
 # Each folder tests/<name>/ with *_test.cpp files becomes one GoogleTest
 # executable test_<name>, registered with CTest.
-include(GoogleTest)
 file(GLOB _dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${_dirs})
   get_filename_component(name ${dir} NAME)
@@ -22,8 +21,29 @@ foreach(dir ${_dirs})
       add_dependencies(test_${name} pregrasp-bench)
       target_compile_definitions(test_${name} PRIVATE PGB_CLI="$<TARGET_FILE:pregrasp-bench>")
     endif()
-    gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60
-                         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+    # One CTest test per executable (or per GoogleTest shard of it), not per test: the tests
+    # of one process share the scene contexts, distance fields and reach maps they build,
+    # which are most of their time. One test: build/tests/test_<name> --gtest_filter=...
+    set(_shards 1)
+    set(_cost 1)
+    if(name STREQUAL "descent")
+      set(_shards 3)  # three tests, each over every bundled book case
+      set(_cost 60)
+    elseif(name MATCHES "^(tasks|runner)$")
+      set(_shards 2)
+      set(_cost 50)  # started first by ctest -j on a machine with no earlier timings
+    endif()
+    math(EXPR _last "${_shards} - 1")
+    foreach(i RANGE ${_last})
+      set(_test test_${name})
+      if(_shards GREATER 1)
+        set(_test test_${name}_shard${i})
+      endif()
+      add_test(NAME ${_test} COMMAND test_${name} --gtest_brief=1
+               WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+      set_tests_properties(${_test} PROPERTIES TIMEOUT 1200 COST ${_cost} ENVIRONMENT
+                           "GTEST_TOTAL_SHARDS=${_shards};GTEST_SHARD_INDEX=${i}")
+    endforeach()
   endif()
 endforeach()
 
