@@ -18,6 +18,15 @@ option(PGB_BUILD_BENCHMARKS "Build pregrasp-microbench" ON)
 # input readers with coverage instrumentation too; scripts/fuzz.sh builds and runs them, and
 # scripts/sanitize.sh runs the test suite in the same build.
 option(PGB_FUZZ "Build the libFuzzer targets in tests/fuzz (clang)" OFF)
+# Unity builds: each target's sources compiled in batches of 8 as one file, which parses the
+# Eigen, FCL and JSON headers and instantiates their templates once per batch (about half
+# the build time). Names at file scope (anonymous namespaces included) must therefore be
+# unique within a folder; PGB_UNITY=OFF compiles file by file (faster rebuilds of one file).
+option(PGB_UNITY "Compile each target's sources in batches (unity build)" ON)
+if(PGB_UNITY)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
 if(PGB_WERROR)

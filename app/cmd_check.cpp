@@ -17,7 +17,7 @@ struct CheckArgs {
   std::string tolerances;
 };
 
-const CommandRegistrar kRegistrar(
+const CommandRegistrar kCheckRegistrar(
     "check",
     "Compare a summary.json with a baseline (exit 1: a statistic out of tolerance, 2: malformed "
     "or mismatched files)",

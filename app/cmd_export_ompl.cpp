@@ -15,7 +15,7 @@ struct ExportArgs {
   std::string dir, out;
 };
 
-const CommandRegistrar kRegistrar(
+const CommandRegistrar kExportOmplRegistrar(
     "export-ompl", "Write a run directory as OMPL benchmark logs (Planner Arena)",
     [](CLI::App& sub) -> std::function<int()> {
       auto a = std::make_shared<ExportArgs>();

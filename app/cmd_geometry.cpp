@@ -22,7 +22,7 @@
 namespace pgb::app {
 namespace {
 
-const CommandRegistrar kRegistrar(
+const CommandRegistrar kGeometryRegistrar(
     "geometry",
     "World geometry of scenes, push paths, start-cost maps and a run's arm motion (JSON, for "
     "scripts/render.py)",

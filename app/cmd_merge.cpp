@@ -42,7 +42,7 @@ int runMerge(const MergeArgs& a) {
   return kExitOk;
 }
 
-const CommandRegistrar kRegistrar(
+const CommandRegistrar kMergeRegistrar(
     "merge", "Combine the run directories of a batch's shards into one",
     [](CLI::App& sub) -> std::function<int()> {
       auto a = std::make_shared<MergeArgs>();

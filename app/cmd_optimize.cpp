@@ -58,7 +58,7 @@ int runOptimize(const OptimizeArgs& a) {
   return kExitOk;
 }
 
-const CommandRegistrar kRegistrar(
+const CommandRegistrar kOptimizeRegistrar(
     "optimize", "One run of `run` (an algorithm on one seed of a scene), written as its record",
     [](CLI::App& sub) -> std::function<int()> {
       auto a = std::make_shared<OptimizeArgs>();

@@ -35,7 +35,7 @@ int runOptions() {
   return kExitOk;
 }
 
-const CommandRegistrar kRegistrar(
+const CommandRegistrar kOptionsRegistrar(
     "options", "Every key of a runner config as Markdown tables (unit, default, bounds, meaning)",
     [](CLI::App&) -> std::function<int()> { return [] { return runOptions(); }; });
 

@@ -89,7 +89,7 @@ int runPush(const PushArgs& a) {
   return v.reachable && v.arm_follows ? kExitOk : kExitCheckFailed;
 }
 
-const CommandRegistrar kRegistrar(
+const CommandRegistrar kPushRegistrar(
     "push", "Pushing cost map of a scene and the push path to a pose (JSON)",
     [](CLI::App& sub) -> std::function<int()> {
       auto a = std::make_shared<PushArgs>();

@@ -52,7 +52,7 @@ int runRobot(const RobotArgs& a) {
   return kExitOk;
 }
 
-const CommandRegistrar kRegistrar(
+const CommandRegistrar kRobotRegistrar(
     "robot", "Inspect a URDF chain: joints, limits and the tip pose at q (JSON)",
     [](CLI::App& sub) -> std::function<int()> {
       auto args = std::make_shared<RobotArgs>();

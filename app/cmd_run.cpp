@@ -89,7 +89,7 @@ bench::Shard shardFromFlag(const std::string& text) {
 
 namespace {
 
-const CommandRegistrar kRegistrar(
+const CommandRegistrar kRunRegistrar(
     "run", "Run the paper's algorithms on every seed of the scenes (runs.jsonl, summary)",
     [](CLI::App& sub) -> std::function<int()> {
       auto a = std::make_shared<RunArgs>();

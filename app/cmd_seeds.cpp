@@ -38,7 +38,7 @@ int runSeeds(const SeedsArgs& a) {
   return kExitOk;
 }
 
-const CommandRegistrar kRegistrar(
+const CommandRegistrar kSeedsRegistrar(
     "seeds", "Sample seed trajectories of a scene and write them as YAML",
     [](CLI::App& sub) -> std::function<int()> {
       auto a = std::make_shared<SeedsArgs>();

@@ -89,7 +89,7 @@ int sweepPoints(const SweepArgs& a, const bench::SweepSpec& spec, int jobs,
   return rc;
 }
 
-const CommandRegistrar kRegistrar(
+const CommandRegistrar kSweepRegistrar(
     "sweep", "Run every point of a parameter grid (SWEEP.yaml), one run directory per point",
     [](CLI::App& sub) -> std::function<int()> {
       auto a = std::make_shared<SweepArgs>();

@@ -73,7 +73,7 @@ int runValidate(const ValidateArgs& a) {
   return rc;
 }
 
-const CommandRegistrar kRegistrar(
+const CommandRegistrar kValidateRegistrar(
     "validate", "Load and check scene files (exit 2: malformed, 1: goal unreachable)",
     [](CLI::App& sub) -> std::function<int()> {
       auto a = std::make_shared<ValidateArgs>();

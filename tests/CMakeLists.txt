@@ -6,6 +6,10 @@ foreach(dir ${_dirs})
   file(GLOB _src CONFIGURE_DEPENDS ${dir}/*_test.cpp)
   if(IS_DIRECTORY ${dir} AND _src)
     add_executable(test_${name} ${_src})
+    if(name MATCHES "^(runner|scene)$")
+      # Their files share the names of their helpers.
+      set_target_properties(test_${name} PROPERTIES UNITY_BUILD OFF)
+    endif()
     target_link_libraries(test_${name} PRIVATE pregrasp GTest::gtest_main)
     # Shared test helpers: #include "common/..." (tests/common/ holds headers only).
     target_include_directories(test_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

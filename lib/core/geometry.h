@@ -3,10 +3,13 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <limits>
 #include <string>
 #include <vector>
 
 namespace pgb {
+
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
 
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;

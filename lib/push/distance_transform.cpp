@@ -6,7 +6,7 @@
 namespace pgb {
 namespace {
 
-constexpr double kInf = 1e20;
+constexpr double kFar = 1e20;
 
 // 1-D lower envelope of parabolas: d[q] = min_p (q - p)^2 + f[p].
 void transform1d(const double* f, int n, int stride, double* out, std::vector<int>& v,
@@ -36,7 +36,7 @@ void transform1d(const double* f, int n, int stride, double* out, std::vector<in
   for (int q = 0; q < n; ++q) {
     while (z[k + 1] < q) ++k;
     const int p = v[k];
-    out[q * stride] = std::min(kInf, double(q - p) * (q - p) + f[p * stride]);
+    out[q * stride] = std::min(kFar, double(q - p) * (q - p) + f[p * stride]);
   }
 }
 
@@ -45,7 +45,7 @@ void transform1d(const double* f, int n, int stride, double* out, std::vector<in
 std::vector<double> squaredDistanceTransform(const std::vector<std::uint8_t>& mask, int nx,
                                              int ny) {
   std::vector<double> f(mask.size()), g(mask.size());
-  for (std::size_t i = 0; i < mask.size(); ++i) f[i] = mask[i] ? 0.0 : kInf;
+  for (std::size_t i = 0; i < mask.size(); ++i) f[i] = mask[i] ? 0.0 : kFar;
   const int n = std::max(nx, ny);
   std::vector<int> v(n + 1);
   std::vector<double> z(n + 2);

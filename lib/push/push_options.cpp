@@ -9,8 +9,6 @@
 namespace pgb {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
 void require(bool ok, const char* field, double value, const char* rule) {
   if (ok) return;
   std::ostringstream s;

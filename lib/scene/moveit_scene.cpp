@@ -8,14 +8,13 @@
 #include <regex>
 
 #include "core/error.h"
+#include "scene/yaml_document.h"
 #include "scene/yaml_geometry.h"
 #include "scene/yaml_reader.h"
 
 namespace pgb {
 
 namespace {
-
-constexpr std::size_t kMaxDescribe = 60;
 
 bool isSpace(char c) {
   return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f';

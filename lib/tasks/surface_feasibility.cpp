@@ -9,8 +9,6 @@ namespace pgb {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
 // One free coordinate among x and y: an edge piece (a plane piece has no length).
 bool isEdge(const ConstraintSurface& piece) {
   return (piece.select[0] ? 0 : 1) + (piece.select[1] ? 0 : 1) == 1;

@@ -12,8 +12,6 @@
 namespace pgb {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
 std::shared_ptr<const fcl::CollisionGeometryd> fclGeometry(const Shape& s) {
   std::shared_ptr<fcl::CollisionGeometryd> g;
   switch (s.type) {

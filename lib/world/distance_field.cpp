@@ -10,7 +10,6 @@
 namespace pgb {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 // Largest grid accepted (4 bytes per voxel: 256 MiB); beyond this a typo in the
 // bounds or the resolution is far more likely than a real need.
 constexpr long long kMaxVoxels = 1LL << 26;
