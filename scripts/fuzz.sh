@@ -11,6 +11,7 @@
 # without file:line:column, a hang) stops the run with a non-zero exit code and leaves the
 # input in build-san/artifacts/; once fixed, add it to tests/scene/hard_inputs/ (a scene) or
 # to the tests of the reader (tests/bench_lib/).
+# With two or more cores (PGB_JOBS) both targets run at once, each for its full time.
 # The growing corpora stay in build-san/corpus/ and build-san/corpus-json/ between runs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -24,32 +25,57 @@ cmake --build "$BUILD" -j"$JOBS" --target ${ONLY:-scene_loader_fuzz json_readers
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 
-if [[ -z "$ONLY" || "$ONLY" == json_readers_fuzz ]]; then
-  JSEEDS="$BUILD/seeds-json"
-  rm -rf "$JSEEDS"
-  mkdir -p "$JSEEDS" "$BUILD/corpus-json" "$BUILD/artifacts"
-  for f in results/*/summary.json; do cp "$f" "$JSEEDS/summary_$(basename "$(dirname "$f")").json"; done
-  cp tests/fuzz/run_records.jsonl "$JSEEDS/"
+fuzz_json() {
+  local seeds="$BUILD/seeds-json"
+  rm -rf "$seeds"
+  mkdir -p "$seeds" "$BUILD/corpus-json" "$BUILD/artifacts"
+  for f in results/*/summary.json; do cp "$f" "$seeds/summary_$(basename "$(dirname "$f")").json"; done
+  cp tests/fuzz/run_records.jsonl "$seeds/"
   "$BUILD/json_readers_fuzz" -max_total_time="$TIME" -timeout=25 -rss_limit_mb=2048 \
     -max_len=65536 -artifact_prefix="$BUILD/artifacts/" -print_final_stats=1 \
-    "$BUILD/corpus-json" "$JSEEDS"
-fi
-[[ -z "$ONLY" || "$ONLY" == scene_loader_fuzz ]] || exit 0
+    "$BUILD/corpus-json" "$seeds"
+}
 
-# Seeds. The fuzz target resolves relative URDF paths against tests/scene/bad/, where
-# the bad-scene files work as they are; the other scenes get their URDF paths rewritten.
-SEEDS="$BUILD/seeds"
-rm -rf "$SEEDS"
-mkdir -p "$SEEDS" "$BUILD/corpus" "$BUILD/artifacts"
-cp tests/scene/bad/*.yaml "$SEEDS/"
-for f in scenes/*.yaml; do
-  sed 's#urdf: robots/#urdf: ../../../scenes/robots/#' "$f" >"$SEEDS/scene_$(basename "$f")"
-done
-sed 's#urdf: tiny_arm.urdf#urdf: ../good/tiny_arm.urdf#' tests/scene/good/book.yaml >"$SEEDS/good_book.yaml"
-if compgen -G "tests/scene/hard_inputs/*.yaml" >/dev/null; then
-  cp tests/scene/hard_inputs/*.yaml "$SEEDS/"
-fi
+fuzz_scene() {
+  local seeds="$BUILD/seeds"
+  rm -rf "$seeds"
+  mkdir -p "$seeds" "$BUILD/corpus" "$BUILD/artifacts"
+  cp tests/scene/bad/*.yaml "$seeds/"
+  for f in scenes/*.yaml; do
+    sed 's#urdf: robots/#urdf: ../../../scenes/robots/#' "$f" >"$seeds/scene_$(basename "$f")"
+  done
+  sed 's#urdf: tiny_arm.urdf#urdf: ../good/tiny_arm.urdf#' tests/scene/good/book.yaml \
+    >"$seeds/good_book.yaml"
+  if compgen -G "tests/scene/hard_inputs/*.yaml" >/dev/null; then
+    cp tests/scene/hard_inputs/*.yaml "$seeds/"
+  fi
+  "$BUILD/scene_loader_fuzz" -max_total_time="$TIME" -timeout=25 -rss_limit_mb=2048 \
+    -max_len=8192 -dict=tests/fuzz/scene.dict -artifact_prefix="$BUILD/artifacts/" \
+    -print_final_stats=1 "$BUILD/corpus" "$seeds"
+}
 
-"$BUILD/scene_loader_fuzz" -max_total_time="$TIME" -timeout=25 -rss_limit_mb=2048 \
-  -max_len=8192 -dict=tests/fuzz/scene.dict -artifact_prefix="$BUILD/artifacts/" \
-  -print_final_stats=1 "$BUILD/corpus" "$SEEDS"
+case "$ONLY" in
+  json_readers_fuzz) fuzz_json ;;
+  scene_loader_fuzz) fuzz_scene ;;
+  *)
+    if ((JOBS < 2)); then
+      fuzz_json
+      fuzz_scene
+    else
+      # Each target's output in its own log, printed when both are done.
+      fuzz_json >"$BUILD/fuzz-json.log" 2>&1 &
+      json=$!
+      fuzz_scene >"$BUILD/fuzz-scene.log" 2>&1 &
+      scene=$!
+      rc_json=0
+      rc_scene=0
+      wait "$json" || rc_json=$?
+      wait "$scene" || rc_scene=$?
+      echo "---- json_readers_fuzz (exit $rc_json)" >&2
+      tail -n 40 "$BUILD/fuzz-json.log" >&2
+      echo "---- scene_loader_fuzz (exit $rc_scene)" >&2
+      tail -n 40 "$BUILD/fuzz-scene.log" >&2
+      ((rc_json == 0 && rc_scene == 0))
+    fi
+    ;;
+esac

@@ -61,10 +61,12 @@ run_shard() {
   echo "sanitize: $(basename "$bin") shard $index/$SHARDS: exit $rc, $((SECONDS - t0)) s" >&2
 }
 export -f run_shard
-for bin in "$BUILD"/tests/test_*; do
+# The longest under the sanitizers (1-2 min a shard) first, so that no core idles at the end.
+FIRST="test_tasks test_chomp test_export"
+for bin in $(printf "$BUILD/tests/%s\n" $FIRST) "$BUILD"/tests/test_*; do
   [[ -f "$bin" && -x "$bin" ]] || continue
   for ((i = 0; i < SHARDS; ++i)); do echo "$bin $i"; done
-done | xargs -P "$JOBS" -L 1 bash -c 'run_shard "$@"' _
+done | awk '!seen[$0]++' | xargs -P "$JOBS" -L 1 bash -c 'run_shard "$@"' _
 passed=0
 failed=0
 status=0
