@@ -3,12 +3,16 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
+#include <exception>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <set>
+#include <thread>
+#include <vector>
 
 #include "analysis/outputs.h"
 #include "batch/progress.h"
@@ -93,16 +97,38 @@ struct LoadedScenes {
   std::vector<SceneSetup*> scenes;
 };
 
-LoadedScenes loadScenes(const std::vector<std::string>& files, const RunnerOptions& options) {
+// The scenes' contexts (robot, distance fields, goal, constraint surface) and seeds, built
+// on up to `jobs` threads, each scene's on its own (they share nothing, and each draws from
+// generators of its own). The error reported is the first file's in the order given, as
+// when they are read one after another.
+LoadedScenes loadScenes(const std::vector<std::string>& files, const RunnerOptions& options,
+                        int jobs) {
   LoadedScenes out;
+  out.setups.resize(files.size());
+  std::vector<std::exception_ptr> errors(files.size());
+  std::atomic<std::size_t> next{0};
+  const auto worker = [&] {
+    for (std::size_t i = next++; i < files.size(); i = next++) {
+      try {
+        out.setups[i] =
+            namingFile(files[i], [&] { return std::make_unique<SceneSetup>(files[i], options); });
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> helpers;
+  const std::size_t threads = std::min<std::size_t>(std::max(1, jobs), files.size());
+  for (std::size_t t = 1; t < threads; ++t) helpers.emplace_back(worker);
+  worker();
+  for (std::thread& t : helpers) t.join();
   std::set<std::string> names;
-  for (const std::string& file : files) {
-    out.setups.push_back(
-        namingFile(file, [&] { return std::make_unique<SceneSetup>(file, options); }));
-    out.scenes.push_back(out.setups.back().get());
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    if (errors[i]) std::rethrow_exception(errors[i]);
+    out.scenes.push_back(out.setups[i].get());
     const std::string& name = out.scenes.back()->context().scene().name;
     if (!names.insert(name).second)
-      throw InputError(SourceLocation{file, 0, 0, ""}, "scene '" + name + "' is given twice");
+      throw InputError(SourceLocation{files[i], 0, 0, ""}, "scene '" + name + "' is given twice");
   }
   return out;
 }
@@ -233,7 +259,7 @@ int executeBatch(const BatchRequest& req) {
   // One process per directory, and a second one is told so before it spends time on the
   // scenes: the lock comes first. Everything else is read before anything is written.
   LockedDir locked(req.dir);
-  const LoadedScenes loaded = loadScenes(req.scenes, req.options);
+  const LoadedScenes loaded = loadScenes(req.scenes, req.options, req.jobs);
   requireProtocolFits(loaded.scenes, req.protocol);
   const BatchPlan plan = planBatch(loaded.scenes, req.options, req.protocol, batch);
   ManifestInput manifest = manifestOf(req, loaded.scenes, plan, batch);

@@ -345,6 +345,18 @@ def test_usage():
         p = run(out, *bad, expect=2)
         check(what in p.stderr, f"{bad}: {p.stderr}")
         check(not os.path.exists(out), f"{bad}: created {out}")
+    # Bad scenes among good ones, read on two threads: exit 2, the first bad file in the
+    # order given is named, nothing is written.
+    bad_a = "tests/scene/bad/bad_frame_id.yaml"
+    bad_b = "tests/scene/bad/bad_operation.yaml"
+    for files in ([SCENES[0], bad_a, SCENES[1], bad_b], [bad_b, SCENES[0], bad_a]):
+        p = subprocess.run([BIN, "run", *files, "--config", config_file(), "--out", out,
+                            "--jobs", "2", "--quiet"], capture_output=True, text=True)
+        first = next(f for f in files if "/bad/" in f)
+        check(p.returncode == 2 and first in p.stderr and
+              [f for f in (bad_a, bad_b) if f != first][0] not in p.stderr,
+              f"bad scenes {files}: exit {p.returncode}, {p.stderr}")
+        check(not os.path.exists(out), f"bad scenes {files}: created {out}")
     p = subprocess.run([BIN, "merge", os.path.join(TMP, "nothing"), "--out",
                         os.path.join(TMP, "m")], capture_output=True, text=True)
     check(p.returncode == 2 and "manifest" in p.stderr, f"merge of nothing: {p.stderr}")
