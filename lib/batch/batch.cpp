@@ -1,8 +1,10 @@
 #include "batch/batch.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <exception>
+#include <map>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -377,6 +379,8 @@ BatchResult runBatch(const std::vector<SceneSetup*>& scenes, const RunnerOptions
     if (batch.progress) batch.progress(progress);
   };
 
+  std::map<SceneSetup*, std::atomic<int>> cases_left;  // per scene, for release_scenes
+  for (const Case& c : cases) ++cases_left[c.setup];
   std::vector<std::vector<CaseRun>> runs(cases.size());
   const auto run_case = [&](std::size_t i) {
     const Case& c = cases[i];
@@ -386,6 +390,8 @@ BatchResult runBatch(const std::vector<SceneSetup*>& scenes, const RunnerOptions
     });
     for (const CaseRun& run : runs[i])
       if (!run.fresh) report(run);
+    // The scene's last case: no other thread uses its parts any more.
+    if (batch.release_scenes && --cases_left.at(c.setup) == 0) c.setup->releaseComputed();
   };
   // The first case of a scene may build the per-robot reach map while the other workers
   // wait for it: let it use their threads.

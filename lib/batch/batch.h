@@ -97,6 +97,10 @@ struct BatchOptions {
   const std::atomic<bool>* stop = nullptr;
   /// Called after each record, serialised (never from two threads at once).
   std::function<void(const BatchProgress&)> progress;
+  /// Free each scene's computed parts once its last case has run (SceneSetup::
+  /// releaseComputed), so that a batch holds a few scenes' lattices at a time, not all of them.
+  /// For callers that do not use the scenes after the batch.
+  bool release_scenes = false;
 };
 
 /// A case of the batch and the keys of its runs (the manifest's `expected_cases`).

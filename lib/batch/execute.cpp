@@ -253,6 +253,7 @@ int executeBatch(const BatchRequest& req) {
   BatchOptions batch;
   batch.jobs = req.jobs;
   batch.shard = req.shard;
+  batch.release_scenes = true;  // the scenes are not used after the batch
   if (req.sweep_alphas) batch.alphas = req.options.alphas;
   requireOutputDir(req.dir, "--out");
 

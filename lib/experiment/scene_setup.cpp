@@ -1,6 +1,8 @@
 #include "experiment/scene_setup.h"
 
 #include <filesystem>
+#include <stdexcept>
+#include <string>
 
 #include "core/clock.h"
 #include "core/error.h"
@@ -73,7 +75,25 @@ SceneSetup::SceneSetup(const std::string& scene_file, const RunnerOptions& optio
     seeds_.seeds.resize(static_cast<size_t>(options.max_seeds));
 }
 
+void SceneSetup::requireNotReleased(const char* what) const {
+  if (released_)
+    throw std::logic_error(std::string("SceneSetup::") + what + ": scene " + ctx_->scene().name +
+                           " was released (releaseComputed)");
+}
+
+void SceneSetup::releaseComputed() {
+  released_ = true;
+  push_arm_.clear();
+  start_cost_.reset();
+  surface_ = SurfaceFeasibility{};
+  argmin_.reset();
+  planner_.reset();
+  rec_.reset();
+  ctx_->releaseDistanceFields();
+}
+
 const Reconfiguration& SceneSetup::reconfiguration() {
+  requireNotReleased("reconfiguration");
   // arm_aware_push false, as the paper: the lattice knows nothing of the arm, which is
   // checked afterwards along the push. (A throwing build leaves the flag unset: the next
   // caller tries again.)
@@ -86,6 +106,7 @@ const Reconfiguration& SceneSetup::reconfiguration() {
 }
 
 ArmPushPlanner& SceneSetup::planner() {
+  requireNotReleased("planner");
   std::call_once(planner_once_, [&] {
     const Reconfiguration& rec = reconfiguration();
     planner_ = std::make_unique<ArmPushPlanner>(
@@ -96,7 +117,11 @@ ArmPushPlanner& SceneSetup::planner() {
 }
 
 const SurfaceFeasibility& SceneSetup::surface() {
+  requireNotReleased("surface");
   std::call_once(surface_once_, [&] {
+    // The transport's distance fields too: every run asks for the surface before its clock
+    // starts, so that no run's time includes building them.
+    ctx_->sdf();
     const Reconfiguration& rec = reconfiguration();
     ArmPushPlanner& p = planner();
     const auto t0 = Clock::now();

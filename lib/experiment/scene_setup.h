@@ -70,7 +70,15 @@ class SceneSetup {
   /// were asked for first). Thread-safe: one thread plans a state's path, others wait.
   const PushArmResult& pushArm(StateId goal);
 
+  /// Frees what the runs computed (the lattice and cost map, the push planner, the surface's
+  /// feasibility and start cost, the followed pushes) and the context's distance fields, for a
+  /// batch once the scene's last case has run; the rest of the context and the seeds stay. Asking
+  /// for any of them afterwards throws std::logic_error. Not to be called while another thread uses
+  /// them.
+  void releaseComputed();
+
  private:
+  void requireNotReleased(const char* what) const;
   struct PushArmEntry {
     std::once_flag once;
     PushArmResult result;
@@ -90,6 +98,7 @@ class SceneSetup {
   std::unique_ptr<ArmFeasibleStartCost> start_cost_;
   std::optional<Reconfiguration::Best> argmin_;
   double surface_time_s_ = 0.0;
+  bool released_ = false;
   ArmPushPlanner& planner();
   std::mutex push_arm_mutex_;  // guards the map, not the entries
   std::map<StateId, std::unique_ptr<PushArmEntry>> push_arm_;

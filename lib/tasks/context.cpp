@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "core/error.h"
 #include "scene/yaml_reader.h"
@@ -47,14 +48,9 @@ TaskContext::TaskContext(Scene scene, const ContextOptions& options)
     if (model_.link(i).frame == tip_frame) attached_.touch_links.insert(i);
 
   robot_spheres_ = generateBodySpheres(model_, options_.spheres);
-  sdf_ = DistanceField::build(scene_.world, options_.sdf);
-  std::vector<CollisionObject> others, support;
-  for (const CollisionObject& o : scene_.world)
-    (o.id == scene_.support.id ? support : others).push_back(o);
-  SdfOptions same_grid = options_.sdf;
-  same_grid.bounds = sdf_.bounds();
-  sdf_no_support_ = DistanceField::build(others, same_grid);
-  sdf_support_ = DistanceField::build(support, same_grid);
+  // The distance fields are built on first use (fields()); a world too large for them is an
+  // input error now.
+  DistanceField::checkSize(scene_.world, options_.sdf);
   checker_ = std::make_unique<CollisionChecker>(model_, scene_.world, attached_,
                                                 scene_.allowed_collisions);
   std::vector<std::string> push_tips = scene_.robot.push_tip_links;
@@ -169,6 +165,31 @@ GoalSolution TaskContext::solveGrasp(const Iso3& object_pose, const VecX& q_seed
   out.message = out.reachable ? "every IK solution found for the object pose is in collision"
                               : "no IK solution within the joint limits for the object pose";
   return out;
+}
+
+const TaskContext::DistanceFields& TaskContext::fields() const {
+  if (fields_->released)
+    throw std::logic_error("TaskContext: the distance fields of scene " + scene_.name +
+                           " were released");
+  std::call_once(fields_->once, [&] {
+    DistanceFields& f = *fields_;
+    f.all = DistanceField::build(scene_.world, options_.sdf);
+    std::vector<CollisionObject> others, support;
+    for (const CollisionObject& o : scene_.world)
+      (o.id == scene_.support.id ? support : others).push_back(o);
+    SdfOptions same_grid = options_.sdf;
+    same_grid.bounds = f.all.bounds();
+    f.without_support = DistanceField::build(others, same_grid);
+    f.support = DistanceField::build(support, same_grid);
+  });
+  return *fields_;
+}
+
+void TaskContext::releaseDistanceFields() {
+  fields_->released = true;
+  fields_->all = DistanceField{};
+  fields_->without_support = DistanceField{};
+  fields_->support = DistanceField{};
 }
 
 }  // namespace pgb

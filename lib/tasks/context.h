@@ -4,7 +4,9 @@
 // collision checker and the common goal configuration.
 #pragma once
 
+#include <atomic>
 #include <memory>
+#include <mutex>
 #include <string>
 
 #include "core/option_table.h"
@@ -61,12 +63,18 @@ class TaskContext {
   const Iso3& grasp() const { return scene_.object.grasp; }
   const AttachedObject& attached() const { return attached_; }
   const std::vector<BodySphere>& robotSpheres() const { return robot_spheres_; }
-  const DistanceField& sdf() const { return sdf_; }
+  /// The world's signed distance field (options.sdf). The three fields are built together on
+  /// the first call of any of them (once, whichever thread asks; built or not, results are the
+  /// same) and freed by releaseDistanceFields().
+  const DistanceField& sdf() const { return fields().all; }
   /// The same field without the support: what the object's spheres see while it rests on it.
-  const DistanceField& sdfWithoutSupport() const { return sdf_no_support_; }
+  const DistanceField& sdfWithoutSupport() const { return fields().without_support; }
   /// The support alone, on the same grid: what the object's spheres measure their resting
   /// clearance against (chomp/obstacle_cost.h).
-  const DistanceField& sdfSupport() const { return sdf_support_; }
+  const DistanceField& sdfSupport() const { return fields().support; }
+  /// Frees the distance fields (a batch, once the scene's last case has run); asking for
+  /// one afterwards throws std::logic_error. Not to be called while another thread uses them.
+  void releaseDistanceFields();
   /// Exact checker of the transport: robot, world and the object held by the hand.
   const CollisionChecker& checker() const { return *checker_; }
   /// An arm that may push the object (Scene::RobotSpec::push_tip_links): its chain, and
@@ -108,9 +116,12 @@ class TaskContext {
   RobotModel model_;
   AttachedObject attached_;
   std::vector<BodySphere> robot_spheres_;
-  DistanceField sdf_;
-  DistanceField sdf_no_support_;
-  DistanceField sdf_support_;
+  struct DistanceFields {
+    std::once_flag once;
+    std::atomic<bool> released{false};
+    DistanceField all, without_support, support;
+  };
+  std::unique_ptr<DistanceFields> fields_ = std::make_unique<DistanceFields>();
   std::unique_ptr<CollisionChecker> checker_;
   std::vector<PushArm> push_arms_;
   GoalSolution goal_;
@@ -118,6 +129,7 @@ class TaskContext {
   ComputedSurface computed_;
 
   void planInsertion(KinematicsData& data);
+  const DistanceFields& fields() const;
 };
 
 }  // namespace pgb

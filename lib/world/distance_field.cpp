@@ -135,6 +135,18 @@ Eigen::Vector3i gridSize(const Eigen::AlignedBox3d& box, const SdfOptions& optio
   throw InputError(SourceLocation{"", 0, 0, "world.collision_objects"}, os.str());
 }
 
+// The region of the grid: the options' bounds, else the shapes' bounds padded (empty for no
+// shapes).
+Eigen::AlignedBox3d gridBox(const std::vector<Shape>& shapes, const SdfOptions& options) {
+  Eigen::AlignedBox3d box = options.bounds;
+  if (!box.isEmpty()) return box;
+  for (const auto& s : shapes) box.extend(shapeBounds(s));
+  if (box.isEmpty()) return box;
+  box.min().array() -= options.padding_m;
+  box.max().array() += options.padding_m;
+  return box;
+}
+
 // The voxels [lo, hi) of a grid of n voxels from `origin` at `res`, from the shapes that can be
 // nearest anywhere in them. Each shape's signed distance d_s is 1-Lipschitz, so within a brick
 // of centre c and half diagonal h it lies in [d_s(c) - h, d_s(c) + h]. With
@@ -171,6 +183,15 @@ void sampleBrick(const std::vector<Prepared>& prims, const Eigen::Vector3i& lo,
 
 }  // namespace
 
+void DistanceField::checkSize(const std::vector<CollisionObject>& objects,
+                              const SdfOptions& options) {
+  options.validate();
+  std::vector<Shape> shapes;
+  for (const auto& o : objects) shapes.insert(shapes.end(), o.shapes.begin(), o.shapes.end());
+  const Eigen::AlignedBox3d box = gridBox(shapes, options);
+  if (!box.isEmpty()) gridSize(box, options);
+}
+
 DistanceField DistanceField::build(const std::vector<CollisionObject>& objects,
                                    const SdfOptions& options) {
   options.validate();
@@ -187,13 +208,8 @@ DistanceField DistanceField::build(const std::vector<CollisionObject>& objects,
       f.shape_boxes_.push_back(b);
     }
 
-  Eigen::AlignedBox3d box = options.bounds;
-  if (box.isEmpty()) {
-    for (const auto& s : f.shapes_) box.extend(shapeBounds(s));
-    if (box.isEmpty()) return f;  // nothing to sample: every query takes the exact path
-    box.min().array() -= options.padding_m;
-    box.max().array() += options.padding_m;
-  }
+  const Eigen::AlignedBox3d box = gridBox(f.shapes_, options);
+  if (box.isEmpty()) return f;  // nothing to sample: every query takes the exact path
   f.n_ = gridSize(box, options);
   f.bounds_ = Eigen::AlignedBox3d(
       box.min(), box.min() + (f.n_ - Eigen::Vector3i::Ones()).cast<double>() * f.res_);

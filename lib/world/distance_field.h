@@ -33,6 +33,8 @@ class DistanceField {
   /// caller that knows the scene file names it, core/error.h namingFile()).
   static DistanceField build(const std::vector<CollisionObject>& objects,
                              const SdfOptions& options);
+  /// The InputError build() would throw for the size of the grid, without building it.
+  static void checkSize(const std::vector<CollisionObject>& objects, const SdfOptions& options);
 
   /// Interpolated signed distance at p (m); gradient (unit-ish, m/m) when non-null. A field
   /// of no shapes is +infinity everywhere, with a zero gradient.

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 #include "batch/batch.h"
@@ -60,6 +61,31 @@ BatchResult runWith(int jobs, const std::string& dir, const RunnerOptions& o = s
 const BatchResult& oneJob() {
   static const BatchResult r = runWith(1, tempDir("one"));
   return r;
+}
+
+// release_scenes frees each scene's lattice, planner, surface and distance fields after its
+// last case: the records are those of a batch that keeps them, and the freed parts are not
+// handed out afterwards.
+TEST(Jobs, ReleasedScenesGiveTheSameRecordsAndRefuseLaterUse) {
+  const BatchResult& kept = oneJob();
+  const RunnerOptions o = smallOptions();
+  Scenes scenes(o);
+  RunLog log(tempDir("released"));
+  BatchOptions b;
+  b.jobs = 2;
+  b.release_scenes = true;
+  const BatchResult released = runBatch(scenes.ptrs, o, Protocol::Single, log, b);
+  ASSERT_EQ(released.records.size(), kept.records.size());
+  for (size_t i = 0; i < kept.records.size(); ++i)
+    EXPECT_EQ(withoutTimings(released.records[i]), withoutTimings(kept.records[i]))
+        << kept.records[i].key;
+  for (SceneSetup* s : scenes.ptrs) {
+    EXPECT_THROW(s->reconfiguration(), std::logic_error);
+    EXPECT_THROW(s->surface(), std::logic_error);
+    EXPECT_THROW(s->context().sdf(), std::logic_error);
+    EXPECT_FALSE(s->seeds().seeds.empty());  // the seeds and the rest of the context stay
+    EXPECT_EQ(s->context().scene().task, TaskType::Book);
+  }
 }
 
 TEST(Jobs, TwoJobsGiveTheRecordsOfOneFieldByField) {
