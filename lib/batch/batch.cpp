@@ -344,6 +344,32 @@ void runOnThreads(std::size_t cases, int jobs, const std::atomic<bool>* stop,
   if (error) std::rethrow_exception(error);
 }
 
+// The order in which the workers take the cases: the scenes (each a run of consecutive cases
+// of the canonical order) in windows of `jobs`, the cases of a window's scenes taken in turn,
+// so that while one worker builds a scene's lattice and surface the others run (or build)
+// another scene's instead of waiting for it, and only a window's scenes are held at a time
+// (BatchOptions::release_scenes). Records do not depend on the order.
+std::vector<std::size_t> executionOrder(const std::vector<Case>& cases, int jobs) {
+  std::vector<std::vector<std::size_t>> runs;  // consecutive cases of one scene
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    if (runs.empty() || cases[runs.back().front()].setup != cases[i].setup) runs.emplace_back();
+    runs.back().push_back(i);
+  }
+  std::vector<std::size_t> order;
+  order.reserve(cases.size());
+  for (std::size_t w = 0; w < runs.size(); w += static_cast<std::size_t>(jobs)) {
+    const std::size_t end = std::min(runs.size(), w + static_cast<std::size_t>(jobs));
+    for (std::size_t k = 0, left = 1; left > 0; ++k) {
+      left = 0;
+      for (std::size_t r = w; r < end; ++r) {
+        if (k < runs[r].size()) order.push_back(runs[r][k]);
+        left += k + 1 < runs[r].size() ? 1 : 0;
+      }
+    }
+  }
+  return order;
+}
+
 }  // namespace
 
 BatchResult runBatch(const std::vector<SceneSetup*>& scenes, const RunnerOptions& options,
@@ -396,9 +422,12 @@ BatchResult runBatch(const std::vector<SceneSetup*>& scenes, const RunnerOptions
   // The first case of a scene may build the per-robot reach map while the other workers
   // wait for it: let it use their threads.
   for (SceneSetup* s : scenes) s->setPrecomputeThreads(batch.jobs);
-  std::vector<char> finished;
-  runOnThreads(cases.size(), std::max(1, std::min<int>(batch.jobs, static_cast<int>(cases.size()))),
-               batch.stop, run_case, finished);
+  const int jobs = std::max(1, std::min<int>(batch.jobs, static_cast<int>(cases.size())));
+  const std::vector<std::size_t> order = executionOrder(cases, jobs);
+  std::vector<char> started_finished, finished(cases.size(), 0);
+  runOnThreads(
+      cases.size(), jobs, batch.stop, [&](std::size_t k) { run_case(order[k]); }, started_finished);
+  for (std::size_t k = 0; k < order.size(); ++k) finished[order[k]] = started_finished[k];
 
   for (std::size_t i = 0; i < cases.size(); ++i) {
     if (!finished[i]) continue;
