@@ -33,8 +33,8 @@ void caseOf(benchmark::State& state, const std::string& scene) {
   const std::map<std::string, pgb::bench::RunRecord> none;
   int runs = 0, ok = 0;
   for (auto _ : state) {
-    const auto records = pgb::bench::runCase(setup, 0, options, pgb::bench::Protocol::Single,
-                                             none, [](const pgb::bench::CaseRun&) {});
+    const auto records = pgb::bench::runCase(setup, 0, options, pgb::bench::Protocol::Single, none,
+                                             [](const pgb::bench::CaseRun&) {});
     runs = static_cast<int>(records.size());
     ok = 0;
     for (const auto& r : records) ok += r.record.success ? 1 : 0;
