@@ -233,3 +233,24 @@ class RenderTest(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class DrillWeightingTest(unittest.TestCase):
+    """The drill picture names the Start-Set row (β_f = β_d = 0) apart from Reconfiguration
+    CHOMP's β_f = 0, and takes the fixed weight of its title from the Reconfiguration rows."""
+
+    def test_labels_and_fixed_weight(self):
+        import sys
+        sys.path.insert(0, os.path.join(support.ROOT, "scripts"))
+        from pgb.render.drill import sweep_axis, weight_label
+        beta_f = [(0.0, 0.0), (0.0, 20.0), (0.3, 20.0), (1.0, 20.0)]  # Start-Set first
+        vary_f, fixed = sweep_axis(beta_f)
+        self.assertTrue(vary_f)
+        self.assertEqual(fixed, "β_d = 20")
+        labels = [weight_label(f, d, vary_f) for f, d in beta_f]
+        self.assertEqual(labels, ["Start-Set (no start cost)", "β_f = 0", "β_f = 0.3", "β_f = 1"])
+        beta_d = [(0.3, 0.0), (0.3, 5.0), (0.3, 20.0)]  # β_d = 0 with β_f > 0: Reconfiguration
+        vary_f, fixed = sweep_axis(beta_d)
+        self.assertFalse(vary_f)
+        self.assertEqual(fixed, "β_f = 0.3")
+        self.assertEqual(weight_label(0.3, 0.0, vary_f), "β_d = 0")
