@@ -3,7 +3,11 @@
 * Wilson 95% score intervals for success rates,
 * paired t-tests (``scipy.stats.ttest_rel``) reported as ``t(df) = X, p = Y``,
 * the exact McNemar test (two-sided binomial test on the discordant pairs),
-* t-based 95% confidence intervals of means, and the cost against α of Fig. 8.
+* t-based 95% confidence intervals of means, and the cost against α of Fig. 8,
+* and, with the scene as the unit (the seeds of a scene share its obstacles and, for Pre-Grasp
+  CHOMP, its o*, so they are not independent trials): cluster-bootstrap percentile intervals
+  (scenes resampled with replacement, seeded) and the sign-flip permutation test of per-scene
+  differences.
 """
 
 import math
@@ -82,6 +86,79 @@ def paired_t(x: Sequence[float], y: Sequence[float]) -> PairedT:
         return PairedT(n, n - 1, mean_diff, math.nan, math.nan)
     res = stats.ttest_rel(x, y)
     return PairedT(n, n - 1, mean_diff, float(res.statistic), float(res.pvalue))
+
+
+BOOTSTRAP_RESAMPLES = 4000
+BOOTSTRAP_SEED = 20130624  # fixed: the intervals are one function of the records
+SIGN_FLIP_EXACT_MAX = 16   # scenes up to which the test enumerates all 2^n sign patterns
+SIGN_FLIP_DRAWS = 20000
+
+
+def cluster_bootstrap(clusters: Sequence[Tuple[Sequence[float], Sequence[float]]], statistic,
+                      level: float = 0.95, resamples: int = BOOTSTRAP_RESAMPLES,
+                      seed: int = BOOTSTRAP_SEED) -> Tuple[float, float, float]:
+    """Estimate and percentile interval of statistic(sum_a, n_a, sum_b, n_b) under resampling
+    of whole clusters with replacement. Each cluster is (a_values, b_values), the values one
+    scene contributes (a and b may have different lengths: e.g. costs of common successes);
+    the statistic sees the sums and counts over the resampled clusters, so a cluster weighs by
+    its number of cases. A resample whose statistic is not finite is skipped. nan when there
+    are no clusters."""
+    k = len(clusters)
+    if k == 0:
+        return (math.nan, math.nan, math.nan)
+    sa = np.array([float(np.sum(a)) for a, _ in clusters])
+    na = np.array([len(a) for a, _ in clusters], dtype=float)
+    sb = np.array([float(np.sum(b)) for _, b in clusters])
+    nb = np.array([len(b) for _, b in clusters], dtype=float)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        estimate = float(statistic(sa.sum(), na.sum(), sb.sum(), nb.sum()))
+        rng = np.random.default_rng(seed)
+        picks = rng.integers(0, k, size=(resamples, k))
+        values = np.array([statistic(sa[i].sum(), na[i].sum(), sb[i].sum(), nb[i].sum())
+                           for i in picks], dtype=float)
+    values = values[np.isfinite(values)]
+    if values.size == 0:
+        return (estimate, math.nan, math.nan)
+    lo, hi = np.quantile(values, [0.5 - level / 2.0, 0.5 + level / 2.0])
+    return (estimate, float(lo), float(hi))
+
+
+def success_difference_clustered(clusters: Sequence[Tuple[Sequence[int], Sequence[int]]],
+                                 **kw) -> Tuple[float, float, float]:
+    """Success-rate difference a - b over paired cases (each cluster: a's and b's 0/1 outcomes
+    on the same cases), with its cluster-bootstrap interval."""
+    return cluster_bootstrap(clusters, lambda sa, na, sb, nb: sa / na - sb / nb, **kw)
+
+
+def cost_ratio_clustered(clusters: Sequence[Tuple[Sequence[float], Sequence[float]]],
+                         **kw) -> Tuple[float, float, float]:
+    """Ratio of mean costs a / b over the common successes (each cluster: a's and b's costs on
+    the cases of a scene where both succeed), with its cluster-bootstrap interval."""
+    return cluster_bootstrap(clusters, lambda sa, na, sb, nb: (sa / na) / (sb / nb), **kw)
+
+
+def sign_flip_test(differences: Sequence[float], draws: int = SIGN_FLIP_DRAWS,
+                   seed: int = BOOTSTRAP_SEED) -> float:
+    """Two-sided p-value of the sign-flip (paired permutation) test of the mean of per-scene
+    differences: the share of sign patterns whose |mean| is at least the observed one (with a
+    relative tolerance of 1e-12). Exact over all 2^n patterns for n <= SIGN_FLIP_EXACT_MAX,
+    else from `draws` seeded random patterns ((hits + 1) / (draws + 1)). 1 for no scenes."""
+    d = np.asarray(differences, dtype=float)
+    n = d.size
+    if n == 0:
+        return 1.0
+    observed = abs(float(d.sum())) * (1.0 - 1e-12)
+    if n <= SIGN_FLIP_EXACT_MAX:
+        patterns = ((np.arange(2 ** n)[:, None] >> np.arange(n)) & 1) * 2 - 1
+        sums = np.abs(patterns @ d)
+        return float(np.mean(sums >= observed))
+    rng = np.random.default_rng(seed)
+    hits = 0
+    for start in range(0, draws, 5000):
+        m = min(5000, draws - start)
+        signs = rng.integers(0, 2, size=(m, n)) * 2 - 1
+        hits += int(np.sum(np.abs(signs @ d) >= observed))
+    return (hits + 1) / (draws + 1)
 
 
 def format_p(p: float) -> str:

@@ -95,6 +95,59 @@ def paired_success_table(best, algorithms, ref: str) -> Table:
     return t
 
 
+def _by_scene(cases):
+    out = {}
+    for c in cases:
+        out.setdefault(c[0], []).append(c)
+    return out
+
+
+def scene_clustered_table(best, algorithms, ref: str) -> Table:
+    """Success and cost of ref against each other algorithm with the scene as the unit."""
+    t = Table("scene_clustered", f"By scene: {ref} vs each, scene-clustered 95% intervals",
+              ["reference", "other", "scenes", "paired_cases", "difference_pp", "difference_lo_pp",
+               "difference_hi_pp", "success_scene_p", "cost_scenes", "common_successes",
+               "cost_ratio", "cost_ratio_lo", "cost_ratio_hi", "cost_scene_p"])
+    for other in algorithms:
+        if other == ref or ref not in best:
+            continue
+        rb, ob = best[ref], best.get(other, {})
+        paired = _by_scene(groups.common_cases(best, [ref, other]))
+        clusters = [([int(rb[c].success) for c in cs], [int(ob[c].success) for c in cs])
+                    for cs in paired.values()]
+        diff, lo, hi = stats.success_difference_clustered(clusters)
+        per_scene = [float(np.mean(a)) - float(np.mean(b)) for a, b in clusters]
+        p_success = stats.sign_flip_test(per_scene)
+        common = _by_scene(groups.common_successes(best, [ref, other]))
+        cost_clusters = [([rb[c].cost_total for c in cs], [ob[c].cost_total for c in cs])
+                         for cs in common.values()]
+        ratio, rlo, rhi = stats.cost_ratio_clustered(cost_clusters)
+        p_cost = stats.sign_flip_test([float(np.mean(b)) - float(np.mean(a))
+                                       for a, b in cost_clusters])
+        n_pairs = sum(len(cs) for cs in paired.values())
+        n_common = sum(len(cs) for cs in common.values())
+        t.add([ref, other, len(paired), n_pairs, 100 * diff, 100 * lo, 100 * hi, p_success,
+               len(common), n_common, ratio, rlo, rhi, p_cost],
+              [ref, other, str(len(paired)), str(n_pairs),
+               f"{100 * diff:+.1f} [{100 * lo:+.1f}, {100 * hi:+.1f}]" if clusters else "n/a",
+               "", "", stats.format_p(p_success), str(len(common)), str(n_common),
+               f"{fnum(ratio)} [{fnum(rlo)}, {fnum(rhi)}]" if cost_clusters else "n/a", "", "",
+               stats.format_p(p_cost)])
+    t.md_columns = ["reference", "other", "scenes", "paired_cases", "success difference (pp) [95%]",
+                    "scene test", "cost scenes", "common successes", "cost ratio [95%]",
+                    "cost scene test"]
+    t.md_rows = [[r[0], r[1], r[2], r[3], r[4], r[7], r[8], r[9], r[10], r[13]] for r in t.md_rows]
+    t.notes.append(
+        "The scene is the unit: intervals are percentile intervals of a cluster bootstrap (scenes "
+        f"resampled with replacement, {stats.BOOTSTRAP_RESAMPLES} resamples, seed "
+        f"{stats.BOOTSTRAP_SEED}); scene test = two-sided sign-flip permutation test of the "
+        "per-scene differences (success: reference rate - other rate; cost: other mean - "
+        f"reference mean), exact up to {stats.SIGN_FLIP_EXACT_MAX} scenes. cost ratio = "
+        "reference mean / other mean over the common successes (< 1: the reference is cheaper). "
+        "Quote these, not the per-case tests, for claims about the method.")
+    return t
+
+
 def time_table(best, algorithms, protocol: str) -> Table:
     cols = ["algorithm", "n", "mean_s", "median_s", "sd_s", "cost_map_mean_s", "optimize_mean_s"]
     if protocol == "time_matched":
@@ -303,7 +356,8 @@ def group_tables(key: groups.GroupKey, runs, baseline: str) -> List[Table]:
     ref = records.REFERENCE_ALGORITHM
     tables = [success_table(best, algorithms)]
     if ref in best:
-        tables += [cost_table(best, algorithms, ref), paired_success_table(best, algorithms, ref)]
+        tables += [cost_table(best, algorithms, ref), paired_success_table(best, algorithms, ref),
+                   scene_clustered_table(best, algorithms, ref)]
     if any(a in COUNTERPARTS for a in algorithms):
         tables += [common_cost_table(best, algorithms, ref if ref in best else algorithms[0]),
                    counterpart_table(best, algorithms)]

@@ -92,3 +92,67 @@ class MeansTest(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class SignFlipTest(unittest.TestCase):
+    def test_hand_computed(self):
+        # [1, 2, 3]: the 8 sign patterns give |sum| 6, 4, 2, 0, 0, 2, 4, 6; |sum| >= 6 twice.
+        self.assertAlmostEqual(pgb_stats.sign_flip_test([1, 2, 3]), 2 / 8)
+        # [1, 2, 3, 4]: only all + and all - reach 10.
+        self.assertAlmostEqual(pgb_stats.sign_flip_test([1, 2, 3, 4]), 2 / 16)
+        # One scene that differs: every pattern has the same |sum|.
+        self.assertEqual(pgb_stats.sign_flip_test([0, 0, -0.1, 0]), 1.0)
+        self.assertEqual(pgb_stats.sign_flip_test([]), 1.0)
+
+    def _scipy(self, d):
+        res = stats.permutation_test((np.asarray(d),), lambda x: np.mean(x), vectorized=False,
+                                     permutation_type="samples", n_resamples=np.inf,
+                                     alternative="two-sided")
+        return float(res.pvalue)
+
+    def test_exact_against_scipy(self):
+        rng = np.random.default_rng(3)
+        d = rng.normal(0.2, 1.0, size=10)
+        self.assertAlmostEqual(pgb_stats.sign_flip_test(d), self._scipy(d), places=10)
+
+    def test_monte_carlo_against_scipy_exact(self):
+        rng = np.random.default_rng(4)
+        d = rng.normal(0.35, 1.0, size=18)  # above SIGN_FLIP_EXACT_MAX: random patterns
+        self.assertGreater(d.size, pgb_stats.SIGN_FLIP_EXACT_MAX)
+        self.assertAlmostEqual(pgb_stats.sign_flip_test(d), self._scipy(d), delta=0.01)
+
+
+class ClusterBootstrapTest(unittest.TestCase):
+    def test_two_clusters_by_hand(self):
+        # Scene A: the reference succeeds in both cases and the other in neither; scene B: both
+        # fail twice. Resamples AA, AB, BA, BB give 1, 1/2, 1/2, 0 (probabilities 1/4, 1/2,
+        # 1/4): the 2.5 and 97.5 percentiles are 0 and 1, the estimate 1/2.
+        est, lo, hi = pgb_stats.success_difference_clustered([([1, 1], [0, 0]), ([0, 0], [0, 0])])
+        self.assertEqual((est, lo, hi), (0.5, 0.0, 1.0))
+
+    def test_one_case_per_cluster_is_the_case_bootstrap(self):
+        rng = np.random.default_rng(5)
+        a = rng.normal(10.0, 2.0, size=40)
+        b = rng.normal(11.0, 2.0, size=40)
+        est, lo, hi = pgb_stats.cost_ratio_clustered([([x], [y]) for x, y in zip(a, b)])
+        self.assertAlmostEqual(est, a.mean() / b.mean())
+        ref = stats.bootstrap((a, b), lambda x, y: np.mean(x) / np.mean(y), paired=True,
+                              vectorized=False, n_resamples=4000, method="percentile",
+                              random_state=np.random.default_rng(6)).confidence_interval
+        self.assertAlmostEqual(lo, ref.low, delta=0.01)
+        self.assertAlmostEqual(hi, ref.high, delta=0.01)
+
+    def test_clusters_widen_the_interval(self):
+        # Twelve scenes of ten cases each, every case of a scene alike: the scene, not the case,
+        # is the unit, and the interval is that of twelve trials, not of 120.
+        rng = np.random.default_rng(7)
+        scenes = [([int(v)] * 10, [0] * 10) for v in rng.integers(0, 2, size=12)]
+        _, lo, hi = pgb_stats.success_difference_clustered(scenes)
+        flat = [([x], [y]) for a, b in scenes for x, y in zip(a, b)]
+        _, flo, fhi = pgb_stats.success_difference_clustered(flat)
+        self.assertGreater(hi - lo, 2.5 * (fhi - flo))
+
+    def test_seeded(self):
+        c = [([1, 0, 1], [0, 0, 1]), ([1, 1], [1, 0]), ([0], [1]), ([1, 1, 1], [0, 1, 1])]
+        self.assertEqual(pgb_stats.success_difference_clustered(c),
+                         pgb_stats.success_difference_clustered(c))
