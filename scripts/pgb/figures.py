@@ -1,5 +1,6 @@
 """plot.py's figures in the manner of the paper: Fig. 6 (H1: success rate, cost on the common
-successes, planning time) and Fig. 8 (H2: total cost against α), per task."""
+successes, planning time) and Fig. 8 (H2: total cost against α), per task; and the two read
+first: the per-scene forest plot of H1's success difference and the failure modes."""
 
 import math
 import os
@@ -17,6 +18,8 @@ from .style import ALGORITHM_COLORS  # noqa: E402
 # Figure sizes in inches; the PNG is (width * dpi) x (height * dpi) pixels.
 FIG6_SIZE = (12.0, 4.0)
 FIG8_SIZE = (6.0, 4.5)
+FOREST_WIDTH = 7.0  # inches; 0.3 inch a scene row, plus 1.4 for the pooled row and the axes
+FAILURES_SIZE = (8.0, 4.0)
 COST_MAP_COLOR = "#a6dba0"  # light green, as the paper's Fig. 6(c)
 
 
@@ -151,6 +154,82 @@ def fig8(runs, task: str, path: str, dpi: float, common: bool) -> str:
     return f"{len(curves)} algorithms, n per alpha in [{ns[0] if ns else 0}, {ns[-1] if ns else 0}]"
 
 
+def forest(runs, task: str, path: str, dpi: float, ref: str = records.REFERENCE_ALGORITHM,
+           other: str = "startset_chomp") -> str:
+    """Each scene's success difference ref - other (percentage points) on its paired cases with
+    a 95% bootstrap interval over the scene's cases, sorted, and the pooled difference with
+    its scene-clustered interval (stats.success_difference_clustered)."""
+    best = groups.best_per_case(runs)
+    by_scene = {}
+    for c in groups.common_cases(best, [ref, other]):
+        by_scene.setdefault(c[0], []).append(c)
+    rows = []
+    for scene, cs in by_scene.items():
+        a = [int(best[ref][c].success) for c in cs]
+        b = [int(best[other][c].success) for c in cs]
+        est, lo, hi = stats.success_difference_clustered([([x], [y]) for x, y in zip(a, b)])
+        rows.append((est, scene, lo, hi, len(cs)))
+    rows.sort()
+    pooled = stats.success_difference_clustered(
+        [([int(best[ref][c].success) for c in cs], [int(best[other][c].success) for c in cs])
+         for cs in by_scene.values()])
+    height = (3 * (len(rows) + 1) + 14) / 10.0  # exact in tenths: the PNG height is whole
+    fig, ax = plt.subplots(figsize=(FOREST_WIDTH, height), dpi=dpi)
+    ys = np.arange(len(rows), 0, -1)
+    for y, (est, scene, lo, hi, n) in zip(ys, rows):
+        ax.plot([100 * lo, 100 * hi], [y, y], color="0.35", lw=1.2)
+        ax.plot(100 * est, y, "s", color=color(ref, 0), ms=5)
+    est, lo, hi = pooled
+    ax.plot([100 * lo, 100 * hi], [0, 0], color="black", lw=2.0)
+    ax.plot(100 * est, 0, "D", color="black", ms=7)
+    ax.axvline(0.0, color="0.5", lw=0.8, ls="--")
+    ax.set_yticks([*ys, 0])
+    ax.set_yticklabels([f"{r[1]} ({r[4]})" for r in rows] + ["pooled, scene-clustered"], fontsize=8)
+    ax.set_xlabel(f"success difference, {groups.label(ref)} − {groups.label(other)}\n"
+                  "(percentage points; 95% bootstrap intervals)", fontsize=8)
+    ax.set_title(f"{task}: {runs[0].protocol}, per scene (cases) and pooled", fontsize=10)
+    ax.grid(axis="x", alpha=0.3)
+    fig.subplots_adjust(left=0.27, right=0.97, bottom=0.9 / height, top=1 - 0.5 / height)
+    fig.savefig(path, dpi=dpi)
+    plt.close(fig)
+    return f"{len(rows)} scenes, pooled {100 * est:+.1f} pp [{100 * lo:+.1f}, {100 * hi:+.1f}]"
+
+
+def failures(runs, task: str, path: str, dpi: float) -> str:
+    """Per algorithm, the best run of each case by status: successes and each failure mode,
+    stacked."""
+    best = groups.best_per_case(runs)
+    algorithms = groups.order_algorithms(best)
+    modes = sorted({r.status for a in algorithms for r in best[a].values() if not r.success})
+    fig, ax = plt.subplots(figsize=FAILURES_SIZE, dpi=dpi)
+    xs = np.arange(len(algorithms))
+    bottom = np.zeros(len(algorithms))
+    cmap = plt.get_cmap("tab10")
+    for i, mode in enumerate(modes):
+        counts = np.array([sum(1 for r in best[a].values() if not r.success and r.status == mode)
+                           for a in algorithms], dtype=float)
+        ax.bar(xs, counts, bottom=bottom, color=cmap(i % 10), edgecolor="black", linewidth=0.5,
+               label=mode)
+        bottom += counts
+    for x, a, total in zip(xs, algorithms, bottom):
+        ax.text(x, total, f"{int(total)} of {len(best[a])}", ha="center", va="bottom", fontsize=8)
+    ax.set_xticks(xs)
+    ax.set_xticklabels([short_label(a) for a in algorithms], fontsize=8)
+    ax.set_ylabel("failed cases")
+    ax.set_title(f"{task}: {runs[0].protocol}, failure modes (the best run of each case)",
+                 fontsize=10)
+    if modes:
+        ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    else:
+        ax.text(0.5, 0.5, "no failed cases", ha="center", va="center", transform=ax.transAxes)
+    ax.set_ylim(0, max(1.0, float(bottom.max()) * 1.15) if len(bottom) else 1.0)
+    ax.grid(axis="y", alpha=0.3)
+    fig.subplots_adjust(left=0.09, right=0.78, bottom=0.17, top=0.9)
+    fig.savefig(path, dpi=dpi)
+    plt.close(fig)
+    return f"{len(algorithms)} algorithms, {len(modes)} failure modes"
+
+
 def plot(path: str, out: str, dpi: float, h1_protocol: str, fig8_common: bool) -> int:
     """Fig. 6 and Fig. 8 of every task of ``path`` (a run directory or its runs.jsonl) into
     ``out`` (default DIR/figures); a figure without runs of its protocol is skipped with a
@@ -170,6 +249,12 @@ def plot(path: str, out: str, dpi: float, h1_protocol: str, fig8_common: bool) -
             if h1:
                 fig_path = os.path.join(outdir, f"fig6_{task}.png")
                 print(f"wrote {fig_path} ({fig6(h1, task, fig_path, dpi)})")
+                fig_path = os.path.join(outdir, f"failures_{task}.png")
+                print(f"wrote {fig_path} ({failures(h1, task, fig_path, dpi)})")
+                algs = {r.algorithm for r in h1}
+                if {records.REFERENCE_ALGORITHM, "startset_chomp"} <= algs:
+                    fig_path = os.path.join(outdir, f"forest_{task}.png")
+                    print(f"wrote {fig_path} ({forest(h1, task, fig_path, dpi)})")
             else:
                 print(f"skipping Fig. 6 for {task}: no {h1_protocol} runs")
             sweep = [r for r in runs if r.task == task and r.protocol == "alpha_sweep"]

@@ -28,6 +28,10 @@ class PlotTest(unittest.TestCase):
         figs = os.path.join(self.dir, "figures")
         self.check_png(os.path.join(figs, "fig6_book.png"), (1200, 400))
         self.check_png(os.path.join(figs, "fig8_book.png"), (600, 450))
+        # The failure modes, and the forest plot: a row per scene (three) and the pooled row.
+        self.check_png(os.path.join(figs, "failures_book.png"), (800, 400))
+        self.check_png(os.path.join(figs, "forest_book.png"), (700, 260))
+        self.assertIn("forest_book.png (3 scenes, pooled", res.stdout)
 
     def test_dpi_out_and_all_successes(self):
         synth.write_dir(self.dir, synth.generate(rng_seed=4, scenes=2, seeds=4))
