@@ -29,6 +29,9 @@ MANIFEST_KEYS = ("tool", "tool_version", "git_sha", "command_line", "config_hash
 CAPTIONS = [
     ("fig6_", "Fig. 6 (H1): success rate with Wilson 95 % intervals, cost on the common successes, planning time."),
     ("fig8_", "Fig. 8 (H2): total cost against α, mean and 95 % CI."),
+    ("failures_", "Failure modes: per algorithm the failed cases (the best run of each) by status."),
+    ("forest_", "H1 by scene: each scene's success difference Reconfiguration − Start-Set CHOMP with a "
+                "95 % bootstrap interval over its cases, and the pooled scene-clustered estimate."),
     ("fig9_", "Fig. 9: the drill's start o_s (green), the optimiser's steps and o_τ per weighting."),
     ("drill_sweep", "The drill sweep on the scenes: o_s and o_τ of every weighting, seen from above."),
     ("scenes", "The scenes from above (Fig. 4): table, obstacles, the robot's fixed parts, the object's start "
