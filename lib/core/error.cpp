@@ -12,12 +12,29 @@ std::string SourceLocation::str() const {
   return s;
 }
 
+std::string printable(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c >= 0x20 && c != 0x7f) {
+      out += ch;  // printable ASCII, and the bytes of UTF-8 sequences as they are
+    } else {
+      static const char kHex[] = "0123456789abcdef";
+      out += "\\x";
+      out += kHex[c >> 4];
+      out += kHex[c & 0xf];
+    }
+  }
+  return out;
+}
+
 InputError::InputError(SourceLocation where, const std::string& message)
-    : std::runtime_error(where.str().empty() ? message : where.str() + ": " + message),
+    : std::runtime_error(printable(where.str().empty() ? message : where.str() + ": " + message)),
       where_(std::move(where)),
-      message_(message) {}
+      message_(printable(message)) {}
 
 InputError::InputError(const std::string& message)
-    : std::runtime_error(message), message_(message) {}
+    : std::runtime_error(printable(message)), message_(printable(message)) {}
 
 }  // namespace pgb

@@ -27,7 +27,11 @@ struct SourceLocation {
 };
 
 /// Thrown for any malformed user input (scene, seed, config or sweep file, CLI value).
-/// what() is the full message: "<file>:<line>:<col>: <key>: <message>".
+/// Text with every control byte (below 0x20, and 0x7f) written as \xNN: input quoted in a
+/// message (a binary file's bytes) can neither cut it at a NUL nor break the terminal.
+std::string printable(const std::string& text);
+
+/// what() is the full message: "<file>:<line>:<col>: <key>: <message>", printable().
 class InputError : public std::runtime_error {
  public:
   InputError(SourceLocation where, const std::string& message);

@@ -1,6 +1,7 @@
 // The frames of header.frame_id: the world and the URDF links fixed to the chain's base.
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
 #include <deque>
 #include <filesystem>
 
@@ -26,6 +27,8 @@ Iso3 FrameTable::worldFrom(const YamlNode& frame_id) const {
       "world, an empty frame_id or a link of the URDF fixed to robot.base_link";
   if (!frame_id.isScalar()) frame_id.fail(what);
   const std::string name = frame_id.string();
+  const auto alias = aliases_.find(name);
+  if (alias != aliases_.end()) return alias->second;
   if (name == "world" || name.empty()) return Iso3::Identity();
 
   if (!links_) {
@@ -83,7 +86,33 @@ Iso3 FrameTable::worldFrom(const YamlNode& frame_id) const {
                             "\" between it and \"" + robot_.base_link + "\"");
   }
   frame_id.fail(what, "no link \"" + name + "\" in " +
-                          std::filesystem::path(robot_.urdf).filename().string());
+                          std::filesystem::path(robot_.urdf).filename().string() +
+                          "; a world file's own frame names are mapped onto the robot's by "
+                          "world.frames, e.g. frames: {" +
+                          name + ": " + robot_.base_link + "}");
+}
+
+void FrameTable::setAliases(const YamlNode& frames) {
+  if (!frames.isMap()) frames.fail("a map from a world file's frame names to the robot's");
+  const FrameTable robot_only(robot_);
+  std::map<std::string, Iso3> aliases;
+  const std::vector<std::string> names = frames.keys();
+  for (const std::string& name : names) {
+    const YamlNode target = frames.get(name);
+    if (name.empty()) target.fail("a frame name as the key", "the empty name is the world's");
+    if (!target.isScalar()) target.fail("the name of a robot frame (world or a link)");
+    const std::string to = target.string();
+    const bool chained = to != name && std::find(names.begin(), names.end(), to) != names.end();
+    try {
+      aliases[name] = robot_only.worldFrom(target);
+    } catch (const InputError& e) {
+      if (!chained) throw;
+      throw InputError(e.where(), e.message() + " (aliases do not chain: \"" + to +
+                                      "\" is itself a name of world.frames)");
+    }
+  }
+  links_ = robot_only.links_;
+  aliases_ = std::move(aliases);
 }
 
 }  // namespace scene_detail

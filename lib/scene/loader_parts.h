@@ -23,6 +23,11 @@ class FrameTable {
   /// world <- the frame named by the scalar `frame_id`; fails at it for a name that is not a
   /// link of the URDF or a link that a movable joint separates from robot.base_link.
   Iso3 worldFrom(const YamlNode& frame_id) const;
+  /// world.frames: a map from a world file's frame names to the robot's (world, or a link
+  /// fixed to robot.base_link). Each target is resolved here (failing at it); a name of the
+  /// map then reads as its target wherever a frame_id names it, before the URDF's links.
+  /// Aliases do not chain: a target must be a frame of the robot.
+  void setAliases(const YamlNode& frames);
 
  private:
   struct Links {
@@ -32,6 +37,7 @@ class FrameTable {
   };
   const RobotSpec& robot_;
   mutable std::shared_ptr<const Links> links_;
+  std::map<std::string, Iso3> aliases_;  ///< world <- the frame of each alias
 };
 
 /// What the world section needs beyond its node: where relative include paths start and

@@ -286,9 +286,13 @@ void readInclude(const YamlNode& file, const std::optional<YamlNode>& offset_nod
 
 }  // namespace
 
-std::vector<CollisionObject> readWorld(const YamlNode& world, const WorldContext& context) {
+std::vector<CollisionObject> readWorld(const YamlNode& world, const WorldContext& given) {
   if (!world.isMap()) world.fail("a map {collision_objects, file}");
-  world.checkKeys({"collision_objects", "file", "offset"});
+  world.checkKeys({"collision_objects", "file", "offset", "frames"});
+  FrameTable frames = *given.frames;
+  if (auto f = world.find("frames")) frames.setAliases(*f);
+  WorldContext context = given;
+  context.frames = &frames;
   std::vector<Read> read;
   const auto file = world.find("file");
   const auto offset = world.find("offset");

@@ -126,5 +126,15 @@ TEST(Error, MessageNamesLocation) {
   EXPECT_STREQ(e.what(), "scenes/a.yaml:14:7: object.size: expected 3 positive numbers");
 }
 
+// A binary file's bytes quoted in a message: a NUL must not end what(), a control byte must
+// not reach the terminal as it is; UTF-8 stays as it is.
+TEST(Error, ControlBytesInAMessageAreEscaped) {
+  const std::string got("a\0b\x1b[31m\x7f\xc3\xa9", 11);
+  InputError e(SourceLocation{"w.scene", 2, 1, "key"}, "expected x, got " + got + ", in y");
+  EXPECT_STREQ(e.what(), "w.scene:2:1: key: expected x, got a\\x00b\\x1b[31m\\x7f\xc3\xa9, in y");
+  EXPECT_EQ(e.message(), "expected x, got a\\x00b\\x1b[31m\\x7f\xc3\xa9, in y");
+  EXPECT_EQ(printable("tab\there"), "tab\\x09here");
+}
+
 }  // namespace
 }  // namespace pgb

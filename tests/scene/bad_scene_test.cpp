@@ -32,7 +32,7 @@ const BadCase kCases[] = {
     {"bad_constraint_type.yaml",
      "bad_constraint_type.yaml:49:9: constraint.type: expected one of edge, plane, got line"},
     {"bad_frame_id.yaml",
-     "bad_frame_id.yaml:12:26: world.collision_objects[0].header.frame_id: expected world, an empty frame_id or a link of the URDF fixed to robot.base_link, got map (no link \"map\" in tiny_arm.urdf)"},
+     "bad_frame_id.yaml:12:26: world.collision_objects[0].header.frame_id: expected world, an empty frame_id or a link of the URDF fixed to robot.base_link, got map (no link \"map\" in tiny_arm.urdf; a world file's own frame names are mapped onto the robot's by world.frames, e.g. frames: {map: base})"},
     {"bad_operation.yaml",
      "bad_operation.yaml:13:18: world.collision_objects[0].operation: expected add (or MoveIt's 0), got remove"},
     {"bad_symmetry.yaml",

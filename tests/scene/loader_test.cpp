@@ -338,8 +338,60 @@ TEST(ParseScene, FrameIdOfLinksFixedToTheChainBase) {
     parseScene(scene("map"), "f.yaml", kDir + "good");
     ADD_FAILURE() << "map accepted";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), expected + "map (no link \"map\" in mobile_arm.urdf)");
+    EXPECT_EQ(std::string(e.what()),
+              expected +
+                  "map (no link \"map\" in mobile_arm.urdf; a world file's own frame names are "
+                  "mapped onto the robot's by world.frames, e.g. frames: {map: torso})");
   }
+}
+
+// world.frames: a world file's frame names read as the robot's. A mapped name goes before a
+// link of the same name; targets are checked where they are written, and do not chain.
+TEST(ParseScene, FrameAliasesMapAWorldsFramesOntoTheRobots) {
+  const std::string robot = "{urdf: mobile_arm.urdf, base_link: torso, tip_link: tool}";
+  auto scene = [&](const std::string& frames, const std::string& frame) {
+    return mobileScene(robot, "  frames: " + frames + "\n  collision_objects:\n" +
+                                  std::string(kTable) +
+                                  "    - id: thing\n      header: {frame_id: " + frame +
+                                  "}\n      primitives: [{type: sphere, dimensions: [0.1]}]\n"
+                                  "      primitive_poses: [{}]\n");
+  };
+  // As in FrameIdOfLinksFixedToTheChainBase: laser in torso is T(0, -0.15, -0.3) Rz(90).
+  const Scene odom =
+      parseScene(scene("{odom: laser, map: world}", "odom"), "f.yaml", kDir + "good");
+  expectPose(objectById(odom, "thing").shapes[0].pose, Vec3(0, -0.15, -0.3), rotZ(M_PI / 2), 1e-12);
+  const Scene map = parseScene(scene("{odom: laser, map: world}", "map"), "f.yaml", kDir + "good");
+  expectPose(objectById(map, "thing").shapes[0].pose, Vec3::Zero(), Mat3::Identity());
+  // base_link is a link of the URDF (in torso at (0, 0.05, -0.4)); mapped, it is torso.
+  const Scene root = parseScene(scene("{base_link: torso}", "base_link"), "f.yaml", kDir + "good");
+  expectPose(objectById(root, "thing").shapes[0].pose, Vec3::Zero(), Mat3::Identity());
+  // An unmapped name still reads as the URDF's link.
+  const Scene laser = parseScene(scene("{odom: torso}", "laser"), "f.yaml", kDir + "good");
+  expectPose(objectById(laser, "thing").shapes[0].pose, Vec3(0, -0.15, -0.3), rotZ(M_PI / 2),
+             1e-12);
+
+  auto refusal = [&](const std::string& frames) {
+    try {
+      parseScene(scene(frames, "a"), "f.yaml", kDir + "good");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const std::string target =
+      ": world.frames.a: expected world, an empty frame_id or a link of the URDF fixed to "
+      "robot.base_link, got ";
+  EXPECT_EQ(refusal("{a: b, b: a}"),
+            "f.yaml:4:15" + target +
+                "b (no link \"b\" in mobile_arm.urdf; a world file's own frame names are mapped "
+                "onto the robot's by world.frames, e.g. frames: {b: torso}) (aliases do not chain: "
+                "\"b\" is itself a name of world.frames)");
+  EXPECT_EQ(refusal("{a: forearm}"),
+            "f.yaml:4:15" + target +
+                "forearm (\"forearm\" moves with the joint \"shoulder\" between it and \"torso\")");
+  EXPECT_EQ(refusal("[base_link]"),
+            "f.yaml:4:11: world.frames: expected a map from a world file's frame names to the "
+            "robot's, got [base_link]");
 }
 
 // A MoveIt .scene file in the newer format (object poses, subframes), placed by an offset,
