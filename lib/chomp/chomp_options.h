@@ -63,7 +63,7 @@ struct ChompOptions {
   int recovery_iterations = 20;
   /// Each recovery first moves the interior waypoints by a smooth random displacement whose
   /// largest joint motion is this, rad (ChompProblem::recovery_seed); 0 = none.
-  double recovery_perturbation_rad = 0.0;
+  double recovery_perturbation_rad = 1.0;
 
   /// The fields above but smoothness (read and echoed by name), as the config's `chomp` map
   /// names them (core/option_table.h); start_cost_weight is the runner's, not settable.

@@ -24,6 +24,7 @@ ChompWorkspace::ChompWorkspace(const ChompProblem& p, const ChompOptions& o)
       metric(o.n_points, p.startFree(), o.smoothness),
       spheres(*p.spheres),
       kin(model, 1, 0),
+      fine_kin(model, 1, 0),
       scratch(model) {
   if (p.startFree())
     fixed_metric = std::make_unique<SmoothnessMetric>(o.n_points, false, o.smoothness);
@@ -57,6 +58,11 @@ ChompWorkspace::ChompWorkspace(const ChompProblem& p, const ChompOptions& o)
   if (p.start_cost && !p.constraint && !p.object)
     throw InputError("ChompProblem.start_cost: needs a constraint or an object (the grasp)");
   kin = TrajectoryKinematics(model, o.n_points, static_cast<int>(spheres.size()));
+  fine_kin = TrajectoryKinematics(model, 0, static_cast<int>(spheres.size()));
+  if (!(p.check_step_rad > 0.0))
+    throw InputError("ChompProblem.check_step_rad: expected > 0, got " +
+                     std::to_string(p.check_step_rad));
+  collision_step_rad = 2.0 * p.check_step_rad;
   if (p.sdf) {
     ObstacleTermConfig cfg;
     cfg.sdf = p.sdf;
@@ -68,10 +74,11 @@ ChompWorkspace::ChompWorkspace(const ChompProblem& p, const ChompOptions& o)
     cfg.weight = o.obstacle_weight;
     obstacle = std::make_unique<ObstacleCost>(model, spheres, cfg, o.n_points);
   }
-  if (o.self_weight > 0.0)
-    self = std::make_unique<SelfCollisionCost>(model, spheres,
-                                               selfCollisionPairs(model, spheres, is_object, touch),
-                                               o.self_epsilon_m, o.self_weight);
+  if (o.self_weight > 0.0) {
+    const auto pairs = selfCollisionPairs(model, spheres, is_object, touch);
+    self =
+        std::make_unique<SelfCollisionCost>(model, spheres, pairs, o.self_epsilon_m, o.self_weight);
+  }
   if (metric.startFree()) g0 = metric.inverseColumn(0);
   const int N = o.n_points, n = model.dof();
   grad.setZero(N, n);
@@ -103,8 +110,21 @@ ChompCosts ChompWorkspace::evaluate(const MatX& xi, MatX* g, VecX* sg) {
     metric.gradient(xi, smooth_grad);
     *g = smooth_grad;
   }
-  if (obstacle) c.obstacle = obstacle->evaluate(kin, f0, g);
-  if (self) c.self = self->evaluate(kin, f0, g);
+  // The collision terms, on the refinement of a trajectory with a segment longer than the
+  // checker sees as one (lib/chomp/README.md "Long segments"), their gradient folded back.
+  const bool refine = (obstacle || self) && refineTrajectory(xi, collision_step_rad, refined);
+  const TrajectoryKinematics& ck = refine ? fine_kin : kin;
+  MatX* cg = g;
+  if (refine) {
+    updateKinematics(model, refined.points, spheres, fine_kin);
+    if (g) {
+      fine_grad.setZero(refined.points.rows(), model.dof());
+      cg = &fine_grad;
+    }
+  }
+  if (obstacle) c.obstacle = obstacle->evaluate(ck, f0, cg);
+  if (self) c.self = self->evaluate(ck, f0, cg);
+  if (refine && g) foldRefinedGradient(refined, fine_grad, f0, static_cast<int>(xi.rows()) - 2, *g);
   if (sg) sg->setZero(model.dof());
   if (problem.start_cost && options.start_cost_weight > 0.0) {
     const double w = options.start_cost_weight;

@@ -40,6 +40,14 @@ class ChompWorkspace {
   std::vector<BodySphere> spheres;  ///< body spheres, then the object's
   std::vector<char> is_object;
   TrajectoryKinematics kin;
+  /// The collision terms' refinement of a trajectory with a segment longer than
+  /// collision_step_rad (refineTrajectory()), its kinematics and gradient rows.
+  RefinedTrajectory refined;
+  TrajectoryKinematics fine_kin;
+  MatX fine_grad;
+  /// Twice the checker's step (ChompProblem::check_step_rad): the longest joint motion of a
+  /// segment the collision terms charge as it is.
+  double collision_step_rad = 0.08;
   std::unique_ptr<ObstacleCost> obstacle;   ///< null without an SDF
   std::unique_ptr<SelfCollisionCost> self;  ///< null when self_weight is 0
   VecX g0;                                  ///< A_s^-1 e_0 (start free only)

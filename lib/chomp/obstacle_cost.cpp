@@ -31,23 +31,15 @@ double crossings(bool in_a, bool in_b) { return in_a && in_b ? 0.0 : (in_a || in
 ObstacleCost::ObstacleCost(const RobotModel& model, const std::vector<BodySphere>& spheres,
                            ObstacleTermConfig config, int n_points)
     : model_(model), spheres_(spheres), cfg_(std::move(config)), n_(n_points) {
-  const size_t m = static_cast<size_t>(n_points) * spheres.size();
-  cost_.assign(m, 0.0);
-  dir_.assign(m, Vec3::Zero());
+  reserve(n_points);
   bound_.assign(spheres.size(), 0.0);
   inside_.assign(spheres.size(), 0);
-  slope_.assign(m, 0);
-  active_.assign(m, 0);
   force_.assign(static_cast<size_t>(model.dof()) + 1, Vec3::Zero());
   moment_.assign(static_cast<size_t>(model.dof()) + 1, Vec3::Zero());
-  mid_dir_.assign(m, Vec3::Zero());
-  seg_len_.assign(m, 0.0);
-  seg_charge_.assign(m, 0.0);
   J_.resize(3, model.dof());
   cfg_.is_object.resize(spheres.size(), 0);
   for (size_t u = cfg_.support_radius.size(); u < spheres.size(); ++u)
     cfg_.support_radius.push_back(spheres[u].radius);
-  mid_slope_.assign(m, 0);
   key_.assign(spheres.size(), 0.0);
   // The moving spheres of each frame move rigidly: one group per frame, centred on the
   // mean of its members' centres.
@@ -76,6 +68,19 @@ ObstacleCost::ObstacleCost(const RobotModel& model, const std::vector<BodySphere
     gr.rho_max = std::max(gr.rho_max, rho_[u]);
   }
   group_state_.assign(2 * groups_.size(), GroupState{});
+}
+
+void ObstacleCost::reserve(int n_points) {
+  const size_t m = static_cast<size_t>(n_points) * spheres_.size();
+  if (m <= cost_.size()) return;
+  cost_.resize(m, 0.0);
+  dir_.resize(m, Vec3::Zero());
+  slope_.resize(m, 0);
+  active_.resize(m, 0);
+  mid_dir_.resize(m, Vec3::Zero());
+  seg_len_.resize(m, 0.0);
+  seg_charge_.resize(m, 0.0);
+  mid_slope_.resize(m, 0);
 }
 
 double ObstacleCost::clearance(int u, const Vec3& x, Vec3* g) const {
@@ -121,6 +126,8 @@ double ObstacleCost::clearance(int u, const Vec3& x, Vec3* g) const {
 // over many; the larger of the two is used.
 double ObstacleCost::evaluate(const TrajectoryKinematics& kin, int first_free, MatX* grad,
                               MatX* functional_grad) {
+  n_ = kin.points;
+  reserve(n_);
   const double f = costPass(kin);
   if (!grad && !functional_grad) return cfg_.weight * f;
   // Pass 2: gradient at every free waypoint t (rows of grad) from the segments it ends.

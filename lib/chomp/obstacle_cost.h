@@ -59,7 +59,8 @@ class ObstacleCost {
  public:
   ObstacleCost(const RobotModel& model, const std::vector<BodySphere>& spheres,
                ObstacleTermConfig config, int n_points);
-  /// Value over the segments [t, t+1], t in [0, N-2];
+  /// Value over the segments [t, t+1], t in [0, N-2], N = kin.points (any number: the
+  /// scratch grows when needed);
   /// adds weight * gradient (of the config's form) into the free rows [first_free, N-2] of
   /// grad when non-null, and weight * CHOMP's functional gradient into functional_grad when
   /// non-null (both from one pass).
@@ -69,12 +70,15 @@ class ObstacleCost {
   double clearance(int u, const Vec3& x, Vec3* gradient) const;
   /// The factor on the term (ObstacleTermConfig::weight); the collision recovery raises it.
   void setWeight(double weight) { cfg_.weight = weight; }
+  /// The penalty's margin (ObstacleTermConfig::epsilon_m).
+  void setEpsilon(double epsilon_m) { cfg_.epsilon_m = epsilon_m; }
 
  private:
   const RobotModel& model_;
   const std::vector<BodySphere>& spheres_;
   ObstacleTermConfig cfg_;
-  int n_;
+  int n_;                      ///< waypoints of the last evaluation
+  void reserve(int n_points);  ///< scratch for n_points waypoints
   std::vector<double> cost_;   ///< c at waypoint t, sphere u (index t S + u)
   std::vector<Vec3> dir_;      ///< grad c there
   std::vector<Vec3> mid_dir_;  ///< grad c at the midpoint of segment [t, t+1]

@@ -42,7 +42,12 @@ SelfCollisionCost::SelfCollisionCost(const RobotModel& model,
                                      const std::vector<BodySphere>& spheres,
                                      std::vector<std::pair<int, int>> pairs, double epsilon_m,
                                      double weight)
-    : model_(model), spheres_(spheres), pairs_(std::move(pairs)), eps_(epsilon_m), weight_(weight) {
+    : model_(model),
+      spheres_(spheres),
+      pairs_(std::move(pairs)),
+      eps_(epsilon_m),
+      weight_(weight),
+      max_eps_(epsilon_m) {
   J_.resize(3, model.dof());
   // Groups: spheres of one link. The object's spheres sit on the holding link and join its
   // group; the bounding sphere is then looser but still conservative.
@@ -106,10 +111,25 @@ SelfCollisionCost::SelfCollisionCost(const RobotModel& model,
 }
 
 double SelfCollisionCost::evaluate(const TrajectoryKinematics& kin, int first_free, MatX* grad) {
-  const int last = static_cast<int>(kin.data.size()) - 2;
-  const double dt = 1.0 / (static_cast<double>(kin.data.size()) - 1.0);
+  const int N = kin.points;
+  const size_t n = static_cast<size_t>(N);
+  if (seg_len_.size() < n) {
+    seg_len_.resize(n);
+    penalty_.resize(n);
+  }
+  // l_t = |q_{t+1} - q_t|; waypoint t stands for half of each segment it ends: w_t.
+  for (int t = 0; t + 1 < N; ++t)
+    seg_len_[static_cast<size_t>(t)] =
+        (kin.data[static_cast<size_t>(t + 1)].q - kin.data[static_cast<size_t>(t)].q).norm();
+  auto weightAt = [&](int t) {
+    return 0.5 * ((t > 0 ? seg_len_[static_cast<size_t>(t - 1)] : 0.0) +
+                  (t + 1 < N ? seg_len_[static_cast<size_t>(t)] : 0.0));
+  };
   double f = 0.0;
-  for (int t = 0; t <= last; ++t) {
+  for (int t = 0; t < N; ++t) {
+    const double w = weightAt(t);
+    double C = 0.0;  // sum over the pairs of c at waypoint t
+    const bool with_gradient = grad && t >= first_free && t <= N - 2;
     const KinematicsData& data = kin.data[static_cast<size_t>(t)];
     for (size_t g = 0; g < groups_.size(); ++g)
       group_world_[g] = data.frames[static_cast<size_t>(groups_[g].frame)] * groups_[g].center;
@@ -132,16 +152,31 @@ double SelfCollisionCost::evaluate(const TrajectoryKinematics& kin, int first_fr
           if (sq >= reach * reach) continue;  // cheap rejection: most pairs are far apart
           const double dist = std::sqrt(sq);
           double slope = 0.0;
-          f += chompPenalty(dist - a.radius - b.radius, eps_, &slope) * dt;
-          if (!grad || t < first_free || dist < 1e-12) continue;
+          C += chompPenalty(dist - a.radius - b.radius, eps_, &slope);
+          if (!with_gradient || dist < 1e-12 || w == 0.0) continue;
           // d(dist)/dx_i = n, d(dist)/dx_j = -n.
-          const Vec3 g = (weight_ * slope * dt / dist) * diff;
+          const Vec3 g = (weight_ * slope * w / dist) * diff;
           pointJacobian(model_, data, a.frame, kin.center(t, i), J_);
           addJacobianTranspose(J_, g, *grad, t);
           pointJacobian(model_, data, b.frame, kin.center(t, j), J_);
           addJacobianTranspose(J_, -g, *grad, t);
         }
       }
+    }
+    penalty_[static_cast<size_t>(t)] = C;
+    f += w * C;
+  }
+  if (grad) {
+    // Through the lengths: f = sum_t l_t (C_t + C_{t+1}) / 2.
+    for (int t = 0; t + 1 < N; ++t) {
+      const double l = seg_len_[static_cast<size_t>(t)];
+      const double m =
+          0.5 * (penalty_[static_cast<size_t>(t)] + penalty_[static_cast<size_t>(t + 1)]);
+      if (m == 0.0 || l < 1e-12) continue;
+      const auto dq = (kin.data[static_cast<size_t>(t + 1)].q - kin.data[static_cast<size_t>(t)].q);
+      const double s = weight_ * m / l;
+      if (t >= first_free) grad->row(t).noalias() -= s * dq.transpose();
+      if (t + 1 >= first_free && t + 1 <= N - 2) grad->row(t + 1).noalias() += s * dq.transpose();
     }
   }
   return weight_ * f;

@@ -199,9 +199,18 @@ std::optional<InformedStart> informedStart(SceneSetup& setup, const std::string&
   // is kept when, put on the constraint piece, it is still within the limits and free of
   // collision (the fixed start of Pre-Grasp CHOMP cannot move out of a collision).
   bool reached = false, projected = false;
-  for (int tried = 0; tried < options.grasp_attempts; ++tried) {
-    const GoalSolution g =
-        ctx.solveGrasp(best->pose, tried == 0 ? seed.start : VecX(), rng, data, 1);
+  // The last candidate (after grasp_attempts IK problems): the collision-free grasp the
+  // surface's own sampling found at o_tau, which made the pose graspable.
+  for (int tried = 0; tried <= options.grasp_attempts; ++tried) {
+    GoalSolution g;
+    if (tried < options.grasp_attempts) {
+      g = ctx.solveGrasp(best->pose, tried == 0 ? seed.start : VecX(), rng, data, 1);
+    } else if (best->q.size() == ctx.model().dof()) {
+      g.q = best->q;
+      g.reachable = g.collision_free = true;
+    } else {
+      break;
+    }
     reached |= g.reachable;
     if (!g.collision_free) continue;
     // IK meets o_tau to its own tolerance (0.1 mm); Newton steps of eq. 11c on q_tau alone

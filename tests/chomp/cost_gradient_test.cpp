@@ -275,5 +275,112 @@ TEST(StartCost, LiftedGradientMatchesCentralDifferencesThroughFk) {
   }
 }
 
+// The self-collision term against a direct implementation of its header's sum: the pairs'
+// penalties at every waypoint, the goal's included, by the trapezoid rule along the
+// joint-space path (segment lengths |q_{t+1} - q_t|).
+TEST(SelfCollisionCost, ValueIsTheTrapezoidRuleAlongTheJointSpacePath) {
+  const RobotModel model = chompArm();
+  const auto spheres = testing::armSpheres(model);
+  const auto pairs = selfCollisionPairs(model, spheres, {}, {});
+  const double eps = 0.04;
+  SelfCollisionCost cost(model, spheres, pairs, eps, 3.0);
+  const int n = 21;
+  TrajectoryKinematics kin(model, n, static_cast<int>(spheres.size()));
+  const MatX xi = testing::curvedTrajectory(q({0, 0.3, 0, 2.2, 0, 1.9, 0}),
+                                            q({0.2, 0.2, 0.3, 2.45, 0.4, 2.2, 0}), n, 0.05);
+  updateKinematics(model, xi, spheres, kin);
+  const double f = cost.evaluate(kin, 0, nullptr);
+  std::vector<double> C(n, 0.0);
+  for (int t = 0; t < n; ++t)
+    for (const auto& [i, j] : pairs) {
+      const BodySphere &a = spheres[static_cast<size_t>(i)], &b = spheres[static_cast<size_t>(j)];
+      double slope;
+      C[static_cast<size_t>(t)] += chompPenalty(
+          (kin.center(t, i) - kin.center(t, j)).norm() - a.radius - b.radius, eps, &slope);
+    }
+  double direct = 0.0;
+  for (int t = 0; t + 1 < n; ++t)
+    direct += (xi.row(t + 1) - xi.row(t)).norm() * 0.5 *
+              (C[static_cast<size_t>(t)] + C[static_cast<size_t>(t + 1)]);
+  ASSERT_GT(direct, 0.0) << "the folded arm must come within the self margin";
+  EXPECT_NEAR(f, 3.0 * direct, 1e-12 * f);
+}
+
+// refineTrajectory: a segment whose largest joint motion L exceeds the step is cut into
+// ceil(L / step) equal parts on the joint-space line; the others are kept whole.
+TEST(RefineTrajectory, CutsLongSegmentsIntoEqualPartsOnTheJointSpaceLine) {
+  MatX xi(4, 2);
+  xi << 0.0, 0.0,  //
+      0.05, 0.02,  // 0.05: kept
+      0.05, 0.27,  // 0.25: 4 parts of 0.0625
+      -0.1, 0.27;  // 0.15: 2 parts
+  RefinedTrajectory r;
+  EXPECT_FALSE(refineTrajectory(xi, 0.3, r)) << "no segment is longer than 0.3";
+  ASSERT_TRUE(refineTrajectory(xi, 0.08, r));
+  ASSERT_EQ(r.points.rows(), 1 + 1 + 4 + 2);
+  const std::vector<int> segment{0, 1, 1, 1, 1, 2, 2, 3};
+  const std::vector<double> offset{0, 0, 0.25, 0.5, 0.75, 0, 0.5, 0};
+  for (int p = 0; p < r.points.rows(); ++p) {
+    const size_t ps = static_cast<size_t>(p);
+    EXPECT_EQ(r.segment[ps], segment[ps]) << p;
+    EXPECT_DOUBLE_EQ(r.offset[ps], offset[ps]) << p;
+    const int t = segment[ps];
+    const MatX expected = t + 1 < xi.rows()
+                              ? MatX((1 - offset[ps]) * xi.row(t) + offset[ps] * xi.row(t + 1))
+                              : MatX(xi.row(t));
+    EXPECT_LT((r.points.row(p) - expected).cwiseAbs().maxCoeff(), 1e-15) << p;
+    if (p + 1 < r.points.rows())
+      EXPECT_LE((r.points.row(p + 1) - r.points.row(p)).cwiseAbs().maxCoeff(), 0.08 + 1e-15);
+  }
+}
+
+// A trajectory with segments longer than twice the checker's step is charged by the collision
+// terms as the trajectory with those segments cut on the joint-space line: the same value as
+// a second workspace gives for that longer trajectory written out (every segment there short),
+// and a gradient that matches central differences.
+TEST(ChompWorkspace, LongSegmentsAreChargedOnTheirJointSpaceParts) {
+  ObstacleSetup s;
+  ChompProblem p;
+  p.model = &s.model;
+  p.spheres = &s.spheres;
+  p.sdf = &s.sdf;
+  p.check_step_rad = 0.04;
+  const VecX a = q({0.0, -0.2, 0.0, 0.3, 0.0, 0.2, 0.0}),
+             b = q({0.0, 0.9, 0.3, 0.9, 0.2, 0.6, 0.1});
+  // 7 waypoints on a straight line: every segment moves joint 1 by 1.1 / 6 = 0.183 rad, cut
+  // into 3 parts of 0.061 rad (<= 0.08).
+  const int n = 7, m = 3, fine = (n - 1) * m + 1;
+  ChompOptions o;
+  o.n_points = n;
+  p.goal = b;
+  ChompWorkspace coarse(p, o);
+  ChompOptions of = o;
+  of.n_points = fine;
+  ChompWorkspace written(p, of);
+  const MatX xi = straightLineTrajectory(a, b, n);
+  const ChompCosts c = coarse.evaluate(xi, nullptr);
+  const ChompCosts w = written.evaluate(straightLineTrajectory(a, b, fine), nullptr);
+  ASSERT_GT(w.obstacle, 1.0) << "the line must pass near the box";
+  EXPECT_NEAR(c.obstacle, w.obstacle, 1e-9 * w.obstacle);
+  EXPECT_NEAR(c.self, w.self, 1e-9 * std::max(1.0, w.self));
+  // Unrefined, the same 7 waypoints would be charged less: the parts matter here.
+  ObstacleCost plain(s.model, s.spheres, config(s.sdf, ObstacleGradient::Discrete), n);
+  TrajectoryKinematics kin(s.model, n, static_cast<int>(s.spheres.size()));
+  const double unrefined = s.value(plain, kin, xi, 1, nullptr) / 2.0 * o.obstacle_weight;
+  EXPECT_GT(std::abs(unrefined - c.obstacle), 1e-3 * c.obstacle);
+
+  // The gradient of a bent trajectory with long segments (fixed start: rows 1..N-2).
+  const MatX bent = testing::curvedTrajectory(a, b, n, 0.2);
+  MatX g = MatX::Zero(n, 7);
+  coarse.evaluate(bent, &g);
+  const MatX num = testing::numericGradient(
+      [&](const MatX& x) {
+        const ChompCosts k = coarse.evaluate(x, nullptr);
+        return k.obstacle + k.self + k.smoothness;
+      },
+      bent, 1);
+  EXPECT_LT((g - num).cwiseAbs().maxCoeff(), 1e-5 * g.cwiseAbs().maxCoeff());
+}
+
 }  // namespace
 }  // namespace pgb
