@@ -173,14 +173,16 @@ const TaskContext::DistanceFields& TaskContext::fields() const {
                            " were released");
   std::call_once(fields_->once, [&] {
     DistanceFields& f = *fields_;
-    f.all = DistanceField::build(scene_.world, options_.sdf);
     std::vector<CollisionObject> others, support;
     for (const CollisionObject& o : scene_.world)
       (o.id == scene_.support.id ? support : others).push_back(o);
+    // The three on the grid of the whole world; the whole world's is the smaller of the
+    // other two voxel by voxel (what building it would give), so the world is sampled once.
     SdfOptions same_grid = options_.sdf;
-    same_grid.bounds = f.all.bounds();
+    same_grid.bounds = DistanceField::gridBounds(scene_.world, options_.sdf);
     f.without_support = DistanceField::build(others, same_grid);
     f.support = DistanceField::build(support, same_grid);
+    f.all = DistanceField::minimum(f.without_support, f.support);
   });
   return *fields_;
 }

@@ -1,9 +1,11 @@
 #include "world/distance_field.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/error.h"
 
@@ -14,7 +16,7 @@ namespace {
 // bounds or the resolution is far more likely than a real need.
 constexpr long long kMaxVoxels = 1LL << 26;
 // Voxels per brick edge for the build's culling (see build()).
-constexpr int kBrick = 8;
+constexpr int kBrick = 4;
 // Step of the central-difference gradient of the outside-grid fallback, m.
 constexpr double kFallbackStep = 1e-5;
 // Growth of each shape's bounding box before it bounds the distance from below, m.
@@ -148,38 +150,82 @@ Eigen::AlignedBox3d gridBox(const std::vector<Shape>& shapes, const SdfOptions& 
 }
 
 // The voxels [lo, hi) of a grid of n voxels from `origin` at `res`, from the shapes that can be
-// nearest anywhere in them. Each shape's signed distance d_s is 1-Lipschitz, so within a brick
-// of centre c and half diagonal h it lies in [d_s(c) - h, d_s(c) + h]. With
-// U = min_s d_s(c) + h, a shape whose lower bound d_s(c) - h >= U can never be the minimum
-// anywhere in the brick: skipping it leaves every voxel value exactly the min over all shapes.
-void sampleBrick(const std::vector<Prepared>& prims, const Eigen::Vector3i& lo,
-                 const Eigen::Vector3i& hi, const Eigen::Vector3i& n, const Vec3& origin,
-                 double res, std::vector<float>& values) {
-  std::vector<double> centre_dist(prims.size());
-  const Vec3 span = (hi - lo - Eigen::Vector3i::Ones()).cast<double>() * res;
-  const Vec3 centre = origin + lo.cast<double>() * res + 0.5 * span;
-  const double half_diag = 0.5 * span.norm();
-  double upper = kInf;
-  for (size_t s = 0; s < prims.size(); ++s) {
-    centre_dist[s] = prims[s].distance(centre);
-    upper = std::min(upper, centre_dist[s] + half_diag);
+// nearest anywhere in them, found by halving the region until it is at most a brick of kBrick^3
+// voxels. Each shape's signed distance d_s is 1-Lipschitz, so within a region of centre c and
+// half diagonal h it lies in [d_s(c) - h, d_s(c) + h]. With U = min_s d_s(c) + h over the
+// region's candidates, a shape whose lower bound d_s(c) - h >= U can never be the minimum
+// anywhere in it (nor in a part of it): dropping it leaves every voxel value exactly the min over
+// all shapes. A region's candidates are its parent's that survive this test, so the work per
+// region is its parent's candidates, and shapes far from a region are never looked at again.
+class BrickSampler {
+ public:
+  BrickSampler(const std::vector<Prepared>& prims, const Eigen::Vector3i& n, const Vec3& origin,
+               double res, std::vector<float>& values)
+      : prims_(prims), n_(n), origin_(origin), res_(res), values_(values) {}
+
+  void sample(const Eigen::Vector3i& lo, const Eigen::Vector3i& hi,
+              const std::vector<int>& parent) {
+    const Vec3 span = (hi - lo - Eigen::Vector3i::Ones()).cast<double>() * res_;
+    const Vec3 centre = origin_ + lo.cast<double>() * res_ + 0.5 * span;
+    const double half_diag = 0.5 * span.norm();
+    std::vector<double> centre_dist(parent.size());
+    double upper = kInf;
+    for (size_t k = 0; k < parent.size(); ++k) {
+      centre_dist[k] = prims_[static_cast<size_t>(parent[k])].distance(centre);
+      upper = std::min(upper, centre_dist[k] + half_diag);
+    }
+    std::vector<int> candidates;
+    for (size_t k = 0; k < parent.size(); ++k)
+      if (centre_dist[k] - half_diag < upper) candidates.push_back(parent[k]);
+    const Eigen::Vector3i size = hi - lo;
+    if ((size.array() <= kBrick).all()) return fill(lo, hi, candidates);
+    // Halve every axis longer than a brick, at a multiple of the brick.
+    std::array<std::array<int, 3>, 3> cuts{};  // per axis: lo, middle, hi
+    std::array<int, 3> parts{};
+    for (int a = 0; a < 3; ++a) {
+      const int bricks = (size[a] + kBrick - 1) / kBrick;
+      parts[static_cast<size_t>(a)] = bricks > 1 ? 2 : 1;
+      cuts[static_cast<size_t>(a)] = {lo[a], lo[a] + (bricks / 2) * kBrick, hi[a]};
+    }
+    for (int i = 0; i < parts[0]; ++i)
+      for (int j = 0; j < parts[1]; ++j)
+        for (int k = 0; k < parts[2]; ++k) {
+          const auto part = [&](int a, int w) {
+            const auto& c = cuts[static_cast<size_t>(a)];
+            return parts[static_cast<size_t>(a)] == 1
+                       ? std::make_pair(c[0], c[2])
+                       : std::make_pair(c[static_cast<size_t>(w)], c[static_cast<size_t>(w + 1)]);
+          };
+          const auto [x0, x1] = part(0, i);
+          const auto [y0, y1] = part(1, j);
+          const auto [z0, z1] = part(2, k);
+          sample(Eigen::Vector3i(x0, y0, z0), Eigen::Vector3i(x1, y1, z1), candidates);
+        }
   }
-  std::vector<const Prepared*> candidates;
-  for (size_t s = 0; s < prims.size(); ++s)
-    if (centre_dist[s] - half_diag < upper) candidates.push_back(&prims[s]);
-  for (int k = lo.z(); k < hi.z(); ++k) {
-    for (int j = lo.y(); j < hi.y(); ++j) {
-      const size_t row =
-          static_cast<size_t>(n.x()) * (static_cast<size_t>(j) + static_cast<size_t>(n.y()) * k);
-      for (int i = lo.x(); i < hi.x(); ++i) {
-        const Vec3 p = origin + Vec3(i, j, k) * res;
-        double d = kInf;
-        for (const Prepared* s : candidates) d = std::min(d, s->distance(p));
-        values[row + static_cast<size_t>(i)] = static_cast<float>(d);
+
+ private:
+  void fill(const Eigen::Vector3i& lo, const Eigen::Vector3i& hi,
+            const std::vector<int>& candidates) {
+    for (int k = lo.z(); k < hi.z(); ++k) {
+      for (int j = lo.y(); j < hi.y(); ++j) {
+        const size_t row = static_cast<size_t>(n_.x()) *
+                           (static_cast<size_t>(j) + static_cast<size_t>(n_.y()) * k);
+        for (int i = lo.x(); i < hi.x(); ++i) {
+          const Vec3 p = origin_ + Vec3(i, j, k) * res_;
+          double d = kInf;
+          for (int s : candidates) d = std::min(d, prims_[static_cast<size_t>(s)].distance(p));
+          values_[row + static_cast<size_t>(i)] = static_cast<float>(d);
+        }
       }
     }
   }
-}
+
+  const std::vector<Prepared>& prims_;
+  const Eigen::Vector3i n_;
+  const Vec3 origin_;
+  const double res_;
+  std::vector<float>& values_;
+};
 
 }  // namespace
 
@@ -190,6 +236,31 @@ void DistanceField::checkSize(const std::vector<CollisionObject>& objects,
   for (const auto& o : objects) shapes.insert(shapes.end(), o.shapes.begin(), o.shapes.end());
   const Eigen::AlignedBox3d box = gridBox(shapes, options);
   if (!box.isEmpty()) gridSize(box, options);
+}
+
+Eigen::AlignedBox3d DistanceField::gridBounds(const std::vector<CollisionObject>& objects,
+                                              const SdfOptions& options) {
+  options.validate();
+  std::vector<Shape> shapes;
+  for (const auto& o : objects) shapes.insert(shapes.end(), o.shapes.begin(), o.shapes.end());
+  const Eigen::AlignedBox3d box = gridBox(shapes, options);
+  if (box.isEmpty()) return box;
+  const Eigen::Vector3i n = gridSize(box, options);
+  return Eigen::AlignedBox3d(
+      box.min(), box.min() + (n - Eigen::Vector3i::Ones()).cast<double>() * options.resolution_m);
+}
+
+DistanceField DistanceField::minimum(const DistanceField& a, const DistanceField& b) {
+  const bool same_bounds = a.bounds_.isEmpty() == b.bounds_.isEmpty() &&
+                           (a.bounds_.isEmpty() || (a.bounds_.min() == b.bounds_.min() &&
+                                                    a.bounds_.max() == b.bounds_.max()));
+  if (a.n_ != b.n_ || a.res_ != b.res_ || !same_bounds)
+    throw std::logic_error("DistanceField::minimum: the fields are not on one grid");
+  DistanceField f = a;
+  f.shapes_.insert(f.shapes_.end(), b.shapes_.begin(), b.shapes_.end());
+  f.shape_boxes_.insert(f.shape_boxes_.end(), b.shape_boxes_.begin(), b.shape_boxes_.end());
+  for (size_t i = 0; i < f.values_.size(); ++i) f.values_[i] = std::min(f.values_[i], b.values_[i]);
+  return f;
 }
 
 DistanceField DistanceField::build(const std::vector<CollisionObject>& objects,
@@ -217,16 +288,13 @@ DistanceField DistanceField::build(const std::vector<CollisionObject>& objects,
       static_cast<size_t>(f.n_.x()) * static_cast<size_t>(f.n_.y()) * static_cast<size_t>(f.n_.z()),
       static_cast<float>(kInf));
   if (f.shapes_.empty()) return f;
-  // Exact culling per brick of kBrick^3 voxels (sampleBrick).
+  // Exact culling over halved regions down to bricks of kBrick^3 voxels (BrickSampler).
   std::vector<Prepared> prims;
   for (const auto& s : f.shapes_) prims.emplace_back(s);
-  for (int bk = 0; bk < f.n_.z(); bk += kBrick)
-    for (int bj = 0; bj < f.n_.y(); bj += kBrick)
-      for (int bi = 0; bi < f.n_.x(); bi += kBrick) {
-        const Eigen::Vector3i lo(bi, bj, bk);
-        const Eigen::Vector3i hi = (lo + Eigen::Vector3i::Constant(kBrick)).cwiseMin(f.n_);
-        sampleBrick(prims, lo, hi, f.n_, f.bounds_.min(), f.res_, f.values_);
-      }
+  std::vector<int> all(prims.size());
+  for (size_t s = 0; s < prims.size(); ++s) all[s] = static_cast<int>(s);
+  BrickSampler(prims, f.n_, f.bounds_.min(), f.res_, f.values_)
+      .sample(Eigen::Vector3i::Zero(), f.n_, all);
   return f;
 }
 

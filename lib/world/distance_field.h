@@ -35,6 +35,14 @@ class DistanceField {
                              const SdfOptions& options);
   /// The InputError build() would throw for the size of the grid, without building it.
   static void checkSize(const std::vector<CollisionObject>& objects, const SdfOptions& options);
+  /// The grid build() would make: bounds() of its field (empty for no shapes).
+  static Eigen::AlignedBox3d gridBounds(const std::vector<CollisionObject>& objects,
+                                        const SdfOptions& options);
+  /// The field of the shapes of both: voxel by voxel the smaller value, which is the field
+  /// build() would make of all of them (the minimum over shapes, rounded to float once either
+  /// way). The two must be on one grid (built with the same bounds and resolution); a
+  /// std::logic_error otherwise.
+  static DistanceField minimum(const DistanceField& a, const DistanceField& b);
 
   /// Interpolated signed distance at p (m); gradient (unit-ish, m/m) when non-null. A field
   /// of no shapes is +infinity everywhere, with a zero gradient.

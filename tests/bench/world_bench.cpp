@@ -44,6 +44,31 @@ void BM_SdfBuild(benchmark::State& state) {
 }
 BENCHMARK(BM_SdfBuild)->Unit(benchmark::kMillisecond);
 
+// A large world: state.range(0) boxes of 2-6 cm scattered over a 3 x 3 x 1.5 m region (a
+// cluttered room's worth of small objects, as a large MoveIt .scene holds), at 2 cm.
+void BM_SdfBuildClutter(benchmark::State& state) {
+  pgb::Rng rng(5);
+  std::vector<CollisionObject> w;
+  for (int i = 0; i < state.range(0); ++i) {
+    const double a = rng.uniform(0.02, 0.06);
+    w.push_back(
+        {"b" + std::to_string(i),
+         {Shape::box(Vec3(a, a, a), makePose(rng.uniform(0, 3), rng.uniform(0, 3),
+                                             rng.uniform(0, 1.5), 0, 0, rng.uniform(-3, 3)))}});
+  }
+  pgb::SdfOptions opt;
+  opt.resolution_m = 0.02;
+  for (auto _ : state) benchmark::DoNotOptimize(pgb::DistanceField::build(w, opt));
+  state.counters["voxels"] = pgb::DistanceField::build(w, opt).size().prod();
+}
+BENCHMARK(BM_SdfBuildClutter)
+    ->Name("BM_SdfBuild/boxes")
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+
 void BM_SdfLookup(benchmark::State& state) {
   const auto f = pgb::DistanceField::build(bookScene(), pgb::SdfOptions());
   pgb::Rng rng(1);

@@ -329,8 +329,9 @@ TEST(RefineTrajectory, CutsLongSegmentsIntoEqualPartsOnTheJointSpaceLine) {
                               ? MatX((1 - offset[ps]) * xi.row(t) + offset[ps] * xi.row(t + 1))
                               : MatX(xi.row(t));
     EXPECT_LT((r.points.row(p) - expected).cwiseAbs().maxCoeff(), 1e-15) << p;
-    if (p + 1 < r.points.rows())
+    if (p + 1 < r.points.rows()) {
       EXPECT_LE((r.points.row(p + 1) - r.points.row(p)).cwiseAbs().maxCoeff(), 0.08 + 1e-15);
+    }
   }
 }
 

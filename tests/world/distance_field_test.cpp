@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "core/error.h"
 #include "core/rng.h"
@@ -139,6 +140,69 @@ TEST(DistanceField, VoxelCentresAreExact) {
     // Float storage: relative precision ~6e-8 of a few metres.
     ASSERT_NEAR(f.distance(p), f.exactDistance(p), 1e-6) << v.transpose();
   }
+}
+
+// A cluttered world (400 small boxes, spheres and cylinders): the build culls shapes over
+// ever smaller regions of the grid, and every voxel must still hold the minimum over all of
+// them (here against a plain minimum over every shape, at every voxel).
+TEST(DistanceField, VoxelsHoldTheMinimumOverEveryShapeInClutter) {
+  Rng rng(23);
+  std::vector<CollisionObject> w;
+  for (int i = 0; i < 400; ++i) {
+    const Iso3 pose = makePose(rng.uniform(-0.8, 0.8), rng.uniform(-0.8, 0.8), rng.uniform(0, 0.6),
+                               rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-3, 3));
+    const double a = rng.uniform(0.01, 0.08);
+    Shape s = i % 3 == 0   ? Shape::box(Vec3(a, 2 * a, 0.5 * a), pose)
+              : i % 3 == 1 ? Shape::sphere(a, pose)
+                           : Shape::cylinder(a, 3 * a, pose);
+    w.push_back({"s" + std::to_string(i), {s}});
+  }
+  SdfOptions o;
+  o.resolution_m = 0.05;
+  const DistanceField f = DistanceField::build(w, o);
+  int inside = 0;
+  for (int k = 0; k < f.size().z(); ++k)
+    for (int j = 0; j < f.size().y(); ++j)
+      for (int i = 0; i < f.size().x(); ++i) {
+        const Vec3 p = f.bounds().min() + Vec3(i, j, k) * f.resolution();
+        double plain = std::numeric_limits<double>::infinity();
+        for (const auto& obj : w)
+          for (const auto& s : obj.shapes) plain = std::min(plain, signedDistance(s, p));
+        inside += plain < 0.0;
+        // Float storage of the same minimum (the build's own shape distances may round
+        // differently from signedDistance in the last bits).
+        ASSERT_NEAR(f.distance(p), plain, 1e-6) << i << " " << j << " " << k;
+      }
+  EXPECT_GT(inside, 10);
+}
+
+// The field of two groups of shapes from their own fields on one grid: the same voxels, bit
+// for bit, as building it from all the shapes; fields on different grids are refused.
+TEST(DistanceField, MinimumOfTwoFieldsIsTheFieldOfAllTheirShapes) {
+  const auto w = multiPrimitiveScene();
+  ASSERT_GE(w.size(), 2u);
+  const std::vector<CollisionObject> first(w.begin(), w.begin() + 1), rest(w.begin() + 1, w.end());
+  SdfOptions grid;
+  grid.bounds = DistanceField::gridBounds(w, SdfOptions());
+  const DistanceField all = DistanceField::build(w, SdfOptions());
+  ASSERT_EQ(all.bounds().min(), grid.bounds.min());
+  ASSERT_EQ(all.bounds().max(), grid.bounds.max());
+  const DistanceField merged =
+      DistanceField::minimum(DistanceField::build(first, grid), DistanceField::build(rest, grid));
+  ASSERT_EQ(merged.size(), all.size());
+  for (int k = 0; k < all.size().z(); ++k)
+    for (int j = 0; j < all.size().y(); ++j)
+      for (int i = 0; i < all.size().x(); ++i) {
+        const Vec3 p = all.bounds().min() + Vec3(i, j, k) * all.resolution();
+        ASSERT_EQ(merged.distance(p), all.distance(p)) << i << " " << j << " " << k;
+      }
+  Rng rng(4);
+  for (int n = 0; n < 200; ++n) {  // off the grid too: the exact path over both groups
+    const Vec3 p = Vec3(rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-3, 3));
+    ASSERT_EQ(merged.exactDistance(p), all.exactDistance(p)) << p.transpose();
+  }
+  EXPECT_THROW(DistanceField::minimum(all, DistanceField::build(first, SdfOptions())),
+               std::logic_error);
 }
 
 TEST(DistanceField, GradientIsDerivativeOfInterpolant) {
