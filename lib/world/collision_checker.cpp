@@ -4,8 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <map>
+#include <set>
 #include <stdexcept>
+#include <unordered_map>
 
 #include "core/error.h"
 
@@ -59,8 +63,28 @@ struct CollisionChecker::Impl {
 
   RobotModel model;
   std::vector<Body> bodies;
-  std::vector<std::pair<size_t, size_t>> pairs;  // checked body pairs, in report order
+  // Checked body pairs, in report order: each robot body (the links, then the attached
+  // object) against every world body in order (world_begin.. the end, but the allowed ones),
+  // then other_pairs (attached vs links, self).
+  size_t world_begin = 0;
+  std::set<std::pair<size_t, size_t>> allowed_world;  // (robot body, world body) not checked
+  std::vector<std::pair<size_t, size_t>> other_pairs;
   size_t num_parts = 0;
+  // The world is static: its parts' poses once, and a grid of cells of kCell m holding the
+  // world parts whose bounding sphere's box meets the cell (for large worlds).
+  std::vector<Iso3> world_poses;  // by part index - robot_parts
+  std::vector<size_t> part_body;  // world part -> body
+  size_t robot_parts = 0;
+  static constexpr double kCell = 0.1;
+  static constexpr size_t kGridFrom = 64;  // world parts from which the grid is used
+  std::unordered_map<std::int64_t, std::vector<std::uint32_t>> grid;
+  static std::int64_t cellKey(std::int64_t i, std::int64_t j, std::int64_t k) {
+    return (i & 0x1fffff) | ((j & 0x1fffff) << 21) | ((k & 0x1fffff) << 42);
+  }
+  void buildGrid();
+  /// World bodies (ascending) with a part whose bounding sphere meets a sphere of body a's
+  /// parts at the poses given (the test the pair loop makes, by the grid).
+  void nearWorld(const Body& a, const std::vector<Iso3>& poses, std::vector<size_t>& out) const;
 
   Impl(const RobotModel& m, const std::vector<CollisionObject>& world,
        const std::optional<AttachedObject>& attached,
@@ -116,14 +140,33 @@ CollisionChecker::Impl::Impl(const RobotModel& m, const std::vector<CollisionObj
     return false;
   };
   const auto add_pair = [&](size_t a, size_t b) {
-    if (!is_allowed(bodies[a], bodies[b])) pairs.emplace_back(a, b);
+    if (!is_allowed(bodies[a], bodies[b])) other_pairs.emplace_back(a, b);
   };
   // Report order: robot vs world, attached vs world, attached vs robot, self.
-  for (size_t l = 0; l < num_links; ++l)
-    for (size_t w = attached_end; w < bodies.size(); ++w) add_pair(l, w);
+  world_begin = attached_end;
+  if (!allowed.empty()) {
+    std::map<std::string, std::vector<size_t>> by_name;
+    for (size_t b = 0; b < bodies.size(); ++b) by_name[bodies[b].name].push_back(b);
+    for (const auto& [x, y] : allowed)
+      for (const auto& [u, v] : {std::make_pair(x, y), std::make_pair(y, x)}) {
+        const auto iu = by_name.find(u), iv = by_name.find(v);
+        if (iu == by_name.end() || iv == by_name.end()) continue;
+        for (size_t r : iu->second)
+          for (size_t w : iv->second)
+            if (r < attached_end && w >= attached_end) allowed_world.emplace(r, w);
+      }
+  }
+  robot_parts = attached_end == 0
+                    ? 0
+                    : bodies[attached_end - 1].first_part + bodies[attached_end - 1].parts.size();
+  for (size_t w = attached_end; w < bodies.size(); ++w)
+    for (size_t p = 0; p < bodies[w].parts.size(); ++p) {
+      world_poses.push_back(bodies[w].parts[p].local);
+      part_body.push_back(w);
+    }
+  buildGrid();
   if (attached_end > num_links) {
     const size_t a = num_links;
-    for (size_t w = attached_end; w < bodies.size(); ++w) add_pair(a, w);
     for (size_t l = 0; l < num_links; ++l)
       if (!attached->touch_links.count(bodies[l].link)) add_pair(a, l);
   }
@@ -140,12 +183,61 @@ CollisionChecker::Impl::Impl(const RobotModel& m, const std::vector<CollisionObj
 }
 
 void CollisionChecker::Impl::partPoses(const KinematicsData& data, std::vector<Iso3>& poses) const {
-  poses.resize(num_parts);
-  for (const Body& b : bodies) {
-    Iso3 T = Iso3::Identity();
-    if (b.kind != Kind::World) T = linkPose(model, data, b.link) * b.offset;
+  poses.resize(robot_parts);
+  for (size_t i = 0; i < world_begin; ++i) {
+    const Body& b = bodies[i];
+    const Iso3 T = linkPose(model, data, b.link) * b.offset;
     for (size_t p = 0; p < b.parts.size(); ++p) poses[b.first_part + p] = T * b.parts[p].local;
   }
+}
+
+void CollisionChecker::Impl::buildGrid() {
+  if (world_poses.size() < kGridFrom) return;
+  for (size_t q = 0; q < world_poses.size(); ++q) {
+    const Body& b = bodies[part_body[q]];
+    const double r = b.parts[q - (b.first_part - robot_parts)].radius;
+    const Vec3 c = world_poses[q].translation();
+    const Eigen::Array3d lo = ((c.array() - r) / kCell).floor(),
+                         hi = ((c.array() + r) / kCell).floor();
+    for (double i = lo.x(); i <= hi.x(); ++i)
+      for (double j = lo.y(); j <= hi.y(); ++j)
+        for (double k = lo.z(); k <= hi.z(); ++k)
+          grid[cellKey(static_cast<std::int64_t>(i), static_cast<std::int64_t>(j),
+                       static_cast<std::int64_t>(k))]
+              .push_back(static_cast<std::uint32_t>(q));
+  }
+}
+
+void CollisionChecker::Impl::nearWorld(const Body& a, const std::vector<Iso3>& poses,
+                                       std::vector<size_t>& out) const {
+  out.clear();
+  for (size_t pa = 0; pa < a.parts.size(); ++pa) {
+    const Iso3& Ta = poses[a.first_part + pa];
+    const double ra = a.parts[pa].radius;
+    const Vec3 c = Ta.translation();
+    // Every world part that can meet this sphere has its own sphere's box in a cell that
+    // this sphere's box, grown by nothing, meets: the cells of [c - ra, c + ra] hold them
+    // all (a part is in every cell its box meets, and two spheres that meet have boxes that
+    // overlap).
+    const Eigen::Array3d lo = ((c.array() - ra) / kCell).floor(),
+                         hi = ((c.array() + ra) / kCell).floor();
+    for (double i = lo.x(); i <= hi.x(); ++i)
+      for (double j = lo.y(); j <= hi.y(); ++j)
+        for (double k = lo.z(); k <= hi.z(); ++k) {
+          const auto it =
+              grid.find(cellKey(static_cast<std::int64_t>(i), static_cast<std::int64_t>(j),
+                                static_cast<std::int64_t>(k)));
+          if (it == grid.end()) continue;
+          for (const std::uint32_t q : it->second) {
+            const Body& b = bodies[part_body[q]];
+            const double rb = b.parts[q - (b.first_part - robot_parts)].radius;
+            if ((c - world_poses[q].translation()).norm() - ra - rb > 0.0) continue;
+            out.push_back(part_body[q]);
+          }
+        }
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
 }
 
 CollisionChecker::CollisionChecker(const RobotModel& model,
@@ -164,20 +256,26 @@ CollisionReport CollisionChecker::check(const VecX& q, KinematicsData& data, boo
                                 std::to_string(m.model.dof()) + ", got " +
                                 std::to_string(q.size()));
   forwardKinematics(m.model, data, q);
-  std::vector<Iso3> poses;
+  std::vector<Iso3> poses;  // the robot's parts; the world's are m.world_poses
   m.partPoses(data, poses);
+  const auto pose = [&](const Impl::Body& b, size_t p) -> const Iso3& {
+    const size_t i = b.first_part + p;
+    return b.kind == Impl::Kind::World ? m.world_poses[i - m.robot_parts] : poses[i];
+  };
 
   CollisionReport report;
   report.min_clearance_m = kInf;
   const fcl::CollisionRequestd creq(1, distance);  // contacts only to report depth
   const fcl::DistanceRequestd dreq;
-  for (const auto& [ia, ib] : m.pairs) {
+  // One pair of bodies, part by part; true when the check is over (a collision, not
+  // measuring distance).
+  const auto check_pair = [&](size_t ia, size_t ib) {
     const Impl::Body& a = m.bodies[ia];
     const Impl::Body& b = m.bodies[ib];
     for (size_t pa = 0; pa < a.parts.size(); ++pa) {
       for (size_t pb = 0; pb < b.parts.size(); ++pb) {
-        const Iso3& Ta = poses[a.first_part + pa];
-        const Iso3& Tb = poses[b.first_part + pb];
+        const Iso3& Ta = pose(a, pa);
+        const Iso3& Tb = pose(b, pb);
         // Bounding spheres give a lower bound on the distance: when it is positive the
         // pair cannot collide, and in distance mode it cannot lower the minimum.
         const double bound =
@@ -204,10 +302,31 @@ CollisionReport CollisionChecker::check(const VecX& q, KinematicsData& data, boo
         }
         report.collision |= cres.isCollision();
         report.min_clearance_m = std::min(report.min_clearance_m, clearance);
-        if (report.collision && !distance) return report;
+        if (report.collision && !distance) return true;
       }
     }
+    return false;
+  };
+  // The robot's bodies against the world, in order. Without distances, only the world
+  // bodies the grid finds near a body can collide with it (the pair loop would skip every
+  // other by its bounding spheres), so only those are visited, in the same order.
+  const bool by_grid = !distance && !m.grid.empty();
+  std::vector<size_t> near;
+  for (size_t ia = 0; ia < m.world_begin; ++ia) {
+    const auto visit = [&](size_t ib) {
+      return !m.allowed_world.count({ia, ib}) && check_pair(ia, ib);
+    };
+    if (by_grid) {
+      m.nearWorld(m.bodies[ia], poses, near);
+      for (size_t ib : near)
+        if (visit(ib)) return report;
+    } else {
+      for (size_t ib = m.world_begin; ib < m.bodies.size(); ++ib)
+        if (visit(ib)) return report;
+    }
   }
+  for (const auto& [ia, ib] : m.other_pairs)
+    if (check_pair(ia, ib)) return report;
   return report;
 }
 

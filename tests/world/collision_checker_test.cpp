@@ -154,6 +154,43 @@ TEST_F(CollisionCheckerTest, AllowedPairsAreSkipped) {
   EXPECT_TRUE(other.check(q(0, -(M_PI / 2 + 0.6), 0), data).collision);
 }
 
+// A large world (small boxes, spheres and cylinders around the arm, one allowed with the
+// held cube): the collision-only check visits only the world bodies a grid finds near each
+// robot body. Its verdict and its first colliding pair must be those of the distance check,
+// which visits every pair in the same order.
+TEST_F(CollisionCheckerTest, LargeWorldsGiveTheVerdictOfThePlainPairLoop) {
+  Rng rng(17);
+  std::vector<CollisionObject> world;
+  for (int i = 0; i < 300; ++i) {
+    const Iso3 pose =
+        makePose(rng.uniform(-1.1, 1.1), rng.uniform(-0.7, 1.5), rng.uniform(0.5, 1.1),
+                 rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-3, 3));
+    const double a = rng.uniform(0.01, 0.05);
+    // Clear of the static torso and other arm, which would collide in every configuration.
+    if (std::abs(pose.translation().x()) < 0.3 && std::abs(pose.translation().y()) < 0.6) continue;
+    world.push_back({"o" + std::to_string(i),
+                     {i % 3 == 0   ? Shape::box(Vec3(a, 2 * a, a), pose)
+                      : i % 3 == 1 ? Shape::sphere(a, pose)
+                                   : Shape::cylinder(a, 4 * a, pose)}});
+  }
+  const CollisionChecker checker(model, world, heldCube(true), {{"o7", "object"}});
+  int collisions = 0, world_hits = 0, self_hits = 0;
+  for (int n = 0; n < 400; ++n) {
+    const VecX qr = q(rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-3, 3));
+    const CollisionReport fast = checker.check(qr, data, false);
+    const CollisionReport full = checker.check(qr, data, true);
+    ASSERT_EQ(fast.collision, full.collision) << qr.transpose();
+    if (!fast.collision) continue;
+    ++collisions;
+    EXPECT_EQ(fast.pair, full.pair) << qr.transpose();
+    EXPECT_EQ(fast.self, full.self) << qr.transpose();
+    (fast.self ? self_hits : world_hits) += 1;
+  }
+  EXPECT_GT(world_hits, 50);
+  EXPECT_GT(self_hits, 5);
+  EXPECT_LT(collisions, 395) << "some configurations must be free";
+}
+
 TEST_F(CollisionCheckerTest, TrajectoryCollisionBetweenFreeWaypoints) {
   const CollisionChecker checker(model, {box("box", Vec3(0.6, 0.4, 0.8))});
   MatX path(3, 3);
