@@ -5,7 +5,8 @@
 // follow reaches (tasks/surface_feasibility.h; the push and push_arm options of --config);
 // with --torque, for a drill scene, the static torques of holding the tool at the goal and
 // at every seed's o_s (experiment/drill_torque_report.h). Writes nothing. Exit 2 when any file is
-// malformed, 1 when a goal is unreachable or an insertion infeasible, else 0.
+// malformed, 1 when a goal is unreachable, an insertion infeasible, no pose of the surface
+// graspable or a world object inside the robot's fixed links (core/error.h WorldError), else 0.
 #include <iostream>
 #include <string>
 #include <vector>
@@ -68,6 +69,10 @@ int runValidate(const ValidateArgs& a) {
     } catch (const InputError& e) {
       std::cerr << "error: " << e.what() << "\n";
       rc = kExitBadInput;
+    } catch (const WorldError& e) {
+      // A valid world in which the task cannot be done: a finding, like an unreachable goal.
+      std::cerr << "error: " << e.what() << "\n";
+      if (rc == kExitOk) rc = kExitCheckFailed;
     }
   }
   return rc;

@@ -34,6 +34,8 @@ InputError::InputError(SourceLocation where, const std::string& message)
       where_(std::move(where)),
       message_(printable(message)) {}
 
+WorldError::WorldError(const std::string& message) : std::runtime_error(printable(message)) {}
+
 InputError::InputError(const std::string& message)
     : std::runtime_error(printable(message)), message_(printable(message)) {}
 

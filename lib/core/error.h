@@ -31,6 +31,14 @@ struct SourceLocation {
 /// message (a binary file's bytes) can neither cut it at a NUL nor break the terminal.
 std::string printable(const std::string& text);
 
+/// A well-formed input whose world leaves the task impossible (every graspable pose of the
+/// surface blocked, an object inside the robot's fixed links): a finding about the world,
+/// exit code 1, not bad input (2). The message names what blocks it; printable().
+class WorldError : public std::runtime_error {
+ public:
+  explicit WorldError(const std::string& message);
+};
+
 /// what() is the full message: "<file>:<line>:<col>: <key>: <message>", printable().
 class InputError : public std::runtime_error {
  public:

@@ -56,6 +56,7 @@ ComputedSurface computeGraspableSurface(const TaskContext& ctx, const ComputedSu
       if (!g.collision_free) g = ctx.solveGrasp(pose, home, rng, data, spec.ik_attempts);
       sample.graspable = g.collision_free;
       if (sample.graspable) sample.q = g.q;
+      if (!sample.graspable) sample.blocking = std::move(g.blocking);
       if (sample.graspable && !previous_ok) {
         ConstraintSurface piece = side;
         piece.name = side.name + "_" + std::to_string(pieces_here++);

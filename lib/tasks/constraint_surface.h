@@ -26,6 +26,9 @@ struct SideSample {
   double free = 0.0;  ///< the object's centre along the side (its frame's x), m
   bool graspable = false;
   VecX q;  ///< the grasp found (when graspable)
+  /// When not graspable: the colliding pairs of the IK solutions found (GoalSolution::blocking);
+  /// empty when there was none within the joint limits (or the pose is beyond the arm's reach).
+  std::vector<std::string> blocking;
 };
 
 struct ComputedSurface {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <set>
 #include <stdexcept>
 
 #include "core/error.h"
@@ -72,6 +74,7 @@ TaskContext::TaskContext(Scene scene, const ContextOptions& options)
     push_arms_.push_back(std::move(arm));
   }
 
+  fixedLinkCollisions();
   KinematicsData data(model_);
   Rng rng(deriveSeed(options_.goal_seed, "goal/" + scene_.name));
   const VecX seed = scene_.robot.home ? *scene_.robot.home : VecX::Zero(model_.dof());
@@ -93,12 +96,60 @@ TaskContext::TaskContext(Scene scene, const ContextOptions& options)
   planInsertion(data);
   if (scene_.computed_surface) {
     computed_ = computeGraspableSurface(*this, *scene_.computed_surface, options_.goal_seed);
-    if (computed_.pieces.empty()) {
-      throw InputError(scene_.file + ": constraint: no pose on the sides asked for is graspable " +
-                       "by " + scene_.robot.tip_link + " (collision-free, within the limits)");
-    }
+    if (computed_.pieces.empty()) throw WorldError(noGraspableSurface());
     scene_.constraint = computed_.pieces;
   }
+}
+
+std::string TaskContext::noGraspableSurface() const {
+  // What blocks the samples: per body that collides, the samples where it does (a body of
+  // the world, or the robot against itself), and the samples without an IK solution.
+  std::map<std::string, int> by_body;
+  int unreachable = 0;
+  for (const SideSample& s : computed_.samples) {
+    if (s.blocking.empty()) {
+      ++unreachable;
+      continue;
+    }
+    std::set<std::string> here;
+    for (const std::string& pair : s.blocking) {
+      const auto bar = pair.find('|');
+      const std::string a = pair.substr(0, bar),
+                        b = bar == std::string::npos ? "" : pair.substr(bar + 1);
+      bool world = false;
+      for (const CollisionObject& o : scene_.world)
+        if (o.id == b || o.id == a) {
+          here.insert(o.id);
+          world = true;
+        }
+      if (!world) here.insert("the robot itself (" + pair + ")");
+    }
+    for (const std::string& h : here) ++by_body[h];
+  }
+  std::vector<std::pair<int, std::string>> order;
+  for (const auto& [body, n] : by_body) order.emplace_back(-n, body);
+  std::sort(order.begin(), order.end());
+  std::string what;
+  for (const auto& [n, body] : order)
+    what += (what.empty() ? "" : ", ") + body + " at " + std::to_string(-n);
+  const size_t total = computed_.samples.size();
+  std::string msg = scene_.file + ": constraint: no pose on the sides asked for is graspable by " +
+                    scene_.robot.tip_link + " (collision-free, within the limits); of the " +
+                    std::to_string(total) + " poses sampled every " +
+                    formatNumber(computed_.step_m) + " m";
+  if (!what.empty()) msg += ", the grasps found collide with " + what;
+  if (unreachable > 0)
+    msg += (what.empty() ? ", " : "; ") + std::to_string(unreachable) +
+           " have no IK solution within the joint limits (or are beyond the arm's reach)";
+  return msg;
+}
+
+void TaskContext::fixedLinkCollisions() const {
+  const CollisionReport c = checker_->checkFixedLinks();
+  if (!c.collision) return;
+  throw WorldError(scene_.file + ": world: " + c.pair.substr(c.pair.find('|') + 1) +
+                   " intersects the robot's fixed link " + c.pair.substr(0, c.pair.find('|')) +
+                   " (a link that no joint moves: in collision at every configuration)");
 }
 
 void TaskContext::planInsertion(KinematicsData& data) {
@@ -157,10 +208,13 @@ GoalSolution TaskContext::solveGrasp(const Iso3& object_pose, const VecX& q_seed
     if (!r.success) continue;
     out.reachable = true;
     out.q = r.q;
-    if (!checker_->check(r.q, data).collision) {
+    CollisionReport c = checker_->check(r.q, data);
+    if (!c.collision) {
       out.collision_free = true;
+      out.blocking.clear();
       return out;
     }
+    out.blocking.push_back(std::move(c.pair));
   }
   out.message = out.reachable ? "every IK solution found for the object pose is in collision"
                               : "no IK solution within the joint limits for the object pose";

@@ -47,6 +47,9 @@ struct GoalSolution {
   bool collision_free = false;  ///< ... and is free of collision (robot and object)
   VecX q;
   std::string message;
+  /// When not collision-free: the first colliding pair ("link|object") of each IK solution
+  /// found, in order.
+  std::vector<std::string> blocking;
 };
 
 class TaskContext {
@@ -129,6 +132,10 @@ class TaskContext {
   ComputedSurface computed_;
 
   void planInsertion(KinematicsData& data);
+  /// A WorldError when a world object intersects a link that no joint moves.
+  void fixedLinkCollisions() const;
+  /// The WorldError's message for a computed surface without a graspable pose: what blocks it.
+  std::string noGraspableSurface() const;
   const DistanceFields& fields() const;
 };
 

@@ -330,6 +330,43 @@ CollisionReport CollisionChecker::check(const VecX& q, KinematicsData& data, boo
   return report;
 }
 
+CollisionReport CollisionChecker::checkFixedLinks() const {
+  const Impl& m = *impl_;
+  CollisionReport report;
+  report.min_clearance_m = kInf;
+  const fcl::CollisionRequestd creq(1, false);
+  for (size_t ia = 0; ia < m.world_begin; ++ia) {
+    const Impl::Body& a = m.bodies[ia];
+    if (a.kind != Impl::Kind::Link || m.model.link(a.link).frame != 0) continue;
+    // A fixed link's pose is its pose in the model's base frame, at any configuration.
+    KinematicsData data(m.model);
+    forwardKinematics(m.model, data, VecX::Zero(m.model.dof()));
+    const Iso3 T = linkPose(m.model, data, a.link) * a.offset;
+    for (size_t ib = m.world_begin; ib < m.bodies.size(); ++ib) {
+      if (m.allowed_world.count({ia, ib})) continue;
+      const Impl::Body& b = m.bodies[ib];
+      for (size_t pa = 0; pa < a.parts.size(); ++pa)
+        for (size_t pb = 0; pb < b.parts.size(); ++pb) {
+          const Iso3 Ta = T * a.parts[pa].local;
+          const Iso3& Tb = m.world_poses[b.first_part + pb - m.robot_parts];
+          if ((Ta.translation() - Tb.translation()).norm() - a.parts[pa].radius -
+                  b.parts[pb].radius >
+              0.0)
+            continue;
+          fcl::CollisionResultd cres;
+          fcl::collide(a.parts[pa].geom.get(), toFcl(Ta), b.parts[pb].geom.get(), toFcl(Tb), creq,
+                       cres);
+          if (!cres.isCollision()) continue;
+          report.collision = true;
+          report.min_clearance_m = 0.0;
+          report.pair = a.name + "|" + b.name;
+          return report;
+        }
+    }
+  }
+  return report;
+}
+
 CollisionReport CollisionChecker::checkTrajectory(const MatX& waypoints, KinematicsData& data,
                                                   double max_step_rad, int* segment) const {
   if (!(max_step_rad > 0.0))

@@ -59,6 +59,9 @@ class CollisionChecker {
   /// Returns the first colliding report, with the index t of the segment t -> t+1 in
   /// *segment (0 for a collision at waypoint 0; -1 when free). Throws InputError when
   /// max_step_rad <= 0.
+  /// The links that no joint moves (frame 0) against the world, in the report order of
+  /// check(): what collides at every configuration.
+  CollisionReport checkFixedLinks() const;
   CollisionReport checkTrajectory(const MatX& waypoints, KinematicsData& data,
                                   double max_step_rad = 0.04, int* segment = nullptr) const;
 

@@ -194,6 +194,32 @@ TEST(Cli, ValidateTorqueCountsTheLiftsBeyondTheEffortLimits) {
       << out;
 }
 
+// A valid world in which the task cannot be done is a finding, exit 1 (not 2, bad input), with
+// what blocks it named: no graspable pose on the surface, an object inside a fixed link.
+TEST(Cli, WorldsThatBlockTheTaskExitWithCode1NamingWhatBlocks) {
+  const Result blocked = runCli("validate tests/cli/blocked_edges.yaml");
+  EXPECT_EQ(blocked.exit_code, 1) << blocked.err;
+  EXPECT_NE(blocked.err.find("error: tests/cli/blocked_edges.yaml: constraint: no pose on the "
+                             "sides asked for is graspable by right_hand_grasp"),
+            std::string::npos)
+      << blocked.err;
+  EXPECT_NE(blocked.err.find("the grasps found collide with canopy at "), std::string::npos)
+      << blocked.err;
+  const Result inside = runCli("validate tests/cli/object_in_base.yaml scenes/book_02.yaml");
+  EXPECT_EQ(inside.exit_code, 1) << inside.err;
+  EXPECT_NE(inside.err.find("error: tests/cli/object_in_base.yaml: world: crate intersects the "
+                            "robot's fixed link herb_base"),
+            std::string::npos)
+      << inside.err;
+  // The next file is still validated.
+  const Output next = shellOutput("cd '" PGB_SOURCE_DIR "' && '" PGB_CLI
+                                  "' validate tests/cli/object_in_base.yaml scenes/book_02.yaml "
+                                  "2>/dev/null");
+  EXPECT_EQ(next.exit_code, 1);
+  EXPECT_NE(next.text.find("scenes/book_02.yaml: book scene 'book_02'"), std::string::npos)
+      << next.text;
+}
+
 TEST(Cli, VersionExitsWithCode0) {
   const Result r = runCli("--version");
   EXPECT_EQ(r.exit_code, 0) << r.err;
