@@ -2,8 +2,8 @@
 # Makes every committed result directory again with the build in build/, by the commands
 # results/README.md gives for each, and prints each step's wall time. Usage:
 #   scripts/regenerate_results.sh [STEP...]
-# STEP: default book book-tm book-h2 baselines baselines-tm unshipped drill robustness pictures
-# (all when none).
+# STEP: default book book-tm book-h2 baselines baselines-tm unshipped generated drill robustness
+# pictures (all when none).
 # Each directory is made afresh; runs.jsonl is left out of results/ (as committed) and kept
 # under out/regenerate/ for inspection.
 set -euo pipefail
@@ -13,7 +13,7 @@ PY=/usr/bin/python3
 OUT=out/regenerate
 mkdir -p "$OUT"
 steps=("$@")
-[ ${#steps[@]} -eq 0 ] && steps=(default book book-tm book-h2 baselines baselines-tm unshipped drill robustness pictures)
+[ ${#steps[@]} -eq 0 ] && steps=(default book book-tm book-h2 baselines baselines-tm unshipped generated drill robustness pictures)
 
 timed() {
   local name="$1"
@@ -96,6 +96,13 @@ for step in "${steps[@]}"; do
       run unshipped results/book-unshipped "$S"/*.yaml --config configs/book.yaml
       "$PY" scripts/analyze.py results/book-unshipped --h1-protocol single
       finish unshipped results/book-unshipped
+      ;;
+    generated)
+      # The generated benchmark set (scenes/generated/, scripts/generated_set.py), single
+      # protocol: H1 with the scene as the unit.
+      run generated results/book-generated scenes/generated/*.yaml --config configs/book.yaml
+      analyze results/book-generated --h1-protocol single
+      finish generated results/book-generated
       ;;
     drill)
       for beta in beta_f beta_d; do
