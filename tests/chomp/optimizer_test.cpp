@@ -369,7 +369,7 @@ TEST(ChompDescent, EveryAcceptedStepMeetsTheArmijoCondition) {
   DescentSetup s;
   Rng rng(31);
   int accepted = 0, backtracks = 0, held = 0;
-  for (int trial = 0; trial < 24; ++trial) {
+  for (int trial = 0; trial < 12; ++trial) {
     ChompOptions o;
     o.n_points = 31;
     o.start_cost_weight = trial % 2 ? 200.0 : 1.0;

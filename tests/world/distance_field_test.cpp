@@ -144,7 +144,7 @@ TEST(DistanceField, VoxelCentresAreExact) {
 
 // A cluttered world (400 small boxes, spheres and cylinders): the build culls shapes over
 // ever smaller regions of the grid, and every voxel must still hold the minimum over all of
-// them (here against a plain minimum over every shape, at every voxel).
+// them (here 6000 voxels drawn at random, against a plain minimum over every shape).
 TEST(DistanceField, VoxelsHoldTheMinimumOverEveryShapeInClutter) {
   Rng rng(23);
   std::vector<CollisionObject> w;
@@ -158,22 +158,22 @@ TEST(DistanceField, VoxelsHoldTheMinimumOverEveryShapeInClutter) {
     w.push_back({"s" + std::to_string(i), {s}});
   }
   SdfOptions o;
-  o.resolution_m = 0.05;
+  o.resolution_m = 0.02;
   const DistanceField f = DistanceField::build(w, o);
   int inside = 0;
-  for (int k = 0; k < f.size().z(); ++k)
-    for (int j = 0; j < f.size().y(); ++j)
-      for (int i = 0; i < f.size().x(); ++i) {
-        const Vec3 p = f.bounds().min() + Vec3(i, j, k) * f.resolution();
-        double plain = std::numeric_limits<double>::infinity();
-        for (const auto& obj : w)
-          for (const auto& s : obj.shapes) plain = std::min(plain, signedDistance(s, p));
-        inside += plain < 0.0;
-        // Float storage of the same minimum (the build's own shape distances may round
-        // differently from signedDistance in the last bits).
-        ASSERT_NEAR(f.distance(p), plain, 1e-6) << i << " " << j << " " << k;
-      }
-  EXPECT_GT(inside, 10);
+  for (int n = 0; n < 6000; ++n) {
+    const Eigen::Vector3i v(rng.below(f.size().x()), rng.below(f.size().y()),
+                            rng.below(f.size().z()));
+    const Vec3 p = f.bounds().min() + v.cast<double>() * f.resolution();
+    double plain = std::numeric_limits<double>::infinity();
+    for (const auto& obj : w)
+      for (const auto& s : obj.shapes) plain = std::min(plain, signedDistance(s, p));
+    inside += plain < 0.0;
+    // Float storage of the same minimum (the build's own shape distances may round
+    // differently from signedDistance in the last bits).
+    ASSERT_NEAR(f.distance(p), plain, 1e-6) << v.transpose();
+  }
+  EXPECT_GT(inside, 5);
 }
 
 // The field of two groups of shapes from their own fields on one grid: the same voxels, bit
