@@ -26,7 +26,8 @@
 # Geometry.SeveralScenesAreWrittenInTheirOrder (a book scene's lattice and surface, or two scene
 # contexts: about 2 min each; the geometry JSON's other tests run under the sanitizers), and
 # ArmPushPlanner.* (book_04's reach map, surface and every graspable cell's followed push, twice:
-# 17 s in Release).
+# 17 s in Release), and Cli.WorldsThatBlockTheTaskExitWithCode1NamingWhatBlocks (the binary
+# computing three scenes' surfaces: 3 s in Release, 3 min under the sanitizers).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 JOBS="${PGB_JOBS:-$(nproc 2>/dev/null || echo 2)}"
@@ -43,7 +44,7 @@ export LSAN_OPTIONS="suppressions=$SUPP/lsan.supp:print_suppressions=0"
 # processes at a time: one process per test (as CTest runs them) would build a scene's context,
 # distance fields and reach map again for every test, which under the sanitizers is most of
 # the time. The slow tests above are left out by gtest's negative filter.
-SLOW='IncludedWorlds.SeedFilesFitTheScenes:ComputedSurface.EqualsTheEdgeStretchesFoundByBruteForceIk:Transport.StartSetChompOnTheBookSeedsStaysOnTheSurface:PushArm.ReachMapDoesNotDependOnTheThreadCount:PushArm.ReachMapHasABitForEachOf64Headings:Runner.*:Jobs.*:DrillRun.*:Baselines.*:*EveryRrtConnect.*:Seeds.SampledStartsHoldTheObjectOnTheSurfaceAndRoundTrip:BadSeedsTable.CommittedSeedFilesLoad:BookDescent.*:SurfaceFeasibility.*:GeometryJson.TheMapIsZeroAtTheStartAndNoMoreThanTheCheapestGraspablePush:GeometryJson.APushIsAChainFromTheStartToTheTargetWhoseLengthsAddUp:Geometry.SeveralScenesAreWrittenInTheirOrder:ArmPushPlanner.*'
+SLOW='IncludedWorlds.SeedFilesFitTheScenes:ComputedSurface.EqualsTheEdgeStretchesFoundByBruteForceIk:Transport.StartSetChompOnTheBookSeedsStaysOnTheSurface:PushArm.ReachMapDoesNotDependOnTheThreadCount:PushArm.ReachMapHasABitForEachOf64Headings:Runner.*:Jobs.*:DrillRun.*:Baselines.*:*EveryRrtConnect.*:Seeds.SampledStartsHoldTheObjectOnTheSurfaceAndRoundTrip:BadSeedsTable.CommittedSeedFilesLoad:BookDescent.*:SurfaceFeasibility.*:GeometryJson.TheMapIsZeroAtTheStartAndNoMoreThanTheCheapestGraspablePush:GeometryJson.APushIsAChainFromTheStartToTheTargetWhoseLengthsAddUp:Geometry.SeveralScenesAreWrittenInTheirOrder:ArmPushPlanner.*:Cli.WorldsThatBlockTheTaskExitWithCode1NamingWhatBlocks'
 FILTER="-$SLOW"
 if [[ "${PGB_SANITIZE_ALL:-0}" == "1" ]]; then FILTER='*'; fi
 SHARDS="${PGB_SANITIZE_SHARDS:-2}"
