@@ -2,8 +2,8 @@
 # Makes every committed result directory again with the build in build/, by the commands
 # results/README.md gives for each, and prints each step's wall time. Usage:
 #   scripts/regenerate_results.sh [STEP...]
-# STEP: default book book-tm book-h2 baselines baselines-tm unshipped generated drill robustness
-# pictures (all when none).
+# STEP: default book book-tm book-h2 baselines baselines-tm unshipped generated generated-tm
+# generated-h2 drill robustness pictures (all when none).
 # Each directory is made afresh; runs.jsonl is left out of results/ (as committed) and kept
 # under out/regenerate/ for inspection.
 set -euo pipefail
@@ -13,7 +13,8 @@ PY=/usr/bin/python3
 OUT=out/regenerate
 mkdir -p "$OUT"
 steps=("$@")
-[ ${#steps[@]} -eq 0 ] && steps=(default book book-tm book-h2 baselines baselines-tm unshipped generated drill robustness pictures)
+[ ${#steps[@]} -eq 0 ] && steps=(default book book-tm book-h2 baselines baselines-tm unshipped generated generated-tm generated-h2
+  drill robustness pictures)
 
 timed() {
   local name="$1"
@@ -103,6 +104,23 @@ for step in "${steps[@]}"; do
       run generated results/book-generated scenes/generated/*.yaml --config configs/book.yaml
       analyze results/book-generated --h1-protocol single
       finish generated results/book-generated
+      ;;
+    generated-tm)
+      # The same scenes, time-matched: every case's budget is its slowest first run, so the two
+      # workers run two cases side by side on the two cores.
+      run generated-tm results/book-generated-tm scenes/generated/*.yaml --config configs/book.yaml \
+        --protocol time_matched --jobs 2
+      analyze results/book-generated-tm
+      finish generated-tm results/book-generated-tm
+      ;;
+    generated-h2)
+      # H2 on the first 20 scenes of the set by name (the set's scenes are independent draws),
+      # with the bundled sweep's configuration: 4 seeds, 5 alphas.
+      mapfile -t first20 < <(ls scenes/generated/gen_*.yaml | head -n 20)
+      run generated-h2 results/book-generated-h2 "${first20[@]}" --config configs/book_h2.yaml \
+        --protocol alpha_sweep
+      analyze results/book-generated-h2
+      finish generated-h2 results/book-generated-h2
       ;;
     drill)
       for beta in beta_f beta_d; do
