@@ -28,7 +28,9 @@ int runOptions() {
   std::cout << "## push_arm\n\n"
             << markdownTable(d.push_arm, PushArmOptions::fields(), "push_arm.") << "\n";
   std::cout << "## context\n\n"
-            << markdownTable(d.context, ContextOptions::fields(), "context.") << "\n"
+            << markdownTable(d.context, ContextOptions::fields(), "context.")
+            << "\n`context.surface`: graspable or reachable, the kind of a computed constraint "
+               "surface (scenes/README.md, constraint.surface); unset: the scene's own.\n\n"
             << markdownTable(d.context.spheres, SphereOptions::fields(), "context.spheres.") << "\n"
             << markdownTable(d.context.sdf, SdfOptions::fields(), "context.sdf.") << "\n"
             << markdownTable(d.context.ik, IkOptions::fields(), "context.ik.");

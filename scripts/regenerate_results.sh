@@ -2,8 +2,8 @@
 # Makes every committed result directory again with the build in build/, by the commands
 # results/README.md gives for each, and prints each step's wall time. Usage:
 #   scripts/regenerate_results.sh [STEP...]
-# STEP: default book book-tm book-h2 baselines baselines-tm unshipped generated generated-tm
-# generated-h2 drill robustness pictures (all when none).
+# STEP: default book book-tm book-h2 baselines baselines-tm generated generated-tm generated-h2
+# drill robustness surface pictures (all when none).
 # Each directory is made afresh; runs.jsonl is left out of results/ (as committed) and kept
 # under out/regenerate/ for inspection.
 set -euo pipefail
@@ -13,8 +13,8 @@ PY=/usr/bin/python3
 OUT=out/regenerate
 mkdir -p "$OUT"
 steps=("$@")
-[ ${#steps[@]} -eq 0 ] && steps=(default book book-tm book-h2 baselines baselines-tm unshipped generated generated-tm generated-h2
-  drill robustness pictures)
+[ ${#steps[@]} -eq 0 ] && steps=(default book book-tm book-h2 baselines baselines-tm generated generated-tm
+  generated-h2 drill robustness surface pictures)
 
 timed() {
   local name="$1"
@@ -37,6 +37,19 @@ finish() {
   local name="$1" dest="$2"
   mv "$dest/runs.jsonl" "$OUT/$name.jsonl"
   rm -f "$dest/.lock"
+}
+
+# results/robustness.md: H1 per point of every sweep made so far (robustness, surface), and the
+# main runs of the book steps as the graspable surface's rows.
+robustness_table() {
+  local args=()
+  for d in robustness robustness-tm surface surface-tm surface-generated surface-generated-tm; do
+    [ -f "$OUT/$d/sweep.json" ] && args+=("$OUT/$d")
+  done
+  for run in book book-tm generated generated-tm; do
+    [ -f "$OUT/$run.jsonl" ] && args+=(--runs "context.surface=graspable ($run)=$OUT/$run.jsonl")
+  done
+  "$PY" scripts/robustness.py "${args[@]}" --out results/robustness.md
 }
 
 analyze() {
@@ -81,23 +94,6 @@ for step in "${steps[@]}"; do
       "$PY" scripts/analyze.py results/book-baselines-tm
       finish baselines-tm results/book-baselines-tm
       ;;
-    unshipped)
-      # Book scenes the project does not ship: scripts/new_book_scenes.py's, with their seeds;
-      # a scene on whose surface no start is graspable has no seeds and is left out.
-      S="$OUT/unshipped-scenes"
-      rm -rf "$S"
-      for batch in 3 4; do
-        "$PY" scripts/new_book_scenes.py --count 8 --seed "$batch" --prefix "new$batch" \
-          --out "$S" >/dev/null
-      done
-      mkdir -p "$S/seeds"
-      for f in "$S"/*.yaml; do
-        "$BIN" seeds "$f" --out "$S/seeds/$(basename "$f")" >/dev/null 2>&1 || rm "$f"
-      done
-      run unshipped results/book-unshipped "$S"/*.yaml --config configs/book.yaml
-      "$PY" scripts/analyze.py results/book-unshipped --h1-protocol single
-      finish unshipped results/book-unshipped
-      ;;
     generated)
       # The generated benchmark set (scenes/generated/, scripts/generated_set.py), single
       # protocol: H1 with the scene as the unit.
@@ -137,7 +133,16 @@ for step in "${steps[@]}"; do
       timed robustness "$BIN" sweep configs/h1_robustness.yaml --out "$OUT/robustness" --jobs 2 --quiet
       timed robustness-tm "$BIN" sweep configs/h1_robustness_tm.yaml --out "$OUT/robustness-tm" \
         --jobs 2 --quiet
-      "$PY" scripts/robustness.py "$OUT/robustness" "$OUT/robustness-tm" --out results/robustness.md
+      robustness_table
+      ;;
+    surface)
+      # H1 under the two definitions of the constraint surface (graspable, the paper's reachable),
+      # both protocols, on the bundled scenes and on the generated set.
+      for s in surface surface-tm surface-generated surface-generated-tm; do
+        rm -rf "$OUT/$s"
+        timed "$s" "$BIN" sweep "configs/h1_${s//-/_}.yaml" --out "$OUT/$s" --jobs 2 --quiet
+      done
+      robustness_table
       ;;
     pictures)
       rm -rf "$OUT/pictures"

@@ -1,14 +1,17 @@
 #!/usr/bin/env python3
 """H1 across the points of one or more sweeps: a Markdown table of success and cost per point.
 
-    python3 scripts/robustness.py SWEEP_DIR [SWEEP_DIR ...] [--out FILE.md]
+    python3 scripts/robustness.py [SWEEP_DIR ...] [--runs LABEL=RUNS ...] [--out FILE.md]
 
 Each SWEEP_DIR is a directory written by `pregrasp-bench sweep` (its sweep.json lists the
-points, each a run directory). Per point and protocol the table gives the book cases, the
-successes of Reconfiguration, Pre-Grasp and Start-Set CHOMP and best-of, H1's success gap
-(Reconfiguration - Start-Set, in points of the cases) with the exact McNemar p of the paired
-cases, and the mean total cost of Reconfiguration against Start-Set on the cases both solve.
-Cases are counted as independent here, as in analyze.py's per-case tables.
+points, each a run directory); each --runs adds one point of its own, LABEL, from a run
+directory or a runs.jsonl file (e.g. the main experiments' runs beside a sweep's other points). Per point and protocol the table gives the book cases, the
+successes of Reconfiguration, Pre-Grasp and Start-Set CHOMP and best-of, Start-Set's
+`unreachable` failures (a start no push reaches: on the paper's reachable surface, one an
+obstacle occupies), H1's success gap (Reconfiguration - Start-Set, in points of the cases)
+with its scene-clustered 95 % interval (cluster bootstrap, pgb.stats) and the exact McNemar p
+of the paired cases (which counts cases as independent), and the mean total cost of
+Reconfiguration against Start-Set on the cases both solve.
 
 Exit codes: 0 success, 2 bad input or usage, 1 the output cannot be written.
 """
@@ -39,6 +42,16 @@ def point_rows(sweep_dir: str):
             yield p["name"], protocol, [r for r in runs if r.protocol == protocol]
 
 
+def labelled_rows(spec: str):
+    """(label, protocol, runs) per protocol of the runs named by LABEL=RUNS."""
+    label, sep, path = spec.rpartition("=")  # a label may hold "=", as a point name does
+    if not sep or not label or not path:
+        raise records.InputError(f"--runs {spec!r}: expected LABEL=RUNS (a run directory or runs.jsonl)")
+    runs = [r for r in records.load_runs(path) if r.task == "book"]
+    for protocol in sorted({r.protocol for r in runs}):
+        yield label, protocol, [r for r in runs if r.protocol == protocol]
+
+
 def summarize(runs):
     """The table row's numbers for one point's runs of one protocol."""
     by = {a: {(r.scene, r.seed): r for r in runs if r.algorithm == a} for a in ALGORITHMS}
@@ -49,6 +62,11 @@ def summarize(runs):
     b = sum(1 for c in cases if c in rec and c in sset and rec[c].success and not sset[c].success)
     c_ = sum(1 for c in cases if c in rec and c in sset and sset[c].success and not rec[c].success)
     both = [c for c in cases if c in rec and c in sset and rec[c].success and sset[c].success]
+    paired = [c for c in cases if c in rec and c in sset]
+    scenes = sorted({c[0] for c in paired})
+    clusters = [([int(rec[c].success) for c in paired if c[0] == sc],
+                 [int(sset[c].success) for c in paired if c[0] == sc]) for sc in scenes]
+    _, lo, hi = stats.success_difference_clustered(clusters)
     cost_r = sum(rec[c].cost_total for c in both) / len(both) if both else float("nan")
     cost_s = sum(sset[c].cost_total for c in both) / len(both) if both else float("nan")
     return {
@@ -58,38 +76,48 @@ def summarize(runs):
         "p": stats.mcnemar_exact(b, c_),
         "discordant": (b, c_),
         "both": len(both),
+        "scenes": len(scenes),
+        "gap_ci": (100.0 * lo, 100.0 * hi),
+        "s_unreachable": sum(1 for c in cases if c in sset and sset[c].status == "unreachable"),
         "cost_r": cost_r,
         "cost_s": cost_s,
     }
 
 
-def table(sweep_dirs) -> str:
+def table(sweep_dirs, labelled=()) -> str:
     lines = [
-        "| point | protocol | cases | Reconfiguration | Pre-Grasp | Start-Set | best-of | "
-        "H1 gap R − S (points) | McNemar p (R only / S only) | cost R vs S (both succeed) |",
-        "|---|---|---|---|---|---|---|---|---|---|",
+        "| point | protocol | scenes | cases | Reconfiguration | Pre-Grasp | Start-Set | best-of | "
+        "Start-Set unreachable | H1 gap R − S (points) [scene-clustered 95 %] | "
+        "McNemar p (R only / S only) | cost R vs S (both succeed) |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
-    for d in sweep_dirs:
-        for name, protocol, runs in point_rows(d):
-            s = summarize(runs)
-            ok = s["ok"]
-            diff = (100.0 * (s["cost_r"] / s["cost_s"] - 1.0)) if s["both"] else float("nan")
-            lines.append(
-                f"| {name} | {protocol} | {s['n']} | {ok['reconfiguration_chomp']} | "
-                f"{ok['pregrasp_chomp']} | {ok['startset_chomp']} | {ok['best_of']} | "
-                f"{s['gap']:+.1f} | {stats.format_p(s['p'])} ({s['discordant'][0]} / "
-                f"{s['discordant'][1]}) | {s['cost_r']:.2f} vs {s['cost_s']:.2f} ({diff:+.1f} %, "
-                f"{s['both']} cases) |")
+    points = [row for d in sweep_dirs for row in point_rows(d)]
+    points += [row for spec in labelled for row in labelled_rows(spec)]
+    if not points:
+        raise records.InputError("no points: give a sweep directory or --runs LABEL=RUNS")
+    for name, protocol, runs in points:
+        s = summarize(runs)
+        ok = s["ok"]
+        diff = (100.0 * (s["cost_r"] / s["cost_s"] - 1.0)) if s["both"] else float("nan")
+        lines.append(
+            f"| {name} | {protocol} | {s['scenes']} | {s['n']} | {ok['reconfiguration_chomp']} | "
+            f"{ok['pregrasp_chomp']} | {ok['startset_chomp']} | {ok['best_of']} | "
+            f"{s['s_unreachable']} | {s['gap']:+.1f} [{s['gap_ci'][0]:+.1f}, {s['gap_ci'][1]:+.1f}] | "
+            f"{stats.format_p(s['p'])} ({s['discordant'][0]} / "
+            f"{s['discordant'][1]}) | {s['cost_r']:.2f} vs {s['cost_s']:.2f} ({diff:+.1f} %, "
+            f"{s['both']} cases) |")
     return "\n".join(lines) + "\n"
 
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description="H1 across the points of sweeps.")
-    parser.add_argument("dirs", metavar="SWEEP_DIR", nargs="+", help="directories of pregrasp-bench sweep")
+    parser.add_argument("dirs", metavar="SWEEP_DIR", nargs="*", help="directories of pregrasp-bench sweep")
+    parser.add_argument("--runs", metavar="LABEL=RUNS", action="append", default=[],
+                        help="one more point: a run directory or runs.jsonl, named LABEL")
     parser.add_argument("--out", metavar="FILE", help="write the table here (default: standard output)")
     args = parser.parse_args(argv)
     try:
-        text = table(args.dirs)
+        text = table(args.dirs, args.runs)
     except records.InputError as e:
         print(f"robustness.py: {e}", file=sys.stderr)
         return 2

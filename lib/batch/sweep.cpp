@@ -84,6 +84,7 @@ std::vector<std::string> sweepableKeys() {
   add("push.", fieldNames(PushOptions::fields()));
   add("push_arm.", fieldNames(PushArmOptions::fields()));
   add("context.", fieldNames(ContextOptions::fields()));
+  keys.push_back("context.surface");
   add("context.spheres.", fieldNames(SphereOptions::fields()));
   add("context.sdf.", fieldNames(SdfOptions::fields()));
   add("context.ik.", fieldNames(IkOptions::fields()));

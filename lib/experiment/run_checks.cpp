@@ -26,6 +26,19 @@ bool passesTrajectoryChecks(const TaskContext& ctx, const ChompResult& res, int 
     failRun(r, RunStatus::Timeout, res.message);
     return false;
   }
+  // A start where the held object overlaps a body (possible on a reachable surface): no push
+  // puts the object there, whatever else the trajectory does.
+  if (xi.rows() > 0) {
+    const std::vector<std::string> occupied =
+        ctx.checker().attachedContacts(xi.row(0).transpose(), data);
+    if (!occupied.empty()) {
+      std::string bodies;
+      for (const std::string& id : occupied) bodies += (bodies.empty() ? "" : ", ") + id;
+      failRun(r, RunStatus::Unreachable,
+              "o_tau is occupied by " + bodies + ": no push puts the object there");
+      return false;
+    }
+  }
   int segment = -1;
   const CollisionReport coll =
       ctx.checker().checkTrajectory(xi, data, options.check_step_rad, &segment);

@@ -67,7 +67,7 @@ void reportPieces(std::ostream& out, const TaskContext& ctx) {
   out << "  constraint: ";
   if (s.computed_surface) {
     out << "computed on " << s.computed_surface->sides.size() << " side(s) at "
-        << formatNumber(s.computed_surface->step_m) << " m, graspable "
+        << formatNumber(s.computed_surface->step_m) << " m, " << toString(computed.kind) << " "
         << formatNumber(computed.length_m) << " m in " << s.constraint.size() << " piece(s) on "
         << computed.sides_used << " side(s):";
   } else {
@@ -79,6 +79,23 @@ void reportPieces(std::ostream& out, const TaskContext& ctx) {
     const Vec3 a = c.frame * Vec3(c.free_min.x(), 0, 0), b = c.frame * Vec3(c.free_max.x(), 0, 0);
     out << " [" << mm(a.x()) << ", " << mm(a.y()) << "]-[" << mm(b.x()) << ", " << mm(b.y()) << "] "
         << mm(c.free_max.x() - c.free_min.x()) << " m;";
+  }
+  out << "\n";
+  if (computed.kind != SurfaceKind::Reachable) return;
+  // The stretches of the reachable surface where the held object overlaps a body: on the
+  // paper's surface, not graspable.
+  const std::vector<OccupiedStretch> occupied = computed.occupied();
+  double length = 0.0;
+  for (const OccupiedStretch& o : occupied) length += o.free_max - o.free_min + computed.step_m;
+  out << "  occupied: " << formatNumber(std::round(length * 1000.0) / 1000.0) << " m in "
+      << occupied.size() << " stretch(es)" << (occupied.empty() ? "" : ":");
+  for (const OccupiedStretch& o : occupied) {
+    const ConstraintSurface& c = s.constraint[o.piece];
+    const Vec3 a = c.frame * Vec3(o.free_min, 0, 0), b = c.frame * Vec3(o.free_max, 0, 0);
+    std::string bodies;
+    for (const std::string& id : o.bodies) bodies += (bodies.empty() ? "" : "+") + id;
+    out << " " << c.name << " [" << mm(a.x()) << ", " << mm(a.y()) << "]-[" << mm(b.x()) << ", "
+        << mm(b.y()) << "] by " << bodies << ";";
   }
   out << "\n";
 }

@@ -44,6 +44,7 @@ std::unique_ptr<TaskContext> makeContext(const std::string& scene_file,
     copyFields(options.context.spheres, c.spheres, SphereOptions::fields());
     copyFields(options.context.sdf, c.sdf, SdfOptions::fields());
     copyFields(options.context.ik, c.ik, IkOptions::fields());
+    c.surface = options.context.surface;
   }
   return std::make_unique<TaskContext>(std::move(scene), c);
 }

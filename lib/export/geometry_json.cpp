@@ -106,6 +106,22 @@ json sceneJson(const TaskContext& ctx) {
     }
     j["constraint"].push_back({{"name", c.name}, {"polygon", poly}});
   }
+  // A reachable surface's stretches where the object overlaps a body (segments, like an
+  // edge's polygon), and the surface's kind; a graspable surface has none.
+  if (const auto kind = ctx.surfaceKind()) j["surface_kind"] = toString(*kind);
+  j["occupied"] = json::array();
+  for (const OccupiedStretch& o : ctx.computedSurface().occupied()) {
+    json seg = json::array();
+    for (const double f : {o.free_min, o.free_max}) {
+      SurfacePoint p;
+      p.surface = static_cast<int>(o.piece);
+      p.free = Vec3(f, 0.0, 0.0);
+      const Vec3 t = surfacePose(sc, p).translation();
+      seg.push_back({t.x(), t.y(), t.z()});
+    }
+    j["occupied"].push_back(
+        {{"piece", sc.constraint[o.piece].name}, {"segment", seg}, {"bodies", o.bodies}});
+  }
   KinematicsData data(ctx.model());
   forwardKinematics(ctx.model(), data,
                     ctx.goal().reachable ? ctx.goal().q : VecX::Zero(ctx.model().dof()));

@@ -144,9 +144,13 @@ void readPushAndContext(const YamlNode& root, RunnerOptions& o, Where& where) {
   if (auto m = root.find("context")) {
     if (!m->isMap()) m->fail("a map of task context options");
     std::vector<std::string> keys = fieldNames(ContextOptions::fields());
-    for (const char* k : {"spheres", "sdf", "ik"}) keys.push_back(k);
+    for (const char* k : {"spheres", "sdf", "ik", "surface"}) keys.push_back(k);
     m->checkKeys(keys);
     readFields(*m, o.context, ContextOptions::fields(), "context.", where);
+    if (auto n = m->find("surface")) {
+      o.context.surface = n->isScalar() ? surfaceKindFromString(n->string()) : std::nullopt;
+      if (!o.context.surface) n->fail("graspable or reachable");
+    }
     const auto sub = [&](const char* key, auto& out, const auto& table) {
       if (auto n = m->find(key)) {
         if (!n->isMap()) n->fail(std::string("a map of ") + key + " options");
@@ -420,6 +424,8 @@ nlohmann::json toJson(const RunnerOptions& o) {
   j["context"]["spheres"] = fieldsToJson(o.context.spheres, SphereOptions::fields());
   j["context"]["sdf"] = fieldsToJson(o.context.sdf, SdfOptions::fields());
   j["context"]["ik"] = fieldsToJson(o.context.ik, IkOptions::fields());
+  // Only when set: runs on the scenes' own surfaces keep the keys they had before.
+  if (o.context.surface) j["context"]["surface"] = toString(*o.context.surface);
   // Only with a baseline: the CHOMP runs keep their keys.
   if (std::any_of(o.algorithms.begin(), o.algorithms.end(),
                   [](const std::string& a) { return isOmplBaseline(a); }))

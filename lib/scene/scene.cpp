@@ -27,4 +27,14 @@ constexpr EnumName<TaskType> kTaskNames[] = {{TaskType::Book, "book"}, {TaskType
 
 const char* toString(TaskType t) { return nameIn(kTaskNames, t); }
 
+namespace {
+constexpr EnumName<SurfaceKind> kSurfaceKinds[] = {{SurfaceKind::Graspable, "graspable"},
+                                                   {SurfaceKind::Reachable, "reachable"}};
+}  // namespace
+
+const char* toString(SurfaceKind k) { return nameIn(kSurfaceKinds, k); }
+std::optional<SurfaceKind> surfaceKindFromString(const std::string& s) {
+  return valueIn(kSurfaceKinds, s);
+}
+
 }  // namespace pgb

@@ -61,16 +61,33 @@ struct ConstraintSurface {
 /// ends at the pre-insertion pose, object_pose translated by distance_m along direction
 /// (world frame, unit length), and a straight Cartesian insertion common to every run
 /// carries the object from there to object_pose (TaskContext::insertion()).
+/// Which poses along the sides a computed surface keeps (constraint.surface in the scene file,
+/// context.surface in a runner config, which overrides it).
+enum class SurfaceKind {
+  /// Where the transport hand holds the object with the whole robot and the held object free
+  /// of collision: poses an obstacle occupies are not on the surface.
+  Graspable,
+  /// The paper's (§VI-A, "reachable poses of the book which lie on edges of the table"): where
+  /// the hand holds the object with the robot free of collision with itself and the world and
+  /// the object clear of the robot; the object's overlap with the world's bodies is not asked
+  /// about, so the surface runs through poses an obstacle occupies.
+  Reachable,
+};
+const char* toString(SurfaceKind k);
+/// nullopt for a name other than graspable, reachable.
+std::optional<SurfaceKind> surfaceKindFromString(const std::string& s);
+
 /// A start-constraint surface computed from the robot (constraint.sides in the scene file):
 /// the object along whole sides of the support's top face, overhanging by the same amount,
-/// spine outward. TaskContext keeps, as Scene::constraint, the stretches of these sides at
-/// which the transport hand grasps the object (tasks/constraint_surface.h).
+/// spine outward. TaskContext keeps, as Scene::constraint, the stretches of these sides that
+/// are on the surface of the kind asked for (tasks/constraint_surface.h).
 struct ComputedSurfaceSpec {
   /// One edge surface per side asked for (the whole side, as a hand-entered edge would be),
   /// named by the side: x_min, x_max, y_min, y_max.
   std::vector<ConstraintSurface> sides;
   double step_m = 0.01;  ///< sampling step along each side
   int ik_attempts = 8;   ///< IK solutions tried per sample (the neighbour's first)
+  SurfaceKind kind = SurfaceKind::Graspable;
 };
 
 struct ApproachSpec {

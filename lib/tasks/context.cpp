@@ -95,7 +95,15 @@ TaskContext::TaskContext(Scene scene, const ContextOptions& options)
     goal_.message = "the goal configuration is in collision";
   planInsertion(data);
   if (scene_.computed_surface) {
-    computed_ = computeGraspableSurface(*this, *scene_.computed_surface, options_.goal_seed);
+    surface_kind_ = options_.surface ? *options_.surface : scene_.computed_surface->kind;
+    if (*surface_kind_ == SurfaceKind::Reachable) {
+      // The held object may overlap any world body; against the robot it is checked as before.
+      auto allowed = scene_.allowed_collisions;
+      for (const CollisionObject& o : scene_.world) allowed.emplace_back(attached_.name, o.id);
+      reach_checker_ =
+          std::make_unique<CollisionChecker>(model_, scene_.world, attached_, std::move(allowed));
+    }
+    computed_ = computeSurface(*this, *scene_.computed_surface, *surface_kind_, options_.goal_seed);
     if (computed_.pieces.empty()) throw WorldError(noGraspableSurface());
     scene_.constraint = computed_.pieces;
   }
@@ -133,8 +141,11 @@ std::string TaskContext::noGraspableSurface() const {
   for (const auto& [n, body] : order)
     what += (what.empty() ? "" : ", ") + body + " at " + std::to_string(-n);
   const size_t total = computed_.samples.size();
-  std::string msg = scene_.file + ": constraint: no pose on the sides asked for is graspable by " +
-                    scene_.robot.tip_link + " (collision-free, within the limits); of the " +
+  const bool reachable = surface_kind_ == SurfaceKind::Reachable;
+  std::string msg = scene_.file + ": constraint: no pose on the sides asked for is " +
+                    (reachable ? "reachable" : "graspable") + " by " + scene_.robot.tip_link +
+                    (reachable ? " (the robot collision-free, within the limits); of the "
+                               : " (collision-free, within the limits); of the ") +
                     std::to_string(total) + " poses sampled every " +
                     formatNumber(computed_.step_m) + " m";
   if (!what.empty()) msg += ", the grasps found collide with " + what;
@@ -198,7 +209,9 @@ Iso3 TaskContext::objectPose(const VecX& q, KinematicsData& data) const {
 }
 
 GoalSolution TaskContext::solveGrasp(const Iso3& object_pose, const VecX& q_seed, Rng& rng,
-                                     KinematicsData& data, int attempts) const {
+                                     KinematicsData& data, int attempts,
+                                     const CollisionChecker* checker) const {
+  if (!checker) checker = checker_.get();
   // The tip pose that puts the object at object_pose: tip = o T_g^-1.
   const Iso3 target = object_pose * scene_.object.grasp.inverse();
   GoalSolution out;
@@ -208,7 +221,7 @@ GoalSolution TaskContext::solveGrasp(const Iso3& object_pose, const VecX& q_seed
     if (!r.success) continue;
     out.reachable = true;
     out.q = r.q;
-    CollisionReport c = checker_->check(r.q, data);
+    CollisionReport c = checker->check(r.q, data);
     if (!c.collision) {
       out.collision_free = true;
       out.blocking.clear();

@@ -28,8 +28,11 @@ struct ContextOptions {
   std::uint64_t goal_seed = 1;
   /// IK solutions tried for a collision-free goal configuration.
   int goal_attempts = 20;
+  /// The kind of a computed constraint surface (context.surface: graspable | reachable); when
+  /// unset, the scene's (constraint.surface, graspable when the scene does not say).
+  std::optional<SurfaceKind> surface;
   /// goal_seed and goal_attempts, as the config's `context` map names them (beside its maps
-  /// spheres, sdf and ik: each struct's own fields()).
+  /// spheres, sdf and ik: each struct's own fields(); surface is read by name).
   static const OptionTable<ContextOptions>& fields();
   void validate() const;
 };
@@ -54,8 +57,8 @@ struct GoalSolution {
 
 class TaskContext {
  public:
-  /// Builds everything from the scene; throws InputError for a bad URDF chain, or when the
-  /// scene asks for a computed constraint surface and no side has a graspable pose. A
+  /// Builds everything from the scene; throws InputError for a bad URDF chain, or WorldError
+  /// when the scene asks for a computed constraint surface and no side has a pose on it. A
   /// computed surface's pieces become scene().constraint.
   TaskContext(Scene scene, const ContextOptions& options);
 
@@ -80,6 +83,13 @@ class TaskContext {
   void releaseDistanceFields();
   /// Exact checker of the transport: robot, world and the object held by the hand.
   const CollisionChecker& checker() const { return *checker_; }
+  /// The same but for the held object against the world's bodies (which it may overlap):
+  /// what a reachable surface asks of a grasp. Built when the surface is reachable, else
+  /// nullptr.
+  const CollisionChecker* reachChecker() const { return reach_checker_.get(); }
+  /// The kind of the computed constraint surface (options().surface, else the scene's);
+  /// nullopt when the scene's surface is hand-entered.
+  std::optional<SurfaceKind> surfaceKind() const { return surface_kind_; }
   /// An arm that may push the object (Scene::RobotSpec::push_tip_links): its chain, and
   /// the exact checker while pushing (robot and world, no held object; the hand may touch
   /// the support it pushes on).
@@ -109,9 +119,11 @@ class TaskContext {
   Iso3 objectPose(const VecX& q, KinematicsData& data) const;
   /// Solves IK for the hand holding the object at `object_pose`, within limits and free
   /// of collision: IK seeded with q_seed, then up to attempts-1 more from random
-  /// restarts drawn from rng, until a solution is collision-free.
+  /// restarts drawn from rng, until a solution is collision-free: by `checker` when given
+  /// (reachChecker()), else by checker().
   GoalSolution solveGrasp(const Iso3& object_pose, const VecX& q_seed, Rng& rng,
-                          KinematicsData& data, int attempts) const;
+                          KinematicsData& data, int attempts,
+                          const CollisionChecker* checker = nullptr) const;
 
  private:
   Scene scene_;
@@ -126,6 +138,8 @@ class TaskContext {
   };
   std::unique_ptr<DistanceFields> fields_ = std::make_unique<DistanceFields>();
   std::unique_ptr<CollisionChecker> checker_;
+  std::unique_ptr<CollisionChecker> reach_checker_;
+  std::optional<SurfaceKind> surface_kind_;
   std::vector<PushArm> push_arms_;
   GoalSolution goal_;
   InsertionPlan insertion_;

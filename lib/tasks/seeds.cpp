@@ -110,6 +110,27 @@ void writeSeeds(const SeedSet& set, const std::string& path) {
   f << out.c_str() << "\n";
 }
 
+namespace {
+
+constexpr double kBoundTolerance = 1e-9;  // of a free coordinate, m or rad
+constexpr double kPoseTolerance = 1e-6;   // of the object's pose at a seed's point
+
+// Whether `point` is within its piece's bounds and puts the object at `object`.
+bool onPiece(const Scene& scene, const SurfacePoint& point, const Pose2& object) {
+  if (point.surface < 0 || point.surface >= static_cast<int>(scene.constraint.size())) return false;
+  const ConstraintSurface& c = scene.constraint[static_cast<size_t>(point.surface)];
+  for (int k = 0; k < 3; ++k)
+    if (!(point.free[k] >= c.free_min[k] - kBoundTolerance &&
+          point.free[k] <= c.free_max[k] + kBoundTolerance))
+      return false;
+  const Pose2 at = planarOf(surfacePose(scene, point));
+  const double dtheta = std::remainder(object.theta - at.theta, 2 * M_PI);
+  return std::abs(object.x - at.x) <= kPoseTolerance &&
+         std::abs(object.y - at.y) <= kPoseTolerance && std::abs(dtheta) <= kPoseTolerance;
+}
+
+}  // namespace
+
 SeedSet loadSeeds(const std::string& path, const TaskContext& ctx) {
   const YamlNode root = YamlNode::load(path);
   if (!root.isMap()) root.fail("a seed file (a map of scene, goal, seeds, ...)");
@@ -146,14 +167,28 @@ SeedSet loadSeeds(const std::string& path, const TaskContext& ctx) {
     }
     const YamlNode surf = n.get("surface", "a constraint surface index");
     s.point.surface = surf.integer();
+    const YamlNode free = n.get("free", "a list of 3 numbers");
+    const std::vector<double> fr = free.numbers(3);
+    s.point.free = Vec3(fr[0], fr[1], fr[2]);
+    const YamlNode o = n.get("object", "a map {x, y, theta}");
+    if (!o.isMap()) o.fail("a map {x, y, theta}");
+    o.checkKeys({"x", "y", "theta"});
+    s.object = Pose2{o.getNumber("x"), o.getNumber("y"), o.getNumber("theta")};
+    // On a reachable surface, a seed file sampled on the scene's graspable surface names one
+    // of that surface's pieces: the seed goes on the piece of this surface that holds its
+    // object pose (pieces of a side share its frame, so its free coordinate is unchanged).
+    if (ctx.surfaceKind() == SurfaceKind::Reachable && !onPiece(ctx.scene(), s.point, s.object))
+      for (size_t p = 0; p < surfaces.size(); ++p) {
+        const SurfacePoint moved{static_cast<int>(p), s.point.free};
+        if (onPiece(ctx.scene(), moved, s.object)) {
+          s.point = moved;
+          break;
+        }
+      }
     if (s.point.surface < 0 || s.point.surface >= static_cast<int>(surfaces.size()))
       surf.fail("an index of the scene's constraint surfaces (0.." +
                 std::to_string(surfaces.size() - 1) + ")");
     const ConstraintSurface& c = surfaces[static_cast<size_t>(s.point.surface)];
-    const YamlNode free = n.get("free", "a list of 3 numbers");
-    const std::vector<double> fr = free.numbers(3);
-    s.point.free = Vec3(fr[0], fr[1], fr[2]);
-    constexpr double kBoundTolerance = 1e-9;
     for (int k = 0; k < 3; ++k) {
       if (!(s.point.free[k] >= c.free_min[k] - kBoundTolerance &&
             s.point.free[k] <= c.free_max[k] + kBoundTolerance)) {
@@ -163,17 +198,10 @@ SeedSet loadSeeds(const std::string& path, const TaskContext& ctx) {
                   formatNumbers({c.free_max.x(), c.free_max.y(), c.free_max.z()}));
       }
     }
-    const YamlNode o = n.get("object", "a map {x, y, theta}");
-    if (!o.isMap()) o.fail("a map {x, y, theta}");
-    o.checkKeys({"x", "y", "theta"});
-    s.object = Pose2{o.getNumber("x"), o.getNumber("y"), o.getNumber("theta")};
     // The object's pose follows from the surface point; a mismatch means a hand-edited or
     // stale file (the seeds were sampled for another version of the scene).
-    const Pose2 at = planarOf(surfacePose(ctx.scene(), s.point));
-    constexpr double kPoseTolerance = 1e-6;
-    const double dtheta = std::remainder(s.object.theta - at.theta, 2 * M_PI);
-    if (!(std::abs(s.object.x - at.x) <= kPoseTolerance &&
-          std::abs(s.object.y - at.y) <= kPoseTolerance && std::abs(dtheta) <= kPoseTolerance)) {
+    if (!onPiece(ctx.scene(), s.point, s.object)) {
+      const Pose2 at = planarOf(surfacePose(ctx.scene(), s.point));
       o.fail("the object's pose at the seed's surface point, {x: " + formatNumber(at.x) + ", y: " +
              formatNumber(at.y) + ", theta: " + formatNumber(at.theta) + "} (within 1e-6)");
     }

@@ -52,7 +52,7 @@ SurfaceFeasibility computeSurfaceFeasibility(const TaskContext& ctx, const Recon
     const SideSample* sample =
         ctx.computedSurface().sampleAt(static_cast<size_t>(c.point.surface), c.point.free.x());
     if (sample) {
-      c.graspable = sample->graspable;
+      c.graspable = sample->graspable();  // an occupied sample of a reachable surface is not
       c.grasp = sample->q;
     } else {
       Rng grasp_rng(deriveSeed(seed, "surface_grasp/" + scene.name + "/" + std::to_string(n)));

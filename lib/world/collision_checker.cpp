@@ -367,6 +367,43 @@ CollisionReport CollisionChecker::checkFixedLinks() const {
   return report;
 }
 
+std::vector<std::string> CollisionChecker::attachedContacts(const VecX& q,
+                                                            KinematicsData& data) const {
+  const Impl& m = *impl_;
+  std::vector<std::string> out;
+  size_t ia = 0;
+  while (ia < m.world_begin && m.bodies[ia].kind != Impl::Kind::Attached) ++ia;
+  if (ia == m.world_begin) return out;
+  if (q.size() != m.model.dof())
+    throw std::invalid_argument("CollisionChecker::attachedContacts: expected q of size " +
+                                std::to_string(m.model.dof()) + ", got " +
+                                std::to_string(q.size()));
+  forwardKinematics(m.model, data, q);
+  std::vector<Iso3> poses;
+  m.partPoses(data, poses);
+  const Impl::Body& a = m.bodies[ia];
+  const fcl::CollisionRequestd creq(1, false);
+  for (size_t ib = m.world_begin; ib < m.bodies.size(); ++ib) {
+    if (m.allowed_world.count({ia, ib})) continue;
+    const Impl::Body& b = m.bodies[ib];
+    bool hit = false;
+    for (size_t pa = 0; pa < a.parts.size() && !hit; ++pa)
+      for (size_t pb = 0; pb < b.parts.size() && !hit; ++pb) {
+        const Iso3& Ta = poses[a.first_part + pa];
+        const Iso3& Tb = m.world_poses[b.first_part + pb - m.robot_parts];
+        if ((Ta.translation() - Tb.translation()).norm() - a.parts[pa].radius - b.parts[pb].radius >
+            0.0)
+          continue;
+        fcl::CollisionResultd cres;
+        fcl::collide(a.parts[pa].geom.get(), toFcl(Ta), b.parts[pb].geom.get(), toFcl(Tb), creq,
+                     cres);
+        hit = cres.isCollision();
+      }
+    if (hit) out.push_back(b.name);
+  }
+  return out;
+}
+
 CollisionReport CollisionChecker::checkTrajectory(const MatX& waypoints, KinematicsData& data,
                                                   double max_step_rad, int* segment) const {
   if (!(max_step_rad > 0.0))

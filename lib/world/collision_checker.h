@@ -62,6 +62,9 @@ class CollisionChecker {
   /// The links that no joint moves (frame 0) against the world, in the report order of
   /// check(): what collides at every configuration.
   CollisionReport checkFixedLinks() const;
+  /// The world bodies (ids, in the world's order) the attached object collides with at q,
+  /// the allowed pairs left out; empty without an attached object.
+  std::vector<std::string> attachedContacts(const VecX& q, KinematicsData& data) const;
   CollisionReport checkTrajectory(const MatX& waypoints, KinematicsData& data,
                                   double max_step_rad = 0.04, int* segment = nullptr) const;
 

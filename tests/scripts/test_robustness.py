@@ -16,13 +16,14 @@ import synth  # noqa: E402
 SCRIPT = os.path.join(HERE, "..", "..", "scripts", "robustness.py")
 
 
-def point(path, outcomes):
-    """outcomes: {algorithm: [(success, total) per case]}, cases s0/0, s0/1, ..."""
+def point(path, outcomes, scene_of=lambda i: "s0", status_of=lambda alg, i: None):
+    """outcomes: {algorithm: [(success, total) per case]}, cases <scene_of(i)>/i."""
     recs = []
     for alg, cases in outcomes.items():
         for i, (ok, total) in enumerate(cases):
-            recs.append(synth.record("s0", i, alg, "single", 0.5, ok, total, 0.1,
-                                     transport=total, reconfiguration=0.0))
+            recs.append(synth.record(scene_of(i), i, alg, "single", 0.5, ok, total, 0.1,
+                                     transport=total, reconfiguration=0.0,
+                                     status=None if ok else status_of(alg, i)))
     synth.write_dir(path, recs)
 
 
@@ -52,8 +53,55 @@ class Robustness(unittest.TestCase):
             self.assertAlmostEqual(s["cost_s"], 18.0)
             out = subprocess.run([sys.executable, SCRIPT, d], capture_output=True, text=True)
             self.assertEqual(out.returncode, 0, out.stderr)
-            self.assertIn("| x=1 | single | 4 | 3 | 1 | 3 | 4 | +0.0 |", out.stdout)
+            # One scene: every resample is the one scene, so the interval is the estimate.
+            self.assertEqual(s["scenes"], 1)
+            self.assertEqual(s["gap_ci"], (0.0, 0.0))
+            self.assertIn("| x=1 | single | 1 | 4 | 3 | 1 | 3 | 4 | 0 | +0.0 [+0.0, +0.0] |",
+                          out.stdout)
             self.assertIn("15.00 vs 18.00 (-16.7 %, 2 cases)", out.stdout)
+
+    def test_two_scenes_bound_the_clustered_interval_and_unreachable_is_counted(self):
+        with tempfile.TemporaryDirectory() as d:
+            # Scene a (cases 0-3): R 4/4, S 1/4 (its 3 failures unreachable); scene b (4-7): R
+            # 2/4, S 2/4. Per scene the gaps are +75 and 0 points; any resample of the two
+            # scenes lies between them, and the pooled gap is +37.5.
+            r = [(True, 1.0)] * 4 + [(True, 1.0), (True, 1.0), (False, 0), (False, 0)]
+            st = [(True, 1.0)] + [(False, 0)] * 3 + [(True, 1.0), (False, 0), (True, 1.0), (False, 0)]
+            point(os.path.join(d, "a"),
+                  {"reconfiguration_chomp": r, "pregrasp_chomp": r, "startset_chomp": st, "best_of": r},
+                  scene_of=lambda i: "a" if i < 4 else "b",
+                  status_of=lambda alg, i: "unreachable" if alg == "startset_chomp" and i < 4 else None)
+            with open(os.path.join(d, "sweep.json"), "w") as f:
+                json.dump({"points": [{"name": "x=1", "dir": "a", "overrides": {}}]}, f)
+            s = robustness.summarize(list(robustness.point_rows(d))[0][2])
+            self.assertEqual(s["scenes"], 2)
+            self.assertAlmostEqual(s["gap"], 37.5)
+            lo, hi = s["gap_ci"]
+            self.assertGreaterEqual(lo, 0.0 - 1e-9)
+            self.assertLessEqual(hi, 75.0 + 1e-9)
+            self.assertLess(lo, 37.5)
+            self.assertGreater(hi, 37.5)
+            self.assertEqual(s["s_unreachable"], 3)
+
+    def test_a_run_directory_is_one_labelled_point(self):
+        with tempfile.TemporaryDirectory() as d:
+            point(os.path.join(d, "run"), {
+                "reconfiguration_chomp": [(True, 5.0), (False, 0)],
+                "pregrasp_chomp": [(True, 1.0), (True, 2.0)],
+                "startset_chomp": [(False, 0), (False, 0)],
+                "best_of": [(True, 1.0), (True, 2.0)],
+            })
+            out = subprocess.run([sys.executable, SCRIPT, "--runs", "main run=" + os.path.join(d, "run")],
+                                 capture_output=True, text=True)
+            self.assertEqual(out.returncode, 0, out.stderr)
+            self.assertIn("| main run | single | 1 | 2 | 1 | 2 | 0 | 2 | 0 | +50.0 [+50.0, +50.0] |",
+                          out.stdout)
+            bad = subprocess.run([sys.executable, SCRIPT, "--runs", os.path.join(d, "run")],
+                                 capture_output=True, text=True)
+            self.assertEqual(bad.returncode, 2)
+            self.assertIn("LABEL=RUNS", bad.stderr)
+            none = subprocess.run([sys.executable, SCRIPT], capture_output=True, text=True)
+            self.assertEqual(none.returncode, 2)
 
     def test_a_directory_without_an_index_is_bad_input(self):
         with tempfile.TemporaryDirectory() as d:

@@ -1,7 +1,9 @@
 // The computed constraint surface (tasks/constraint_surface.h) against brute force: on a
 // hand-made scene, every side sampled on a grid 2.5 times finer, each sample with many IK
 // restarts from its own generator and no continuation from its neighbour. The graspable
-// stretches found so must be the pieces the scene's context computed, within 1 cm.
+// stretches found so must be the pieces the scene's context computed, within 1 cm; on a
+// reachable surface (the paper's), by the checker that lets the held object overlap the world,
+// and its occupied stretches must be where the geometry puts the obstacle.
 #include "tasks/constraint_surface.h"
 
 #include <gtest/gtest.h>
@@ -26,8 +28,10 @@ struct Stretch {
   double lo = 0.0, hi = 0.0;
 };
 
-// Brute force: graspable samples every step_m along each side, attempts IK problems each.
-std::vector<Stretch> bruteForce(const TaskContext& ctx, double step_m, int attempts) {
+// Brute force: samples every step_m along each side, attempts IK problems each, kept when a
+// solution passes `checker` (nullptr: the context's own, whole robot and held object).
+std::vector<Stretch> bruteForce(const TaskContext& ctx, double step_m, int attempts,
+                                const CollisionChecker* checker = nullptr) {
   const ComputedSurfaceSpec& spec = *ctx.scene().computed_surface;
   const VecX home = *ctx.scene().robot.home;
   KinematicsData data(ctx.model());
@@ -39,7 +43,7 @@ std::vector<Stretch> bruteForce(const TaskContext& ctx, double step_m, int attem
       Iso3 pose = side.frame;
       pose.translation() += x * side.frame.linear().col(0);
       Rng rng(deriveSeed(77, "brute/" + side.name + "/" + std::to_string(x)));
-      const bool ok = ctx.solveGrasp(pose, home, rng, data, attempts).collision_free;
+      const bool ok = ctx.solveGrasp(pose, home, rng, data, attempts, checker).collision_free;
       if (ok && !open) out.push_back({static_cast<int>(s), x, x});
       if (ok) out.back().hi = x;
       open = ok;
@@ -48,18 +52,10 @@ std::vector<Stretch> bruteForce(const TaskContext& ctx, double step_m, int attem
   return out;
 }
 
-TEST(ComputedSurface, EqualsTheEdgeStretchesFoundByBruteForceIk) {
-  const TaskContext ctx(loadScene(kScene), ContextOptions{});
-  const ComputedSurface& c = ctx.computedSurface();
-  ASSERT_FALSE(c.pieces.empty());
-  // The scene's constraint is the computed pieces.
-  ASSERT_EQ(ctx.scene().constraint.size(), c.pieces.size());
-  // The mug splits the near edge: two pieces there; the left edge is out of reach.
-  EXPECT_EQ(std::count(c.piece_side.begin(), c.piece_side.end(), 0), 2);
-  EXPECT_EQ(std::count(c.piece_side.begin(), c.piece_side.end(), 2), 0);
-
+// The computed pieces of c against brute-force stretches: each piece is one stretch (ends
+// within 1 cm), and each stretch at least 2 cm long is a piece.
+void expectPiecesAreStretches(const ComputedSurface& c, const std::vector<Stretch>& brute) {
   const double tol = 0.01;
-  const std::vector<Stretch> brute = bruteForce(ctx, 0.004, 24);
   std::vector<Stretch> wide;  // stretches at least 2 cm long: the grid cannot miss them
   for (const Stretch& b : brute)
     if (b.hi - b.lo >= 0.02) wide.push_back(b);
@@ -86,6 +82,77 @@ TEST(ComputedSurface, EqualsTheEdgeStretchesFoundByBruteForceIk) {
   double length = 0.0;
   for (const ConstraintSurface& piece : c.pieces) length += pieceLength(piece, 0.01);
   EXPECT_NEAR(c.length_m, length, 1e-9);
+}
+
+TEST(ComputedSurface, EqualsTheEdgeStretchesFoundByBruteForceIk) {
+  const TaskContext ctx(loadScene(kScene), ContextOptions{});
+  const ComputedSurface& c = ctx.computedSurface();
+  ASSERT_FALSE(c.pieces.empty());
+  EXPECT_EQ(c.kind, SurfaceKind::Graspable);  // the scene does not say
+  EXPECT_TRUE(c.occupied().empty());
+  // The scene's constraint is the computed pieces.
+  ASSERT_EQ(ctx.scene().constraint.size(), c.pieces.size());
+  // The mug splits the near edge: two pieces there; the left edge is out of reach.
+  EXPECT_EQ(std::count(c.piece_side.begin(), c.piece_side.end(), 0), 2);
+  EXPECT_EQ(std::count(c.piece_side.begin(), c.piece_side.end(), 2), 0);
+  expectPiecesAreStretches(c, bruteForce(ctx, 0.004, 24));
+}
+
+// near_box.yaml: a box on the near edge, over free coordinates (0.23, 0.57) m of it (the
+// scene file's comment gives the geometry).
+TEST(ComputedSurface, AReachableSurfaceRunsThroughTheBoxAGraspableOneDoesNot) {
+  const Scene scene =
+      loadScene(std::string(PGB_SOURCE_DIR) + "/tests/tasks/computed_surface/near_box.yaml");
+  ASSERT_TRUE(scene.computed_surface);
+  EXPECT_EQ(scene.computed_surface->kind, SurfaceKind::Reachable);  // the scene's own
+  const TaskContext reach(scene, ContextOptions{});
+  ContextOptions graspable_options;
+  graspable_options.surface = SurfaceKind::Graspable;  // a config's override
+  const TaskContext grasp(scene, graspable_options);
+  ASSERT_NE(reach.reachChecker(), nullptr);
+  EXPECT_EQ(grasp.reachChecker(), nullptr);
+  EXPECT_EQ(reach.surfaceKind(), SurfaceKind::Reachable);
+  EXPECT_EQ(grasp.surfaceKind(), SurfaceKind::Graspable);
+  const ComputedSurface& r = reach.computedSurface();
+  const ComputedSurface& g = grasp.computedSurface();
+
+  constexpr double kBoxLo = 0.23, kBoxHi = 0.57, kTol = 0.01;
+  // Along the near side (side 0), sample by sample: where the book meets the box, a
+  // reachable sample is occupied by the box and no graspable sample exists; away from it,
+  // nothing is occupied.
+  int inside = 0, inside_reachable = 0;
+  for (const SideSample& s : r.samples) {
+    if (s.side != 0) continue;
+    if (s.free > kBoxLo + kTol && s.free < kBoxHi - kTol) {
+      ++inside;
+      if (!s.on_surface) continue;
+      ++inside_reachable;
+      EXPECT_EQ(s.occupied_by, std::vector<std::string>{"box"}) << "free " << s.free;
+      EXPECT_FALSE(s.graspable());
+    } else if (s.free < kBoxLo - kTol || s.free > kBoxHi + kTol) {
+      EXPECT_TRUE(s.occupied_by.empty()) << "free " << s.free;
+    }
+  }
+  for (const SideSample& s : g.samples)
+    if (s.side == 0 && s.free > kBoxLo + kTol && s.free < kBoxHi - kTol) {
+      EXPECT_FALSE(s.on_surface) << "free " << s.free;
+    }
+  // The arm reaches over the whole stretch: the reachable surface has it (one stretch, its
+  // ends within 1 cm of the geometry's), the graspable one is cut there.
+  EXPECT_EQ(inside_reachable, inside);
+  const std::vector<OccupiedStretch> occupied = r.occupied();
+  ASSERT_EQ(occupied.size(), 1u);
+  EXPECT_EQ(r.piece_side[occupied[0].piece], 0);
+  EXPECT_NEAR(occupied[0].free_min, kBoxLo, kTol);
+  EXPECT_NEAR(occupied[0].free_max, kBoxHi, kTol);
+  EXPECT_EQ(occupied[0].bodies, std::vector<std::string>{"box"});
+  EXPECT_GT(r.length_m, g.length_m + (kBoxHi - kBoxLo) - 2 * kTol);
+  EXPECT_EQ(std::count(g.piece_side.begin(), g.piece_side.end(), 0), 2);
+  EXPECT_EQ(std::count(r.piece_side.begin(), r.piece_side.end(), 0), 1);
+
+  // Each kind's pieces are what brute-force IK finds with that kind's checker.
+  expectPiecesAreStretches(r, bruteForce(reach, 0.004, 24, reach.reachChecker()));
+  expectPiecesAreStretches(g, bruteForce(grasp, 0.004, 24));
 }
 
 TEST(ComputedSurface, AHandEnteredSurfaceIsKeptAsWritten) {

@@ -134,6 +134,40 @@ TEST_F(CollisionCheckerTest, AttachedObjectTouchingWorldBox) {
   EXPECT_FALSE(CollisionChecker(model, world).check(q(0, 0, 0), data).collision);
 }
 
+TEST_F(CollisionCheckerTest, AttachedContactsAreTheWorldBoxesTheHeldCubeOverlaps) {
+  // At q = 0 the cube spans x in [0.97, 1.07], y in [0.35, 0.45], z in [0.75, 0.85]; boxes of
+  // 0.1 m overlap it exactly when their centres are within 0.1 m of its centre (1.02, 0.4, 0.8)
+  // on every axis. "near" and "far" are the other way round in the world's order.
+  const std::vector<CollisionObject> world{
+      box("far", Vec3(1.2, 0.4, 0.8)), box("x_overlap", Vec3(1.1, 0.4, 0.8)),
+      box("beside_arm", Vec3(0.6, 0.4, 0.8)), box("diagonal", Vec3(1.1, 0.49, 0.89))};
+  const CollisionChecker checker(model, world, heldCube(true));
+  const std::vector<std::string> hit = checker.attachedContacts(q(0, 0, 0), data);
+  EXPECT_EQ(hit, (std::vector<std::string>{"x_overlap", "diagonal"}));
+  // The arm's own collision (link2 through beside_arm) is not the object's.
+  EXPECT_TRUE(checker.check(q(0, 0, 0), data).collision);
+  // Allowed pairs are left out; without a held object there is nothing to report.
+  const CollisionChecker allowed(model, world, heldCube(true), {{"object", "diagonal"}});
+  EXPECT_EQ(allowed.attachedContacts(q(0, 0, 0), data), std::vector<std::string>{"x_overlap"});
+  EXPECT_TRUE(CollisionChecker(model, world).attachedContacts(q(0, 0, 0), data).empty());
+  // Against random boxes, the interval test on each axis (at q = 0 the cube is axis aligned,
+  // as the boxes are).
+  Rng rng(11);
+  std::vector<CollisionObject> random;
+  std::vector<std::string> expected;
+  for (int i = 0; i < 60; ++i) {
+    const Vec3 c(1.02 + rng.uniform(-0.15, 0.15), 0.4 + rng.uniform(-0.15, 0.15),
+                 0.8 + rng.uniform(-0.15, 0.15));
+    const Vec3 d = (c - Vec3(1.02, 0.4, 0.8)).cwiseAbs();
+    if (d.maxCoeff() > 0.099 && d.maxCoeff() < 0.101) continue;  // touching: FCL's call
+    random.push_back(box("b" + std::to_string(i), c));
+    if (d.maxCoeff() < 0.1) expected.push_back(random.back().id);
+  }
+  const CollisionChecker many(model, random, heldCube(true));
+  EXPECT_EQ(many.attachedContacts(q(0, 0, 0), data), expected);
+  EXPECT_FALSE(expected.empty());
+}
+
 TEST_F(CollisionCheckerTest, TouchLinksAreRespected) {
   const CollisionChecker with_touch(model, {}, heldCube(true));
   EXPECT_FALSE(with_touch.check(q(0.5, 0.3, 0.2), data).collision);

@@ -39,6 +39,7 @@ ROBOT_COLOR = "#b8c4d6"
 START_COLOR = "#2ca02c"
 GOAL_COLOR = "#9467bd"
 SURFACE_COLOR = "#d62728"
+OCCUPIED_COLOR = "#5b0f0f"  # a reachable surface where an obstacle stands
 
 
 def hull(points):
@@ -140,6 +141,16 @@ def draw_scene_top(ax, g, robot=True, goal=True, start=True, surface=True, zoom=
             else:
                 ax.add_patch(Polygon(poly, closed=True, fill=False, edgecolor=SURFACE_COLOR, lw=1.5, ls="--",
                                      zorder=6, label="constraint surface"))
+        # A reachable surface's occupied stretches (the object overlaps an obstacle there):
+        # solid and dark over the dashed surface.
+        for k, o in enumerate(g.get("occupied", [])):
+            seg = [(p[0], p[1]) for p in o["segment"]]
+            if seg[0] == seg[1]:
+                ax.plot(*zip(*seg), "s", color=OCCUPIED_COLOR, ms=3, zorder=6.5,
+                        label="occupied (on the surface)" if k == 0 else None)
+            else:
+                ax.plot(*zip(*seg), color=OCCUPIED_COLOR, lw=4.0, solid_capstyle="butt", zorder=6.5,
+                        label="occupied (on the surface)" if k == 0 else None)
     size = g["object"]["size"]
     if goal:
         gp = {"type": "box", "size": size, **g["goal"]["object"]}
