@@ -36,11 +36,14 @@ int runValidate(const ValidateArgs& a) {
   const std::vector<std::string>& files = a.files;
   bench::RunnerOptions options;
   if (!a.config.empty()) options = bench::loadRunnerOptions(a.config);
+  // The config's context.surface: the constraint surface its runs would use.
+  ContextOptions context;
+  context.surface = options.context.surface;
   int rc = kExitOk;
   for (const std::string& file : files) {
     try {
       const TaskContext ctx =
-          namingFile(file, [&] { return TaskContext(loadScene(file), ContextOptions{}); });
+          namingFile(file, [&] { return TaskContext(loadScene(file), context); });
       const Scene& s = ctx.scene();
       const GoalSolution& g = ctx.goal();
       std::cout << file << ": " << toString(s.task) << " scene '" << s.name << "', robot "
