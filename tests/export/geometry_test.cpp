@@ -14,6 +14,7 @@
 #include "core/error.h"
 #include "experiment/scene_setup.h"
 #include "export/geometry_json.h"
+#include "scene/loader.h"
 #include "tasks/surface.h"
 
 namespace pgb::bench {
@@ -133,6 +134,27 @@ TEST(GeometryJson, TheSceneHasItsObstaclesAndEdgesOnTheTable) {
   }
   EXPECT_EQ(j["robot"]["dof"], ctx.model().dof());
   EXPECT_FALSE(j["robot"]["static"].empty());
+}
+
+// A reachable surface's occupied stretch: near_box.yaml's box stands on the near edge (x =
+// 0.675 for the book's centre) where the book's centre is at y in (0.03, 0.37) (the scene
+// file's comment); a graspable surface has none.
+TEST(GeometryJson, AReachableSurfaceWritesWhereTheBoxOccupiesIt) {
+  const TaskContext reach(
+      loadScene(std::string(PGB_SOURCE_DIR) + "/tests/tasks/computed_surface/near_box.yaml"),
+      ContextOptions{});
+  const json j = sceneJson(reach);
+  EXPECT_EQ(j["surface_kind"], "reachable");
+  ASSERT_EQ(j["occupied"].size(), 1u);
+  const json& o = j["occupied"][0];
+  EXPECT_EQ(o["bodies"], json::array({"box"}));
+  ASSERT_EQ(o["segment"].size(), 2u);
+  for (const json& p : o["segment"]) EXPECT_NEAR(p[0].get<double>(), 0.675, 1e-9);
+  EXPECT_NEAR(o["segment"][0][1].get<double>(), 0.03, 0.01);
+  EXPECT_NEAR(o["segment"][1][1].get<double>(), 0.37, 0.01);
+  const json g = sceneJson(plainBook01().context());
+  EXPECT_EQ(g["surface_kind"], "graspable");
+  EXPECT_TRUE(g["occupied"].empty());
 }
 
 TEST(GeometryJson, TheMapIsZeroAtTheStartAndNoMoreThanTheCheapestGraspablePush) {

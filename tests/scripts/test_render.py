@@ -23,6 +23,14 @@ BIN = os.environ.get("PGB_BIN") or os.path.join(support.ROOT, "build", "pregrasp
 SMALL_CONFIG = os.path.join(support.ROOT, "tests", "scripts", "small_book.yaml")
 BOOK_01 = os.path.join(support.ROOT, "scenes", "book_01.yaml")
 BOOK_02 = os.path.join(support.ROOT, "scenes", "book_02.yaml")
+NEAR_BOX = os.path.join(support.ROOT, "tests", "tasks", "computed_surface", "near_box.yaml")
+
+
+def pixels_of(path, hex_colour, tolerance=12):
+    """How many pixels of the PNG are within `tolerance` (0-255, per channel) of the colour."""
+    want = np.array([int(hex_colour[i:i + 2], 16) for i in (1, 3, 5)])
+    px = (np.asarray(mpimg.imread(path))[..., :3] * 255).astype(int).reshape(-1, 3)
+    return int(np.sum(np.all(np.abs(px - want) <= tolerance, axis=1)))
 
 
 def distinct_colours(path):
@@ -73,6 +81,17 @@ class RenderTest(unittest.TestCase):
         self.assertEqual(res.returncode, 0, res.stderr)
         self.check_png(path, (800, 400))  # two cells of 4 x 4 in at 100 dpi
         self.assertEqual([n for n in os.listdir(os.path.dirname(path)) if n.startswith(".render-")], [])
+
+    def test_occupied_stretches_of_a_reachable_surface_are_drawn_apart(self):
+        # near_box.yaml asks for the paper's surface, on which its box stands: its occupied
+        # stretch is drawn in its own colour; book_01's graspable surface has none.
+        from pgb.render import draw
+        reach, grasp = self.out("near_box.png"), self.out("book_01.png")
+        for scene, path in ((NEAR_BOX, reach), (BOOK_01, grasp)):
+            res = self.render("scene", scene, "--out", path)
+            self.assertEqual(res.returncode, 0, res.stderr)
+        self.assertGreater(pixels_of(reach, draw.OCCUPIED_COLOR), 50)
+        self.assertEqual(pixels_of(grasp, draw.OCCUPIED_COLOR), 0)
 
     def test_single_scene_and_dpi(self):
         path = self.out("scene_50dpi.png")
