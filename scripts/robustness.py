@@ -39,7 +39,9 @@ def point_rows(sweep_dir: str):
         runs = [r for r in records.load_runs(os.path.join(sweep_dir, p["dir"])) if r.task == "book"]
         protocols = sorted({r.protocol for r in runs})
         for protocol in protocols:
-            yield p["name"], protocol, [r for r in runs if r.protocol == protocol]
+            # The sweep's directory names it: points of two sweeps may share a name.
+            label = f"{os.path.basename(os.path.normpath(sweep_dir))}: {p['name']}"
+            yield label, protocol, [r for r in runs if r.protocol == protocol]
 
 
 def labelled_rows(spec: str):

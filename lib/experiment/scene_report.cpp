@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -60,6 +61,64 @@ void reportSurface(std::ostream& out, const TaskContext& ctx, const RunnerOption
       << ", with another seed " << st.actions_followed_with_other_seed << "\n";
 }
 
+namespace {
+
+// Why sample s is not on the surface: the world bodies its IK solutions collide with (in the
+// world's order), else the robot itself, else no IK solution within the limits.
+std::string whyNot(const SideSample& s, const Scene& scene) {
+  if (s.blocking.empty()) return "no IK solution within the joint limits (or beyond reach)";
+  std::vector<bool> hit(scene.world.size(), false);
+  bool self = false;
+  for (const std::string& pair : s.blocking) {
+    const auto bar = pair.find('|');
+    const std::string a = pair.substr(0, bar),
+                      b = bar == std::string::npos ? "" : pair.substr(bar + 1);
+    bool world = false;
+    for (size_t k = 0; k < scene.world.size(); ++k)
+      if (scene.world[k].id == a || scene.world[k].id == b) hit[k] = world = true;
+    self |= !world;
+  }
+  std::string bodies;
+  for (size_t k = 0; k < scene.world.size(); ++k)
+    if (hit[k]) bodies += (bodies.empty() ? "" : "+") + scene.world[k].id;
+  if (bodies.empty()) return "the robot against itself";
+  return "collision with " + bodies + (self ? " and the robot itself" : "");
+}
+
+}  // namespace
+
+void reportGaps(std::ostream& out, const TaskContext& ctx) {
+  const Scene& s = ctx.scene();
+  const ComputedSurface& computed = ctx.computedSurface();
+  if (!s.computed_surface) return;
+  const auto mm = [](double v) { return formatNumber(std::round(v * 1000.0) / 1000.0); };
+  // Runs of consecutive samples of a side that are off the surface for the same reason.
+  struct Gap {
+    int side;
+    double lo, hi;
+    std::string why;
+  };
+  std::vector<Gap> gaps;
+  for (const SideSample& smp : computed.samples) {
+    if (smp.on_surface) continue;
+    const std::string why = whyNot(smp, s);
+    if (!gaps.empty() && gaps.back().side == smp.side && gaps.back().why == why &&
+        std::abs(smp.free - gaps.back().hi - computed.step_m) < 0.5 * computed.step_m) {
+      gaps.back().hi = smp.free;
+      continue;
+    }
+    gaps.push_back({smp.side, smp.free, smp.free, why});
+  }
+  out << "  off the surface: " << gaps.size() << " stretch(es)" << (gaps.empty() ? "" : ":");
+  for (const Gap& g : gaps) {
+    const ConstraintSurface& side = s.computed_surface->sides[static_cast<size_t>(g.side)];
+    const Vec3 a = side.frame * Vec3(g.lo, 0, 0), b = side.frame * Vec3(g.hi, 0, 0);
+    out << " " << side.name << " [" << mm(a.x()) << ", " << mm(a.y()) << "]-[" << mm(b.x()) << ", "
+        << mm(b.y()) << "] " << mm(g.hi - g.lo + computed.step_m) << " m: " << g.why << ";";
+  }
+  out << "\n";
+}
+
 void reportPieces(std::ostream& out, const TaskContext& ctx) {
   const Scene& s = ctx.scene();
   const ComputedSurface& computed = ctx.computedSurface();
@@ -81,6 +140,7 @@ void reportPieces(std::ostream& out, const TaskContext& ctx) {
         << mm(c.free_max.x() - c.free_min.x()) << " m;";
   }
   out << "\n";
+  reportGaps(out, ctx);
   if (computed.kind != SurfaceKind::Reachable) return;
   // The stretches of the reachable surface where the held object overlaps a body: on the
   // paper's surface, not graspable.

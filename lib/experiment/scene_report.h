@@ -12,8 +12,16 @@
 
 namespace pgb::bench {
 
-/// One indented line "  constraint: ...": the pieces, where they lie and how long they are.
+/// One indented line "  constraint: ...": the pieces, where they lie and how long they are;
+/// for a computed surface then reportGaps' line, and for a reachable one "  occupied: ...", the
+/// stretches an obstacle stands on and which.
 void reportPieces(std::ostream& out, const TaskContext& ctx);
+
+/// "  off the surface: ...": every stretch of a computed surface's sides that is not on it,
+/// consecutive samples with the same reason merged, and the reason: the world bodies the
+/// grasps found collide with, the robot against itself, or no IK solution within the joint
+/// limits (TaskContext's IK and checkers; nothing for a hand-entered surface).
+void reportGaps(std::ostream& out, const TaskContext& ctx);
 
 /// "  surface: ..." (and "  stability: ..." when asked), computed as the runs compute them.
 void reportSurface(std::ostream& out, const TaskContext& ctx, const RunnerOptions& options,

@@ -40,7 +40,7 @@ class Robustness(unittest.TestCase):
             with open(os.path.join(d, "sweep.json"), "w") as f:
                 json.dump({"points": [{"name": "x=1", "dir": "a", "overrides": {}}]}, f)
             rows = list(robustness.point_rows(d))
-            self.assertEqual([(n, p) for n, p, _ in rows], [("x=1", "single")])
+            self.assertEqual([(n, p) for n, p, _ in rows], [(os.path.basename(d) + ": x=1", "single")])
             s = robustness.summarize(rows[0][2])
             self.assertEqual(s["n"], 4)
             self.assertEqual(s["ok"], {"reconfiguration_chomp": 3, "pregrasp_chomp": 1,
@@ -56,7 +56,7 @@ class Robustness(unittest.TestCase):
             # One scene: every resample is the one scene, so the interval is the estimate.
             self.assertEqual(s["scenes"], 1)
             self.assertEqual(s["gap_ci"], (0.0, 0.0))
-            self.assertIn("| x=1 | single | 1 | 4 | 3 | 1 | 3 | 4 | 0 | +0.0 [+0.0, +0.0] |",
+            self.assertIn(": x=1 | single | 1 | 4 | 3 | 1 | 3 | 4 | 0 | +0.0 [+0.0, +0.0] |",
                           out.stdout)
             self.assertIn("15.00 vs 18.00 (-16.7 %, 2 cases)", out.stdout)
 
