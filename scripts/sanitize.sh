@@ -22,7 +22,8 @@
 # ComputedSurface.AReachableSurfaceRunsThroughTheBoxAGraspableOneDoesNot (some 400 IK problems
 # of 24 restarts each, the second twice; the reachable surface's checks run under the
 # sanitizers in CollisionCheckerTest.AttachedContacts*), ReachableSurface.* (a book scene's
-# surface feasibility and pushes, three times), and IncludedWorlds.SeedFilesFitTheScenes (the example scenes' contexts, each
+# surface feasibility and pushes, three times) and
+# GeometryJson.AReachableSurfaceWritesWhereTheBoxOccupiesIt (that scene's reachable surface), and IncludedWorlds.SeedFilesFitTheScenes (the example scenes' contexts, each
 # computing its constraint surface by IK: 2 min under the sanitizers),
 # GeometryJson.TheMapIsZeroAtTheStartAndNoMoreThanTheCheapestGraspablePush,
 # GeometryJson.APushIsAChainFromTheStartToTheTargetWhoseLengthsAddUp and
@@ -47,7 +48,7 @@ export LSAN_OPTIONS="suppressions=$SUPP/lsan.supp:print_suppressions=0"
 # processes at a time: one process per test (as CTest runs them) would build a scene's context,
 # distance fields and reach map again for every test, which under the sanitizers is most of
 # the time. The slow tests above are left out by gtest's negative filter.
-SLOW='IncludedWorlds.SeedFilesFitTheScenes:ComputedSurface.EqualsTheEdgeStretchesFoundByBruteForceIk:ComputedSurface.AReachableSurfaceRunsThroughTheBoxAGraspableOneDoesNot:ReachableSurface.*:Transport.StartSetChompOnTheBookSeedsStaysOnTheSurface:PushArm.ReachMapDoesNotDependOnTheThreadCount:PushArm.ReachMapHasABitForEachOf64Headings:Runner.*:Jobs.*:DrillRun.*:Baselines.*:*EveryRrtConnect.*:Seeds.SampledStartsHoldTheObjectOnTheSurfaceAndRoundTrip:BadSeedsTable.CommittedSeedFilesLoad:BookDescent.*:SurfaceFeasibility.*:GeometryJson.TheMapIsZeroAtTheStartAndNoMoreThanTheCheapestGraspablePush:GeometryJson.APushIsAChainFromTheStartToTheTargetWhoseLengthsAddUp:Geometry.SeveralScenesAreWrittenInTheirOrder:ArmPushPlanner.*:Cli.WorldsThatBlockTheTaskExitWithCode1NamingWhatBlocks'
+SLOW='IncludedWorlds.SeedFilesFitTheScenes:ComputedSurface.EqualsTheEdgeStretchesFoundByBruteForceIk:ComputedSurface.AReachableSurfaceRunsThroughTheBoxAGraspableOneDoesNot:ReachableSurface.*:GeometryJson.AReachableSurfaceWritesWhereTheBoxOccupiesIt:Transport.StartSetChompOnTheBookSeedsStaysOnTheSurface:PushArm.ReachMapDoesNotDependOnTheThreadCount:PushArm.ReachMapHasABitForEachOf64Headings:Runner.*:Jobs.*:DrillRun.*:Baselines.*:*EveryRrtConnect.*:Seeds.SampledStartsHoldTheObjectOnTheSurfaceAndRoundTrip:BadSeedsTable.CommittedSeedFilesLoad:BookDescent.*:SurfaceFeasibility.*:GeometryJson.TheMapIsZeroAtTheStartAndNoMoreThanTheCheapestGraspablePush:GeometryJson.APushIsAChainFromTheStartToTheTargetWhoseLengthsAddUp:Geometry.SeveralScenesAreWrittenInTheirOrder:ArmPushPlanner.*:Cli.WorldsThatBlockTheTaskExitWithCode1NamingWhatBlocks'
 FILTER="-$SLOW"
 if [[ "${PGB_SANITIZE_ALL:-0}" == "1" ]]; then FILTER='*'; fi
 SHARDS="${PGB_SANITIZE_SHARDS:-2}"
