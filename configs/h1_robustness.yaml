@@ -5,7 +5,7 @@
 # the book options of configs/book.yaml, single protocol:
 #   pregrasp-bench sweep configs/h1_robustness.yaml --out DIR
 #   python3 scripts/robustness.py DIR DIR_TM --out results/robustness.md
-# configs/h1_robustness_tm.yaml is the same grid in the time-matched protocol.
+# configs/h1_robustness_tm.yaml is its arm-aware part in the time-matched protocol.
 scenes: ['../scenes/book_*.yaml']
 config: book.yaml
 protocol: single
