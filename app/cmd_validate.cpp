@@ -99,7 +99,8 @@ const CommandRegistrar kValidateRegistrar(
                    "with --torque: the brute-force pose of least torque cost for seed 0 (2 cm, "
                    "15 degrees) and the best pure rotation about its o_s");
       sub.add_option("--config", a->config,
-                     "runner options, as for run: the push and push_arm settings of --surface");
+                     "runner options, as for run: the push and push_arm settings of --surface, "
+                     "and context.surface (which constraint surface is printed)");
       return [a] { return runValidate(*a); };
     });
 
