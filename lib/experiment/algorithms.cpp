@@ -292,8 +292,12 @@ void runChomp(SceneSetup& setup, const Seed& seed, const std::string& start_key,
   }
   const MatX xi0 = straightLine(start, goal, chomp.n_points);
   if (which == Algorithm::PregraspChomp) {
-    // o_tau fixed: no free start.
-    optimizeAndValidate(transportProblem(ctx, -1, nullptr), xi0, surface);
+    // o_tau fixed where the informed start holds it; the arm's configuration there is free
+    // on the grasps of the object at that pose (its self-motion), no start cost.
+    ChompProblem problem = transportProblem(ctx, -1, nullptr);
+    KinematicsData data(ctx.model());
+    problem.constraint = objectPoseConstraint(ctx, ctx.objectPose(start, data));
+    optimizeAndValidate(std::move(problem), xi0, surface);
   } else if (which == Algorithm::ReconfigurationChomp) {
     if (charge_cost_map) r.time.cost_map_s = rec.buildTime() + setup.surfaceTime();
     chomp.start_cost_weight = startCostWeight(options.alpha, options.cost_scale_per_m);

@@ -16,6 +16,15 @@ StartConstraint startConstraint(const TaskContext& ctx, int surface) {
   return sc;
 }
 
+StartConstraint objectPoseConstraint(const TaskContext& ctx, const Iso3& object_pose) {
+  StartConstraint sc;
+  sc.frame = object_pose;
+  sc.select.fill(true);
+  sc.grasp = ctx.grasp();
+  sc.tip_link = ctx.tipLink();
+  return sc;
+}
+
 ChompProblem transportProblem(const TaskContext& ctx, int surface, const StartCost* start_cost) {
   ChompProblem p;
   p.model = &ctx.model();

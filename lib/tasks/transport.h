@@ -36,4 +36,9 @@ ChompCosts transportCosts(const TaskContext& ctx, const ChompOptions& options, c
 /// StartConstraint of one piece of the scene's constraint surface.
 StartConstraint startConstraint(const TaskContext& ctx, int surface);
 
+/// StartConstraint that holds the object at `object_pose` (all six components): the start
+/// may move only where the arm keeps grasping the object there (the redundant arm's
+/// self-motion), the start of Pre-Grasp CHOMP at o*.
+StartConstraint objectPoseConstraint(const TaskContext& ctx, const Iso3& object_pose);
+
 }  // namespace pgb
