@@ -107,6 +107,11 @@ ComputedSurfaceSpec readSides(const YamlNode& n, const SupportSpec& sup, const O
     spec.ik_attempts = attempts->integer();
     if (spec.ik_attempts < 1 || spec.ik_attempts > 1000) attempts->fail("an integer in [1, 1000]");
   }
+  if (auto attempts = n.find("gap_ik_attempts")) {
+    spec.gap_ik_attempts = attempts->integer();
+    if (spec.gap_ik_attempts < 0 || spec.gap_ik_attempts > 10000)
+      attempts->fail("an integer in [0, 10000]");
+  }
   for (int side : sides) {
     Eigen::Vector2d from, to;
     sideEnds(sup, side, from, to);
@@ -165,7 +170,7 @@ void readConstraint(const YamlNode& n, const SupportSpec& sup, const ObjectSpec&
                     Scene& scene) {
   if (!n.isMap()) n.fail("a map {type, clearance, edges | sides}");
   n.checkKeys({"type", "clearance", "edges", "margin", "sides", "overhang", "step", "ik_attempts",
-               "surface"});
+               "gap_ik_attempts", "surface"});
   const YamlNode type = n.get("type", "one of edge, plane");
   const std::string t = type.isScalar() ? type.string() : "";
   if (t != "edge" && t != "plane") type.fail("one of edge, plane");
@@ -176,7 +181,8 @@ void readConstraint(const YamlNode& n, const SupportSpec& sup, const ObjectSpec&
   }
   const double height = sup.top_z + 0.5 * obj.size.z() + clearance;
   if (t == "plane") {
-    for (const char* key : {"edges", "sides", "overhang", "step", "ik_attempts", "surface"})
+    for (const char* key :
+         {"edges", "sides", "overhang", "step", "ik_attempts", "gap_ik_attempts", "surface"})
       if (auto k = n.find(key)) {
         const bool plural = std::string(key) == "edges" || std::string(key) == "sides";
         k->fail(std::string("no ") + key + (plural ? " (they belong" : " (it belongs") +
@@ -203,7 +209,8 @@ void readConstraint(const YamlNode& n, const SupportSpec& sup, const ObjectSpec&
   if (auto m = n.find("margin")) m->fail("no margin (it belongs to type plane)");
   if (auto edges = n.find("edges")) {
     // Hand-entered edges: the surface as written.
-    for (const char* key : {"sides", "overhang", "step", "ik_attempts", "surface"})
+    for (const char* key :
+         {"sides", "overhang", "step", "ik_attempts", "gap_ik_attempts", "surface"})
       if (auto k = n.find(key)) k->fail(std::string("no ") + key + " beside edges");
     if (!edges->isSequence() || edges->size() == 0) edges->fail("a list of 1 or more edges");
     for (std::size_t i = 0; i < edges->size(); ++i) {

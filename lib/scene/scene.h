@@ -87,6 +87,10 @@ struct ComputedSurfaceSpec {
   std::vector<ConstraintSurface> sides;
   double step_m = 0.01;  ///< sampling step along each side
   int ik_attempts = 8;   ///< IK solutions tried per sample (the neighbour's first)
+  /// IK problems in all before a sample next to a kept one is dropped (continuation from both
+  /// kept neighbours first, then restarts); 0: no gap search (the samples along each side
+  /// only, continued from the previous one).
+  int gap_ik_attempts = 64;
   SurfaceKind kind = SurfaceKind::Graspable;
 };
 

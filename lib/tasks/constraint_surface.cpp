@@ -1,5 +1,6 @@
 #include "tasks/constraint_surface.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -61,31 +62,76 @@ ComputedSurface computeSurface(const TaskContext& ctx, const ComputedSurfaceSpec
     const ConstraintSurface& side = spec.sides[s];
     const double lo = side.free_min.x(), hi = side.free_max.x();
     const int count = static_cast<int>(std::floor((hi - lo) / spec.step_m + 1e-9)) + 1;
-    bool previous_ok = false;  // the previous sample of this side is on the surface
-    VecX previous_q;
+    std::vector<SideSample> row(static_cast<size_t>(count));
+    std::vector<Iso3> poses(static_cast<size_t>(count), side.frame);
+    std::vector<Rng> rngs;
+    std::vector<char> in_reach(static_cast<size_t>(count), 0);
+    std::vector<int> tried(static_cast<size_t>(count), 0);
+    rngs.reserve(static_cast<size_t>(count));
+    for (int k = 0; k < count; ++k) {
+      const auto i = static_cast<size_t>(k);
+      row[i].side = static_cast<int>(s);
+      row[i].free = lo + k * spec.step_m;
+      poses[i].translation() += row[i].free * side.frame.linear().col(0);
+      rngs.emplace_back(
+          deriveSeed(seed, "surface/" + scene.name + "/" + side.name + "/" + std::to_string(k)));
+      in_reach[i] = ((poses[i] * grasp_inv).translation() - base).norm() <= reach + 1e-6;
+    }
+    // `attempts` IK problems for sample k, the first seeded with `from` (the others from its
+    // own generator's restarts); what blocked them is kept for a sample still off the surface.
+    const auto attempt = [&](int k, const VecX& from, int attempts) {
+      const auto i = static_cast<size_t>(k);
+      GoalSolution g = ctx.solveGrasp(poses[i], from, rngs[i], data, attempts, check);
+      tried[i] += attempts;
+      if (!g.collision_free) {
+        for (std::string& b : g.blocking)
+          if (std::find(row[i].blocking.begin(), row[i].blocking.end(), b) == row[i].blocking.end())
+            row[i].blocking.push_back(std::move(b));
+        return false;
+      }
+      row[i].on_surface = true;
+      row[i].q = g.q;
+      row[i].blocking.clear();
+      return true;
+    };
+    const auto kept = [&](int k) {
+      return k >= 0 && k < count && row[static_cast<size_t>(k)].on_surface;
+    };
+    // Along the side: from the previous sample's solution when it was kept, then from home and
+    // restarts.
+    for (int k = 0; k < count; ++k) {
+      if (!in_reach[static_cast<size_t>(k)]) continue;
+      if (kept(k - 1) && attempt(k, row[static_cast<size_t>(k - 1)].q, 1)) continue;
+      attempt(k, home, spec.ik_attempts);
+    }
+    // The gaps: a sample within reach next to a kept one is dropped only after continuation
+    // from each kept neighbour and restarts up to spec.gap_ik_attempts IK problems in all;
+    // each sample kept so makes its other neighbour the next one searched, so a gap is
+    // searched from both of its ends inwards until it closes or its ends are dropped so.
+    for (bool changed = spec.gap_ik_attempts > 0; changed;) {
+      changed = false;
+      for (bool grew = true; grew;) {
+        grew = false;
+        for (int k = 0; k < count; ++k) {
+          if (!in_reach[static_cast<size_t>(k)] || kept(k)) continue;
+          for (int n : {k - 1, k + 1})
+            if (!kept(k) && kept(n) && attempt(k, row[static_cast<size_t>(n)].q, 1)) grew = true;
+        }
+        changed |= grew;
+      }
+      for (int k = 0; k < count; ++k) {
+        const auto i = static_cast<size_t>(k);
+        if (!in_reach[i] || kept(k) || tried[i] >= spec.gap_ik_attempts) continue;
+        if (!kept(k - 1) && !kept(k + 1)) continue;
+        if (attempt(k, VecX(), spec.gap_ik_attempts - tried[i])) changed = true;
+      }
+    }
     int pieces_here = 0;
     for (int k = 0; k < count; ++k) {
-      SideSample sample;
-      sample.side = static_cast<int>(s);
-      sample.free = lo + k * spec.step_m;
-      Iso3 pose = side.frame;
-      pose.translation() += sample.free * side.frame.linear().col(0);
-      Rng rng(
-          deriveSeed(seed, "surface/" + scene.name + "/" + side.name + "/" + std::to_string(k)));
-      GoalSolution g;
-      if (((pose * grasp_inv).translation() - base).norm() > reach + 1e-6) {
-        previous_ok = false;
-        out.samples.push_back(std::move(sample));
-        continue;
-      }
-      if (previous_ok) g = ctx.solveGrasp(pose, previous_q, rng, data, 1, check);
-      if (!g.collision_free) g = ctx.solveGrasp(pose, home, rng, data, spec.ik_attempts, check);
-      sample.on_surface = g.collision_free;
-      if (sample.on_surface) sample.q = g.q;
-      if (!sample.on_surface) sample.blocking = std::move(g.blocking);
+      SideSample& sample = row[static_cast<size_t>(k)];
       if (sample.on_surface && check)
         sample.occupied_by = ctx.checker().attachedContacts(sample.q, data);
-      if (sample.on_surface && !previous_ok) {
+      if (sample.on_surface && !kept(k - 1)) {
         ConstraintSurface piece = side;
         piece.name = side.name + "_" + std::to_string(pieces_here++);
         piece.free_min.x() = piece.free_max.x() = sample.free;
@@ -94,10 +140,8 @@ ComputedSurface computeSurface(const TaskContext& ctx, const ComputedSurfaceSpec
       } else if (sample.on_surface) {
         out.pieces.back().free_max.x() = sample.free;
       }
-      previous_ok = sample.on_surface;
-      if (previous_ok) previous_q = sample.q;
-      out.samples.push_back(std::move(sample));
     }
+    for (SideSample& sample : row) out.samples.push_back(std::move(sample));
     out.sides_used += pieces_here > 0;
   }
   for (const ConstraintSurface& p : out.pieces) out.length_m += pieceLength(p, spec.step_m);

@@ -174,10 +174,11 @@ SeedSet loadSeeds(const std::string& path, const TaskContext& ctx) {
     if (!o.isMap()) o.fail("a map {x, y, theta}");
     o.checkKeys({"x", "y", "theta"});
     s.object = Pose2{o.getNumber("x"), o.getNumber("y"), o.getNumber("theta")};
-    // On a reachable surface, a seed file sampled on the scene's graspable surface names one
-    // of that surface's pieces: the seed goes on the piece of this surface that holds its
-    // object pose (pieces of a side share its frame, so its free coordinate is unchanged).
-    if (ctx.surfaceKind() == SurfaceKind::Reachable && !onPiece(ctx.scene(), s.point, s.object))
+    // A seed names a piece of the surface it was sampled on. Where this surface's pieces
+    // differ (a reachable surface, whose pieces hold the graspable ones; a computed surface
+    // whose gaps have closed since), the seed goes on the piece that holds its object pose:
+    // pieces of a side share its frame, so its free coordinate is unchanged.
+    if (!onPiece(ctx.scene(), s.point, s.object))
       for (size_t p = 0; p < surfaces.size(); ++p) {
         const SurfacePoint moved{static_cast<int>(p), s.point.free};
         if (onPiece(ctx.scene(), moved, s.object)) {

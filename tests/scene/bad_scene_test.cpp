@@ -119,6 +119,8 @@ const BadCase kCases[] = {
      "offset_without_file.yaml:10:11: world.offset: expected an offset only beside a file (it places the included objects), got {position: [0, 0, 0.1]}"},
     {"overflow_value.yaml",
      "overflow_value.yaml:42:34: object.start.theta: expected a finite number, got 1e999"},
+    {"gap_ik_attempts_negative.yaml",
+     "gap_ik_attempts_negative.yaml:52:20: constraint.gap_ik_attempts: expected an integer in [0, 10000], got -1"},
     {"overhang_too_large.yaml",
      "overhang_too_large.yaml:53:53: constraint.edges[1].overhang: expected an overhang in (0, object.size.y / 2 = 0.09) m, got 0.1"},
     {"plane_object.yaml",

@@ -60,7 +60,7 @@ const BadCase kCases[] = {
     {"start_wrong_length.yaml",
      "start_wrong_length.yaml:11:12: seeds[0].start: expected a list of 7 numbers, got [1.6097035851673946, 0.33866640365561135, 1.2492112622947869..."},
     {"surface_out_of_range.yaml",
-     "surface_out_of_range.yaml:13:14: seeds[1].surface: expected an index of the scene's constraint surfaces (0..0), got 1"},
+     "surface_out_of_range.yaml:14:14: seeds[1].surface: expected an index of the scene's constraint surfaces (0..0), got 1"},
     {"unknown_seed_key.yaml",
      "unknown_seed_key.yaml:14:5: seeds[1].cost: expected one of the keys {id, surface, free, object, start}, got unknown key cost"},
     {"unknown_top_key.yaml",

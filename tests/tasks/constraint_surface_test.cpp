@@ -155,6 +155,48 @@ TEST(ComputedSurface, AReachableSurfaceRunsThroughTheBoxAGraspableOneDoesNot) {
   expectPiecesAreStretches(g, bruteForce(grasp, 0.004, 24));
 }
 
+// The gap search: the same scene without it (gap_ik_attempts 0: each sample continued from
+// the previous one along the side, then ik_attempts restarts) and with the default 64. The
+// search only adds samples, and on book_06 it closes the two 1 cm gaps of the near edge that
+// IK noise made: every sample left between two pieces of one side is then blocked by a body
+// of the world (the mug), not by the robot against itself.
+TEST(ComputedSurface, TheGapSearchKeepsEverySampleAndLeavesOnlyGapsTheWorldMakes) {
+  Scene scene = loadScene(std::string(PGB_SOURCE_DIR) + "/scenes/book_06.yaml");
+  ASSERT_TRUE(scene.computed_surface);
+  ASSERT_EQ(scene.computed_surface->gap_ik_attempts, 64);
+  Scene little = scene;
+  little.computed_surface->gap_ik_attempts = 0;
+  const TaskContext full(scene, ContextOptions{});
+  const TaskContext less(little, ContextOptions{});
+  const ComputedSurface& a = full.computedSurface();
+  const ComputedSurface& b = less.computedSurface();
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  int added = 0;
+  for (size_t i = 0; i < a.samples.size(); ++i) {
+    if (b.samples[i].on_surface) {
+      EXPECT_TRUE(a.samples[i].on_surface) << i;
+    }
+    added += a.samples[i].on_surface && !b.samples[i].on_surface;
+  }
+  EXPECT_GT(added, 0);
+  EXPECT_LT(a.pieces.size(), b.pieces.size());
+  std::vector<std::string> bodies;
+  for (const CollisionObject& o : scene.world) bodies.push_back(o.id);
+  for (size_t p = 0; p + 1 < a.pieces.size(); ++p) {
+    if (a.piece_side[p] != a.piece_side[p + 1]) continue;
+    for (const SideSample& s : a.samples) {
+      if (s.side != a.piece_side[p] || s.free <= a.pieces[p].free_max.x() + 1e-9 ||
+          s.free >= a.pieces[p + 1].free_min.x() - 1e-9)
+        continue;
+      ASSERT_FALSE(s.on_surface);
+      bool world = false;
+      for (const std::string& pair : s.blocking)
+        for (const std::string& id : bodies) world |= pair.find(id) != std::string::npos;
+      EXPECT_TRUE(world) << "side " << s.side << " at " << s.free;
+    }
+  }
+}
+
 TEST(ComputedSurface, AHandEnteredSurfaceIsKeptAsWritten) {
   const Scene scene =
       loadScene(std::string(PGB_SOURCE_DIR) + "/tests/tasks/bad_seeds/scene/book_01.yaml");

@@ -1,4 +1,5 @@
-# Seeds of scene book_01 (scenes/seeds/book_01.yaml, first two) with one defect.
+# Seeds of scene book_01 (scenes/seeds/book_01.yaml, first two) with one defect: seed 1 names
+# a surface the scene does not have, at a point no piece of it holds.
 scene: book_01
 rng_seed: 1
 rejected: 4
@@ -11,7 +12,7 @@ seeds:
     start: [-0.57598739150277423, 1.6097035851673946, 0.33866640365561135, 1.2492112622947869, 0.90898285120709255, 1.459286581309192, 0.42234986571582556]
   - id: 1
     surface: 1
-    free: [0.40834607535009187, 0, 0]
+    free: [0.70834607535009187, 0, 0]
     object: {x: 0.79165392464990814, y: -0.22500000000000001, theta: 3.1415926535897931}
     start: [-0.55530375229577655, 1.6249509017237587, 0.33744033033442644, 1.1665251076465681, 0.91849751154454118, 1.4943874214190271, 0.47310625416437002]
   - id: 2
