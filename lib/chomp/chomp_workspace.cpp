@@ -92,6 +92,8 @@ ChompWorkspace::ChompWorkspace(const ChompProblem& p, const ChompOptions& o)
   trial_start_grad.setZero(n);
   start_term.setZero(n);
   start_jacobian.setZero(6, n);
+  cg_direction.setZero(N, n);
+  cg_gradient.setZero(N, n);
 }
 
 void ChompWorkspace::setCollisionScales(double obstacle_scale, double self_scale) {

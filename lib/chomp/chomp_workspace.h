@@ -59,7 +59,12 @@ class ChompWorkspace {
   Mat6X start_jacobian;
   double step_fraction = 1.0;       ///< the line search's last accepted step, a fraction of D
   double held_step_fraction = 1.0;  ///< the same for the step with the start held
-  double start_reach_m = 0.0;       ///< half the object's diagonal in the surface plane (0: none)
+  /// Conjugate directions (optimizer.cpp): the last accepted iteration's direction, the
+  /// gradient there and <g, M g> of its covariant step (M: D = -M g); empty after a reset.
+  MatX cg_direction, cg_gradient;
+  double cg_gm = 0.0;
+  bool cg_valid = false;
+  double start_reach_m = 0.0;  ///< half the object's diagonal in the surface plane (0: none)
   KinematicsData scratch;
   int start_link = -1;  ///< link and grasp used by the start cost
   Iso3 start_grasp = Iso3::Identity();

@@ -77,19 +77,25 @@ double startTravel(const ChompWorkspace& ws, const Row& d) {
   return v.head<2>().norm() + std::abs(v[5]) * ws.start_reach_m;
 }
 
-// Scale (<= 1) that keeps a step within the joint cap and, at a free start, the start cap.
-double stepScale(const ChompWorkspace& ws, const MatX& step) {
+// The largest factor on a step that keeps it within the joint cap and, at a free start, the
+// start cap (infinity without caps).
+double capRatio(const ChompWorkspace& ws, const MatX& step) {
   const ChompOptions& o = ws.options;
-  double scale = 1.0;
+  double ratio = std::numeric_limits<double>::infinity();
   if (o.max_joint_step_rad > 0.0) {
     const double m = step.cwiseAbs().maxCoeff();
-    if (m > o.max_joint_step_rad) scale = o.max_joint_step_rad / m;
+    if (m > 0.0) ratio = o.max_joint_step_rad / m;
   }
   if (ws.metric.startFree() && o.max_start_step_m > 0.0) {
     const double travel = startTravel(ws, step.row(0).transpose());
-    if (travel > o.max_start_step_m) scale = std::min(scale, o.max_start_step_m / travel);
+    if (travel > 0.0) ratio = std::min(ratio, o.max_start_step_m / travel);
   }
-  return scale;
+  return ratio;
+}
+
+// Scale (<= 1) that keeps a step within the caps.
+double stepScale(const ChompWorkspace& ws, const MatX& step) {
+  return std::min(1.0, capRatio(ws, step));
 }
 
 // Covariant step of a gradient (eq. 7) projected onto the linearised constraint (eq. 11b).
@@ -138,11 +144,15 @@ double searchDirection(ChompWorkspace& ws) {
 ChompCosts prepareIterations(ChompWorkspace& ws, MatX& xi) {
   ws.step_fraction = 1.0;
   ws.held_step_fraction = 1.0;
+  ws.cg_valid = false;
   enforceConstraints(ws, xi);
   return ws.evaluate(xi, &ws.grad, &ws.start_grad);
 }
 
 namespace {
+
+// The longest step the line search tries, a multiple of D.
+constexpr double kMaxStep = 64.0;
 
 // The line search along ws.step (slope <grad U, step>): true, with xi, costs and ws's
 // gradient those of the accepted point, when a step lowers U by the Armijo fraction of its
@@ -158,7 +168,9 @@ bool lineSearch(ChompWorkspace& ws, MatX& xi, ChompCosts& costs, double slope,
   // minimiser of that quadratic, safeguarded: within [t/10, t/2] after a rejection and
   // [t/2, 2t] for the next iteration after an acceptance. On a steady curvature the first
   // trial is accepted and lands near the minimum along D.
-  double t = std::min(1.0, step_fraction);
+  // D within the caps: up to the factor that reaches them (at least 1), at most kMaxStep.
+  const double t_max = std::clamp(capRatio(ws, ws.step), 1.0, kMaxStep);
+  double t = std::min(t_max, step_fraction);
   for (int k = 0; k <= o.max_backtracks; ++k) {
     ws.trial = xi + t * ws.step;
     enforceConstraints(ws, ws.trial, hold_start);
@@ -199,7 +211,30 @@ double fixedStartDirection(ChompWorkspace& ws) {
 IterationOutcome chompIteration(ChompWorkspace& ws, MatX& xi, ChompCosts& costs) {
   IterationOutcome out;
   out.slope = searchDirection(ws);
+  // Conjugate directions (Polak-Ribiere+, preconditioned by CHOMP's covariant step): the
+  // covariant step D = -M g plus beta times the last direction, beta = <g - g', M g> /
+  // <g', M g'>, kept when it descends and within the caps; otherwise D alone.
+  const double gm = -out.slope;
+  if (ws.cg_valid && gm > 0.0 && ws.cg_gm > 0.0) {
+    const double beta = std::max(0.0, (gm + frobenius(ws.cg_gradient, ws.step)) / ws.cg_gm);
+    if (beta > 0.0) {
+      ws.cg_gradient = ws.step;  // D, should the conjugate direction not descend
+      ws.step += beta * ws.cg_direction;
+      ws.step *= stepScale(ws, ws.step);
+      const double slope = frobenius(ws.grad, ws.step);
+      if (slope < 0.0)
+        out.slope = slope;
+      else
+        ws.step.swap(ws.cg_gradient);
+    }
+  }
+  ws.cg_gradient = ws.grad;  // the gradient here, before the line search replaces it
   out.accepted = lineSearch(ws, xi, costs, out.slope, ws.step_fraction, false, out);
+  ws.cg_valid = out.accepted;
+  if (out.accepted) {
+    ws.cg_direction = ws.step;
+    ws.cg_gm = gm;
+  }
   // At a free start the step's start part can stall the whole step: a kink of the start
   // cost under the start (a minimum of the interpolated u_R*, the edge of its feasible part),
   // a steep start cost's curvature along D, or the start cap scaling D down (max_start_step_m)
@@ -211,6 +246,7 @@ IterationOutcome chompIteration(ChompWorkspace& ws, MatX& xi, ChompCosts& costs)
   if (ws.fixed_metric && (!out.accepted || out.step < 0.25)) {
     const double slope = fixedStartDirection(ws);
     if (lineSearch(ws, xi, costs, slope, ws.held_step_fraction, true, out)) {
+      ws.cg_valid = false;
       out.accepted = true;
       out.start_held = true;
       out.slope = slope;
@@ -253,6 +289,9 @@ struct CollisionWatch {
   double step_rad = 0.04;
   MatX best;
   double best_u = std::numeric_limits<double>::infinity();
+  /// The checked iterate of least U in collision: the result when none was collision-free.
+  MatX best_colliding;
+  double best_colliding_u = std::numeric_limits<double>::infinity();
   int checks = 0;
   bool last_self = false;  ///< the last collision found was the robot against itself
   /// True when xi is collision-free (always without a checker); keeps it when best.
@@ -260,11 +299,15 @@ struct CollisionWatch {
     if (!checker) return true;
     ++checks;
     const CollisionReport report = checker->checkTrajectory(xi, data, step_rad);
+    const double u = unscaledTotal(costs, scales);
     if (report.collision) {
       last_self = report.self;
+      if (u < best_colliding_u) {
+        best_colliding_u = u;
+        best_colliding = xi;
+      }
       return false;
     }
-    const double u = unscaledTotal(costs, scales);
     if (u < best_u) {
       best_u = u;
       best = xi;
@@ -383,6 +426,7 @@ ChompResult optimizeTrajectory(ChompWorkspace& ws, const MatX& seed,
       r.costs = ws.evaluate(xi, &ws.grad, &ws.start_grad);
       ws.step_fraction = 1.0;
       ws.held_step_fraction = 1.0;
+      ws.cg_valid = false;
       phase_start = static_cast<int>(r.cost_history.size());
       r.recovery_starts.push_back(phase_start);
       r.cost_history.push_back(r.costs.total());
@@ -397,13 +441,17 @@ ChompResult optimizeTrajectory(ChompWorkspace& ws, const MatX& seed,
   }
   if (!r.converged && !stalled) last_free = watch.check(xi, r.costs, scales, ws.scratch);
   // The result: the collision-free iterate of least U (with the options' weights) among those
-  // checked (the last one included, when free), else the last; its costs with the options'
-  // weights. Before a recovery U falls at every iteration, so a collision-free last iterate
-  // of a run without recoveries is its best.
+  // checked (the last one included, when free), else (after a recovery) the checked iterate
+  // of least U, else the last; its costs with the options' weights. Before a recovery U falls at
+  // every iteration, so a collision-free last iterate of a run without recoveries is its best.
   const bool replaced = watch.found() && !(last_free && !scales.raised());
   if (replaced) {
     xi = watch.best;
     last_free = true;
+  } else if (!last_free && std::isfinite(watch.best_colliding_u) && scales.raised()) {
+    // No collision-free iterate: the checked one of least U (a recovery's perturbation may
+    // have left the last above it).
+    xi = watch.best_colliding;
   }
   if (scales.raised() || replaced) {
     ws.setCollisionScales(1.0, 1.0);

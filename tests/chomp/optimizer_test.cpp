@@ -364,11 +364,12 @@ TEST(ChompDescent, ObjectiveNeverRisesAndTheResultIsTheBestIterate) {
 TEST(ChompDescent, EveryAcceptedStepMeetsTheArmijoCondition) {
   // chompIteration's line search, read from outside: every accepted step lowers U by at least
   // sufficient_decrease times the decrease its slope predicts for the accepted fraction t of
-  // the step, t is in (0, 1], an unaccepted iteration leaves xi as it was, and the halvings
-  // it reports are counted (a steep start cost makes some).
+  // the step, t > 0 and the accepted step within the joint cap (t may exceed 1 up to the
+  // factor that reaches the caps), an unaccepted iteration leaves xi as it was, and the
+  // halvings it reports are counted (a steep start cost makes some).
   DescentSetup s;
   Rng rng(31);
-  int accepted = 0, backtracks = 0, held = 0;
+  int accepted = 0, backtracks = 0, held = 0, expanded = 0;
   for (int trial = 0; trial < 12; ++trial) {
     ChompOptions o;
     o.n_points = 31;
@@ -392,7 +393,11 @@ TEST(ChompDescent, EveryAcceptedStepMeetsTheArmijoCondition) {
       SCOPED_TRACE("trial " + std::to_string(trial) + " iteration " + std::to_string(it));
       EXPECT_LT(out.slope, 0.0);
       EXPECT_GT(out.step, 0.0);
-      EXPECT_LE(out.step, 1.0);
+      EXPECT_LE(out.step, 64.0);
+      expanded += out.step > 1.0;
+      const MatX moved = xi - xi_before;
+      EXPECT_LE(moved.middleRows(1, moved.rows() - 2).cwiseAbs().maxCoeff(),
+                o.max_joint_step_rad + 1e-4);  // + the joint-limit corrections
       EXPECT_LE(costs.total(), before + o.sufficient_decrease * out.step * out.slope);
       // The costs handed back are those of the new iterate.
       EXPECT_NEAR(ws.evaluate(xi, nullptr).total(), costs.total(), 1e-9 * std::abs(before));
@@ -402,6 +407,7 @@ TEST(ChompDescent, EveryAcceptedStepMeetsTheArmijoCondition) {
   EXPECT_GT(accepted, 100);
   EXPECT_GT(backtracks, 0);
   EXPECT_GT(held, 0) << "the start-held step must be among the accepted ones";
+  EXPECT_GT(expanded, 0) << "steps beyond D, within the caps, must be among the accepted ones";
 }
 
 TEST(ChompDescent, StartStepIsCappedApartFromTheTransport) {
