@@ -67,6 +67,7 @@ ComputedSurface computeSurface(const TaskContext& ctx, const ComputedSurfaceSpec
     std::vector<Rng> rngs;
     std::vector<char> in_reach(static_cast<size_t>(count), 0);
     std::vector<int> tried(static_cast<size_t>(count), 0);
+    std::vector<char> solved(static_cast<size_t>(count), 0);  // some IK problem had a solution
     rngs.reserve(static_cast<size_t>(count));
     for (int k = 0; k < count; ++k) {
       const auto i = static_cast<size_t>(k);
@@ -83,6 +84,7 @@ ComputedSurface computeSurface(const TaskContext& ctx, const ComputedSurfaceSpec
       const auto i = static_cast<size_t>(k);
       GoalSolution g = ctx.solveGrasp(poses[i], from, rngs[i], data, attempts, check);
       tried[i] += attempts;
+      solved[i] |= g.reachable;
       if (!g.collision_free) {
         for (std::string& b : g.blocking)
           if (std::find(row[i].blocking.begin(), row[i].blocking.end(), b) == row[i].blocking.end())
@@ -108,6 +110,9 @@ ComputedSurface computeSurface(const TaskContext& ctx, const ComputedSurfaceSpec
     // from each kept neighbour and restarts up to spec.gap_ik_attempts IK problems in all;
     // each sample kept so makes its other neighbour the next one searched, so a gap is
     // searched from both of its ends inwards until it closes or its ends are dropped so.
+    // The restarts are for samples whose IK problems found solutions, all in collision: where
+    // ik_attempts problems found none within the limits (each problem is IkOptions::restarts + 1
+    // descents, 248 in all by default), the hand cannot hold the object there.
     for (bool changed = spec.gap_ik_attempts > 0; changed;) {
       changed = false;
       for (bool grew = true; grew;) {
@@ -122,7 +127,7 @@ ComputedSurface computeSurface(const TaskContext& ctx, const ComputedSurfaceSpec
       for (int k = 0; k < count; ++k) {
         const auto i = static_cast<size_t>(k);
         if (!in_reach[i] || kept(k) || tried[i] >= spec.gap_ik_attempts) continue;
-        if (!kept(k - 1) && !kept(k + 1)) continue;
+        if ((!kept(k - 1) && !kept(k + 1)) || !solved[i]) continue;
         if (attempt(k, VecX(), spec.gap_ik_attempts - tried[i])) changed = true;
       }
     }
