@@ -208,26 +208,33 @@ double fixedStartDirection(ChompWorkspace& ws) {
 
 }  // namespace
 
+namespace {
+
+// Conjugate directions (Polak-Ribiere+, preconditioned by CHOMP's covariant step): ws.step,
+// the covariant step D = -M g whose slope is `slope`, plus beta times the last direction,
+// beta = <g - g', M g> / <g', M g'>, kept when it descends and within the caps; otherwise D
+// alone. Returns the slope of ws.step.
+double conjugateDirection(ChompWorkspace& ws, double slope) {
+  const double gm = -slope;
+  if (!ws.cg_valid || !(gm > 0.0) || !(ws.cg_gm > 0.0)) return slope;
+  const double beta = std::max(0.0, (gm + frobenius(ws.cg_gradient, ws.step)) / ws.cg_gm);
+  if (!(beta > 0.0)) return slope;
+  ws.trial = ws.step;  // D, should the conjugate direction not descend
+  ws.step += beta * ws.cg_direction;
+  ws.step *= stepScale(ws, ws.step);
+  const double conjugate = frobenius(ws.grad, ws.step);
+  if (conjugate < 0.0) return conjugate;
+  ws.step.swap(ws.trial);
+  return slope;
+}
+
+}  // namespace
+
 IterationOutcome chompIteration(ChompWorkspace& ws, MatX& xi, ChompCosts& costs) {
   IterationOutcome out;
   out.slope = searchDirection(ws);
-  // Conjugate directions (Polak-Ribiere+, preconditioned by CHOMP's covariant step): the
-  // covariant step D = -M g plus beta times the last direction, beta = <g - g', M g> /
-  // <g', M g'>, kept when it descends and within the caps; otherwise D alone.
-  const double gm = -out.slope;
-  if (ws.cg_valid && gm > 0.0 && ws.cg_gm > 0.0) {
-    const double beta = std::max(0.0, (gm + frobenius(ws.cg_gradient, ws.step)) / ws.cg_gm);
-    if (beta > 0.0) {
-      ws.cg_gradient = ws.step;  // D, should the conjugate direction not descend
-      ws.step += beta * ws.cg_direction;
-      ws.step *= stepScale(ws, ws.step);
-      const double slope = frobenius(ws.grad, ws.step);
-      if (slope < 0.0)
-        out.slope = slope;
-      else
-        ws.step.swap(ws.cg_gradient);
-    }
-  }
+  const double gm = -out.slope;  // <g, M g> of the covariant step
+  out.slope = conjugateDirection(ws, out.slope);
   ws.cg_gradient = ws.grad;  // the gradient here, before the line search replaces it
   out.accepted = lineSearch(ws, xi, costs, out.slope, ws.step_fraction, false, out);
   ws.cg_valid = out.accepted;
