@@ -52,6 +52,10 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
 find_package(fcl REQUIRED)
 find_package(yaml-cpp REQUIRED)
+# assimp (Debian's libassimp-dev): the mesh files world files name (STL, OBJ, COLLADA, ...).
+find_package(assimp REQUIRED)
+# octomap (Debian's liboctomap-dev, which FCL is built with): the octomaps of planning scenes.
+find_package(octomap REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)

@@ -7,6 +7,7 @@
 // at every seed's o_s (experiment/drill_torque_report.h). Writes nothing. Exit 2 when any file is
 // malformed, 1 when a goal is unreachable, an insertion infeasible, no pose of the surface
 // graspable or a world object inside the robot's fixed links (core/error.h WorldError), else 0.
+#include <cmath>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -59,6 +60,12 @@ int runValidate(const ValidateArgs& a) {
                                    : "NOT feasible: " + ins.message);
       }
       std::cout << "\n";
+      if (!s.frame.isApprox(Iso3::Identity())) {
+        const double yaw = std::atan2(s.frame.linear()(1, 0), s.frame.linear()(0, 0));
+        std::cout << "  the support is turned by " << formatNumber(yaw)
+                  << " rad: poses (records, pictures, the seed file) are in its frame, the world "
+                     "turned by that yaw about z\n";
+      }
       if (s.task == TaskType::Book) bench::reportPieces(std::cout, ctx);
       if ((a.surface || a.stability) && s.task == TaskType::Book)
         bench::reportSurface(std::cout, ctx, options, a.stability);

@@ -22,7 +22,8 @@ configure_file(${CMAKE_CURRENT_SOURCE_DIR}/core/version.cpp.in
 target_sources(pgb_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
 pgb_library(robot DEPS pgb_core urdfdom::urdfdom_model)
 pgb_library(world DEPS pgb_robot pgb_core fcl)
-pgb_library(scene DEPS pgb_world pgb_robot pgb_core yaml-cpp urdfdom::urdfdom_model)
+pgb_library(scene DEPS pgb_world pgb_robot pgb_core yaml-cpp urdfdom::urdfdom_model assimp::assimp
+            ${OCTOMAP_LIBRARIES})
 pgb_library(push DEPS pgb_scene pgb_robot pgb_core)
 pgb_library(chomp DEPS pgb_world pgb_robot pgb_core)
 pgb_library(tasks DEPS pgb_scene pgb_push pgb_chomp Threads::Threads)

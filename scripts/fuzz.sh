@@ -3,15 +3,18 @@
 # scripts/sanitize.sh: scripts/san_build.sh) and runs
 # each for a bounded time: the scene loader on a seed corpus made of the bundled scenes, the
 # bad-scene test files and the hard inputs of tests/scene/hard_inputs/; the JSON readers
-# (summary.json, runs.jsonl) on the committed summaries and tests/fuzz/run_records.jsonl.
+# (summary.json, runs.jsonl) on the committed summaries and tests/fuzz/run_records.jsonl; the
+# world files' own readers (MoveIt .scene text, octomap data) on the bundled and test .scene
+# files and two small octrees.
 #   scripts/fuzz.sh                  60 s each
 #   scripts/fuzz.sh SECONDS          another time limit
-#   scripts/fuzz.sh SECONDS TARGET   one target: scene_loader_fuzz or json_readers_fuzz
+#   scripts/fuzz.sh SECONDS TARGET   one target: scene_loader_fuzz, json_readers_fuzz or
+#                                    world_readers_fuzz
 # A finding (crash, sanitizer report, an exception other than InputError, an InputError
 # without file:line:column, a hang) stops the run with a non-zero exit code and leaves the
 # input in build-san/artifacts/; once fixed, add it to tests/scene/hard_inputs/ (a scene) or
 # to the tests of the reader (tests/bench_lib/).
-# With two or more cores (PGB_JOBS) both targets run at once, each for its full time.
+# With two or more cores (PGB_JOBS) the targets run at once, each for its full time.
 # The growing corpora stay in build-san/corpus/ and build-san/corpus-json/ between runs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -21,7 +24,7 @@ JOBS="${PGB_JOBS:-$(nproc 2>/dev/null || echo 2)}"
 source scripts/san_build.sh
 BUILD="$SAN_BUILD"
 san_configure
-cmake --build "$BUILD" -j"$JOBS" --target ${ONLY:-scene_loader_fuzz json_readers_fuzz}
+cmake --build "$BUILD" -j"$JOBS" --target ${ONLY:-scene_loader_fuzz json_readers_fuzz world_readers_fuzz}
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 
@@ -54,28 +57,56 @@ fuzz_scene() {
     -print_final_stats=1 "$BUILD/corpus" "$seeds"
 }
 
+fuzz_world() {
+  local seeds="$BUILD/seeds-world"
+  rm -rf "$seeds"
+  mkdir -p "$seeds" "$BUILD/corpus-world" "$BUILD/artifacts"
+  local n=0
+  for f in tests/scene/*/worlds/*.scene scenes/examples/worlds/*.scene \
+    scenes/examples/worlds/real/*.scene; do
+    [ -f "$f" ] || continue
+    { printf '\000'; head -c 60000 "$f"; } >"$seeds/scene_$n"
+    n=$((n + 1))
+  done
+  # An octree of one occupied leaf below the root: binary (2 bits a child), then full (a float
+  # and a byte of child bits a node).
+  printf '\001\002\000' >"$seeds/octomap_binary"
+  printf '\002\000\000\000\000\001\000\000\200\077\000' >"$seeds/octomap_full"
+  "$BUILD/world_readers_fuzz" -max_total_time="$TIME" -timeout=25 -rss_limit_mb=2048 \
+    -max_len=65536 -artifact_prefix="$BUILD/artifacts/" -print_final_stats=1 \
+    "$BUILD/corpus-world" "$seeds"
+}
+
 case "$ONLY" in
   json_readers_fuzz) fuzz_json ;;
   scene_loader_fuzz) fuzz_scene ;;
+  world_readers_fuzz) fuzz_world ;;
   *)
     if ((JOBS < 2)); then
       fuzz_json
       fuzz_scene
+      fuzz_world
     else
       # Each target's output in its own log, printed when both are done.
       fuzz_json >"$BUILD/fuzz-json.log" 2>&1 &
       json=$!
       fuzz_scene >"$BUILD/fuzz-scene.log" 2>&1 &
       scene=$!
+      fuzz_world >"$BUILD/fuzz-world.log" 2>&1 &
+      world=$!
       rc_json=0
       rc_scene=0
+      rc_world=0
       wait "$json" || rc_json=$?
       wait "$scene" || rc_scene=$?
+      wait "$world" || rc_world=$?
       echo "---- json_readers_fuzz (exit $rc_json)" >&2
       tail -n 40 "$BUILD/fuzz-json.log" >&2
       echo "---- scene_loader_fuzz (exit $rc_scene)" >&2
       tail -n 40 "$BUILD/fuzz-scene.log" >&2
-      ((rc_json == 0 && rc_scene == 0))
+      echo "---- world_readers_fuzz (exit $rc_world)" >&2
+      tail -n 40 "$BUILD/fuzz-world.log" >&2
+      ((rc_json == 0 && rc_scene == 0 && rc_world == 0))
     fi
     ;;
 esac

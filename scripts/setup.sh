@@ -9,6 +9,7 @@ cd "$(dirname "$0")/.."
 PACKAGES=(
   build-essential cmake git pkg-config
   libeigen3-dev liburdfdom-dev libfcl-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
+  libassimp-dev liboctomap-dev
   libgtest-dev libgmock-dev libbenchmark-dev libompl-dev ompl-demos
   clang clang-format
   python3 python3-numpy python3-scipy python3-matplotlib python3-yaml

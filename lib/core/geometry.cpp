@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/enum_names.h"
+#include "core/mesh.h"
 
 namespace pgb {
 
@@ -65,6 +66,14 @@ Shape Shape::sphere(double r, const Iso3& pose) {
   return s;
 }
 
+Shape Shape::fromMesh(std::shared_ptr<const TriangleMesh> mesh, const Iso3& pose) {
+  Shape s;
+  s.type = Type::Mesh;
+  s.mesh = std::move(mesh);
+  s.pose = pose;
+  return s;
+}
+
 Shape Shape::cylinder(double r, double h, const Iso3& pose) {
   Shape s;
   s.type = Type::Cylinder;
@@ -82,6 +91,11 @@ double Shape::boundingRadius() const {
       return radius;
     case Type::Cylinder:
       return std::hypot(radius, 0.5 * height);
+    case Type::Mesh: {
+      double r = 0.0;
+      for (const Vec3& v : mesh->vertices) r = std::max(r, v.norm());
+      return r;
+    }
   }
   return 0.0;
 }
@@ -89,7 +103,8 @@ double Shape::boundingRadius() const {
 namespace {
 constexpr EnumName<Shape::Type> kShapeNames[] = {{Shape::Type::Box, "box"},
                                                  {Shape::Type::Sphere, "sphere"},
-                                                 {Shape::Type::Cylinder, "cylinder"}};
+                                                 {Shape::Type::Cylinder, "cylinder"},
+                                                 {Shape::Type::Mesh, "mesh"}};
 }  // namespace
 
 const char* toString(Shape::Type t) { return nameIn(kShapeNames, t); }
@@ -119,6 +134,8 @@ double signedDistance(const Shape& s, const Vec3& p_parent) {
       const double inside = std::min(std::max(dr, dz), 0.0);
       return outside + inside;
     }
+    case Shape::Type::Mesh:
+      return meshSignedDistance(*s.mesh, p);
   }
   return 0.0;
 }

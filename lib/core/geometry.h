@@ -4,10 +4,13 @@
 
 #include <Eigen/Geometry>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace pgb {
+
+struct TriangleMesh;
 
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -45,18 +48,22 @@ Mat3 skew(const Vec3& v);
 
 /// Primitive collision shape, posed in its parent frame (a link or the world).
 /// Sizes follow MoveIt's SolidPrimitive: box = full extents (x, y, z);
-/// sphere = (radius); cylinder = (height, radius), axis along local z.
+/// sphere = (radius); cylinder = (height, radius), axis along local z. A mesh is a
+/// TriangleMesh (core/mesh.h) in the shape's frame, shared between copies.
 struct Shape {
-  enum class Type { Box, Sphere, Cylinder };
+  enum class Type { Box, Sphere, Cylinder, Mesh };
   Type type = Type::Box;
-  Vec3 box_size = Vec3::Zero();  ///< full extents, m (box only)
-  double radius = 0.0;           ///< m (sphere, cylinder)
-  double height = 0.0;           ///< m (cylinder)
-  Iso3 pose = Iso3::Identity();  ///< pose in the parent frame
+  Vec3 box_size = Vec3::Zero();              ///< full extents, m (box only)
+  double radius = 0.0;                       ///< m (sphere, cylinder)
+  double height = 0.0;                       ///< m (cylinder)
+  std::shared_ptr<const TriangleMesh> mesh;  ///< mesh only
+  Iso3 pose = Iso3::Identity();              ///< pose in the parent frame
 
   static Shape box(const Vec3& size, const Iso3& pose = Iso3::Identity());
   static Shape sphere(double radius, const Iso3& pose = Iso3::Identity());
   static Shape cylinder(double radius, double height, const Iso3& pose = Iso3::Identity());
+  static Shape fromMesh(std::shared_ptr<const TriangleMesh> mesh,
+                        const Iso3& pose = Iso3::Identity());
 
   /// Radius of the smallest sphere about the shape's origin that contains it.
   double boundingRadius() const;

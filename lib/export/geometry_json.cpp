@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/mesh.h"
 #include "push/lattice.h"
 #include "tasks/push_arm.h"
 #include "tasks/surface.h"
@@ -45,6 +46,16 @@ json shapeJson(const Shape& s, const Iso3& world) {
       j["radius"] = s.radius;
       j["height"] = s.height;
       break;
+    case Shape::Type::Mesh: {
+      // Vertices in the shape's frame (placed by position and rotation), triangles as indices.
+      json v = json::array(), t = json::array();
+      for (const Vec3& p : s.mesh->vertices) v.push_back(vec(p));
+      for (const auto& tri : s.mesh->triangles) t.push_back({tri[0], tri[1], tri[2]});
+      j["vertices"] = std::move(v);
+      j["triangles"] = std::move(t);
+      j["closed"] = s.mesh->closed;
+      break;
+    }
   }
   return j;
 }

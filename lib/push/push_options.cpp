@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/geometry.h"
 
 namespace pgb {
 namespace {

@@ -75,6 +75,8 @@ std::vector<std::pair<Vec3, double>> coverShape(const Shape& s, double tolerance
       return coverBox(0.5 * s.box_size, s.pose, tolerance_m);
     case Shape::Type::Cylinder:
       return coverCylinder(s.radius, s.height, s.pose, tolerance_m);
+    case Shape::Type::Mesh:
+      break;  // the robot's links are primitives (robot_model.cpp reads no URDF meshes)
   }
   return {};
 }

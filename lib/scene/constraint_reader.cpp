@@ -124,12 +124,17 @@ ComputedSurfaceSpec readSides(const YamlNode& n, const SupportSpec& sup, const O
   return spec;
 }
 
+// `frame_from_world`: the scene's frame <- the world (Scene::frame), in which the support is
+// axis-aligned; from and to are world points.
 ConstraintSurface readEdge(const YamlNode& e, const SupportSpec& sup, const ObjectSpec& obj,
-                           double height, std::size_t index) {
+                           double height, std::size_t index, const Iso3& frame_from_world) {
   if (!e.isMap()) e.fail("an edge {from: [x, y], to: [x, y], overhang}");
   e.checkKeys({"from", "to", "overhang"});
-  const Eigen::Vector2d from = readVec2(e.get("from", "a 2-vector [x, y]"));
-  const Eigen::Vector2d to = readVec2(e.get("to", "a 2-vector [x, y]"));
+  const auto in_frame = [&](const Eigen::Vector2d& p) {
+    return Eigen::Vector2d((frame_from_world * Vec3(p.x(), p.y(), 0.0)).head<2>());
+  };
+  const Eigen::Vector2d from = in_frame(readVec2(e.get("from", "a 2-vector [x, y]")));
+  const Eigen::Vector2d to = in_frame(readVec2(e.get("to", "a 2-vector [x, y]")));
   const double overhang = readOverhang(e.get("overhang", "a number (m)"), obj);
   const double length = (to - from).norm();
   if (!(length > 1e-9)) e.fail("an edge whose from and to differ");
@@ -152,9 +157,21 @@ ConstraintSurface readEdge(const YamlNode& e, const SupportSpec& sup, const Obje
     }
   }
   if (side < 0) {
+    std::string turned;
+    if (!frame_from_world.isApprox(Iso3::Identity())) {
+      // The bounds are in the support's frame; the corners in the world's, as the file gives.
+      const Mat3 R = frame_from_world.linear();
+      turned = " in the support's frame, turned by " + formatNumber(std::atan2(-R(1, 0), R(0, 0))) +
+               " rad; its corners in the world:";
+      const Iso3 world_from_frame = frame_from_world.inverse();
+      for (const Eigen::Vector2d& c : corners) {
+        const Vec3 w = world_from_frame * Vec3(c.x(), c.y(), 0.0);
+        turned += " " + formatNumbers({w.x(), w.y()});
+      }
+    }
     e.fail("an edge along a side of the top face of \"" + sup.id + "\" (within " +
            formatNumber(kEdgeTolerance) + " m; x in " + range(lo.x(), hi.x()) + ", y in " +
-           range(lo.y(), hi.y()) + ")");
+           range(lo.y(), hi.y()) + turned + ")");
   }
   const Eigen::Vector2d dir = (to - from) / length;
   if (Eigen::Vector2d(-dir.y(), dir.x()).dot(inward[side]) >= 0.0) {
@@ -214,7 +231,8 @@ void readConstraint(const YamlNode& n, const SupportSpec& sup, const ObjectSpec&
       if (auto k = n.find(key)) k->fail(std::string("no ") + key + " beside edges");
     if (!edges->isSequence() || edges->size() == 0) edges->fail("a list of 1 or more edges");
     for (std::size_t i = 0; i < edges->size(); ++i) {
-      scene.constraint.push_back(readEdge(edges->at(i), sup, obj, height, i));
+      scene.constraint.push_back(
+          readEdge(edges->at(i), sup, obj, height, i, scene.frame.inverse()));
     }
     return;
   }

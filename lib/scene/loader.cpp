@@ -197,13 +197,17 @@ ObjectSpec readObject(const YamlNode& o) {
   return obj;
 }
 
-void checkStartOnSupport(const YamlNode& start, const ObjectSpec& obj, const SupportSpec& sup) {
+// `yaw`: the scene's frame's (Scene::frame); the bounds are in that frame.
+void checkStartOnSupport(const YamlNode& start, const ObjectSpec& obj, const SupportSpec& sup,
+                         double yaw) {
   const bool inside = obj.start.x >= sup.min.x() && obj.start.x <= sup.max.x() &&
                       obj.start.y >= sup.min.y() && obj.start.y <= sup.max.y();
   if (!inside) {
+    const std::string frame =
+        yaw == 0.0 ? "" : " in the support's frame, turned by " + formatNumber(yaw) + " rad";
     start.fail("a start on the top face of \"" + sup.id + "\" (x in [" + formatNumber(sup.min.x()) +
                ", " + formatNumber(sup.max.x()) + "], y in [" + formatNumber(sup.min.y()) + ", " +
-               formatNumber(sup.max.y()) + "])");
+               formatNumber(sup.max.y()) + "]" + frame + ")");
   }
 }
 
@@ -280,11 +284,30 @@ Scene parseScene(std::string yaml, const std::string& file_for_messages,
   s.urdf_hash = chain.hash;
   const scene_detail::FrameTable frames(s.robot);
   s.world = scene_detail::readWorld(root.get("world", "a map"), {base_dir, &frames, &s.world_hash});
-  s.support = scene_detail::readSupport(root.get("support", "a collision object id"), s.world);
+  const YamlNode support = root.get("support", "a collision object id");
+  const double yaw = scene_detail::supportYaw(support, s.world);
+  const Iso3 from_world(Eigen::AngleAxisd(-yaw, Vec3::UnitZ()));
+  if (yaw != 0.0) {
+    // The scene in the support's frame (Scene::frame): every pose read in the world turned.
+    s.frame = from_world.inverse();
+    s.robot.base_pose = from_world * s.robot.base_pose;
+    for (CollisionObject& o : s.world)
+      for (Shape& sh : o.shapes) sh.pose = from_world * sh.pose;
+  }
+  s.support = scene_detail::readSupport(support, s.world);
   const YamlNode object = root.get("object", "a map");
   s.object = readObject(object);
-  checkStartOnSupport(object.get("start"), s.object, s.support);
+  if (yaw != 0.0) {
+    const Vec3 p = from_world * Vec3(s.object.start.x, s.object.start.y, 0.0);
+    s.object.start = {p.x(), p.y(), wrapAngle(s.object.start.theta - yaw)};
+  }
+  checkStartOnSupport(object.get("start"), s.object, s.support, yaw);
   s.goal = readGoal(root.get("goal", "a map"), chain);
+  if (yaw != 0.0) {
+    s.goal.object_pose = from_world * s.goal.object_pose;
+    if (s.goal.approach)
+      s.goal.approach->direction = from_world.linear() * s.goal.approach->direction;
+  }
   scene_detail::readConstraint(root.get("constraint", "a map"), s.support, s.object, s);
   if (auto a = root.find("allowed_collisions")) {
     s.allowed_collisions = readAllowedCollisions(*a, s, chain);

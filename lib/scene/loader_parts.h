@@ -45,7 +45,8 @@ class FrameTable {
 struct WorldContext {
   std::string base_dir;
   const FrameTable* frames = nullptr;
-  /// Set to stableHash of the included world file's bytes when there is one.
+  /// Set to stableHash of the included world file's bytes when there is one, the mesh files'
+  /// hashes folded in when meshes are read from files.
   std::uint64_t* included_hash = nullptr;
 };
 
@@ -53,8 +54,14 @@ struct WorldContext {
 /// the world frame; the objects of the included file first, ids unique across both.
 std::vector<CollisionObject> readWorld(const YamlNode& world, const WorldContext& context);
 
-/// support: the id of a single-box collision object, rotated only about z by a
-/// multiple of 90 degrees; its top face.
+/// support: the id of a single-box collision object whose top face is level (rotated only
+/// about z); fails at it otherwise. Returns the box's yaw reduced to (-pi/4, pi/4], 0 when it
+/// is a multiple of 90 degrees (within 1e-6 in the rotation matrix): the yaw of the frame the
+/// scene is expressed in (Scene::frame).
+double supportYaw(const YamlNode& support, const std::vector<CollisionObject>& world);
+
+/// support: as supportYaw(), in a frame where the box is turned by a multiple of 90 degrees;
+/// its top face.
 SupportSpec readSupport(const YamlNode& support, const std::vector<CollisionObject>& world);
 
 /// constraint: {type: edge | plane, clearance, edges | sides, overhang, step, ik_attempts};

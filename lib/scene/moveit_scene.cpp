@@ -8,6 +8,7 @@
 #include <regex>
 
 #include "core/error.h"
+#include "core/mesh.h"
 #include "scene/yaml_document.h"
 #include "scene/yaml_geometry.h"
 #include "scene/yaml_reader.h"
@@ -61,6 +62,14 @@ class Cursor {
     const std::size_t begin = pos_;
     while (pos_ < text_.size() && !isSpace(text_[pos_])) ++pos_;
     t.text = text_.substr(begin, pos_ - begin);
+    return t;
+  }
+
+  /// The next token, without moving past it.
+  Token peek() {
+    const std::size_t keep = pos_;
+    Token t = next();
+    pos_ = keep;
     return t;
   }
 
@@ -182,9 +191,54 @@ bool hasPoseLines(const std::string& text, std::size_t from) {
   return false;
 }
 
+// A mesh after its "mesh" line: "V T", V vertex lines "x y z", T triangle lines "i j k"
+// (geometric_shapes' saveAsText).
+Shape readMesh(Cursor& in, const std::string& key) {
+  const unsigned nv =
+      in.count(key + ".vertices", "the number of the mesh's vertices (3 or more)", 3);
+  const unsigned nt =
+      in.count(key + ".triangles", "the number of the mesh's triangles (1 or more)", 1);
+  std::vector<Vec3> vertices;
+  vertices.reserve(nv);
+  for (unsigned v = 0; v < nv; ++v) {
+    std::size_t at = 0;
+    std::string got;
+    const std::vector<double> x =
+        in.numbers(3, key + ".vertices[" + std::to_string(v) + "]", &at, &got);
+    vertices.emplace_back(x[0], x[1], x[2]);
+  }
+  std::vector<std::array<int, 3>> triangles;
+  triangles.reserve(nt);
+  std::vector<std::size_t> where;
+  for (unsigned f = 0; f < nt; ++f) {
+    const std::string fkey = key + ".triangles[" + std::to_string(f) + "]";
+    std::array<int, 3> tri{};
+    for (int c = 0; c < 3; ++c) {
+      const Cursor::Token peek = in.peek();
+      if (c == 0) where.push_back(peek.pos);
+      tri[static_cast<std::size_t>(c)] =
+          static_cast<int>(in.count(fkey, "a vertex index in [0, " + std::to_string(nv) + ")", 0));
+    }
+    triangles.push_back(tri);
+  }
+  try {
+    return Shape::fromMesh(TriangleMesh::make(std::move(vertices), std::move(triangles)));
+  } catch (const InvalidMesh& e) {
+    // The triangle named, if the message names one.
+    const std::string msg = e.what();
+    std::size_t pos = where.empty() ? in.pos() : where.front();
+    const std::string tag = "triangle ";
+    if (msg.rfind(tag, 0) == 0) {
+      const std::size_t f = std::strtoul(msg.c_str() + tag.size(), nullptr, 10);
+      if (f < where.size()) pos = where[f];
+    }
+    in.fail(pos, key, "a valid mesh", "an invalid one", msg);
+  }
+}
+
 Shape readShape(Cursor& in, const std::string& key) {
   const Cursor::Token type = in.next();
-  const std::string what = "one of box, sphere, cylinder";
+  const std::string what = "one of box, sphere, cylinder, mesh";
   std::size_t count = 0;
   std::string dims_what;
   if (type.text == "box") {
@@ -196,10 +250,11 @@ Shape readShape(Cursor& in, const std::string& key) {
   } else if (type.text == "cylinder") {
     count = 2;
     dims_what = "2 positive numbers (radius length) for a cylinder";
-  } else if (type.text == "mesh" || type.text == "plane" || type.text == "cone") {
-    const std::string plural = type.text == "mesh" ? "meshes" : type.text + "s";
+  } else if (type.text == "mesh") {
+    return readMesh(in, key);
+  } else if (type.text == "plane" || type.text == "cone") {
     in.fail(type, key + ".type", what,
-            plural + " are not supported: obstacles are boxes, spheres and cylinders");
+            type.text + "s are not supported: obstacles are boxes, spheres, cylinders and meshes");
   } else {
     in.fail(type, key + ".type", what);
   }

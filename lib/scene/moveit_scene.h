@@ -15,7 +15,7 @@ struct MoveItSceneObject {
   std::string id;
   int line = 0;                  ///< line of its "*" marker, from 1
   Iso3 pose = Iso3::Identity();  ///< object pose (identity in the format without pose lines)
-  /// Box, sphere and cylinder primitives, posed in the file's frame: pose * shape pose.
+  /// Box, sphere, cylinder and mesh shapes, posed in the file's frame: pose * shape pose.
   std::vector<Shape> shapes;
 };
 

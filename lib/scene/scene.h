@@ -121,12 +121,21 @@ struct Scene {
   std::uint64_t file_hash = 0;
   std::uint64_t urdf_hash = 0;
   /// stableHash of the world file the scene includes (world.file); 0 when it includes none.
+  /// When mesh files are read (`resource` meshes), the stableHash of that value and theirs
+  /// (world_reader.cpp), so that an edit of a mesh file changes the run keys too.
   std::uint64_t world_hash = 0;
   /// The run keys' scene hash: 16 hex digits of stableHash over "pgb-scene-v1", file_hash and
   /// urdf_hash (each as 16 hex digits), and world_hash when nonzero, joined with '\x1f'. Any
   /// edit of the scene file, its URDF or its included world file changes it.
   std::string contentHash() const;
   TaskType task = TaskType::Book;
+  /// world <- the frame every pose of the scene is expressed in: the identity, or, for a
+  /// support turned about z by a yaw that is not a multiple of 90 degrees, that yaw (reduced
+  /// to (-pi/4, pi/4]) about the world's z axis, so that the support's sides are the frame's x
+  /// and y axes (the lattice, the computed sides and the pictures are in it). The robot's
+  /// base pose, the world, the object's start, the goal and hand-entered edges are read in
+  /// the world and turned into it; joint values are the same in both.
+  Iso3 frame = Iso3::Identity();
   RobotSpec robot;
   std::vector<CollisionObject> world;
   SupportSpec support;

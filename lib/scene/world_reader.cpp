@@ -5,8 +5,11 @@
 #include <optional>
 
 #include "core/input_file.h"
+#include "core/rng.h"
 #include "scene/loader_parts.h"
+#include "scene/mesh_file.h"
 #include "scene/moveit_scene.h"
+#include "scene/octomap_data.h"
 #include "scene/yaml_geometry.h"
 
 namespace pgb {
@@ -50,8 +53,87 @@ Shape readPrimitive(const YamlNode& n, const Iso3& pose) {
       return Shape::sphere(d[0], pose);
     case Shape::Type::Cylinder:
       return Shape::cylinder(d[1], d[0], pose);
+    case Shape::Type::Mesh:
+      break;  // not a primitive type (readShapeType)
   }
   return Shape();
+}
+
+// Where a world file's mesh resources are looked for: relative paths against the directory of
+// the file that names them, package:// URIs on world.package_path.
+struct MeshPaths {
+  std::string base_dir;
+  const std::vector<std::string>* package_path = nullptr;
+  std::vector<std::uint64_t>* hashes = nullptr;  ///< stableHash of each mesh file read
+};
+
+// A vertex index of a triangle: a decimal integer in [0, vertices).
+int readIndex(const YamlNode& n, std::size_t vertices) {
+  const std::string what = "a vertex index in [0, " + std::to_string(vertices) + ")";
+  if (!n.isScalar()) n.fail(what);
+  const std::uint64_t v = n.unsignedInteger();
+  if (v >= vertices) n.fail(what);
+  return static_cast<int>(v);
+}
+
+// shape_msgs/Mesh: {vertices: [{x, y, z} | [x, y, z]], triangles: [{vertex_indices: [i, j, k]}
+// | [i, j, k]]}, or robowflex's file form {resource: URI, dimensions: [sx, sy, sz]} (the scale,
+// 1 when absent).
+Shape readMesh(const YamlNode& n, const Iso3& pose, const MeshPaths& paths) {
+  if (!n.isMap()) n.fail("a mesh {vertices, triangles} or {resource, dimensions}");
+  if (n.has("resource")) {
+    n.checkKeys({"resource", "dimensions"});
+    const YamlNode r = n.get("resource");
+    const std::string uri = r.isScalar() ? r.string() : "";
+    if (uri.empty()) r.fail("a mesh file: a path, file:// or package:// URI");
+    Vec3 scale = Vec3::Ones();
+    if (auto d = n.find("dimensions")) {
+      scale = readVec3(*d);
+      if (!(scale.minCoeff() > 0.0)) d->fail("3 positive scale factors [sx, sy, sz]");
+    }
+    std::string why;
+    const std::string file = resolveMeshResource(uri, paths.base_dir, *paths.package_path, &why);
+    if (file.empty()) r.fail("a readable mesh file", why);
+    try {
+      std::uint64_t hash = 0;
+      Shape s = Shape::fromMesh(readMeshFile(file, scale, &hash), pose);
+      if (paths.hashes) paths.hashes->push_back(hash);
+      return s;
+    } catch (const InvalidMesh& e) {
+      r.fail("a mesh file assimp reads with 1 or more triangles", file + ": " + e.what());
+    } catch (const InputError& e) {
+      r.fail("a readable mesh file", e.message());
+    }
+  }
+  n.checkKeys({"vertices", "triangles"});
+  const YamlNode vs = n.get("vertices", "a list of 3 or more vertices");
+  if (!vs.isSequence() || vs.size() < 3) vs.fail("a list of 3 or more vertices [x, y, z]");
+  std::vector<Vec3> vertices;
+  vertices.reserve(vs.size());
+  for (const YamlNode& v : vs.items()) vertices.push_back(readVec3(v));
+  const YamlNode ts = n.get("triangles", "a list of 1 or more triangles");
+  if (!ts.isSequence() || ts.size() == 0) {
+    ts.fail("a list of 1 or more triangles {vertex_indices: [i, j, k]}");
+  }
+  std::vector<std::array<int, 3>> triangles;
+  triangles.reserve(ts.size());
+  for (const YamlNode& tri : ts.items()) {
+    YamlNode idx = tri;
+    if (tri.isMap()) {
+      tri.checkKeys({"vertex_indices"});
+      idx = tri.get("vertex_indices", "3 vertex indices [i, j, k]");
+    }
+    if (!idx.isSequence() || idx.size() != 3) idx.fail("3 vertex indices [i, j, k]");
+    std::array<int, 3> t{};
+    for (std::size_t c = 0; c < 3; ++c) t[c] = readIndex(idx.at(c), vertices.size());
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) idx.fail("3 distinct vertex indices");
+    triangles.push_back(t);
+  }
+  try {
+    return Shape::fromMesh(TriangleMesh::make(std::move(vertices), std::move(triangles)), pose);
+  } catch (const InvalidMesh& e) {
+    n.fail("a mesh", e.what());
+  }
 }
 
 // header: {frame_id, seq, stamp}; seq and stamp (ROS 1 or ROS 2 form) carry no geometry.
@@ -75,12 +157,31 @@ void checkOperation(const YamlNode& op) {
   if (v != "add" && !(v == "0" && plain)) op.fail("add (or MoveIt's 0)");
 }
 
-// meshes / planes and their poses: accepted as empty lists only.
+// planes and their poses: accepted as empty lists only.
 void checkNoneOf(const YamlNode& n, const std::string& what) {
   if (!n.isSequence() || n.size() != 0) {
     n.fail("no " + what + " (an empty list or no key)",
-           what + " are not supported: obstacles are boxes, spheres and cylinders");
+           what + " are not supported: obstacles are boxes, spheres, cylinders and meshes");
   }
+}
+
+// A list of shapes and the list of their poses beside it (primitives / primitive_poses,
+// meshes / mesh_poses): the two of one length, or neither key.
+std::optional<std::pair<YamlNode, YamlNode>> shapeLists(const YamlNode& n, const std::string& key,
+                                                        const std::string& poses_key,
+                                                        const std::string& one) {
+  const auto shapes = n.find(key);
+  const auto poses = n.find(poses_key);
+  if (!shapes && !poses) return std::nullopt;
+  if (!shapes) n.get(key, "a list of " + one + "s beside " + poses_key);
+  if (!shapes->isSequence()) shapes->fail("a list of " + one + "s");
+  const std::size_t k = shapes->size();
+  if (!poses) n.get(poses_key, "a list of poses, one per " + one);
+  if (!poses->isSequence() || poses->size() != k) {
+    poses->fail("a list of " + std::to_string(k) + (k == 1 ? " pose" : " poses") + ", one per " +
+                one);
+  }
+  return std::make_pair(*shapes, *poses);
 }
 
 // MoveIt's optional fields that carry no geometry: type (object_recognition_msgs/ObjectType)
@@ -113,7 +214,7 @@ void checkHarmlessFields(const YamlNode& n) {
 // `placement`: world <- the frame the object's header names is placed in (an include's
 // offset; identity otherwise).
 CollisionObject readCollisionObject(const YamlNode& n, const FrameTable& frames,
-                                    const Iso3& placement) {
+                                    const Iso3& placement, const MeshPaths& paths) {
   if (!n.isMap()) n.fail("a collision object {id, primitives, primitive_poses, ...}");
   n.checkKeys({"id", "header", "operation", "pose", "type", "primitives", "primitive_poses",
                "meshes", "mesh_poses", "planes", "plane_poses", "subframe_names",
@@ -125,27 +226,32 @@ CollisionObject readCollisionObject(const YamlNode& n, const FrameTable& frames,
   Iso3 frame = Iso3::Identity();
   if (auto h = n.find("header")) frame = readHeader(*h, frames);
   if (auto op = n.find("operation")) checkOperation(*op);
-  for (const char* k : {"meshes", "mesh_poses"}) {
-    if (auto m = n.find(k)) checkNoneOf(*m, "meshes");
-  }
   for (const char* k : {"planes", "plane_poses"}) {
     if (auto p = n.find(k)) checkNoneOf(*p, "planes");
   }
   checkHarmlessFields(n);
   Iso3 pose = Iso3::Identity();
   if (auto p = n.find("pose")) pose = readPose(*p);
-  const YamlNode prims = n.get("primitives", "a list of primitives");
-  if (!prims.isSequence() || prims.size() == 0) prims.fail("a list of 1 or more primitives");
-  const YamlNode poses = n.get("primitive_poses", "a list of poses");
-  if (!poses.isSequence() || poses.size() != prims.size()) {
-    const std::size_t k = prims.size();
-    poses.fail("a list of " + std::to_string(k) + (k == 1 ? " pose" : " poses") +
-               ", one per primitive");
-  }
+  const auto prims = shapeLists(n, "primitives", "primitive_poses", "primitive");
+  const auto meshes = shapeLists(n, "meshes", "mesh_poses", "mesh");
   const Iso3 object_pose = placement * frame * pose;
-  for (std::size_t i = 0; i < prims.size(); ++i) {
-    const Iso3 world_pose = object_pose * readPose(poses.at(i));
-    obj.shapes.push_back(readPrimitive(prims.at(i), world_pose));
+  if (prims) {
+    for (std::size_t i = 0; i < prims->first.size(); ++i) {
+      const Iso3 world_pose = object_pose * readPose(prims->second.at(i));
+      obj.shapes.push_back(readPrimitive(prims->first.at(i), world_pose));
+    }
+  }
+  if (meshes) {
+    for (std::size_t i = 0; i < meshes->first.size(); ++i) {
+      const Iso3 world_pose = object_pose * readPose(meshes->second.at(i));
+      obj.shapes.push_back(readMesh(meshes->first.at(i), world_pose, paths));
+    }
+  }
+  if (obj.shapes.empty()) {
+    (prims    ? prims->first
+     : meshes ? meshes->first
+              : n)
+        .fail("an object of 1 or more primitives or meshes");
   }
   return obj;
 }
@@ -173,11 +279,13 @@ void checkUniqueIds(const std::vector<Read>& read, std::size_t begin) {
 // Appends the list's objects, their ids unique among them; `origin_suffix` is added to their
 // origins after that check, for messages on ids that clash with objects read later.
 void readObjectList(const YamlNode& list, const FrameTable& frames, const Iso3& placement,
-                    const std::string& origin_suffix, std::vector<Read>* out) {
+                    const MeshPaths& paths, const std::string& origin_suffix,
+                    std::vector<Read>* out) {
   if (!list.isSequence()) list.fail("a list of collision objects");
   const std::size_t begin = out->size();
   for (const YamlNode& item : list.items()) {
-    out->push_back({readCollisionObject(item, frames, placement), item.path(), item.get("id")});
+    out->push_back(
+        {readCollisionObject(item, frames, placement, paths), item.path(), item.get("id")});
   }
   checkUniqueIds(*out, begin);
   for (std::size_t i = begin; i < out->size(); ++i) (*out)[i].origin += origin_suffix;
@@ -196,8 +304,57 @@ const std::vector<std::string> kPlanningSceneKeys = {"world",
                                                      "object_colors",
                                                      "is_diff"};
 
+// world.octomap, an octomap_msgs/OctomapWithPose {header, origin, octomap: {header, binary, id,
+// resolution, data}}: its occupied leaves, each a box of its edge, make one object "octomap"
+// (none for empty data). The map is placed at world <- header's frame * origin.
+void readOctomap(const YamlNode& n, const FrameTable& frames, const Iso3& placement,
+                 const std::string& path, std::vector<Read>* out) {
+  if (!n.isMap()) n.fail("an octomap with pose {header, origin, octomap}");
+  n.checkKeys({"header", "origin", "octomap"});
+  Iso3 frame = Iso3::Identity();
+  if (auto h = n.find("header")) frame = readHeader(*h, frames);
+  const Iso3 origin = n.find("origin") ? readPose(n.get("origin")) : Iso3::Identity();
+  const YamlNode map = n.get("octomap", "an octomap {binary, id, resolution, data}");
+  if (!map.isMap()) map.fail("an octomap {binary, id, resolution, data}");
+  map.checkKeys({"header", "binary", "id", "resolution", "data"});
+  if (auto h = map.find("header")) readHeader(*h, frames);  // the inner header: the same frame
+  const auto data = map.find("data");
+  if (!data || (data->isSequence() && data->size() == 0)) return;  // no map
+  if (!data->isSequence()) data->fail("a list of bytes");
+  const bool binary = map.getBool("binary", false);
+  const std::string id = map.find("id") ? map.getString("id") : "OcTree";
+  const YamlNode res = map.get("resolution", "the voxel edge (m)");
+  const double resolution = res.number();
+  if (!(resolution > 0.0)) res.fail("a positive voxel edge (m)");
+  std::vector<std::uint8_t> bytes;
+  bytes.reserve(data->size());
+  for (const YamlNode& b : data->items()) {
+    const int v = b.isScalar() ? b.integer() : 256;
+    if (v < -128 || v > 255) b.fail("a byte (an integer in [-128, 255])");
+    bytes.push_back(static_cast<std::uint8_t>(v & 0xff));
+  }
+  std::vector<OccupiedVoxel> voxels;
+  try {
+    voxels = readOctomapData(bytes, binary, id, resolution);
+  } catch (const InvalidOctomap& e) {
+    data->fail(std::string("an octree octomap reads (") + (binary ? "binary" : "full") +
+                   ", resolution " + formatNumber(resolution) + ")",
+               e.what());
+  }
+  if (voxels.empty()) return;
+  CollisionObject obj;
+  obj.id = "octomap";
+  const Iso3 map_pose = placement * frame * origin;
+  for (const OccupiedVoxel& v : voxels) {
+    obj.shapes.push_back(
+        Shape::box(Vec3::Constant(v.size), map_pose * Eigen::Translation3d(v.centre)));
+  }
+  out->push_back({std::move(obj), "world.octomap in " + path, std::nullopt});
+}
+
 void readIncludedYaml(const std::string& path, const FrameTable& frames, const Iso3& offset,
-                      std::vector<Read>* out) {
+                      const std::vector<std::string>& package_path,
+                      std::vector<std::uint64_t>* hashes, std::vector<Read>* out) {
   const YamlNode root = YamlNode::load(path);
   if (!root.isMap()) root.fail("a planning scene (a map with the key world)");
   root.checkKeys(kPlanningSceneKeys);
@@ -217,20 +374,10 @@ void readIncludedYaml(const std::string& path, const FrameTable& frames, const I
   if (auto f = world.find("file")) {
     f->fail("no file in an included world (includes do not nest)");
   }
-  if (auto o = world.find("octomap")) {
-    if (!o->isMap()) o->fail("an octomap message without data");
-    if (auto inner = o->find("octomap")) {
-      if (inner->isMap()) {
-        if (auto data = inner->find("data")) {
-          if (!data->isSequence() || data->size() != 0) {
-            data->fail("no octomap data (an empty list)", "octomaps are not supported");
-          }
-        }
-      }
-    }
-  }
+  if (auto o = world.find("octomap")) readOctomap(*o, frames, offset, path, out);
+  const MeshPaths paths{fs::path(path).parent_path().string(), &package_path, hashes};
   readObjectList(world.get("collision_objects", "a list of collision objects"), frames, offset,
-                 " in " + path, out);
+                 paths, " in " + path, out);
 }
 
 void readIncludedScene(const std::string& path, const Iso3& offset, std::vector<Read>* out) {
@@ -252,7 +399,8 @@ void readIncludedScene(const std::string& path, const Iso3& offset, std::vector<
 
 // world.file: a MotionBenchMaker-style YAML file (its world) or a MoveIt .scene file.
 void readInclude(const YamlNode& file, const std::optional<YamlNode>& offset_node,
-                 const WorldContext& context, std::vector<Read>* out) {
+                 const WorldContext& context, const std::vector<std::string>& package_path,
+                 std::vector<std::uint64_t>* hashes, std::vector<Read>* out) {
   const std::string what = "a readable .yaml, .yml or .scene file";
   const std::string name = file.isScalar() ? file.string() : "";
   if (name.empty()) file.fail("a path to a .yaml, .yml or .scene file");
@@ -272,7 +420,7 @@ void readInclude(const YamlNode& file, const std::optional<YamlNode>& offset_nod
     if (ext == ".scene") {
       readIncludedScene(path, offset, out);
     } else {
-      readIncludedYaml(path, *context.frames, offset, out);
+      readIncludedYaml(path, *context.frames, offset, package_path, hashes, out);
     }
     // Both readers read the file through readInputFile(), which keeps the hash of its bytes.
     if (context.included_hash) *context.included_hash = inputFileHash(path).value_or(0);
@@ -288,7 +436,22 @@ void readInclude(const YamlNode& file, const std::optional<YamlNode>& offset_nod
 
 std::vector<CollisionObject> readWorld(const YamlNode& world, const WorldContext& given) {
   if (!world.isMap()) world.fail("a map {collision_objects, file}");
-  world.checkKeys({"collision_objects", "file", "offset", "frames"});
+  world.checkKeys({"collision_objects", "file", "offset", "frames", "package_path"});
+  // world.package_path: directories (relative to the scene file) that hold the packages of
+  // package:// mesh URIs, searched before ROS_PACKAGE_PATH.
+  std::vector<std::string> package_path;
+  if (auto pp = world.find("package_path")) {
+    if (!pp->isSequence()) pp->fail("a list of directories");
+    for (const YamlNode& d : pp->items()) {
+      const std::string dir = d.isScalar() ? d.string() : "";
+      if (dir.empty()) d.fail("a directory");
+      fs::path p = dir;
+      if (p.is_relative()) p = fs::path(given.base_dir) / p;
+      std::error_code ec;
+      if (!fs::is_directory(p, ec)) d.fail("a directory", "no directory " + p.string());
+      package_path.push_back(p.lexically_normal().string());
+    }
+  }
   FrameTable frames = *given.frames;
   if (auto f = world.find("frames")) frames.setAliases(*f);
   WorldContext context = given;
@@ -299,29 +462,40 @@ std::vector<CollisionObject> readWorld(const YamlNode& world, const WorldContext
   if (offset && !file) {
     offset->fail("an offset only beside a file (it places the included objects)");
   }
-  if (file) readInclude(*file, offset, context, &read);
+  std::vector<std::uint64_t> mesh_hashes;
+  if (file) readInclude(*file, offset, context, package_path, &mesh_hashes, &read);
   const auto list = world.find("collision_objects");
   if (list) {
-    readObjectList(*list, *context.frames, Iso3::Identity(), "", &read);
+    readObjectList(*list, *context.frames, Iso3::Identity(),
+                   MeshPaths{given.base_dir, &package_path, &mesh_hashes}, "", &read);
   } else if (!file) {
     world.get("collision_objects", "a list of collision objects (or a file to include)");
   }
   checkUniqueIds(read, 0);  // the included objects are unique among themselves, and so are
                             // the scene's: a clash is at one of the scene's
+  // The mesh files' bytes count as the world's: the included file's hash (0 without one) and
+  // theirs, in the order read, hashed together.
+  if (!mesh_hashes.empty() && given.included_hash) {
+    std::string all = "pgb-world-meshes-v1\x1f" + std::to_string(*given.included_hash);
+    for (std::uint64_t h : mesh_hashes) all += "\x1f" + std::to_string(h);
+    *given.included_hash = stableHash(all);
+  }
   std::vector<CollisionObject> out;
   for (Read& r : read) out.push_back(std::move(r.object));
   return out;
 }
 
-SupportSpec readSupport(const YamlNode& n, const std::vector<CollisionObject>& world) {
+namespace {
+
+// The support's box: the one shape of the object `n` names, a box (failing at n otherwise).
+const Shape& supportBox(const YamlNode& n, const std::vector<CollisionObject>& world) {
   std::string ids;
   for (const auto& c : world) ids += (ids.empty() ? "" : ", ") + c.id;
   if (!n.isScalar()) n.fail("the id of a collision object");
-  SupportSpec s;
-  s.id = n.string();
+  const std::string id = n.string();
   const CollisionObject* obj = nullptr;
   for (const auto& c : world) {
-    if (c.id == s.id) obj = &c;
+    if (c.id == id) obj = &c;
   }
   if (obj == nullptr) n.fail("the id of a collision object", "ids: " + ids);
   if (obj->shapes.size() != 1 || obj->shapes[0].type != Shape::Type::Box) {
@@ -330,18 +504,46 @@ SupportSpec readSupport(const YamlNode& n, const std::vector<CollisionObject>& w
                                 : std::to_string(obj->shapes.size()) + " primitives";
     n.fail("the id of a collision object made of one box", "it has " + has);
   }
-  const Shape& box = obj->shapes[0];
+  return obj->shapes[0];
+}
+
+}  // namespace
+
+double supportYaw(const YamlNode& n, const std::vector<CollisionObject>& world) {
+  const Mat3 R = supportBox(n, world).pose.linear();
+  if ((R.col(2) - Vec3::UnitZ()).cwiseAbs().maxCoeff() > 1e-6) {
+    const Vec3 rpy = rpyFromRotation(R);
+    n.fail("the id of a box rotated only about z (its top face level)",
+           "its roll, pitch, yaw are " + formatNumbers({rpy.x(), rpy.y(), rpy.z()}) + " rad");
+  }
+  double yaw = std::atan2(R(1, 0), R(0, 0));
+  // The yaw modulo a quarter turn, in (-pi/4, pi/4]; 0 within the tolerance of the 90-degree
+  // test, so that a support turned by a multiple of 90 degrees keeps the world frame.
+  yaw -= (M_PI / 2) * std::round(yaw / (M_PI / 2));
+  if (yaw <= -M_PI / 4) yaw += M_PI / 2;
+  bool aligned = false;
+  for (int k = 0; k < 4 && !aligned; ++k) {
+    const Mat3 Rk = Eigen::AngleAxisd(k * M_PI / 2, Vec3::UnitZ()).toRotationMatrix();
+    aligned = (R - Rk).cwiseAbs().maxCoeff() <= 1e-6;
+  }
+  return aligned ? 0.0 : yaw;
+}
+
+SupportSpec readSupport(const YamlNode& n, const std::vector<CollisionObject>& world) {
+  const Shape& box = supportBox(n, world);
   const Mat3 R = box.pose.linear();
   bool aligned = false;
   for (int k = 0; k < 4 && !aligned; ++k) {
     const Mat3 Rz = Eigen::AngleAxisd(k * M_PI / 2, Vec3::UnitZ()).toRotationMatrix();
     aligned = (R - Rz).cwiseAbs().maxCoeff() <= 1e-6;
   }
-  if (!aligned) {
+  if (!aligned) {  // supportYaw() has turned the scene so that this holds
     const Vec3 rpy = rpyFromRotation(R);
     n.fail("the id of a box rotated only about z by a multiple of 90 degrees",
            "its roll, pitch, yaw are " + formatNumbers({rpy.x(), rpy.y(), rpy.z()}) + " rad");
   }
+  SupportSpec s;
+  s.id = n.string();
   const Vec3 half = R.cwiseAbs() * (0.5 * box.box_size);
   const Vec3 c = box.pose.translation();
   s.top_z = c.z() + half.z();

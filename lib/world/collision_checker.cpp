@@ -12,6 +12,7 @@
 #include <unordered_map>
 
 #include "core/error.h"
+#include "core/mesh.h"
 
 namespace pgb {
 namespace {
@@ -28,6 +29,20 @@ std::shared_ptr<const fcl::CollisionGeometryd> fclGeometry(const Shape& s) {
     case Shape::Type::Cylinder:
       g = std::make_shared<fcl::Cylinderd>(s.radius, s.height);
       break;
+    case Shape::Type::Mesh: {
+      auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+      std::vector<fcl::Vector3d> vertices(s.mesh->vertices.begin(), s.mesh->vertices.end());
+      std::vector<fcl::Triangle> triangles;
+      triangles.reserve(s.mesh->triangles.size());
+      for (const auto& t : s.mesh->triangles)
+        triangles.emplace_back(static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]),
+                               static_cast<std::size_t>(t[2]));
+      model->beginModel(static_cast<int>(triangles.size()), static_cast<int>(vertices.size()));
+      model->addSubModel(vertices, triangles);
+      model->endModel();
+      g = model;
+      break;
+    }
   }
   // Computed once here so that queries only read the geometry (thread safety).
   g->computeLocalAABB();
@@ -51,6 +66,9 @@ struct CollisionChecker::Impl {
     std::shared_ptr<const fcl::CollisionGeometryd> geom;
     Iso3 local;     // body frame -> primitive
     double radius;  // bounding sphere about local.translation()
+    // A closed mesh: FCL sees only its triangles, so a part wholly inside it is found by
+    // Impl::collide() (null for every other shape).
+    std::shared_ptr<const TriangleMesh> solid;
   };
   struct Body {
     std::string name;
@@ -84,19 +102,31 @@ struct CollisionChecker::Impl {
   void buildGrid();
   /// World bodies (ascending) with a part whose bounding sphere meets a sphere of body a's
   /// parts at the poses given (the test the pair loop makes, by the grid).
-  void nearWorld(const Body& a, const std::vector<Iso3>& poses, std::vector<size_t>& out) const;
+  /// `parts` (when given) receives, for each of them, the world parts found (as indices into
+  /// world_poses, ascending), so that a body of many parts (an octomap's voxels) is not
+  /// visited part by part.
+  void nearWorld(const Body& a, const std::vector<Iso3>& poses, std::vector<size_t>& out,
+                 std::vector<std::uint32_t>* parts = nullptr) const;
 
   Impl(const RobotModel& m, const std::vector<CollisionObject>& world,
        const std::optional<AttachedObject>& attached,
        const std::vector<std::pair<std::string, std::string>>& allowed);
   void addBody(Body b, const std::vector<Shape>& shapes);
+  /// fcl::collide of two parts at their poses, and a part wholly inside a closed mesh of the
+  /// other counts as a collision (FCL sees a mesh as its triangles).
+  static bool collide(const Part& a, const Iso3& Ta, const Part& b, const Iso3& Tb,
+                      const fcl::CollisionRequestd& request, fcl::CollisionResultd& result);
   // World poses of every part at the kinematics in data.
   void partPoses(const KinematicsData& data, std::vector<Iso3>& poses) const;
 };
 
 void CollisionChecker::Impl::addBody(Body b, const std::vector<Shape>& shapes) {
   if (shapes.empty()) return;  // nothing to collide
-  for (const auto& s : shapes) b.parts.push_back({fclGeometry(s), s.pose, s.boundingRadius()});
+  for (const auto& s : shapes) {
+    std::shared_ptr<const TriangleMesh> solid;
+    if (s.type == Shape::Type::Mesh && s.mesh->closed) solid = s.mesh;
+    b.parts.push_back({fclGeometry(s), s.pose, s.boundingRadius(), solid});
+  }
   b.first_part = num_parts;
   num_parts += b.parts.size();
   bodies.push_back(std::move(b));
@@ -209,8 +239,10 @@ void CollisionChecker::Impl::buildGrid() {
 }
 
 void CollisionChecker::Impl::nearWorld(const Body& a, const std::vector<Iso3>& poses,
-                                       std::vector<size_t>& out) const {
+                                       std::vector<size_t>& out,
+                                       std::vector<std::uint32_t>* parts) const {
   out.clear();
+  if (parts) parts->clear();
   for (size_t pa = 0; pa < a.parts.size(); ++pa) {
     const Iso3& Ta = poses[a.first_part + pa];
     const double ra = a.parts[pa].radius;
@@ -233,11 +265,16 @@ void CollisionChecker::Impl::nearWorld(const Body& a, const std::vector<Iso3>& p
             const double rb = b.parts[q - (b.first_part - robot_parts)].radius;
             if ((c - world_poses[q].translation()).norm() - ra - rb > 0.0) continue;
             out.push_back(part_body[q]);
+            if (parts) parts->push_back(q);
           }
         }
   }
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
+  if (parts) {
+    std::sort(parts->begin(), parts->end());
+    parts->erase(std::unique(parts->begin(), parts->end()), parts->end());
+  }
 }
 
 CollisionChecker::CollisionChecker(const RobotModel& model,
@@ -248,6 +285,17 @@ CollisionChecker::CollisionChecker(const RobotModel& model,
 CollisionChecker::~CollisionChecker() = default;
 CollisionChecker::CollisionChecker(CollisionChecker&&) noexcept = default;
 CollisionChecker& CollisionChecker::operator=(CollisionChecker&&) noexcept = default;
+
+// A part inside a closed mesh of the other without touching its triangles (FCL found no
+// contact) has its origin, a point of it, inside the solid.
+bool CollisionChecker::Impl::collide(const Part& a, const Iso3& Ta, const Part& b, const Iso3& Tb,
+                                     const fcl::CollisionRequestd& request,
+                                     fcl::CollisionResultd& result) {
+  fcl::collide(a.geom.get(), toFcl(Ta), b.geom.get(), toFcl(Tb), request, result);
+  if (result.isCollision()) return true;
+  if (b.solid && insideMesh(*b.solid, Tb.inverse() * Ta.translation())) return true;
+  return a.solid && insideMesh(*a.solid, Ta.inverse() * Tb.translation());
+}
 
 CollisionReport CollisionChecker::check(const VecX& q, KinematicsData& data, bool distance) const {
   const Impl& m = *impl_;
@@ -269,11 +317,15 @@ CollisionReport CollisionChecker::check(const VecX& q, KinematicsData& data, boo
   const fcl::DistanceRequestd dreq;
   // One pair of bodies, part by part; true when the check is over (a collision, not
   // measuring distance).
-  const auto check_pair = [&](size_t ia, size_t ib) {
+  // `only`: the parts of b to visit (indices into b.parts, ascending), all when null; the parts
+  // left out are those the bounding-sphere test below would skip.
+  const auto check_pair = [&](size_t ia, size_t ib, const std::vector<size_t>* only = nullptr) {
     const Impl::Body& a = m.bodies[ia];
     const Impl::Body& b = m.bodies[ib];
+    const size_t nb = only ? only->size() : b.parts.size();
     for (size_t pa = 0; pa < a.parts.size(); ++pa) {
-      for (size_t pb = 0; pb < b.parts.size(); ++pb) {
+      for (size_t kb = 0; kb < nb; ++kb) {
+        const size_t pb = only ? (*only)[kb] : kb;
         const Iso3& Ta = pose(a, pa);
         const Iso3& Tb = pose(b, pb);
         // Bounding spheres give a lower bound on the distance: when it is positive the
@@ -283,10 +335,12 @@ CollisionReport CollisionChecker::check(const VecX& q, KinematicsData& data, boo
         if (bound > 0.0 && (!distance || bound >= report.min_clearance_m)) continue;
         const fcl::Transform3d Xa = toFcl(Ta), Xb = toFcl(Tb);
         fcl::CollisionResultd cres;
-        fcl::collide(a.parts[pa].geom.get(), Xa, b.parts[pb].geom.get(), Xb, creq, cres);
+        const bool hit = Impl::collide(a.parts[pa], Ta, b.parts[pb], Tb, creq, cres);
         double clearance;
-        if (cres.isCollision()) {
-          clearance = distance ? -cres.getContact(0).penetration_depth : 0.0;
+        if (hit) {
+          // Inside a closed mesh without a contact FCL reports no depth: 0.
+          clearance =
+              distance && cres.numContacts() > 0 ? -cres.getContact(0).penetration_depth : 0.0;
           clearance = std::min(clearance, 0.0);
         } else if (distance) {
           fcl::DistanceResultd dres;
@@ -295,12 +349,12 @@ CollisionReport CollisionChecker::check(const VecX& q, KinematicsData& data, boo
         } else {
           continue;
         }
-        const bool first_hit = cres.isCollision() && !report.collision;
+        const bool first_hit = hit && !report.collision;
         if (first_hit || (!report.collision && clearance < report.min_clearance_m)) {
           report.pair = a.name + "|" + b.name;
           report.self = a.kind != Impl::Kind::World && b.kind != Impl::Kind::World;
         }
-        report.collision |= cres.isCollision();
+        report.collision |= hit;
         report.min_clearance_m = std::min(report.min_clearance_m, clearance);
         if (report.collision && !distance) return true;
       }
@@ -311,15 +365,25 @@ CollisionReport CollisionChecker::check(const VecX& q, KinematicsData& data, boo
   // bodies the grid finds near a body can collide with it (the pair loop would skip every
   // other by its bounding spheres), so only those are visited, in the same order.
   const bool by_grid = !distance && !m.grid.empty();
-  std::vector<size_t> near;
+  std::vector<size_t> near, only;
+  std::vector<std::uint32_t> near_parts;
   for (size_t ia = 0; ia < m.world_begin; ++ia) {
-    const auto visit = [&](size_t ib) {
-      return !m.allowed_world.count({ia, ib}) && check_pair(ia, ib);
+    const auto visit = [&](size_t ib, const std::vector<size_t>* subset = nullptr) {
+      return !m.allowed_world.count({ia, ib}) && check_pair(ia, ib, subset);
     };
     if (by_grid) {
-      m.nearWorld(m.bodies[ia], poses, near);
-      for (size_t ib : near)
-        if (visit(ib)) return report;
+      m.nearWorld(m.bodies[ia], poses, near, &near_parts);
+      size_t k = 0;  // near_parts is ascending, so by body, each body's parts ascending
+      for (size_t ib : near) {
+        const Impl::Body& b = m.bodies[ib];
+        const size_t first = b.first_part - m.robot_parts;
+        only.clear();
+        while (k < near_parts.size() && near_parts[k] < first + b.parts.size()) {
+          only.push_back(near_parts[k] - first);
+          ++k;
+        }
+        if (visit(ib, &only)) return report;
+      }
     } else {
       for (size_t ib = m.world_begin; ib < m.bodies.size(); ++ib)
         if (visit(ib)) return report;
@@ -354,9 +418,7 @@ CollisionReport CollisionChecker::checkFixedLinks() const {
               0.0)
             continue;
           fcl::CollisionResultd cres;
-          fcl::collide(a.parts[pa].geom.get(), toFcl(Ta), b.parts[pb].geom.get(), toFcl(Tb), creq,
-                       cres);
-          if (!cres.isCollision()) continue;
+          if (!Impl::collide(a.parts[pa], Ta, b.parts[pb], Tb, creq, cres)) continue;
           report.collision = true;
           report.min_clearance_m = 0.0;
           report.pair = a.name + "|" + b.name;
@@ -395,9 +457,7 @@ std::vector<std::string> CollisionChecker::attachedContacts(const VecX& q,
             0.0)
           continue;
         fcl::CollisionResultd cres;
-        fcl::collide(a.parts[pa].geom.get(), toFcl(Ta), b.parts[pb].geom.get(), toFcl(Tb), creq,
-                     cres);
-        hit = cres.isCollision();
+        hit = Impl::collide(a.parts[pa], Ta, b.parts[pb], Tb, creq, cres);
       }
     if (hit) out.push_back(b.name);
   }

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "core/error.h"
+#include "core/mesh.h"
 
 namespace pgb {
 namespace {
@@ -47,6 +48,12 @@ Eigen::AlignedBox3d shapeBounds(const Shape& s) {
                   s.radius * std::sqrt(std::max(0.0, 1.0 - a[i] * a[i]));
       break;
     }
+    case Shape::Type::Mesh: {
+      // The world-aligned box of the mesh's own box, turned and placed.
+      const Vec3 centre = s.pose * s.mesh->box.center();
+      half = R.cwiseAbs() * (0.5 * s.mesh->box.sizes());
+      return Eigen::AlignedBox3d(centre - half, centre + half);
+    }
   }
   const Vec3 c = s.pose.translation();
   return Eigen::AlignedBox3d(c - half, c + half);
@@ -84,8 +91,34 @@ struct Prepared {
         const double dz = std::abs(p.z()) - half.y();
         return std::hypot(std::max(dr, 0.0), std::max(dz, 0.0)) + std::min(std::max(dr, dz), 0.0);
       }
+      case Shape::Type::Mesh:
+        break;  // meshes are sampled by their triangles (MeshField)
     }
     return 0.0;
+  }
+};
+
+// The primitives' exact signed distances, for BrickSampler.
+struct PrimitiveSource {
+  const std::vector<Prepared>& prims;
+  std::size_t size() const { return prims.size(); }
+  double distance(int s, const Vec3& p) const {
+    return prims[static_cast<std::size_t>(s)].distance(p);
+  }
+};
+
+// One mesh's triangles in the world frame, each a source of its (unsigned) distance.
+struct TriangleSource {
+  std::vector<Vec3> vertices;
+  const std::vector<std::array<int, 3>>& triangles;
+  std::size_t size() const { return triangles.size(); }
+  double distance(int t, const Vec3& p) const {
+    const auto& tri = triangles[static_cast<std::size_t>(t)];
+    return (closestPointOnTriangle(p, vertices[static_cast<std::size_t>(tri[0])],
+                                   vertices[static_cast<std::size_t>(tri[1])],
+                                   vertices[static_cast<std::size_t>(tri[2])]) -
+            p)
+        .norm();
   }
 };
 
@@ -157,10 +190,11 @@ Eigen::AlignedBox3d gridBox(const std::vector<Shape>& shapes, const SdfOptions& 
 // anywhere in it (nor in a part of it): dropping it leaves every voxel value exactly the min over
 // all shapes. A region's candidates are its parent's that survive this test, so the work per
 // region is its parent's candidates, and shapes far from a region are never looked at again.
+template <class Source>
 class BrickSampler {
  public:
-  BrickSampler(const std::vector<Prepared>& prims, const Eigen::Vector3i& n, const Vec3& origin,
-               double res, std::vector<float>& values)
+  BrickSampler(const Source& prims, const Eigen::Vector3i& n, const Vec3& origin, double res,
+               std::vector<float>& values)
       : prims_(prims), n_(n), origin_(origin), res_(res), values_(values) {}
 
   void sample(const Eigen::Vector3i& lo, const Eigen::Vector3i& hi,
@@ -171,7 +205,7 @@ class BrickSampler {
     std::vector<double> centre_dist(parent.size());
     double upper = kInf;
     for (size_t k = 0; k < parent.size(); ++k) {
-      centre_dist[k] = prims_[static_cast<size_t>(parent[k])].distance(centre);
+      centre_dist[k] = prims_.distance(parent[k], centre);
       upper = std::min(upper, centre_dist[k] + half_diag);
     }
     std::vector<int> candidates;
@@ -213,19 +247,119 @@ class BrickSampler {
         for (int i = lo.x(); i < hi.x(); ++i) {
           const Vec3 p = origin_ + Vec3(i, j, k) * res_;
           double d = kInf;
-          for (int s : candidates) d = std::min(d, prims_[static_cast<size_t>(s)].distance(p));
+          for (int s : candidates) d = std::min(d, prims_.distance(s, p));
           values_[row + static_cast<size_t>(i)] = static_cast<float>(d);
         }
       }
     }
   }
 
-  const std::vector<Prepared>& prims_;
+  const Source& prims_;
   const Eigen::Vector3i n_;
   const Vec3 origin_;
   const double res_;
   std::vector<float>& values_;
 };
+
+// A closed mesh's voxels inside it turned negative: along each grid row (the line through
+// its voxel centres along x) the crossings with the triangles, found through 2-D bins over
+// (y, z), mark where the row is inside (odd crossings to the left). The row is moved off the
+// voxel centres by a few millionths of a voxel so that it passes through no edge or vertex of
+// the mesh; a row whose crossings still do not pair up is classified voxel by voxel by the
+// winding number instead.
+void signInside(const TriangleSource& src, const TriangleMesh& mesh, const Iso3& pose,
+                const Eigen::Vector3i& n, const Vec3& origin, double res,
+                std::vector<float>& values) {
+  Eigen::AlignedBox3d box;
+  for (const Vec3& v : src.vertices) box.extend(v);
+  const auto first = [&](int a) {
+    return std::max(0, static_cast<int>(std::ceil((box.min()[a] - origin[a]) / res)));
+  };
+  const auto last = [&](int a) {
+    return std::min(n[a] - 1, static_cast<int>(std::floor((box.max()[a] - origin[a]) / res)));
+  };
+  const int i0 = first(0), i1 = last(0), j0 = first(1), j1 = last(1), k0 = first(2), k1 = last(2);
+  if (i0 > i1 || j0 > j1 || k0 > k1) return;
+  const int nj = j1 - j0 + 1, nk = k1 - k0 + 1;
+  std::vector<std::vector<int>> bins(static_cast<std::size_t>(nj) * static_cast<std::size_t>(nk));
+  for (std::size_t t = 0; t < src.triangles.size(); ++t) {
+    Eigen::AlignedBox3d tb;
+    for (int v : src.triangles[t]) tb.extend(src.vertices[static_cast<std::size_t>(v)]);
+    const int ja = std::max(j0, static_cast<int>(std::floor((tb.min().y() - origin.y()) / res)));
+    const int jb = std::min(j1, static_cast<int>(std::ceil((tb.max().y() - origin.y()) / res)));
+    const int ka = std::max(k0, static_cast<int>(std::floor((tb.min().z() - origin.z()) / res)));
+    const int kb = std::min(k1, static_cast<int>(std::ceil((tb.max().z() - origin.z()) / res)));
+    for (int k = ka; k <= kb; ++k)
+      for (int j = ja; j <= jb; ++j)
+        bins[static_cast<std::size_t>(j - j0) + static_cast<std::size_t>(nj) * (k - k0)].push_back(
+            static_cast<int>(t));
+  }
+  const Iso3 local = pose.inverse();
+  const double dy = 1.37e-6 * res, dz = 2.71e-6 * res;
+  std::vector<double> xs;
+  for (int k = k0; k <= k1; ++k) {
+    for (int j = j0; j <= j1; ++j) {
+      const double y = origin.y() + j * res + dy, z = origin.z() + k * res + dz;
+      xs.clear();
+      for (int t :
+           bins[static_cast<std::size_t>(j - j0) + static_cast<std::size_t>(nj) * (k - k0)]) {
+        const auto& tri = src.triangles[static_cast<std::size_t>(t)];
+        const Vec3& a = src.vertices[static_cast<std::size_t>(tri[0])];
+        const Vec3& b = src.vertices[static_cast<std::size_t>(tri[1])];
+        const Vec3& c = src.vertices[static_cast<std::size_t>(tri[2])];
+        const double v0y = b.y() - a.y(), v0z = b.z() - a.z();
+        const double v1y = c.y() - a.y(), v1z = c.z() - a.z();
+        const double v2y = y - a.y(), v2z = z - a.z();
+        const double d = v0y * v1z - v1y * v0z;
+        if (d == 0.0) continue;  // edge-on to the row
+        const double wb = (v2y * v1z - v1y * v2z) / d;
+        const double wc = (v0y * v2z - v2y * v0z) / d;
+        const double wa = 1.0 - wb - wc;
+        if (wa < 0.0 || wb < 0.0 || wc < 0.0) continue;
+        xs.push_back(wa * a.x() + wb * b.x() + wc * c.x());
+      }
+      const std::size_t row = static_cast<std::size_t>(n.x()) *
+                              (static_cast<std::size_t>(j) + static_cast<std::size_t>(n.y()) * k);
+      if (xs.size() % 2 != 0) {
+        for (int i = i0; i <= i1; ++i) {
+          const Vec3 p = origin + Vec3(i, j, k) * res;
+          if (insideMesh(mesh, local * p)) values[row + static_cast<std::size_t>(i)] *= -1.0f;
+        }
+        continue;
+      }
+      std::sort(xs.begin(), xs.end());
+      std::size_t left = 0;  // crossings left of voxel i
+      for (int i = i0; i <= i1; ++i) {
+        const double x = origin.x() + i * res;
+        while (left < xs.size() && xs[left] < x) ++left;
+        if (left % 2 == 1) values[row + static_cast<std::size_t>(i)] *= -1.0f;
+      }
+    }
+  }
+}
+
+// The field of one mesh on the grid: the exact distance to its nearest triangle (the triangles
+// culled as BrickSampler culls primitives), negative inside a closed mesh, less half the shell's
+// thickness for an open one.
+std::vector<float> meshField(const Shape& s, const Eigen::Vector3i& n, const Vec3& origin,
+                             double res) {
+  const TriangleMesh& mesh = *s.mesh;
+  TriangleSource src{{}, mesh.triangles};
+  src.vertices.reserve(mesh.vertices.size());
+  for (const Vec3& v : mesh.vertices) src.vertices.push_back(s.pose * v);
+  std::vector<float> values(static_cast<std::size_t>(n.x()) * static_cast<std::size_t>(n.y()) *
+                                static_cast<std::size_t>(n.z()),
+                            static_cast<float>(kInf));
+  std::vector<int> all(mesh.triangles.size());
+  for (std::size_t t = 0; t < all.size(); ++t) all[t] = static_cast<int>(t);
+  BrickSampler<TriangleSource>(src, n, origin, res, values).sample(Eigen::Vector3i::Zero(), n, all);
+  if (mesh.closed) {
+    signInside(src, mesh, s.pose, n, origin, res, values);
+  } else {
+    for (float& v : values) v -= static_cast<float>(0.5 * kOpenMeshThickness);
+  }
+  return values;
+}
 
 }  // namespace
 
@@ -288,13 +422,28 @@ DistanceField DistanceField::build(const std::vector<CollisionObject>& objects,
       static_cast<size_t>(f.n_.x()) * static_cast<size_t>(f.n_.y()) * static_cast<size_t>(f.n_.z()),
       static_cast<float>(kInf));
   if (f.shapes_.empty()) return f;
-  // Exact culling over halved regions down to bricks of kBrick^3 voxels (BrickSampler).
+  // Exact culling over halved regions down to bricks of kBrick^3 voxels (BrickSampler); each
+  // mesh on its own grid by its triangles (meshField), then the voxelwise minimum.
   std::vector<Prepared> prims;
-  for (const auto& s : f.shapes_) prims.emplace_back(s);
-  std::vector<int> all(prims.size());
-  for (size_t s = 0; s < prims.size(); ++s) all[s] = static_cast<int>(s);
-  BrickSampler(prims, f.n_, f.bounds_.min(), f.res_, f.values_)
-      .sample(Eigen::Vector3i::Zero(), f.n_, all);
+  std::vector<const Shape*> meshes;
+  for (const auto& s : f.shapes_) {
+    if (s.type == Shape::Type::Mesh) {
+      meshes.push_back(&s);
+    } else {
+      prims.emplace_back(s);
+    }
+  }
+  if (!prims.empty()) {
+    std::vector<int> all(prims.size());
+    for (size_t s = 0; s < prims.size(); ++s) all[s] = static_cast<int>(s);
+    const PrimitiveSource source{prims};
+    BrickSampler<PrimitiveSource>(source, f.n_, f.bounds_.min(), f.res_, f.values_)
+        .sample(Eigen::Vector3i::Zero(), f.n_, all);
+  }
+  for (const Shape* s : meshes) {
+    const std::vector<float> m = meshField(*s, f.n_, f.bounds_.min(), f.res_);
+    for (size_t i = 0; i < m.size(); ++i) f.values_[i] = std::min(f.values_[i], m[i]);
+  }
   return f;
 }
 

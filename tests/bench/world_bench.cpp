@@ -2,8 +2,11 @@
 // (1.0 x 1.6 x 0.74 m), a shelf of five boxes and four obstacles.
 #include <benchmark/benchmark.h>
 
+#include <array>
+#include <cmath>
 #include <vector>
 
+#include "core/mesh.h"
 #include "core/rng.h"
 #include "world/collision_checker.h"
 #include "world/distance_field.h"
@@ -68,6 +71,37 @@ BENCHMARK(BM_SdfBuildClutter)
     ->Arg(100000)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
+
+// A closed mesh of about 100 000 triangles: a UV sphere of radius 0.3 m (224 rings of 224
+// vertices between the poles), as a scanned object's mesh, at 2 cm.
+void BM_SdfBuildMesh(benchmark::State& state) {
+  const int n = 224;
+  std::vector<Vec3> v = {Vec3(0, 0, 0.3), Vec3(0, 0, -0.3)};
+  for (int k = 1; k < n; ++k)
+    for (int j = 0; j < n; ++j) {
+      const double th = M_PI * k / n, ph = 2 * M_PI * j / n;
+      v.emplace_back(0.3 * std::sin(th) * std::cos(ph), 0.3 * std::sin(th) * std::sin(ph),
+                     0.3 * std::cos(th));
+    }
+  const auto ring = [&](int k, int j) { return 2 + (k - 1) * n + (j % n); };
+  std::vector<std::array<int, 3>> t;
+  for (int j = 0; j < n; ++j) {
+    t.push_back({0, ring(1, j), ring(1, j + 1)});
+    t.push_back({1, ring(n - 1, j + 1), ring(n - 1, j)});
+    for (int k = 1; k + 1 < n; ++k) {
+      t.push_back({ring(k, j), ring(k + 1, j), ring(k + 1, j + 1)});
+      t.push_back({ring(k, j), ring(k + 1, j + 1), ring(k, j + 1)});
+    }
+  }
+  const std::vector<CollisionObject> w = {
+      {"sphere", {Shape::fromMesh(pgb::TriangleMesh::make(v, t), makePose(1.5, 1.5, 0.75))}}};
+  pgb::SdfOptions opt;
+  opt.resolution_m = 0.02;
+  for (auto _ : state) benchmark::DoNotOptimize(pgb::DistanceField::build(w, opt));
+  state.counters["triangles"] = static_cast<double>(t.size());
+  state.counters["voxels"] = pgb::DistanceField::build(w, opt).size().prod();
+}
+BENCHMARK(BM_SdfBuildMesh)->Name("BM_SdfBuild/mesh")->Unit(benchmark::kMillisecond)->Iterations(1);
 
 void BM_SdfLookup(benchmark::State& state) {
   const auto f = pgb::DistanceField::build(bookScene(), pgb::SdfOptions());

@@ -11,3 +11,9 @@ add_executable(json_readers_fuzz json_readers_fuzz.cpp)
 target_link_libraries(json_readers_fuzz PRIVATE pgb_analysis pgb_records)
 target_link_options(json_readers_fuzz PRIVATE -fsanitize=fuzzer)
 set_target_properties(json_readers_fuzz PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The included world files' own formats: MoveIt's .scene text and octomap data.
+add_executable(world_readers_fuzz world_readers_fuzz.cpp)
+target_link_libraries(world_readers_fuzz PRIVATE pgb_scene)
+target_link_options(world_readers_fuzz PRIVATE -fsanitize=fuzzer)
+set_target_properties(world_readers_fuzz PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

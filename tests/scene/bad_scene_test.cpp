@@ -4,6 +4,7 @@
 // those is reported in that file.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
@@ -53,6 +54,8 @@ const BadCase kCases[] = {
      "duplicate_key.yaml:38:1: support: expected each key once, got it twice"},
     {"duplicate_object_id.yaml",
      "duplicate_object_id.yaml:32:11: world.collision_objects[2].id: expected a unique id, got table (already the id of world.collision_objects[0])"},
+    {"edge_off_a_turned_support.yaml",
+     "edge_off_a_turned_support.yaml:52:7: constraint.edges[0]: expected an edge along a side of the top face of \"table\" (within 0.01 m; x in [-0.0343146, 1.16569], y in [-1.06569, -0.0656854] in the support's frame, turned by 0.785398 rad; its corners in the world: [0.729289, -0.777817] [1.57782, 0.0707107] [0.870711, 0.777817] [0.0221825, -0.0707107]), got {from: [0.4, 0.6], to: [1.2, 0.6], overhang: 0.04}"},
     {"edge_off_boundary.yaml",
      "edge_off_boundary.yaml:52:7: constraint.edges[0]: expected an edge along a side of the top face of \"table\" (within 0.01 m; x in [0.3, 1.3], y in [-0.6, 0.6]), got {from: [0.4, 0.5], to: [1.2, 0.5], overhang: 0.04}"},
     {"edge_shorter_than_object.yaml",
@@ -81,6 +84,8 @@ const BadCase kCases[] = {
      "worlds/bad_cylinder.scene:12:1: collision_objects[1].primitives[0].dimensions: expected 2 positive numbers (radius length) for a cylinder, got 0.02 0, in the world included at {DIR}include_scene_error.yaml:10:9"},
     {"include_self.yaml",
      "include_self.yaml:2:1: task: expected one of the keys {world, name, robot_model_name, robot_state, fixed_frame_transforms, allowed_collision_matrix, link_padding, link_scale, object_colors, is_diff}, got unknown key task, in the world included at {DIR}include_self.yaml:10:9"},
+    {"include_truncated_mesh.yaml",
+     "worlds/truncated_mesh.scene:13:1: collision_objects[0].primitives[0].triangles[3]: expected a vertex index in [0, 4), got ., in the world included at {DIR}include_truncated_mesh.yaml:10:9"},
     {"include_yaml_duplicate_id.yaml",
      "worlds/duplicate_ids.yaml:7:11: world.collision_objects[1].id: expected a unique id, got lamp (already the id of world.collision_objects[0]), in the world included at {DIR}include_yaml_duplicate_id.yaml:10:9"},
     {"include_yaml_error.yaml",
@@ -94,8 +99,20 @@ const BadCase kCases[] = {
      "mass_not_number.yaml:41:9: object.mass: expected a number, got heavy"},
     {"mass_quoted.yaml",
      "mass_quoted.yaml:41:9: object.mass: expected a number, got \"0.6\""},
-    {"mesh_object.yaml",
-     "mesh_object.yaml:33:15: world.collision_objects[2].meshes: expected no meshes (an empty list or no key), got [{vertices: [[0, 0, 0], [0.1, 0, 0], [0, 0.1, 0]], triangles... (meshes are not supported: obstacles are boxes, spheres and cylinders)"},
+    {"mesh_index_out_of_range.yaml",
+     "mesh_index_out_of_range.yaml:33:85: world.collision_objects[2].meshes[0].triangles[0][2]: expected a vertex index in [0, 3), got 3"},
+    {"mesh_nan_vertex.yaml",
+     "mesh_nan_vertex.yaml:33:40: world.collision_objects[2].meshes[0].vertices[1][0]: expected a finite number, got .nan"},
+    {"mesh_no_triangles.yaml",
+     "mesh_no_triangles.yaml:33:77: world.collision_objects[2].meshes[0].triangles: expected a list of 1 or more triangles {vertex_indices: [i, j, k]}, got []"},
+    {"mesh_repeated_vertex.yaml",
+     "mesh_repeated_vertex.yaml:33:95: world.collision_objects[2].meshes[0].triangles[0].vertex_indices: expected 3 distinct vertex indices, got [0, 2, 0]"},
+    {"mesh_resource_missing.yaml",
+     "mesh_resource_missing.yaml:33:27: world.collision_objects[2].meshes[0].resource: expected a readable mesh file, got package://no_such_package/meshes/lamp.stl (no package \"no_such_package\" holding meshes/lamp.stl on world.package_path or ROS_PACKAGE_PATH (searched: nothing))"},
+    {"mesh_resource_not_a_mesh.yaml",
+     "mesh_resource_not_a_mesh.yaml:33:27: world.collision_objects[2].meshes[0].resource: expected a mesh file assimp reads with 1 or more triangles, got worlds/bad_primitive.yaml ({DIR}worlds/bad_primitive.yaml: assimp could not read it: No suitable reader found for the file format of file \"bad_primitive.yaml\".)"},
+    {"mesh_without_poses.yaml",
+     "mesh_without_poses.yaml:32:7: world.collision_objects[2].mesh_poses: expected a list of poses, one per mesh (required key), got nothing"},
     {"missing_object_size.yaml",
      "missing_object_size.yaml:39:3: object.size: expected 3 positive numbers (required key), got nothing"},
     {"missing_tip_link.yaml",
@@ -124,7 +141,7 @@ const BadCase kCases[] = {
     {"overhang_too_large.yaml",
      "overhang_too_large.yaml:53:53: constraint.edges[1].overhang: expected an overhang in (0, object.size.y / 2 = 0.09) m, got 0.1"},
     {"plane_object.yaml",
-     "plane_object.yaml:33:15: world.collision_objects[2].planes: expected no planes (an empty list or no key), got [{coef: [0, 0, 1, 0]}] (planes are not supported: obstacles are boxes, spheres and cylinders)"},
+     "plane_object.yaml:33:15: world.collision_objects[2].planes: expected no planes (an empty list or no key), got [{coef: [0, 0, 1, 0]}] (planes are not supported: obstacles are boxes, spheres, cylinders and meshes)"},
     {"plane_with_edges.yaml",
      "plane_with_edges.yaml:52:5: constraint.edges: expected no edges (they belong to type edge), got [{from: [0.4, 0.6], to: [1.2, 0.6], overhang: 0.04}, {from: ..."},
     {"position_map_missing_z.yaml",
@@ -147,10 +164,8 @@ const BadCase kCases[] = {
      "support_not_box.yaml:37:10: support: expected the id of a collision object made of one box, got lamp (it has a sphere)"},
     {"support_not_found.yaml",
      "support_not_found.yaml:37:10: support: expected the id of a collision object, got desk (ids: table, shelf, lamp)"},
-    {"support_rotated_45.yaml",
-     "support_rotated_45.yaml:37:10: support: expected the id of a box rotated only about z by a multiple of 90 degrees, got table (its roll, pitch, yaw are [0, 0, 0.785398] rad)"},
     {"support_tilted.yaml",
-     "support_tilted.yaml:37:10: support: expected the id of a box rotated only about z by a multiple of 90 degrees, got table (its roll, pitch, yaw are [0.785398, 0, 0] rad)"},
+     "support_tilted.yaml:37:10: support: expected the id of a box rotated only about z (its top face level), got table (its roll, pitch, yaw are [0.785398, 0, 0] rad)"},
     {"support_two_primitives.yaml",
      "support_two_primitives.yaml:37:10: support: expected the id of a collision object made of one box, got shelf (it has 2 primitives)"},
     {"tip_not_below_base.yaml",
@@ -184,6 +199,7 @@ class BadScene : public ::testing::TestWithParam<BadCase> {};
 
 TEST_P(BadScene, FailsWithExactMessage) {
   const BadCase& c = GetParam();
+  ::unsetenv("ROS_PACKAGE_PATH");  // package:// searches world.package_path alone
   try {
     loadScene(kBadDir + c.file);
     FAIL() << c.file << " loaded without error";

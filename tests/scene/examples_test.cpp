@@ -4,8 +4,11 @@
 // were written from, scenes/book_08.yaml, and their seed files must fit them.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
+#include "core/mesh.h"
+#include "core/rng.h"
 #include "scene/loader.h"
 #include "tasks/context.h"
 #include "tasks/seeds.h"
@@ -62,8 +65,40 @@ TEST(IncludedWorlds, MotionBenchMakerYamlLoadsToTheInlineScene) {
   expectSameScene(inline_scene, s);
 }
 
+// The clutter as triangle meshes: each object has the signed distance of book_08's primitive
+// at points in and around it, the boxes' within the rounding of the file's vertices,
+// the cylinders' within the 24-sided prism's sagitta r (1 - cos(pi/24)) too.
+TEST(IncludedWorlds, MeshClutterHasTheDistancesOfTheInlinePrimitives) {
+  const Scene inline_scene = loadScene(kScenes + "book_08.yaml");
+  const Scene s = loadScene(kScenes + "examples/book_08_mesh.yaml");
+  Rng rng(8);
+  int meshes = 0;
+  for (const CollisionObject& want : inline_scene.world) {
+    const CollisionObject* got = find(s, want.id);
+    ASSERT_NE(got, nullptr) << want.id;
+    ASSERT_EQ(got->shapes.size(), want.shapes.size()) << want.id;
+    for (std::size_t k = 0; k < want.shapes.size(); ++k) {
+      const Shape& a = want.shapes[k];
+      const Shape& b = got->shapes[k];
+      if (b.type != Shape::Type::Mesh) continue;
+      ++meshes;
+      EXPECT_TRUE(b.mesh->closed) << want.id;
+      // The file's vertices have 6 decimals: 1e-6 m beside the prism's sagitta.
+      const double tol =
+          (a.type == Shape::Type::Cylinder ? a.radius * (1 - std::cos(M_PI / 24)) : 0.0) + 2e-6;
+      const double reach = a.boundingRadius() + 0.05;
+      for (int n = 0; n < 300; ++n) {
+        const Vec3 p = a.pose * Vec3(rng.uniform(-reach, reach), rng.uniform(-reach, reach),
+                                     rng.uniform(-reach, reach));
+        EXPECT_NEAR(signedDistance(b, p), signedDistance(a, p), tol) << want.id;
+      }
+    }
+  }
+  EXPECT_EQ(meshes, 4);
+}
+
 TEST(IncludedWorlds, SeedFilesFitTheScenes) {
-  for (const char* name : {"book_08_moveit", "book_08_mbm"}) {
+  for (const char* name : {"book_08_moveit", "book_08_mbm", "book_08_mesh"}) {
     const TaskContext ctx(loadScene(kScenes + "examples/" + name + ".yaml"), ContextOptions{});
     EXPECT_NO_THROW(loadSeeds(kScenes + "examples/seeds/" + name + ".yaml", ctx)) << name;
   }

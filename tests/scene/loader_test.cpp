@@ -10,6 +10,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/mesh.h"
 #include "core/rng.h"
 
 namespace pgb {
@@ -273,6 +274,125 @@ TEST(ParseScene, MotionBenchMakerObjectInTheRobotsBaseLink) {
   expectPose(objectById(s, "table").shapes[0].pose, Vec3(2, 2, 0.35), Mat3::Identity());
 }
 
+// A lamp base as a closed mesh cube of 0.1 m, inline in MoveIt's .scene text and in a planning
+// scene's YAML, and in the YAML a shade from an STL file on world.package_path, scaled and
+// turned: shapes of type mesh with the file's triangles at their poses.
+TEST(ParseScene, MeshesInlineAndFromFilesInBothFormats) {
+  for (const std::string file : {"worlds/mesh_lamp.scene", "worlds/mesh_lamp.yaml"}) {
+    const std::string world = "  file: " + file +
+                              "\n  package_path: [worlds/packages]\n  collision_objects:\n" +
+                              std::string(kTable);
+    const Scene s = parseScene(mobileScene(kMobileRobot, world), "m.yaml", kDir + "good");
+    const CollisionObject& lamp = objectById(s, "lamp");
+    ASSERT_GE(lamp.shapes.size(), 1u) << file;
+    const Shape& base = lamp.shapes[0];
+    ASSERT_EQ(base.type, Shape::Type::Mesh) << file;
+    EXPECT_EQ(base.mesh->vertices.size(), 8u);
+    EXPECT_EQ(base.mesh->triangles.size(), 12u);
+    EXPECT_TRUE(base.mesh->closed);
+    expectPose(base.pose, Vec3(1, -0.3, 0.85), Mat3::Identity(), 1e-12);
+    EXPECT_NEAR(signedDistance(base, Vec3(1, -0.3, 0.85)), -0.05, 1e-12);
+    EXPECT_NEAR(signedDistance(base, Vec3(1.2, -0.3, 0.85)), 0.15, 1e-12);
+    if (file.find(".yaml") == std::string::npos) continue;
+    ASSERT_EQ(lamp.shapes.size(), 2u);
+    const Shape& shade = lamp.shapes[1];
+    ASSERT_EQ(shade.type, Shape::Type::Mesh);
+    EXPECT_EQ(shade.mesh->triangles.size(), 12u);
+    EXPECT_TRUE(shade.mesh->closed);  // the STL's repeated corners joined
+    EXPECT_LT((shade.mesh->box.sizes() - Vec3(0.2, 0.1, 0.05)).norm(), 1e-6);
+    expectPose(shade.pose, Vec3(1, -0.3, 1.0), rotZ(M_PI / 2), 1e-6);
+    // Turned by 90 degrees: its 0.2 m side along world y.
+    EXPECT_NEAR(signedDistance(shade, Vec3(1, -0.3 + 0.15, 1.0)), 0.05, 1e-6);
+  }
+}
+
+// The book scene of tests/scene/good/book.yaml with its table axis-aligned, every pose of it
+// (table, obstacles, robot base, start, goal, hand-entered edges) turned about the world's z
+// axis by psi.
+std::string turnedBook(double psi) {
+  const Mat3 R = rotZ(psi);
+  std::ostringstream s;
+  s.precision(17);
+  const auto p3 = [&](double x, double y, double z) {
+    const Vec3 p = R * Vec3(x, y, z);
+    std::ostringstream o;
+    o.precision(17);
+    o << "[" << p.x() << ", " << p.y() << ", " << p.z() << "]";
+    return o.str();
+  };
+  const auto p2 = [&](double x, double y) {
+    const Vec3 p = R * Vec3(x, y, 0);
+    std::ostringstream o;
+    o.precision(17);
+    o << "[" << p.x() << ", " << p.y() << "]";
+    return o.str();
+  };
+  const auto yaw = [&](double a) {
+    std::ostringstream o;
+    o.precision(17);
+    o << "[0, 0, " << std::sin((a + psi) / 2) << ", " << std::cos((a + psi) / 2) << "]";
+    return o.str();
+  };
+  const Vec3 start = R * Vec3(0.7, 0.1, 0);
+  s << "name: turned\ntask: book\nrobot:\n  urdf: tiny_arm.urdf\n  base_link: base\n"
+    << "  tip_link: hand\n  home: [0.1, -0.2, 0.05]\n"
+    << "  base_pose: {position: " << p3(0, 0, 0.1) << ", orientation: " << yaw(0) << "}\n"
+    << "world:\n  collision_objects:\n"
+    << "    - id: table\n      primitives: [{type: box, dimensions: [1.2, 1.0, 0.7]}]\n"
+    << "      primitive_poses: [{position: " << p3(0.8, 0, 0.35) << ", orientation: " << yaw(0)
+    << "}]\n"
+    << "    - id: lamp\n      primitives: [{type: sphere, dimensions: [0.1]}]\n"
+    << "      primitive_poses: [{position: " << p3(1.0, -0.3, 0.9) << ", orientation: " << yaw(0)
+    << "}]\n"
+    << "    - id: box\n      primitives: [{type: box, dimensions: [0.1, 0.2, 0.1]}]\n"
+    << "      primitive_poses: [{position: " << p3(0.6, 0.3, 0.8) << ", orientation: " << yaw(0.2)
+    << "}]\n"
+    << "support: table\nobject:\n  name: book\n  size: [0.24, 0.18, 0.03]\n  mass: 0.6\n"
+    << "  start: {x: " << start.x() << ", y: " << start.y() << ", theta: " << 0.3 + psi << "}\n"
+    << "  grasp: {position: [0, 0, 0.05], orientation: [1, 0, 0, 0]}\n"
+    << "goal:\n  object_pose: {position: " << p3(0.0, 0.9, 1.2) << ", orientation: " << yaw(0)
+    << "}\n"
+    << "constraint:\n  type: edge\n  edges:\n"
+    << "    - {from: " << p2(0.4, 0.5) << ", to: " << p2(1.2, 0.5) << ", overhang: 0.04}\n"
+    << "    - {from: " << p2(1.4, 0.4) << ", to: " << p2(1.4, -0.4) << ", overhang: 0.05}\n";
+  return s.str();
+}
+
+// A support turned by any yaw: the scene is read into the support's frame, where it is the
+// scene of the unturned table (every pose the same within 1e-9), and Scene::frame is the turn.
+TEST(ParseScene, ASupportTurnedByAnyYawIsTheSameSceneInItsFrame) {
+  const Scene a = parseScene(turnedBook(0.0), "turned.yaml", kDir + "good");
+  EXPECT_TRUE(a.frame.isApprox(Iso3::Identity(), 1e-15));
+  for (const double psi : {0.3, -0.6, 0.3 + 2 * M_PI}) {
+    SCOPED_TRACE(psi);
+    const Scene b = parseScene(turnedBook(psi), "turned.yaml", kDir + "good");
+    expectPose(b.frame, Vec3::Zero(), rotZ(psi));
+    expectPose(b.robot.base_pose, a.robot.base_pose.translation(), a.robot.base_pose.linear());
+    ASSERT_EQ(b.world.size(), a.world.size());
+    for (std::size_t i = 0; i < a.world.size(); ++i) {
+      ASSERT_EQ(b.world[i].shapes.size(), a.world[i].shapes.size());
+      for (std::size_t k = 0; k < a.world[i].shapes.size(); ++k) {
+        const Iso3& T = a.world[i].shapes[k].pose;
+        expectPose(b.world[i].shapes[k].pose, T.translation(), T.linear());
+      }
+    }
+    EXPECT_NEAR(b.support.top_z, a.support.top_z, 1e-9);
+    EXPECT_LT((b.support.min - a.support.min).norm(), 1e-9);
+    EXPECT_LT((b.support.max - a.support.max).norm(), 1e-9);
+    EXPECT_NEAR(b.object.start.x, a.object.start.x, 1e-9);
+    EXPECT_NEAR(b.object.start.y, a.object.start.y, 1e-9);
+    EXPECT_NEAR(b.object.start.theta, a.object.start.theta, 1e-9);
+    expectPose(b.goal.object_pose, a.goal.object_pose.translation(), a.goal.object_pose.linear());
+    ASSERT_EQ(b.constraint.size(), a.constraint.size());
+    for (std::size_t i = 0; i < a.constraint.size(); ++i) {
+      expectPose(b.constraint[i].frame, a.constraint[i].frame.translation(),
+                 a.constraint[i].frame.linear());
+      EXPECT_LT((b.constraint[i].free_min - a.constraint[i].free_min).norm(), 1e-9);
+      EXPECT_LT((b.constraint[i].free_max - a.constraint[i].free_max).norm(), 1e-9);
+    }
+  }
+}
+
 // The same object and one in the fixed link torso, from a MotionBenchMaker-style file beside
 // the scene's own table, then the whole file placed by an offset.
 TEST(ParseScene, IncludedPlanningSceneYaml) {
@@ -447,7 +567,8 @@ object: {size: [0.1, 0.1, 0.1], mass: 1.0, start: {x: 1, y: -0.5}, grasp: {}}
 goal: {object_pose: {position: [0.5, 0, 1.0]}}
 constraint: {type: plane}
 )";
-  EXPECT_THROW(parseScene(yaml, "alone.yaml", kDir + "good"), InputError);  // crate is turned
+  // The crate is turned by a yaw that is not a multiple of 90 degrees: the scene is in its frame.
+  EXPECT_FALSE(parseScene(yaml, "alone.yaml", kDir + "good").frame.isApprox(Iso3::Identity()));
   std::string straight = yaml;
   straight.replace(straight.find("support: crate"), 14, "support: pipe");
   try {

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <thread>
 
+#include "common/meshes.h"
 #include "core/error.h"
+#include "core/mesh.h"
 #include "core/rng.h"
 
 namespace pgb {
@@ -223,6 +225,51 @@ TEST_F(CollisionCheckerTest, LargeWorldsGiveTheVerdictOfThePlainPairLoop) {
   EXPECT_GT(world_hits, 50);
   EXPECT_GT(self_hits, 5);
   EXPECT_LT(collisions, 395) << "some configurations must be free";
+}
+
+TEST_F(CollisionCheckerTest, AMeshCubeGivesTheVerdictsAndClearancesOfABoxOfItsSize) {
+  // A large block (the arm's boxes fit inside it) and a small one, both yawed; the mesh
+  // checker must find the arm wholly inside the large closed mesh too.
+  const Vec3 big(0.5, 0.4, 0.3), small(0.08, 0.12, 0.1);
+  const Iso3 pose_big = makePose(0.7, 0.5, 0.8, 0, 0, 0.4);
+  const Iso3 pose_small = makePose(-0.5, 0.9, 0.75, 0.3, 0, -0.7);
+  const CollisionChecker boxes(
+      model, {{"big", {Shape::box(big, pose_big)}}, {"small", {Shape::box(small, pose_small)}}});
+  const CollisionChecker meshes(
+      model, {{"big", {Shape::fromMesh(test_meshes::cube(big), pose_big)}},
+              {"small", {Shape::fromMesh(test_meshes::cube(small), pose_small)}}});
+  Rng rng(23);
+  int hits = 0, compared = 0;
+  for (int n = 0; n < 400; ++n) {
+    const VecX qr = q(rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-3, 3));
+    const CollisionReport b = boxes.check(qr, data, true);
+    const CollisionReport m = meshes.check(qr, data, true);
+    ASSERT_EQ(b.collision, m.collision) << qr.transpose() << " " << b.pair << " " << m.pair;
+    EXPECT_EQ(b.pair, m.pair) << qr.transpose();
+    if (b.collision) {
+      ++hits;
+    } else {
+      // FCL measures a box against the arm's boxes by GJK (libccd), converged to about 1e-5 m
+      // here; a mesh triangle by triangle, exactly.
+      EXPECT_NEAR(b.min_clearance_m, m.min_clearance_m, 5e-5) << qr.transpose();
+      ++compared;
+    }
+    EXPECT_EQ(boxes.check(qr, data).collision, meshes.check(qr, data).collision);
+  }
+  EXPECT_GT(hits, 20);
+  EXPECT_GT(compared, 20);
+  // The static other_arm block wholly inside a closed mesh, touching none of its triangles:
+  // a collision, as it is for a box (FCL's boxes are solids, its meshes surfaces).
+  const Iso3 around = makePose(0, -0.4, 0.8);
+  const CollisionChecker solid(model, {{"block", {Shape::box(Vec3::Constant(0.3), around)}}});
+  const CollisionChecker shell(
+      model, {{"block", {Shape::fromMesh(test_meshes::cube(Vec3::Constant(0.3)), around)}}});
+  for (const CollisionChecker* c : {&solid, &shell}) {
+    const CollisionReport r = c->check(q(0, 0, 0), data);
+    EXPECT_TRUE(r.collision);
+    EXPECT_EQ(r.pair, "other_arm|block");
+    EXPECT_TRUE(c->checkFixedLinks().collision);
+  }
 }
 
 TEST_F(CollisionCheckerTest, TrajectoryCollisionBetweenFreeWaypoints) {

@@ -6,7 +6,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/meshes.h"
 #include "core/error.h"
+#include "core/mesh.h"
 #include "core/rng.h"
 #include "fcl_reference.h"
 
@@ -334,6 +336,49 @@ TEST(DistanceField, EmptySceneIsFarEverywhere) {
   Vec3 g;
   EXPECT_TRUE(std::isinf(f.distance(Vec3(0, 0, 0), &g)));
   EXPECT_EQ(g, Vec3::Zero());
+}
+
+// A mesh cube and a box of the same size and pose: the same field (the voxels hold exact
+// distances either way, so the values agree to float rounding, far inside the voxel error),
+// inside and outside, beside another object; and an open mesh is the shell of the
+// documented thickness about its triangles.
+TEST(DistanceField, AMeshCubeHasTheFieldOfABoxOfItsSize) {
+  const Vec3 size(0.3, 0.2, 0.25);
+  const Iso3 pose = makePose(0.1, -0.2, 0.9, 0.3, -0.2, 0.7);
+  std::vector<CollisionObject> boxes = multiPrimitiveScene(), meshes = boxes;
+  boxes.push_back({"cube", {Shape::box(size, pose)}});
+  meshes.push_back({"cube", {Shape::fromMesh(test_meshes::cube(size), pose)}});
+  const DistanceField fb = DistanceField::build(boxes, SdfOptions());
+  const DistanceField fm = DistanceField::build(meshes, SdfOptions());
+  ASSERT_EQ(fb.size(), fm.size());
+  ASSERT_LT((fb.bounds().min() - fm.bounds().min()).norm(), 1e-12);
+  Rng rng(31);
+  int inside = 0;
+  const Eigen::AlignedBox3d near(pose.translation() - Vec3::Constant(0.3),
+                                 pose.translation() + Vec3::Constant(0.3));
+  for (int n = 0; n < 4000; ++n) {
+    const Vec3 p = randomPointIn(rng, n % 2 ? near : fb.bounds());
+    Vec3 gb, gm;
+    const double db = fb.distance(p, &gb), dm = fm.distance(p, &gm);
+    ASSERT_NEAR(db, dm, 1e-6) << p.transpose();
+    ASSERT_LT((gb - gm).norm(), 1e-4) << p.transpose();
+    EXPECT_NEAR(fm.exactDistance(p), fb.exactDistance(p), 1e-9) << p.transpose();
+    if (signedDistance(Shape::box(size, pose), p) < 0) ++inside;
+  }
+  EXPECT_GT(inside, 100);
+
+  const auto closed = test_meshes::cube(size);
+  std::vector<std::array<int, 3>> open(closed->triangles.begin(), closed->triangles.end() - 2);
+  const Shape shell = Shape::fromMesh(TriangleMesh::make(closed->vertices, open), pose);
+  const DistanceField fs = DistanceField::build({{"shell", {shell}}}, SdfOptions());
+  for (int n = 0; n < 2000; ++n) {
+    const Eigen::Vector3i v(rng.below(fs.size().x()), rng.below(fs.size().y()),
+                            rng.below(fs.size().z()));
+    const Vec3 p = fs.bounds().min() + v.cast<double>() * fs.resolution();
+    const double expected =
+        unsignedDistance(*shell.mesh, pose.inverse() * p) - 0.5 * kOpenMeshThickness;
+    ASSERT_NEAR(fs.distance(p), expected, 1e-6) << v.transpose();
+  }
 }
 
 TEST(DistanceField, ExplicitBoundsAreCovered) {

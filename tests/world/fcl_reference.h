@@ -22,6 +22,8 @@ inline std::shared_ptr<fcl::CollisionGeometryd> fclGeometry(const Shape& s) {
       return std::make_shared<fcl::Sphered>(s.radius);
     case Shape::Type::Cylinder:
       return std::make_shared<fcl::Cylinderd>(s.radius, s.height);
+    case Shape::Type::Mesh:
+      break;  // the reference is for primitives
   }
   return nullptr;
 }

@@ -64,7 +64,8 @@ def hull(points):
 
 
 def shape_points(shape):
-    """World points whose convex hull is the shape (box corners, cylinder rims, sphere ring)."""
+    """World points whose convex hull is the shape's outline (box corners, cylinder rims, sphere
+    rings, a mesh's vertices: a concave mesh is drawn as its convex hull)."""
     R = np.array(shape["rotation"])
     p = np.array(shape["position"])
     t = shape["type"]
@@ -72,6 +73,8 @@ def shape_points(shape):
         h = np.array(shape["size"]) / 2
         local = np.array([[sx * h[0], sy * h[1], sz * h[2]]
                           for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
+    elif t == "mesh":
+        local = np.array(shape["vertices"], dtype=float)
     elif t == "cylinder":
         r, hh = shape["radius"], shape["height"] / 2
         a = np.linspace(0, 2 * math.pi, 24, endpoint=False)
