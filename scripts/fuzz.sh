@@ -4,8 +4,8 @@
 # each for a bounded time: the scene loader on a seed corpus made of the bundled scenes, the
 # bad-scene test files and the hard inputs of tests/scene/hard_inputs/; the JSON readers
 # (summary.json, runs.jsonl) on the committed summaries and tests/fuzz/run_records.jsonl; the
-# world files' own readers (MoveIt .scene text, octomap data) on the bundled and test .scene
-# files and two small octrees.
+# world files' own readers (MoveIt .scene text, octomap data, mesh files through assimp) on the
+# bundled and test .scene files, two small octrees and two meshes.
 #   scripts/fuzz.sh                  60 s each
 #   scripts/fuzz.sh SECONDS          another time limit
 #   scripts/fuzz.sh SECONDS TARGET   one target: scene_loader_fuzz, json_readers_fuzz or
@@ -62,8 +62,7 @@ fuzz_world() {
   rm -rf "$seeds"
   mkdir -p "$seeds" "$BUILD/corpus-world" "$BUILD/artifacts"
   local n=0
-  for f in tests/scene/*/worlds/*.scene scenes/examples/worlds/*.scene \
-    scenes/examples/worlds/real/*.scene; do
+  for f in tests/scene/*/worlds/*.scene scenes/examples/worlds/*.scene; do
     [ -f "$f" ] || continue
     { printf '\000'; head -c 60000 "$f"; } >"$seeds/scene_$n"
     n=$((n + 1))
@@ -72,6 +71,12 @@ fuzz_world() {
   # and a byte of child bits a node).
   printf '\001\002\000' >"$seeds/octomap_binary"
   printf '\002\000\000\000\000\001\000\000\200\077\000' >"$seeds/octomap_full"
+  # Mesh files: the tests' STL, and a tetrahedron as OBJ (reader byte 3, then the format byte).
+  for f in tests/scene/good/worlds/packages/*/meshes/*.stl; do
+    { printf '\003\000'; cat "$f"; } >"$seeds/mesh_stl_$(basename "$f")"
+  done
+  printf '\003\001v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n' \
+    >"$seeds/mesh_obj"
   "$BUILD/world_readers_fuzz" -max_total_time="$TIME" -timeout=25 -rss_limit_mb=2048 \
     -max_len=65536 -artifact_prefix="$BUILD/artifacts/" -print_final_stats=1 \
     "$BUILD/corpus-world" "$seeds"

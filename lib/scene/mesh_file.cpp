@@ -61,9 +61,16 @@ std::string resolveMeshResource(const std::string& uri, const std::string& base_
 
 namespace {
 
-void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, bool root,
+// Nodes deeper than this below the root: a malformed file, not a scene graph.
+constexpr int kMaxNodeDepth = 256;
+
+void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, int depth,
              const Vec3& scale, std::vector<Eigen::Vector3d>& vertices,
              std::vector<std::array<int, 3>>& triangles) {
+  if (depth > kMaxNodeDepth) {
+    throw InvalidMesh("its node tree is deeper than " + std::to_string(kMaxNodeDepth));
+  }
+  const bool root = depth == 0;
   const aiMatrix4x4 T = root ? parent : parent * node->mTransformation;
   for (unsigned m = 0; m < node->mNumMeshes; ++m) {
     const aiMesh* mesh = scene->mMeshes[node->mMeshes[m]];
@@ -81,7 +88,7 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
     }
   }
   for (unsigned c = 0; c < node->mNumChildren; ++c)
-    collect(scene, node->mChildren[c], T, false, scale, vertices, triangles);
+    collect(scene, node->mChildren[c], T, depth + 1, scale, vertices, triangles);
 }
 
 }  // namespace
@@ -90,6 +97,11 @@ std::shared_ptr<const TriangleMesh> readMeshFile(const std::string& path, const 
                                                  std::uint64_t* hash) {
   const std::string bytes = readInputFile(path);  // size-bounded, as every input file
   if (hash) *hash = stableHash(bytes);
+  return readMeshBytes(bytes, path, scale);
+}
+
+std::shared_ptr<const TriangleMesh> readMeshBytes(const std::string& bytes, const std::string& path,
+                                                  const Vec3& scale) {
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   // Only positions matter: without the other components, JoinIdenticalVertices joins the
@@ -116,7 +128,7 @@ std::shared_ptr<const TriangleMesh> readMeshFile(const std::string& path, const 
   }
   std::vector<Eigen::Vector3d> vertices;
   std::vector<std::array<int, 3>> triangles;
-  collect(scene, scene->mRootNode, aiMatrix4x4(), true, scale, vertices, triangles);
+  collect(scene, scene->mRootNode, aiMatrix4x4(), 0, scale, vertices, triangles);
   if (triangles.empty()) throw InvalidMesh("the file holds no triangles");
   // Degenerate faces assimp keeps as triangles with a repeated index go.
   std::vector<std::array<int, 3>> kept;

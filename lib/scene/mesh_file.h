@@ -29,4 +29,9 @@ std::string resolveMeshResource(const std::string& uri, const std::string& base_
 std::shared_ptr<const TriangleMesh> readMeshFile(const std::string& path, const Vec3& scale,
                                                  std::uint64_t* hash = nullptr);
 
+/// readMeshFile's reading of the bytes of a file at `path` (its extension the format's hint, its
+/// name in assimp's messages).
+std::shared_ptr<const TriangleMesh> readMeshBytes(const std::string& bytes, const std::string& path,
+                                                  const Vec3& scale);
+
 }  // namespace pgb

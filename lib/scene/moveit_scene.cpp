@@ -158,7 +158,7 @@ class Cursor {
     Eigen::Quaterniond r(q[3], q[0], q[1], q[2]);  // Eigen's constructor takes w first
     const double norm = r.norm();
     if (std::abs(norm - 1.0) > kQuaternionNormTolerance) {
-      fail(at, key + ".orientation", "a unit quaternion x y z w (|norm - 1| <= 0.001)", got,
+      fail(at, key + ".orientation", "a unit quaternion x y z w (|norm - 1| <= 0.02)", got,
            "norm " + formatNumber(norm));
     }
     r.normalize();

@@ -39,7 +39,7 @@ Eigen::Quaterniond readQuaternion(const YamlNode& n) {
   Eigen::Quaterniond q(v[3], v[0], v[1], v[2]);  // Eigen's constructor takes w first
   const double norm = q.norm();
   if (std::abs(norm - 1.0) > kQuaternionNormTolerance) {
-    n.fail("a unit quaternion [x, y, z, w] (|norm - 1| <= 0.001)", "norm " + formatNumber(norm));
+    n.fail("a unit quaternion [x, y, z, w] (|norm - 1| <= 0.02)", "norm " + formatNumber(norm));
   }
   q.normalize();
   return q;

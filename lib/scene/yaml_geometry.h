@@ -7,8 +7,10 @@
 
 namespace pgb {
 
-/// Tolerance on |norm(q) - 1| of a quaternion read from a file.
-constexpr double kQuaternionNormTolerance = 1e-3;
+/// Tolerance on |norm(q) - 1| of a quaternion read from a file. Real files carry hand-typed
+/// rotations such as (0.70, -0.70, 0, 0), norm 0.99: they are meant as rotations and are
+/// normalised; a quaternion farther from unit length is taken for a mistake.
+constexpr double kQuaternionNormTolerance = 0.02;
 
 /// [x, y] or {x: .., y: ..}, finite.
 Eigen::Vector2d readVec2(const YamlNode& n);

@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <unsupported/Eigen/BVH>
 
 #include "core/error.h"
 #include "core/mesh.h"
@@ -261,15 +262,15 @@ class BrickSampler {
   std::vector<float>& values_;
 };
 
-// A closed mesh's voxels inside it turned negative: along each grid row (the line through
+// A closed mesh's voxels inside it marked in `inside`: along each grid row (the line through
 // its voxel centres along x) the crossings with the triangles, found through 2-D bins over
 // (y, z), mark where the row is inside (odd crossings to the left). The row is moved off the
 // voxel centres by a few millionths of a voxel so that it passes through no edge or vertex of
 // the mesh; a row whose crossings still do not pair up is classified voxel by voxel by the
 // winding number instead.
-void signInside(const TriangleSource& src, const TriangleMesh& mesh, const Iso3& pose,
+void markInside(const TriangleSource& src, const TriangleMesh& mesh, const Iso3& pose,
                 const Eigen::Vector3i& n, const Vec3& origin, double res,
-                std::vector<float>& values) {
+                std::vector<char>& inside) {
   Eigen::AlignedBox3d box;
   for (const Vec3& v : src.vertices) box.extend(v);
   const auto first = [&](int a) {
@@ -323,7 +324,7 @@ void signInside(const TriangleSource& src, const TriangleMesh& mesh, const Iso3&
       if (xs.size() % 2 != 0) {
         for (int i = i0; i <= i1; ++i) {
           const Vec3 p = origin + Vec3(i, j, k) * res;
-          if (insideMesh(mesh, local * p)) values[row + static_cast<std::size_t>(i)] *= -1.0f;
+          if (insideMesh(mesh, local * p)) inside[row + static_cast<std::size_t>(i)] = 1;
         }
         continue;
       }
@@ -332,33 +333,80 @@ void signInside(const TriangleSource& src, const TriangleMesh& mesh, const Iso3&
       for (int i = i0; i <= i1; ++i) {
         const double x = origin.x() + i * res;
         while (left < xs.size() && xs[left] < x) ++left;
-        if (left % 2 == 1) values[row + static_cast<std::size_t>(i)] *= -1.0f;
+        if (left % 2 == 1) inside[row + static_cast<std::size_t>(i)] = 1;
       }
     }
   }
 }
 
-// The field of one mesh on the grid: the exact distance to its nearest triangle (the triangles
-// culled as BrickSampler culls primitives), negative inside a closed mesh, less half the shell's
-// thickness for an open one.
-std::vector<float> meshField(const Shape& s, const Eigen::Vector3i& n, const Vec3& origin,
-                             double res) {
+// The nearest triangle to p among those nearer than `best` (Eigen's BVMinimize over a KdBVH of
+// the triangles' boxes: a box no nearer than the best so far is not entered).
+struct NearestTriangle {
+  using Scalar = double;
+  const TriangleSource& src;
+  const std::vector<Eigen::AlignedBox3d>& boxes;
+  Vec3 p;
+  double best;
+  int best_t;
+  double minimumOnVolume(const Eigen::AlignedBox3d& b) const {
+    const double d = b.exteriorDistance(p);
+    return d < best ? d : kInf;  // kInf: not entered
+  }
+  double minimumOnObject(int t) {
+    if (boxes[static_cast<std::size_t>(t)].exteriorDistance(p) >= best) return kInf;
+    const double d = src.distance(t, p);
+    if (d < best) {
+      best = d;
+      best_t = t;
+    }
+    return d;
+  }
+};
+
+// One mesh into the field: at every voxel the minimum of its value and the mesh's signed
+// distance (the exact distance to the nearest triangle, negative inside a closed mesh, less half
+// the shell's thickness for an open one). A voxel outside the mesh asks only for triangles
+// nearer than its value (plus the half thickness), so voxels near other shapes cost a box
+// test; along a row, the previous voxel's nearest triangle starts the search.
+void addMesh(const Shape& s, const Eigen::Vector3i& n, const Vec3& origin, double res,
+             std::vector<float>& values) {
   const TriangleMesh& mesh = *s.mesh;
   TriangleSource src{{}, mesh.triangles};
   src.vertices.reserve(mesh.vertices.size());
   for (const Vec3& v : mesh.vertices) src.vertices.push_back(s.pose * v);
-  std::vector<float> values(static_cast<std::size_t>(n.x()) * static_cast<std::size_t>(n.y()) *
-                                static_cast<std::size_t>(n.z()),
-                            static_cast<float>(kInf));
-  std::vector<int> all(mesh.triangles.size());
-  for (std::size_t t = 0; t < all.size(); ++t) all[t] = static_cast<int>(t);
-  BrickSampler<TriangleSource>(src, n, origin, res, values).sample(Eigen::Vector3i::Zero(), n, all);
-  if (mesh.closed) {
-    signInside(src, mesh, s.pose, n, origin, res, values);
-  } else {
-    for (float& v : values) v -= static_cast<float>(0.5 * kOpenMeshThickness);
+  std::vector<Eigen::AlignedBox3d> boxes(mesh.triangles.size());
+  std::vector<int> ids(mesh.triangles.size());
+  for (std::size_t t = 0; t < boxes.size(); ++t) {
+    for (int v : mesh.triangles[t]) boxes[t].extend(src.vertices[static_cast<std::size_t>(v)]);
+    ids[t] = static_cast<int>(t);
   }
-  return values;
+  const Eigen::KdBVH<double, 3, int> tree(ids.begin(), ids.end(), boxes.begin(), boxes.end());
+  std::vector<char> inside;
+  if (mesh.closed) {
+    inside.assign(values.size(), 0);
+    markInside(src, mesh, s.pose, n, origin, res, inside);
+  }
+  const double half_shell = mesh.closed ? 0.0 : 0.5 * kOpenMeshThickness;
+  for (int k = 0; k < n.z(); ++k) {
+    for (int j = 0; j < n.y(); ++j) {
+      const std::size_t row = static_cast<std::size_t>(n.x()) *
+                              (static_cast<std::size_t>(j) + static_cast<std::size_t>(n.y()) * k);
+      int previous = 0;
+      for (int i = 0; i < n.x(); ++i) {
+        const std::size_t v = row + static_cast<std::size_t>(i);
+        const bool in = !inside.empty() && inside[v] != 0;
+        const double bound = in ? kInf : static_cast<double>(values[v]) + half_shell;
+        if (!(bound > 0.0)) continue;
+        NearestTriangle q{src, boxes, origin + Vec3(i, j, k) * res, bound, -1};
+        q.minimumOnObject(previous);
+        Eigen::BVMinimize(tree, q);
+        if (q.best_t < 0) continue;
+        previous = q.best_t;
+        const double d = in ? -q.best : q.best - half_shell;
+        values[v] = std::min(values[v], static_cast<float>(d));
+      }
+    }
+  }
 }
 
 }  // namespace
@@ -423,7 +471,7 @@ DistanceField DistanceField::build(const std::vector<CollisionObject>& objects,
       static_cast<float>(kInf));
   if (f.shapes_.empty()) return f;
   // Exact culling over halved regions down to bricks of kBrick^3 voxels (BrickSampler); each
-  // mesh on its own grid by its triangles (meshField), then the voxelwise minimum.
+  // mesh then by its triangles (addMesh), into the voxelwise minimum.
   std::vector<Prepared> prims;
   std::vector<const Shape*> meshes;
   for (const auto& s : f.shapes_) {
@@ -440,10 +488,7 @@ DistanceField DistanceField::build(const std::vector<CollisionObject>& objects,
     BrickSampler<PrimitiveSource>(source, f.n_, f.bounds_.min(), f.res_, f.values_)
         .sample(Eigen::Vector3i::Zero(), f.n_, all);
   }
-  for (const Shape* s : meshes) {
-    const std::vector<float> m = meshField(*s, f.n_, f.bounds_.min(), f.res_);
-    for (size_t i = 0; i < m.size(); ++i) f.values_[i] = std::min(f.values_[i], m[i]);
-  }
+  for (const Shape* s : meshes) addMesh(*s, f.n_, f.bounds_.min(), f.res_, f.values_);
   return f;
 }
 

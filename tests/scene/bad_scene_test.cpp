@@ -175,7 +175,7 @@ const BadCase kCases[] = {
     {"unknown_top_key.yaml",
      "unknown_top_key.yaml:3:1: colour: expected one of the keys {name, task, robot, world, support, object, goal, constraint, allowed_collisions}, got unknown key colour"},
     {"unnormalised_quaternion.yaml",
-     "unnormalised_quaternion.yaml:20:24: world.collision_objects[0].primitive_poses[0].orientation: expected a unit quaternion [x, y, z, w] (|norm - 1| <= 0.001), got [0, 0, 0.5, 0.5] (norm 0.707107)"},
+     "unnormalised_quaternion.yaml:20:24: world.collision_objects[0].primitive_poses[0].orientation: expected a unit quaternion [x, y, z, w] (|norm - 1| <= 0.02), got [0, 0, 0.5, 0.5] (norm 0.707107)"},
     {"urdf_without_base_link.yaml",
      "urdf_without_base_link.yaml:6:14: robot.base_link: expected a link of the URDF, got torso (no link \"torso\" in tiny_arm.urdf)"},
     {"urdf_without_tip_link.yaml",

@@ -145,7 +145,7 @@ const BadText kBad[] = {
     {"word_for_number", "s\n* a\n1\nsphere\nbig\n",
      "b.scene:5:1: collision_objects[0].primitives[0].dimensions: expected a number, got big"},
     {"unnormalised_quaternion", "s\n* a\n1\nsphere\n0.1\n0 0 0\n0 0 0.5 0.5\n",
-     "b.scene:7:1: collision_objects[0].primitive_poses[0].orientation: expected a unit quaternion x y z w (|norm - 1| <= 0.001), got 0 0 0.5 0.5 (norm 0.707107)"},
+     "b.scene:7:1: collision_objects[0].primitive_poses[0].orientation: expected a unit quaternion x y z w (|norm - 1| <= 0.02), got 0 0 0.5 0.5 (norm 0.707107)"},
     {"short_color", "s\n* a\n1\nsphere\n0.1\n0 0 0\n0 0 0 1\n0 0 0\n",
      "b.scene:9:1: collision_objects[0].primitives[0].color: expected a number, got end of file"},
     {"bad_object_pose", "s\n* a\n0 0 0\n0 0 1\n",

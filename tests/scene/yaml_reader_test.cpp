@@ -199,7 +199,7 @@ TEST(YamlGeometry, VectorsQuaternionsPoses) {
   const Eigen::Quaterniond q = readQuaternion(n.get("q"));
   EXPECT_NEAR(q.norm(), 1.0, 1e-15);
   EXPECT_EQ(errorOf([&] { readQuaternion(n.get("bad")); }),
-            "g.yaml:3:6: bad: expected a unit quaternion [x, y, z, w] (|norm - 1| <= 0.001), got "
+            "g.yaml:3:6: bad: expected a unit quaternion [x, y, z, w] (|norm - 1| <= 0.02), got "
             "[0, 0, 0, 1.1] (norm 1.1)");
   const Iso3 T = readPose(n.get("pose"));
   EXPECT_EQ(T.translation(), Vec3::Zero());
