@@ -27,6 +27,8 @@ san_configure
 cmake --build "$BUILD" -j"$JOBS" --target ${ONLY:-scene_loader_fuzz json_readers_fuzz world_readers_fuzz}
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+# Leaks inside assimp (mesh files) are its own: tests/fuzz/lsan.supp.
+export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0}"
 
 fuzz_json() {
   local seeds="$BUILD/seeds-json"
