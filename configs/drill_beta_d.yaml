@@ -8,13 +8,15 @@ drill:
   chomp:
     n_points: 101
     smoothness: velocity
-    lambda: 1000.0
+    lambda: 100.0
     epsilon_m: 0.10
     obstacle_weight: 200.0
     self_epsilon_m: 0.04
     self_weight: 200.0
     max_joint_step_rad: 0.1
-    max_start_step_m: 0.01
+    # No start cap: it keeps the start within one cell of the book's interpolated start-cost
+    # map; the drill's start cost is analytic (lib/records/runner_options.h).
+    max_start_step_m: 0.0
     max_iterations: 200
     relative_tolerance: 1.0e-3
     convergence_window: 5

@@ -5,20 +5,20 @@
 master_seed: 1
 max_seeds: 1   # the first seed of every scene
 drill:
-  # The CHOMP options of the drill runs (default: those of configs/book.yaml, lambda 1000).
+  # The CHOMP options of the drill runs (default: those of configs/book.yaml without the
+  # start cap).
   chomp:
     n_points: 101
     smoothness: velocity
-    # 10x the book's: the drill's start costs are stiff (u_d's gradient has magnitude beta_d
-    # right up to o_s); at 100 the start overshoots and o_tau wanders by up to 0.15 m between
-    # iterations. The free start still reaches its optimum within about 60 iterations.
-    lambda: 1000.0
+    lambda: 100.0
     epsilon_m: 0.10
     obstacle_weight: 200.0
     self_epsilon_m: 0.04
     self_weight: 200.0
     max_joint_step_rad: 0.1
-    max_start_step_m: 0.01
+    # No start cap: it keeps the start within one cell of the book's interpolated start-cost
+    # map; the drill's start cost is analytic (lib/records/runner_options.h).
+    max_start_step_m: 0.0
     max_iterations: 200
     relative_tolerance: 1.0e-3
     convergence_window: 5

@@ -290,7 +290,7 @@ const OptionTable<DrillSettings>& DrillSettings::fields() {
 
 ChompOptions drillChompDefaults() {
   ChompOptions o;
-  o.lambda = 1000.0;
+  o.max_start_step_m = 0.0;
   return o;
 }
 

@@ -63,10 +63,14 @@ struct DrillWeights {
   double beta_d = 0.0;  ///< per m
 };
 
-/// The CHOMP options of the drill runs by default: the book's but lambda = 1000. The drill's
-/// start costs are stiff (u_d's gradient has magnitude beta_d right up to o_s); at 100 the
-/// start overshoots and o_tau wanders by up to 0.15 m between iterations. The free start
-/// still reaches its optimum within about 60 iterations.
+/// The CHOMP options of the drill runs by default: the book's without the start cap
+/// (max_start_step_m = 0). The cap keeps a step of the start within one cell of the book's
+/// interpolated start-cost map, where that cost is linear; the drill's start cost (u_f of the
+/// configuration, u_d of the pose) is analytic and has no cell. With the cap, the start's part
+/// of the step is cut to 1 cm at every other iteration and the start zig-zags along the
+/// surface: 6 of the main job's 48 drill runs ended at the 200-iteration cap, still falling
+/// (median 77 iterations; lambda was 1000 then). Without it all 48 converge (median 40), with a
+/// lower mean objective (lib/drill/README.md).
 ChompOptions drillChompDefaults();
 
 /// How the drill scenes of a batch run (the `drill` map of a config): Reconfiguration CHOMP

@@ -708,7 +708,9 @@ def test_drill():
            "reconfiguration_chomp/beta_f=1.0/beta_d=20.0"],
           f"drill algorithms {sorted({r['algorithm'] for r in drill})}")
     for r in drill:
-        check(r["options"]["chomp"]["n_points"] == 31 and r["options"]["chomp"]["lambda"] == 1000,
+        # The drill map's options over the drill's defaults (the book's without the start cap).
+        check(r["options"]["chomp"]["n_points"] == 31 and
+              r["options"]["chomp"]["max_start_step_m"] == 0,
               f"drill run {r['key']} did not use the drill map's CHOMP options")
         check(len(r["drill"]["steps"]) == r["iterations"] + 1, "a drill trace lacks steps")
         check(r["alpha"] == 0.5 and r["protocol"] == "single", "drill record alpha/protocol")
