@@ -71,3 +71,20 @@ foreach(t reference kill_resume interrupt_int interrupt_term shards_merge jobs t
     set_tests_properties(cli_${t} PROPERTIES FIXTURES_REQUIRED pgb_cli_reference)
   endif()
 endforeach()
+
+# The script tests (tests/scripts/, scripts/*.py), one CTest test per module, so that ctest -j
+# runs them beside the C++ tests. They run the binary built here (PGB_BIN) with Debian's
+# Python, which sees the python3-* packages scripts/setup.sh installs.
+file(GLOB PGB_SCRIPT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_*.py)
+foreach(path ${PGB_SCRIPT_TESTS})
+  get_filename_component(module ${path} NAME_WE)
+  add_test(NAME script_${module}
+           COMMAND ${PGB_PYTHON3} -m unittest ${module}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/scripts)
+  set_tests_properties(script_${module} PROPERTIES TIMEOUT 600 ENVIRONMENT
+                       "PGB_BIN=$<TARGET_FILE:pregrasp-bench>;MPLBACKEND=Agg")
+  # The two that run the binary on scenes (50 s and 25 s in Release) start early.
+  if(module MATCHES "^test_(render|generated_set)$")
+    set_tests_properties(script_${module} PROPERTIES COST 40)
+  endif()
+endforeach()

@@ -10,7 +10,7 @@ import unittest
 
 import support
 
-BENCH = os.path.join(support.ROOT, "build", "pregrasp-bench")
+BENCH = os.environ.get("PGB_BIN") or os.path.join(support.ROOT, "build", "pregrasp-bench")
 
 
 def obstacles(text):
