@@ -50,6 +50,10 @@ TEST(Insertion, FollowsTheStraightApproachIntoTheSlot) {
   wall.id = "wall";
   wall.shapes.push_back(Shape::box(Vec3(0.3, 0.01, 0.3), at));
   blocked.world.push_back(wall);
+  // The insertion does not depend on the constraint surface: the good scene's pieces, as if
+  // hand-entered, spare the IK search of computing it again (minutes under the sanitizers).
+  blocked.computed_surface.reset();
+  blocked.constraint = s.constraint;
   const TaskContext bad(blocked, ContextOptions{});
   EXPECT_FALSE(bad.insertion().feasible);
   EXPECT_FALSE(bad.insertion().message.empty());
