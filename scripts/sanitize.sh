@@ -44,14 +44,16 @@ cmake --build "$BUILD" -j"$JOBS"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1:detect_invalid_pointer_pairs=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$SUPP/ubsan.supp"
 export LSAN_OPTIONS="suppressions=$SUPP/lsan.supp:print_suppressions=0"
-# The tests run by binary, each binary in PGB_SANITIZE_SHARDS gtest shards (default 2), JOBS
+# The tests run by binary, each binary in PGB_SANITIZE_SHARDS gtest shards (default 1), JOBS
 # processes at a time: one process per test (as CTest runs them) would build a scene's context,
 # distance fields and reach map again for every test, which under the sanitizers is most of
-# the time. The slow tests above are left out by gtest's negative filter.
+# the time. So would every shard: with 2 shards, test_tasks and test_export each built the book
+# context twice (about 40 and 57 s each time). The slow tests above are left out by gtest's
+# negative filter.
 SLOW='IncludedWorlds.SeedFilesFitTheScenes:ComputedSurface.EqualsTheEdgeStretchesFoundByBruteForceIk:ComputedSurface.TheGapSearchKeepsEverySampleAndLeavesOnlyGapsTheWorldMakes:ComputedSurface.AReachableSurfaceRunsThroughTheBoxAGraspableOneDoesNot:ReachableSurface.*:GeometryJson.AReachableSurfaceWritesWhereTheBoxOccupiesIt:Transport.StartSetChompOnTheBookSeedsStaysOnTheSurface:PushArm.ReachMapDoesNotDependOnTheThreadCount:PushArm.ReachMapHasABitForEachOf64Headings:Runner.*:Jobs.*:DrillRun.*:Baselines.*:*EveryRrtConnect.*:Seeds.SampledStartsHoldTheObjectOnTheSurfaceAndRoundTrip:BadSeedsTable.CommittedSeedFilesLoad:BookDescent.*:SurfaceFeasibility.*:GeometryJson.TheMapIsZeroAtTheStartAndNoMoreThanTheCheapestGraspablePush:GeometryJson.APushIsAChainFromTheStartToTheTargetWhoseLengthsAddUp:Geometry.SeveralScenesAreWrittenInTheirOrder:ArmPushPlanner.*:Cli.WorldsThatBlockTheTaskExitWithCode1NamingWhatBlocks'
 FILTER="-$SLOW"
 if [[ "${PGB_SANITIZE_ALL:-0}" == "1" ]]; then FILTER='*'; fi
-SHARDS="${PGB_SANITIZE_SHARDS:-2}"
+SHARDS="${PGB_SANITIZE_SHARDS:-1}"
 LOGS="$BUILD/sanitize-logs"
 rm -rf "$LOGS"
 mkdir -p "$LOGS"
@@ -66,7 +68,7 @@ run_shard() {
   echo "sanitize: $(basename "$bin") shard $index/$SHARDS: exit $rc, $((SECONDS - t0)) s" >&2
 }
 export -f run_shard
-# The longest under the sanitizers (1-2 min a shard) first, so that no core idles at the end.
+# The longest under the sanitizers (1-2 min each) first, so that no core idles at the end.
 FIRST="test_tasks test_chomp test_export"
 for bin in $(printf "$BUILD/tests/%s\n" $FIRST) "$BUILD"/tests/test_*; do
   [[ -f "$bin" && -x "$bin" ]] || continue
