@@ -507,6 +507,15 @@ const Shape& supportBox(const YamlNode& n, const std::vector<CollisionObject>& w
   return obj->shapes[0];
 }
 
+// Whether R is a turn about z by a multiple of 90 degrees (within 1e-6 per entry).
+bool quarterTurnAboutZ(const Mat3& R) {
+  for (int k = 0; k < 4; ++k) {
+    const Mat3 Rk = Eigen::AngleAxisd(k * M_PI / 2, Vec3::UnitZ()).toRotationMatrix();
+    if ((R - Rk).cwiseAbs().maxCoeff() <= 1e-6) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 double supportYaw(const YamlNode& n, const std::vector<CollisionObject>& world) {
@@ -521,23 +530,13 @@ double supportYaw(const YamlNode& n, const std::vector<CollisionObject>& world) 
   // test, so that a support turned by a multiple of 90 degrees keeps the world frame.
   yaw -= (M_PI / 2) * std::round(yaw / (M_PI / 2));
   if (yaw <= -M_PI / 4) yaw += M_PI / 2;
-  bool aligned = false;
-  for (int k = 0; k < 4 && !aligned; ++k) {
-    const Mat3 Rk = Eigen::AngleAxisd(k * M_PI / 2, Vec3::UnitZ()).toRotationMatrix();
-    aligned = (R - Rk).cwiseAbs().maxCoeff() <= 1e-6;
-  }
-  return aligned ? 0.0 : yaw;
+  return quarterTurnAboutZ(R) ? 0.0 : yaw;
 }
 
 SupportSpec readSupport(const YamlNode& n, const std::vector<CollisionObject>& world) {
   const Shape& box = supportBox(n, world);
   const Mat3 R = box.pose.linear();
-  bool aligned = false;
-  for (int k = 0; k < 4 && !aligned; ++k) {
-    const Mat3 Rz = Eigen::AngleAxisd(k * M_PI / 2, Vec3::UnitZ()).toRotationMatrix();
-    aligned = (R - Rz).cwiseAbs().maxCoeff() <= 1e-6;
-  }
-  if (!aligned) {  // supportYaw() has turned the scene so that this holds
+  if (!quarterTurnAboutZ(R)) {  // supportYaw() has turned the scene so that this holds
     const Vec3 rpy = rpyFromRotation(R);
     n.fail("the id of a box rotated only about z by a multiple of 90 degrees",
            "its roll, pitch, yaw are " + formatNumbers({rpy.x(), rpy.y(), rpy.z()}) + " rad");

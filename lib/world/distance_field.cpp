@@ -99,20 +99,10 @@ struct Prepared {
   }
 };
 
-// The primitives' exact signed distances, for BrickSampler.
-struct PrimitiveSource {
-  const std::vector<Prepared>& prims;
-  std::size_t size() const { return prims.size(); }
-  double distance(int s, const Vec3& p) const {
-    return prims[static_cast<std::size_t>(s)].distance(p);
-  }
-};
-
 // One mesh's triangles in the world frame, each a source of its (unsigned) distance.
 struct TriangleSource {
   std::vector<Vec3> vertices;
   const std::vector<std::array<int, 3>>& triangles;
-  std::size_t size() const { return triangles.size(); }
   double distance(int t, const Vec3& p) const {
     const auto& tri = triangles[static_cast<std::size_t>(t)];
     return (closestPointOnTriangle(p, vertices[static_cast<std::size_t>(tri[0])],
@@ -191,11 +181,10 @@ Eigen::AlignedBox3d gridBox(const std::vector<Shape>& shapes, const SdfOptions& 
 // anywhere in it (nor in a part of it): dropping it leaves every voxel value exactly the min over
 // all shapes. A region's candidates are its parent's that survive this test, so the work per
 // region is its parent's candidates, and shapes far from a region are never looked at again.
-template <class Source>
 class BrickSampler {
  public:
-  BrickSampler(const Source& prims, const Eigen::Vector3i& n, const Vec3& origin, double res,
-               std::vector<float>& values)
+  BrickSampler(const std::vector<Prepared>& prims, const Eigen::Vector3i& n, const Vec3& origin,
+               double res, std::vector<float>& values)
       : prims_(prims), n_(n), origin_(origin), res_(res), values_(values) {}
 
   void sample(const Eigen::Vector3i& lo, const Eigen::Vector3i& hi,
@@ -206,7 +195,7 @@ class BrickSampler {
     std::vector<double> centre_dist(parent.size());
     double upper = kInf;
     for (size_t k = 0; k < parent.size(); ++k) {
-      centre_dist[k] = prims_.distance(parent[k], centre);
+      centre_dist[k] = prims_[static_cast<size_t>(parent[k])].distance(centre);
       upper = std::min(upper, centre_dist[k] + half_diag);
     }
     std::vector<int> candidates;
@@ -248,29 +237,48 @@ class BrickSampler {
         for (int i = lo.x(); i < hi.x(); ++i) {
           const Vec3 p = origin_ + Vec3(i, j, k) * res_;
           double d = kInf;
-          for (int s : candidates) d = std::min(d, prims_.distance(s, p));
+          for (int s : candidates) d = std::min(d, prims_[static_cast<size_t>(s)].distance(p));
           values_[row + static_cast<size_t>(i)] = static_cast<float>(d);
         }
       }
     }
   }
 
-  const Source& prims_;
+  const std::vector<Prepared>& prims_;
   const Eigen::Vector3i n_;
   const Vec3 origin_;
   const double res_;
   std::vector<float>& values_;
 };
 
-// A closed mesh's voxels inside it marked in `inside`: along each grid row (the line through
+// The voxels inside a closed mesh, over the voxels of its bounding box [lo, hi] (none when the
+// box misses the grid).
+struct InsideMask {
+  Eigen::Vector3i lo = Eigen::Vector3i::Zero(), hi = -Eigen::Vector3i::Ones();
+  std::vector<char> mask;
+  std::size_t index(int i, int j, int k) const {
+    const Eigen::Vector3i m = hi - lo + Eigen::Vector3i::Ones();
+    return static_cast<std::size_t>(i - lo.x()) +
+           static_cast<std::size_t>(m.x()) *
+               (static_cast<std::size_t>(j - lo.y()) +
+                static_cast<std::size_t>(m.y()) * static_cast<std::size_t>(k - lo.z()));
+  }
+  bool inside(int i, int j, int k) const {
+    if (i < lo.x() || i > hi.x() || j < lo.y() || j > hi.y() || k < lo.z() || k > hi.z())
+      return false;
+    return mask[index(i, j, k)] != 0;
+  }
+};
+
+// A closed mesh's voxels inside it: along each grid row (the line through
 // its voxel centres along x) the crossings with the triangles, found through 2-D bins over
 // (y, z), mark where the row is inside (odd crossings to the left). The row is moved off the
 // voxel centres by a few millionths of a voxel so that it passes through no edge or vertex of
 // the mesh; a row whose crossings still do not pair up is classified voxel by voxel by the
 // winding number instead.
-void markInside(const TriangleSource& src, const TriangleMesh& mesh, const Iso3& pose,
-                const Eigen::Vector3i& n, const Vec3& origin, double res,
-                std::vector<char>& inside) {
+InsideMask markInside(const TriangleSource& src, const TriangleMesh& mesh, const Iso3& pose,
+                      const Eigen::Vector3i& n, const Vec3& origin, double res) {
+  InsideMask out;
   Eigen::AlignedBox3d box;
   for (const Vec3& v : src.vertices) box.extend(v);
   const auto first = [&](int a) {
@@ -280,8 +288,13 @@ void markInside(const TriangleSource& src, const TriangleMesh& mesh, const Iso3&
     return std::min(n[a] - 1, static_cast<int>(std::floor((box.max()[a] - origin[a]) / res)));
   };
   const int i0 = first(0), i1 = last(0), j0 = first(1), j1 = last(1), k0 = first(2), k1 = last(2);
-  if (i0 > i1 || j0 > j1 || k0 > k1) return;
+  if (i0 > i1 || j0 > j1 || k0 > k1) return out;
+  out.lo = Eigen::Vector3i(i0, j0, k0);
+  out.hi = Eigen::Vector3i(i1, j1, k1);
   const int nj = j1 - j0 + 1, nk = k1 - k0 + 1;
+  out.mask.assign(static_cast<std::size_t>(i1 - i0 + 1) * static_cast<std::size_t>(nj) *
+                      static_cast<std::size_t>(nk),
+                  0);
   std::vector<std::vector<int>> bins(static_cast<std::size_t>(nj) * static_cast<std::size_t>(nk));
   for (std::size_t t = 0; t < src.triangles.size(); ++t) {
     Eigen::AlignedBox3d tb;
@@ -319,12 +332,10 @@ void markInside(const TriangleSource& src, const TriangleMesh& mesh, const Iso3&
         if (wa < 0.0 || wb < 0.0 || wc < 0.0) continue;
         xs.push_back(wa * a.x() + wb * b.x() + wc * c.x());
       }
-      const std::size_t row = static_cast<std::size_t>(n.x()) *
-                              (static_cast<std::size_t>(j) + static_cast<std::size_t>(n.y()) * k);
       if (xs.size() % 2 != 0) {
         for (int i = i0; i <= i1; ++i) {
           const Vec3 p = origin + Vec3(i, j, k) * res;
-          if (insideMesh(mesh, local * p)) inside[row + static_cast<std::size_t>(i)] = 1;
+          if (insideMesh(mesh, local * p)) out.mask[out.index(i, j, k)] = 1;
         }
         continue;
       }
@@ -333,10 +344,11 @@ void markInside(const TriangleSource& src, const TriangleMesh& mesh, const Iso3&
       for (int i = i0; i <= i1; ++i) {
         const double x = origin.x() + i * res;
         while (left < xs.size() && xs[left] < x) ++left;
-        if (left % 2 == 1) inside[row + static_cast<std::size_t>(i)] = 1;
+        if (left % 2 == 1) out.mask[out.index(i, j, k)] = 1;
       }
     }
   }
+  return out;
 }
 
 // The nearest triangle to p among those nearer than `best` (Eigen's BVMinimize over a KdBVH of
@@ -381,11 +393,8 @@ void addMesh(const Shape& s, const Eigen::Vector3i& n, const Vec3& origin, doubl
     ids[t] = static_cast<int>(t);
   }
   const Eigen::KdBVH<double, 3, int> tree(ids.begin(), ids.end(), boxes.begin(), boxes.end());
-  std::vector<char> inside;
-  if (mesh.closed) {
-    inside.assign(values.size(), 0);
-    markInside(src, mesh, s.pose, n, origin, res, inside);
-  }
+  const InsideMask inside =
+      mesh.closed ? markInside(src, mesh, s.pose, n, origin, res) : InsideMask{};
   const double half_shell = mesh.closed ? 0.0 : 0.5 * kOpenMeshThickness;
   for (int k = 0; k < n.z(); ++k) {
     for (int j = 0; j < n.y(); ++j) {
@@ -394,7 +403,7 @@ void addMesh(const Shape& s, const Eigen::Vector3i& n, const Vec3& origin, doubl
       int previous = 0;
       for (int i = 0; i < n.x(); ++i) {
         const std::size_t v = row + static_cast<std::size_t>(i);
-        const bool in = !inside.empty() && inside[v] != 0;
+        const bool in = inside.inside(i, j, k);
         const double bound = in ? kInf : static_cast<double>(values[v]) + half_shell;
         if (!(bound > 0.0)) continue;
         NearestTriangle q{src, boxes, origin + Vec3(i, j, k) * res, bound, -1};
@@ -484,8 +493,7 @@ DistanceField DistanceField::build(const std::vector<CollisionObject>& objects,
   if (!prims.empty()) {
     std::vector<int> all(prims.size());
     for (size_t s = 0; s < prims.size(); ++s) all[s] = static_cast<int>(s);
-    const PrimitiveSource source{prims};
-    BrickSampler<PrimitiveSource>(source, f.n_, f.bounds_.min(), f.res_, f.values_)
+    BrickSampler(prims, f.n_, f.bounds_.min(), f.res_, f.values_)
         .sample(Eigen::Vector3i::Zero(), f.n_, all);
   }
   for (const Shape* s : meshes) addMesh(*s, f.n_, f.bounds_.min(), f.res_, f.values_);
