@@ -224,12 +224,16 @@ int runAndWrite(const BatchRequest& req, const std::vector<SceneSetup*>& scenes,
   reporter.finish();
 
   manifest.extra["complete"] = !result.interrupted;
+  int ok = 0;
+  for (const RunRecord& r : result.records) ok += r.success ? 1 : 0;
+  const std::size_t runs = result.records.size();
+  // The outputs are made from the log, which holds these records too (and those of earlier
+  // invocations): not both copies at once, which was the batch's peak of memory.
+  std::vector<RunRecord>().swap(result.records);
   std::vector<RunRecord> all = readRunLog(log.path()).records;
   sortRecords(all, algorithmOrder(req.options));
   writeOutputs(dir, all, manifest);
-  int ok = 0;
-  for (const RunRecord& r : result.records) ok += r.success ? 1 : 0;
-  std::cerr << dir << ": " << result.records.size() << " runs, " << ok << " successful";
+  std::cerr << dir << ": " << runs << " runs, " << ok << " successful";
   if (batch.shard.count > 1) std::cerr << " (shard " << batch.shard.toString() << ")";
   std::cerr << "\n";
   if (result.interrupted) {

@@ -23,9 +23,11 @@ ContextOptions contextOptionsFor(TaskType task) {
   }
   if (task == TaskType::Drill) {
     o.spheres.include_static = true;
-    // The pedestal's box below the arm bases, covered to 2 cm, would add some thousand
-    // spheres (and self-collision pairs) that the arm does not approach.
+    // The pedestal's box below the arm bases (the iiwa's, and HERB's as in the book), covered
+    // to 2 cm, would add some thousand spheres (and self-collision pairs) that the arm does not
+    // approach.
     o.spheres.overrides["iiwa_base"] = {};
+    o.spheres.overrides["herb_base"] = {};
   }
   return o;
 }

@@ -10,6 +10,7 @@
 #include "chomp/optimizer.h"
 #include "drill/drill_cost.h"
 #include "experiment/drill.h"
+#include "records/runner_options.h"
 #include "scene/loader.h"
 #include "tasks/seeds.h"
 #include "tasks/transport.h"
@@ -154,8 +155,7 @@ struct DrillCase {
 
 void drillIterationBench(benchmark::State& state, bool start_cost) {
   DrillCase dc(start_cost);
-  pgb::ChompOptions o;
-  o.lambda = 1000.0;  // as configs/drill_*.yaml
+  const pgb::ChompOptions o = pgb::bench::drillChompDefaults();  // as configs/drill_*.yaml
   pgb::ChompWorkspace ws(dc.problem, o);
   pgb::MatX xi = dc.seed(o.n_points);
   const pgb::ChompCosts c0 = pgb::prepareIterations(ws, xi);
@@ -179,8 +179,7 @@ void drillIterationBench(benchmark::State& state, bool start_cost) {
 // 100 iterations from the seed (early stop disabled), the paper's "total planning time".
 void drillRunBench(benchmark::State& state, bool start_cost) {
   DrillCase dc(start_cost);
-  pgb::ChompOptions o;
-  o.lambda = 1000.0;
+  pgb::ChompOptions o = pgb::bench::drillChompDefaults();
   o.max_iterations = 100;
   o.relative_tolerance = 0.0;
   o.time_limit_s = 1e9;
@@ -193,6 +192,18 @@ void drillRunBench(benchmark::State& state, bool start_cost) {
   }
 }
 
+// Setting up one optimisation of the drill (the workspace: body and object spheres, the
+// self-collision pairs and their groups, the obstacle term's buffers, the metric), as every
+// drill run does twice (its optimisation and its score, transportCosts).
+void BM_ChompWorkspace_drill(benchmark::State& state) {
+  DrillCase dc(true);
+  const pgb::ChompOptions o = pgb::bench::drillChompDefaults();
+  for (auto _ : state) {
+    pgb::ChompWorkspace ws(dc.problem, o);
+    benchmark::DoNotOptimize(ws.spheres.data());
+  }
+}
+
 void BM_ChompIteration_drill_plain(benchmark::State& s) { drillIterationBench(s, false); }
 void BM_ChompIteration_drill_start_cost(benchmark::State& s) { drillIterationBench(s, true); }
 void BM_Chomp100_drill_plain(benchmark::State& s) { drillRunBench(s, false); }
@@ -200,6 +211,7 @@ void BM_Chomp100_drill_start_cost(benchmark::State& s) { drillRunBench(s, true);
 
 }  // namespace
 
+BENCHMARK(BM_ChompWorkspace_drill)->Name("BM_ChompWorkspace/drill")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ChompIteration_drill_plain)
     ->Name("BM_ChompIteration/drill_plain")
     ->Unit(benchmark::kMicrosecond);
