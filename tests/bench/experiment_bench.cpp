@@ -1,7 +1,8 @@
 // Whole parts of a run: the arms' reach map (built afresh, uncached), and one case of the main
 // job end to end on a scene whose shared parts (lattice, surface, distance fields) are built
-// before the timed loop: book_01's first seed (the four book algorithms) and drill_01's first
-// seed (Reconfiguration CHOMP with the drill's start cost, beta_f = 0.3, beta_d = 20).
+// before the timed loop: book_01's first seed (the four book algorithms), and drill_01's (the
+// iiwa) and drill_04's (HERB's WAM) first seed (Reconfiguration CHOMP with the drill's start
+// cost, beta_f = 0.3, beta_d = 20).
 #include <benchmark/benchmark.h>
 
 #include <map>
@@ -45,9 +46,11 @@ void caseOf(benchmark::State& state, const std::string& scene) {
 
 void BM_BookCase(benchmark::State& state) { caseOf(state, "book_01.yaml"); }
 void BM_DrillCase(benchmark::State& state) { caseOf(state, "drill_01.yaml"); }
+void BM_DrillCaseWam(benchmark::State& state) { caseOf(state, "drill_04.yaml"); }
 
 }  // namespace
 
 BENCHMARK(BM_ReachMap)->Arg(1)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_BookCase)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DrillCase)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DrillCaseWam)->Name("BM_DrillCase/wam")->Unit(benchmark::kMillisecond);
