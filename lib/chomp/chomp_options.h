@@ -27,7 +27,8 @@ struct ChompOptions {
   /// heading change times half its diagonal, to first order): the start's own step is capped
   /// separately from the transport's, so a steep start cost neither freezes the transport nor
   /// throws the start across its piece of the surface in one step. One lattice cell (1 cm):
-  /// the interpolated start cost is linear within a cell, not beyond. 0 = no cap.
+  /// the interpolated start cost is linear within a cell, not beyond. 0 = no cap (the drill's
+  /// defaults: its start cost is analytic, drillChompDefaults()).
   double max_start_step_m = 0.01;
   int max_iterations = 200;  ///< iterations of eq. 7/11 (accepted steps)
   /// Converged when the objective fell by at most relative_tolerance * |U_T| over the last
