@@ -11,24 +11,18 @@
 
 namespace pgb::bench {
 
-ContextOptions contextOptionsFor(TaskType task) {
+ContextOptions contextOptionsFor(TaskType /*task*/) {
+  // The same for both tasks, by the robot's structure: the links that do not move with the
+  // working arm are obstacles to it (the other arm: a grasp at the table's near edge puts the
+  // elbow beside the other arm's shoulder), but the base links below both arms' shoulders
+  // (HERB's base, with its base box, torso block and post; the iiwa's pedestal) are left out:
+  // covered to 2 cm they would add hundreds to thousands of spheres, and self-collision pairs,
+  // that the arm does not approach (HERB's drill runs: 2 561 spheres and 906 k pairs with them,
+  // 434 and 48 k without, every bundled record the same). The exact checker still checks them.
   ContextOptions o;
-  if (task == TaskType::Book) {
-    // The links that do not move with the transport arm (the other arm, the torso) are
-    // obstacles to it: a grasp at the table's near edge puts the elbow beside the other
-    // arm's shoulder. The base's box, below both arms' shoulders, is left out: covered to
-    // 2 cm it would add hundreds of spheres the arm does not approach over the table.
-    o.spheres.include_static = true;
-    o.spheres.overrides["herb_base"] = {};
-  }
-  if (task == TaskType::Drill) {
-    o.spheres.include_static = true;
-    // The pedestal's box below the arm bases (the iiwa's, and HERB's as in the book), covered
-    // to 2 cm, would add some thousand spheres (and self-collision pairs) that the arm does not
-    // approach.
-    o.spheres.overrides["iiwa_base"] = {};
-    o.spheres.overrides["herb_base"] = {};
-  }
+  o.spheres.include_static = true;
+  o.spheres.overrides["herb_base"] = {};
+  o.spheres.overrides["iiwa_base"] = {};
   return o;
 }
 

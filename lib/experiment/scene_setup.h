@@ -20,11 +20,11 @@
 
 namespace pgb::bench {
 
-/// The task context options of a task's runs: the defaults for the book; for the drill,
-/// CHOMP also sees the spheres of the links fixed to the chain's base (the pedestal and the
-/// other arm, held at q = 0 pointing up), which the book runs leave to the exact check:
-/// lifting the drill swings the elbow past the other arm. The iiwa platform's pedestal (link
-/// iiwa_base) gets no spheres (it is left to the exact check).
+/// The context options of a task's runs, the same for the book and the drill: CHOMP sees the
+/// spheres of the links fixed to the chain's base (the other arm, held where the scene holds
+/// it: the book's near-edge grasps and the drill's lift swing the elbow past it), but not those
+/// of the base links below the shoulders (HERB's `herb_base` with its torso, the iiwa's
+/// pedestal `iiwa_base`), which are left to the exact check.
 ContextOptions contextOptionsFor(TaskType task);
 
 class SceneSetup {
