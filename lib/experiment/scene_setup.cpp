@@ -11,7 +11,7 @@
 
 namespace pgb::bench {
 
-ContextOptions contextOptionsFor(TaskType /*task*/) {
+ContextOptions runContextOptions() {
   // The same for both tasks, by the robot's structure: the links that do not move with the
   // working arm are obstacles to it (the other arm: a grasp at the table's near edge puts the
   // elbow beside the other arm's shoulder), but the base links below both arms' shoulders
@@ -34,7 +34,7 @@ std::unique_ptr<TaskContext> makeContext(const std::string& scene_file,
                                          const RunnerOptions& options,
                                          const std::optional<ContextOptions>& context) {
   Scene scene = loadScene(scene_file);
-  ContextOptions c = context ? *context : contextOptionsFor(scene.task);
+  ContextOptions c = context ? *context : runContextOptions();
   if (!context) {
     copyFields(options.context, c, ContextOptions::fields());
     copyFields(options.context.spheres, c.spheres, SphereOptions::fields());

@@ -20,18 +20,18 @@
 
 namespace pgb::bench {
 
-/// The context options of a task's runs, the same for the book and the drill: CHOMP sees the
+/// The context options of every run, the same for the book and the drill: CHOMP sees the
 /// spheres of the links fixed to the chain's base (the other arm, held where the scene holds
 /// it: the book's near-edge grasps and the drill's lift swing the elbow past it), but not those
 /// of the base links below the shoulders (HERB's `herb_base` with its torso, the iiwa's
 /// pedestal `iiwa_base`), which are left to the exact check.
-ContextOptions contextOptionsFor(TaskType task);
+ContextOptions runContextOptions();
 
 class SceneSetup {
  public:
   /// Loads the scene and its seed file (default: seeds/<scene name>.yaml beside the scene
   /// file); bad input is an InputError. `context` configures the task context (body spheres,
-  /// distance field, IK); default: contextOptionsFor() the scene's task.
+  /// distance field, IK); default: runContextOptions().
   SceneSetup(const std::string& scene_file, const RunnerOptions& options,
              const std::string& seeds_file = "",
              const std::optional<ContextOptions>& context = std::nullopt);

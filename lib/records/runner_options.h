@@ -140,7 +140,7 @@ struct RunnerOptions {
   /// The arm following a push (config map `push_arm`; its threads are the runner's).
   PushArmOptions push_arm;
   /// The task context: body spheres, distance fields, IK (config map `context` with maps
-  /// spheres, sdf, ik). The fields the task sets (experiment/algorithms.h contextOptionsFor)
+  /// spheres, sdf, ik). The fields every run sets (experiment/scene_setup.h runContextOptions)
   /// are not in the config.
   ContextOptions context;
 

@@ -26,7 +26,7 @@ struct SphereOptions {
   /// Generate spheres for links attached to frame 0 (static links) too.
   bool include_static = false;
   /// tolerance_m, as the config's `context.spheres` map names it (overrides and
-  /// include_static are set by the task: experiment/algorithms.h contextOptionsFor).
+  /// include_static are set for every run: experiment/scene_setup.h runContextOptions).
   static const OptionTable<SphereOptions>& fields();
   /// Throws InputError naming the field when an option is out of range.
   void validate() const;

@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "scene/yaml_reader.h"
+#include "tasks/scoring_workspaces.h"
 
 namespace pgb {
 
@@ -35,7 +36,8 @@ TaskContext::TaskContext(Scene scene, const ContextOptions& options)
     : scene_(std::move(scene)),
       options_(options),
       model_(RobotModel::fromUrdfFile(scene_.robot.urdf, scene_.robot.base_link,
-                                      scene_.robot.tip_link)) {
+                                      scene_.robot.tip_link)),
+      scoring_(std::make_unique<ScoringWorkspaces>()) {
   options_.validate();
   model_.setBasePose(scene_.robot.base_pose);
 
@@ -254,7 +256,10 @@ const TaskContext::DistanceFields& TaskContext::fields() const {
   return *fields_;
 }
 
+TaskContext::~TaskContext() = default;
+
 void TaskContext::releaseDistanceFields() {
+  scoring_->clear();
   fields_->released = true;
   fields_->all = DistanceField{};
   fields_->without_support = DistanceField{};

@@ -19,6 +19,8 @@
 
 namespace pgb {
 
+class ScoringWorkspaces;
+
 struct ContextOptions {
   SphereOptions spheres;
   SdfOptions sdf;
@@ -61,6 +63,9 @@ class TaskContext {
   /// when the scene asks for a computed constraint surface and no side has a pose on it. A
   /// computed surface's pieces become scene().constraint.
   TaskContext(Scene scene, const ContextOptions& options);
+  ~TaskContext();
+  TaskContext(const TaskContext&) = delete;
+  TaskContext& operator=(const TaskContext&) = delete;
 
   const Scene& scene() const { return scene_; }
   const RobotModel& model() const { return model_; }
@@ -78,9 +83,12 @@ class TaskContext {
   /// The support alone, on the same grid: what the object's spheres measure their resting
   /// clearance against (chomp/obstacle_cost.h).
   const DistanceField& sdfSupport() const { return fields().support; }
-  /// Frees the distance fields (a batch, once the scene's last case has run); asking for
-  /// one afterwards throws std::logic_error. Not to be called while another thread uses them.
+  /// Frees the distance fields (a batch, once the scene's last case has run), and the
+  /// scoring workspaces that point into them; asking for one afterwards throws
+  /// std::logic_error. Not to be called while another thread uses them.
   void releaseDistanceFields();
+  /// The workspaces transportCosts() scores on, kept for reuse (tasks/scoring_workspaces.h).
+  ScoringWorkspaces& scoringWorkspaces() const { return *scoring_; }
   /// Exact checker of the transport: robot, world and the object held by the hand.
   const CollisionChecker& checker() const { return *checker_; }
   /// The same but for the held object against the world's bodies (which it may overlap):
@@ -139,6 +147,7 @@ class TaskContext {
   std::unique_ptr<DistanceFields> fields_ = std::make_unique<DistanceFields>();
   std::unique_ptr<CollisionChecker> checker_;
   std::unique_ptr<CollisionChecker> reach_checker_;
+  std::unique_ptr<ScoringWorkspaces> scoring_;
   std::optional<SurfaceKind> surface_kind_;
   std::vector<PushArm> push_arms_;
   GoalSolution goal_;

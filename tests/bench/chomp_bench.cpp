@@ -138,7 +138,7 @@ struct DrillCase {
   }
   static const pgb::TaskContext& context() {
     static const pgb::TaskContext c(pgb::loadScene(PGB_SOURCE_DIR "/scenes/drill_01.yaml"),
-                                    pgb::bench::contextOptionsFor(pgb::TaskType::Drill));
+                                    pgb::bench::runContextOptions());
     return c;
   }
   pgb::DrillCostParams params() const {

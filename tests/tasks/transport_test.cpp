@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "book_context.h"
+#include "chomp/chomp_workspace.h"
 #include "chomp/optimizer.h"
 #include "tasks/seeds.h"
 
@@ -41,6 +42,39 @@ TEST(Transport, StartSetChompOnTheBookSeedsStaysOnTheSurface) {
   // The straight seeds drive the book into the table: the optimizer had work to do.
   EXPECT_EQ(seed_collides, static_cast<int>(set.seeds.size()));
   EXPECT_GE(free, 6) << free << " collision-free: below the recorded figure";
+}
+
+// transportCosts() scores on workspaces it keeps for reuse: every score equals the one a
+// workspace built for it alone gives, bit for bit, whatever was scored before on the kept
+// workspace (other trajectories, other lengths, other weights).
+TEST(Transport, ScoresOnKeptWorkspacesEqualScoresOnFreshOnes) {
+  const TaskContext& ctx = testing::bookContext();
+  const SeedSet set = loadSeeds(std::string(PGB_SOURCE_DIR) + "/scenes/seeds/book_01.yaml", ctx);
+  ASSERT_GE(set.seeds.size(), 3u);
+  ChompOptions a, b;
+  b.obstacle_weight = 50.0;
+  b.self_epsilon_m = 0.06;
+  struct Case {
+    const ChompOptions* options;
+    int seed, points;
+  };
+  // The same options and lengths again after others: the kept workspaces are reused.
+  const Case cases[] = {{&a, 0, 101}, {&a, 1, 101}, {&b, 1, 101}, {&a, 2, 31}, {&a, 0, 101},
+                        {&b, 2, 101}, {&a, 1, 31},  {&b, 0, 101}, {&a, 2, 101}};
+  for (const Case& c : cases) {
+    const Seed& seed = set.seeds.at(static_cast<size_t>(c.seed));
+    const MatX xi = straightLine(seed.start, set.goal, c.points);
+    ChompOptions o = *c.options;
+    o.n_points = c.points;
+    ChompWorkspace fresh(transportProblem(ctx, -1, nullptr), o);
+    const ChompCosts want = fresh.evaluate(xi, nullptr);
+    const ChompCosts got = transportCosts(ctx, *c.options, xi);
+    EXPECT_EQ(got.smoothness, want.smoothness) << "seed " << c.seed << ", " << c.points;
+    EXPECT_EQ(got.obstacle, want.obstacle) << "seed " << c.seed << ", " << c.points;
+    EXPECT_EQ(got.self, want.self) << "seed " << c.seed << ", " << c.points;
+    EXPECT_EQ(got.start, 0.0);
+    EXPECT_GT(got.obstacle, 0.0);  // the straight seeds drive the book into the table
+  }
 }
 
 }  // namespace
