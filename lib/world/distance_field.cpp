@@ -251,22 +251,21 @@ class BrickSampler {
   std::vector<float>& values_;
 };
 
-// The voxels inside a closed mesh, over the voxels of its bounding box [lo, hi] (none when the
-// box misses the grid).
+// The voxels inside a closed mesh, over the voxels of its bounding box (empty when the box
+// misses the grid).
 struct InsideMask {
-  Eigen::Vector3i lo = Eigen::Vector3i::Zero(), hi = -Eigen::Vector3i::Ones();
+  Eigen::AlignedBox3i box;  // voxel indices, both corners included; empty by default
   std::vector<char> mask;
   std::size_t index(int i, int j, int k) const {
-    const Eigen::Vector3i m = hi - lo + Eigen::Vector3i::Ones();
-    return static_cast<std::size_t>(i - lo.x()) +
+    const Eigen::Vector3i m = box.sizes() + Eigen::Vector3i::Ones();
+    const Eigen::Vector3i d = Eigen::Vector3i(i, j, k) - box.min();
+    return static_cast<std::size_t>(d.x()) +
            static_cast<std::size_t>(m.x()) *
-               (static_cast<std::size_t>(j - lo.y()) +
-                static_cast<std::size_t>(m.y()) * static_cast<std::size_t>(k - lo.z()));
+               (static_cast<std::size_t>(d.y()) +
+                static_cast<std::size_t>(m.y()) * static_cast<std::size_t>(d.z()));
   }
   bool inside(int i, int j, int k) const {
-    if (i < lo.x() || i > hi.x() || j < lo.y() || j > hi.y() || k < lo.z() || k > hi.z())
-      return false;
-    return mask[index(i, j, k)] != 0;
+    return box.contains(Eigen::Vector3i(i, j, k)) && mask[index(i, j, k)] != 0;
   }
 };
 
@@ -289,8 +288,7 @@ InsideMask markInside(const TriangleSource& src, const TriangleMesh& mesh, const
   };
   const int i0 = first(0), i1 = last(0), j0 = first(1), j1 = last(1), k0 = first(2), k1 = last(2);
   if (i0 > i1 || j0 > j1 || k0 > k1) return out;
-  out.lo = Eigen::Vector3i(i0, j0, k0);
-  out.hi = Eigen::Vector3i(i1, j1, k1);
+  out.box = Eigen::AlignedBox3i(Eigen::Vector3i(i0, j0, k0), Eigen::Vector3i(i1, j1, k1));
   const int nj = j1 - j0 + 1, nk = k1 - k0 + 1;
   out.mask.assign(static_cast<std::size_t>(i1 - i0 + 1) * static_cast<std::size_t>(nj) *
                       static_cast<std::size_t>(nk),
