@@ -194,7 +194,8 @@ void drillRunBench(benchmark::State& state, bool start_cost) {
 
 // Setting up one optimisation of the drill (the workspace: body and object spheres, the
 // self-collision pairs and their groups, the obstacle term's buffers, the metric), as every
-// drill run does twice (its optimisation and its score, transportCosts).
+// drill run does for its optimisation (its score, transportCosts, reuses a workspace the
+// context keeps: tasks/scoring_workspaces.h).
 void BM_ChompWorkspace_drill(benchmark::State& state) {
   DrillCase dc(true);
   const pgb::ChompOptions o = pgb::bench::drillChompDefaults();
