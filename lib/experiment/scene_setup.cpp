@@ -28,7 +28,7 @@ ContextOptions runContextOptions() {
 
 namespace {
 
-// The scene's task context: `context`, or the task's defaults with the config's fields over
+// The scene's task context: `context`, or runContextOptions() with the config's fields over
 // them (spheres' overrides, static links).
 std::unique_ptr<TaskContext> makeContext(const std::string& scene_file,
                                          const RunnerOptions& options,

@@ -259,8 +259,8 @@ const TaskContext::DistanceFields& TaskContext::fields() const {
 TaskContext::~TaskContext() = default;
 
 void TaskContext::releaseDistanceFields() {
-  scoring_->clear();
   fields_->released = true;
+  scoring_->close();
   fields_->all = DistanceField{};
   fields_->without_support = DistanceField{};
   fields_->support = DistanceField{};

@@ -1,5 +1,6 @@
 // TaskContext: what every algorithm needs from a scene, built once per scene and
-// shared read-only between threads: the robot model placed in the world, the
+// shared between threads (read-only but for internally synchronised caches: the distance
+// fields, built on first use, and the scoring workspaces): the robot model placed in the world, the
 // grasp, the carried object, the body spheres, the distance field, the exact
 // collision checker and the common goal configuration.
 #pragma once

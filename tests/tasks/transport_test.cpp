@@ -6,6 +6,8 @@
 #include "book_context.h"
 #include "chomp/chomp_workspace.h"
 #include "chomp/optimizer.h"
+#include "scene/loader.h"
+#include "tasks/scoring_workspaces.h"
 #include "tasks/seeds.h"
 
 namespace pgb {
@@ -44,21 +46,23 @@ TEST(Transport, StartSetChompOnTheBookSeedsStaysOnTheSurface) {
   EXPECT_GE(free, 6) << free << " collision-free: below the recorded figure";
 }
 
-// transportCosts() scores on workspaces it keeps for reuse: every score equals the one a
-// workspace built for it alone gives, bit for bit, whatever was scored before on the kept
-// workspace (other trajectories, other lengths, other weights).
+// transportCosts() scores on workspaces the context keeps for reuse: every score equals the
+// one a workspace built for it alone (with the full options) gives, bit for bit, after the kept
+// workspace scored other trajectories; a workspace is kept per length and weighting, so the
+// nine scores below use three.
 TEST(Transport, ScoresOnKeptWorkspacesEqualScoresOnFreshOnes) {
-  const TaskContext& ctx = testing::bookContext();
+  const Scene scene = loadScene(std::string(PGB_SOURCE_DIR) + "/scenes/book_01.yaml");
+  TaskContext ctx(scene, ContextOptions{});  // its own: no other test's kept workspaces
   const SeedSet set = loadSeeds(std::string(PGB_SOURCE_DIR) + "/scenes/seeds/book_01.yaml", ctx);
   ASSERT_GE(set.seeds.size(), 3u);
   ChompOptions a, b;
   b.obstacle_weight = 50.0;
   b.self_epsilon_m = 0.06;
+  a.max_iterations = 7;  // not read by a score: the same kept workspace as the defaults'
   struct Case {
     const ChompOptions* options;
     int seed, points;
   };
-  // The same options and lengths again after others: the kept workspaces are reused.
   const Case cases[] = {{&a, 0, 101}, {&a, 1, 101}, {&b, 1, 101}, {&a, 2, 31}, {&a, 0, 101},
                         {&b, 2, 101}, {&a, 1, 31},  {&b, 0, 101}, {&a, 2, 101}};
   for (const Case& c : cases) {
@@ -75,6 +79,34 @@ TEST(Transport, ScoresOnKeptWorkspacesEqualScoresOnFreshOnes) {
     EXPECT_EQ(got.start, 0.0);
     EXPECT_GT(got.obstacle, 0.0);  // the straight seeds drive the book into the table
   }
+  EXPECT_EQ(ctx.scoringWorkspaces().kept(), 3u);
+  // Released fields: nothing is kept, and a score is an error, not a read of freed fields.
+  ctx.releaseDistanceFields();
+  EXPECT_EQ(ctx.scoringWorkspaces().kept(), 0u);
+  const MatX xi = straightLine(set.seeds[0].start, set.goal, 101);
+  EXPECT_THROW(transportCosts(ctx, a, xi), std::logic_error);
+}
+
+// What the reuse rests on: one workspace's evaluation of a trajectory does not depend on what it
+// evaluated before (values and gradients, bit for bit).
+TEST(Transport, AWorkspaceEvaluatesATrajectoryAsAFreshOneDoes) {
+  const TaskContext& ctx = testing::bookContext();
+  const SeedSet set = loadSeeds(std::string(PGB_SOURCE_DIR) + "/scenes/seeds/book_01.yaml", ctx);
+  ASSERT_GE(set.seeds.size(), 2u);
+  const ChompOptions o;
+  const ChompProblem p = transportProblem(ctx, set.seeds[1].point.surface, nullptr);
+  const MatX x1 = straightLine(set.seeds[0].start, set.goal, o.n_points);
+  const MatX x2 = straightLine(set.seeds[1].start, set.goal, o.n_points);
+  ChompWorkspace used(p, o), fresh(p, o);
+  MatX g_used(o.n_points, ctx.model().dof()), g_fresh = g_used;
+  used.evaluate(x1, &g_used);
+  const ChompCosts u = used.evaluate(x2, &g_used);
+  const ChompCosts f = fresh.evaluate(x2, &g_fresh);
+  EXPECT_EQ(u.total(), f.total());
+  EXPECT_EQ(u.obstacle, f.obstacle);
+  EXPECT_EQ(u.self, f.self);
+  EXPECT_TRUE(g_used == g_fresh);
+  EXPECT_EQ(used.evaluate(x1, nullptr).total(), fresh.evaluate(x1, nullptr).total());
 }
 
 }  // namespace
