@@ -149,6 +149,10 @@ UrdfChain readRobot(const YamlNode& r, const std::string& base_dir, RobotSpec* r
     case UrdfChain::Status::UnsupportedJoint:
       tip.fail("a chain of revolute, continuous, prismatic or fixed joints", chain.message);
   }
+  // An arm needs a joint to move: a tip fixed to the base (its mount) has none.
+  if (chain.joints.empty())
+    tip.fail("a link with a movable joint between it and base_link " + robot->base_link,
+             "0 movable joints");
   if (auto h = r.find("home")) robot->home = readConfiguration(*h, chain);
   if (auto pt = r.find("push_tip_links")) {
     if (!pt->isSequence() || pt->size() == 0) pt->fail("a list of link names");
@@ -156,6 +160,9 @@ UrdfChain readRobot(const YamlNode& r, const std::string& base_dir, RobotSpec* r
       const std::string name = nonEmptyString(n, "a link name");
       const UrdfChain c = urdfChain(robot->urdf, robot->base_link, name);
       if (c.status != UrdfChain::Status::Ok) n.fail("a link below base_link", c.message);
+      if (c.joints.empty())
+        n.fail("a link with a movable joint between it and base_link " + robot->base_link,
+               "0 movable joints");
       robot->push_tip_links.push_back(name);
     }
   }

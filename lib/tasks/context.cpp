@@ -83,13 +83,29 @@ TaskContext::TaskContext(Scene scene, const ContextOptions& options)
   if (scene_.goal.configuration) {
     goal_.q = *scene_.goal.configuration;
     const Iso3 o = objectPose(goal_.q, data);
-    const double err =
-        (o.translation() - scene_.goal.transportPose().translation()).norm() +
+    const double pos_err = (o.translation() - scene_.goal.transportPose().translation()).norm();
+    const double rot_err =
         rotationLog(o.linear() * scene_.goal.transportPose().linear().transpose()).norm();
-    goal_.reachable = model_.withinLimits(goal_.q) && err < 1e-3;
-    goal_.collision_free = !checker_->check(goal_.q, data).collision;
-    if (!goal_.reachable)
-      goal_.message = "goal.configuration does not hold the object at the goal pose";
+    const double err = pos_err + rot_err;
+    const bool within = model_.withinLimits(goal_.q);
+    goal_.reachable = within && err < 1e-3;
+    // Collision-free is of a reachable goal only (GoalSolution).
+    goal_.collision_free = goal_.reachable && !checker_->check(goal_.q, data).collision;
+    if (!within) {
+      goal_.message = "goal.configuration is outside the joint limits";
+      for (int j = 0; j < model_.dof(); ++j)
+        if (!(goal_.q[j] >= model_.lowerLimits()[j] && goal_.q[j] <= model_.upperLimits()[j])) {
+          goal_.message += ": joint " + std::to_string(j + 1) + " (" +
+                           model_.joints()[static_cast<size_t>(j)].name + ") at " +
+                           formatNumber(goal_.q[j]) + " rad, limits [" +
+                           formatNumber(model_.lowerLimits()[j]) + ", " +
+                           formatNumber(model_.upperLimits()[j]) + "]";
+          break;
+        }
+    } else if (!goal_.reachable) {
+      goal_.message = "goal.configuration does not hold the object at the goal pose (it holds it " +
+                      formatNumber(pos_err) + " m and " + formatNumber(rot_err) + " rad from it)";
+    }
   } else {
     goal_ = solveGrasp(scene_.goal.transportPose(), seed, rng, data, options_.goal_attempts);
   }

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
 #include "book_context.h"
 #include "robot/kinematics.h"
@@ -57,6 +58,45 @@ TEST(Insertion, FollowsTheStraightApproachIntoTheSlot) {
   const TaskContext bad(blocked, ContextOptions{});
   EXPECT_FALSE(bad.insertion().feasible);
   EXPECT_FALSE(bad.insertion().message.empty());
+}
+
+// A scene's goal.configuration is the transport's goal only when it is within the joint limits
+// and holds the object at the goal pose; else the goal is unreachable (validate exits 1, no
+// run starts) with the reason.
+TEST(GoalConfiguration, IsCheckedAgainstTheLimitsAndTheGoalPose) {
+  const TaskContext& ctx = testing::bookContext();
+  const auto contextWith = [&](const VecX& q) {
+    Scene s = loadScene(std::string(PGB_SOURCE_DIR) + "/scenes/book_01.yaml");
+    s.computed_surface.reset();  // as above: no IK search for the surface
+    s.constraint = ctx.scene().constraint;
+    s.goal.configuration = q;
+    return std::make_unique<TaskContext>(std::move(s), ContextOptions{});
+  };
+  // The IK goal given as the configuration: the same goal.
+  const auto same = contextWith(ctx.goal().q);
+  EXPECT_TRUE(same->goal().reachable);
+  EXPECT_TRUE(same->goal().collision_free);
+  EXPECT_TRUE(same->goal().q == ctx.goal().q);
+
+  VecX out = ctx.goal().q;
+  out[3] = 100.0;
+  const auto beyond = contextWith(out);
+  EXPECT_FALSE(beyond->goal().reachable);
+  EXPECT_FALSE(beyond->goal().collision_free);
+  EXPECT_NE(beyond->goal().message.find("outside the joint limits: joint 4"), std::string::npos)
+      << beyond->goal().message;
+
+  // Within the limits, the hand elsewhere (0.75 m and 1.6 rad from the goal pose).
+  VecX elsewhere(7);
+  elsewhere << 0.2, 1.0, 0.0, 1.5, 0.0, 0.3, 0.0;
+  ASSERT_TRUE(ctx.model().withinLimits(elsewhere));
+  const auto away = contextWith(elsewhere);
+  EXPECT_FALSE(away->goal().reachable);
+  EXPECT_FALSE(away->goal().collision_free);
+  EXPECT_NE(away->goal().message.find("does not hold the object at the goal pose"),
+            std::string::npos)
+      << away->goal().message;
+  EXPECT_FALSE(away->insertion().feasible);
 }
 
 }  // namespace
