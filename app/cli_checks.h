@@ -1,6 +1,7 @@
 // Checks of command-line values that CLI11 lets through: a number must be finite (CLI11
 // reads "nan" and "inf" as doubles) and a seed a plain non-negative integer (CLI11 wraps "-1"
-// around to 2^64 - 1). A value that fails is a usage error (exit 2) naming the option.
+// around to 2^64 - 1) and a path not empty (an unset shell variable, `--config "$CFG"`, would
+// otherwise run the defaults). A value that fails is a usage error (exit 2) naming the option.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -29,6 +30,15 @@ inline CLI::Validator nonNegativeInteger() {
       [](std::string& s) -> std::string {
         const bool digits = !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
         return digits ? std::string() : "expected a non-negative integer, got " + s;
+      },
+      "");
+}
+
+/// A path: not the empty string.
+inline CLI::Validator nonEmptyPath() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        return s.empty() ? std::string("expected a path, got an empty string") : std::string();
       },
       "");
 }

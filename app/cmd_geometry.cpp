@@ -51,7 +51,7 @@ const CommandRegistrar kGeometryRegistrar(
       sub.add_flag("--plain-lattice", a->plain_lattice,
                    "do not restrict the lattice to the sides an arm can push (default: as the "
                    "runs of --run were made, else restricted, as configs/book.yaml)");
-      sub.add_option("--out", *out, "write the JSON here instead of stdout");
+      sub.add_option("--out", *out, "write the JSON here instead of stdout")->check(nonEmptyPath());
       return [a, out] {
         // The reach map is the same for any thread count: use every core.
         a->threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

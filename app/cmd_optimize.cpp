@@ -7,6 +7,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "app/cli_checks.h"
 #include "app/command.h"
 #include "app/json_output.h"
 #include "batch/batch.h"
@@ -64,14 +65,16 @@ const CommandRegistrar kOptimizeRegistrar(
       auto a = std::make_shared<OptimizeArgs>();
       sub.add_option("scene", a->scene, "scene YAML file")->required();
       sub.add_option("--seed", a->seed, "seed index in the seed file")->required();
-      sub.add_option("--config", a->config, "runner options, as for run (e.g. configs/book.yaml)");
+      sub.add_option("--config", a->config, "runner options, as for run (e.g. configs/book.yaml)")
+          ->check(nonEmptyPath());
       sub.add_option("--algorithm", a->algorithm,
                      "an algorithm of run but best_of (default startset_chomp)");
       sub.add_option("--protocol", a->protocol, "single (default) | equal_iterations");
       CLI::Option* alpha = sub.add_option("--alpha", a->alpha,
                                           "cost weighting alpha in [0, 1] (overrides the config)");
       sub.add_option("--seeds", a->seeds, "seed file (default: scenes/seeds/<scene>.yaml)");
-      sub.add_option("--out", a->out, "write the JSON here instead of stdout");
+      sub.add_option("--out", a->out, "write the JSON here instead of stdout")
+          ->check(nonEmptyPath());
       return [a, alpha] {
         a->alpha_given = alpha->count() > 0;
         return runOptimize(*a);

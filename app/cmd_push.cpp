@@ -99,10 +99,12 @@ const CommandRegistrar kPushRegistrar(
                      "least-cost graspable pose on the constraint surface")
           ->delimiter(',')
           ->check(finiteNumber());
-      sub.add_option("--out", a->out, "write the JSON here instead of stdout");
+      sub.add_option("--out", a->out, "write the JSON here instead of stdout")
+          ->check(nonEmptyPath());
       sub.add_option("--config", a->config,
                      "runner options, as for run: the push, push_arm, context and "
-                     "arm_aware_push settings of the runs");
+                     "arm_aware_push settings of the runs")
+          ->check(nonEmptyPath());
       CLI::Option* rng = sub.add_option("--rng-seed", a->rng_seed,
                                         "master seed of the IK draws (overrides the config's)")
                              ->check(nonNegativeInteger());

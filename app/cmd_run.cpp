@@ -12,6 +12,7 @@
 
 #include "analysis/outputs.h"
 #include "app/batch_request.h"
+#include "app/cli_checks.h"
 #include "app/command.h"
 #include "core/error.h"
 #include "records/run_dir.h"
@@ -94,8 +95,10 @@ const CommandRegistrar kRunRegistrar(
     [](CLI::App& sub) -> std::function<int()> {
       auto a = std::make_shared<RunArgs>();
       sub.add_option("scenes", a->scenes, "scene YAML files")->required();
-      sub.add_option("--config", a->config, "runner options (e.g. configs/book.yaml)");
-      sub.add_option("--out", a->out, "run directory (default out/<UTC timestamp>)");
+      sub.add_option("--config", a->config, "runner options (e.g. configs/book.yaml)")
+          ->check(nonEmptyPath());
+      sub.add_option("--out", a->out, "run directory (default out/<UTC timestamp>)")
+          ->check(nonEmptyPath());
       sub.add_option("--protocol", a->protocol,
                      "single | time_matched (restarts until the slowest first run's time) | "
                      "alpha_sweep (every alpha of the config's alphas) | equal_iterations");

@@ -46,7 +46,8 @@ const CommandRegistrar kSeedsRegistrar(
       sub.add_option("--count", a->count, "number of seeds (default 14)");
       sub.add_option("--rng-seed", a->rng_seed, "master seed (default 1)")
           ->check(nonNegativeInteger());
-      sub.add_option("--out", a->out, "output file (default: scenes/seeds/<scene>.yaml)");
+      sub.add_option("--out", a->out, "output file (default: scenes/seeds/<scene>.yaml)")
+          ->check(nonEmptyPath());
       return [a] { return runSeeds(*a); };
     });
 

@@ -13,6 +13,7 @@
 
 #include "analysis/outputs.h"
 #include "app/batch_request.h"
+#include "app/cli_checks.h"
 #include "app/command.h"
 #include "app/json_output.h"
 #include "batch/sweep.h"
@@ -96,7 +97,8 @@ const CommandRegistrar kSweepRegistrar(
       sub.add_option("sweep", a->file,
                      "sweep file (lib/batch/sweep.h; e.g. configs/sweep_example.yaml)")
           ->required();
-      sub.add_option("--out", a->out, "sweep directory (default out/sweep-<UTC timestamp>)");
+      sub.add_option("--out", a->out, "sweep directory (default out/sweep-<UTC timestamp>)")
+          ->check(nonEmptyPath());
       CLI::Option* jobs = sub.add_option("--jobs,-j", a->jobs,
                                          "cases run in parallel (default: the number of cores)");
       sub.add_option("--shard", a->shard, "run only shard I of N of every point (I from 0)");

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "app/cli_checks.h"
 #include "app/command.h"
 #include "core/error.h"
 #include "experiment/drill_torque_report.h"
@@ -107,7 +108,8 @@ const CommandRegistrar kValidateRegistrar(
                    "15 degrees) and the best pure rotation about its o_s");
       sub.add_option("--config", a->config,
                      "runner options, as for run: the push and push_arm settings of --surface, "
-                     "and context.surface (which constraint surface is printed)");
+                     "and context.surface (which constraint surface is printed)")
+          ->check(nonEmptyPath());
       return [a] { return runValidate(*a); };
     });
 

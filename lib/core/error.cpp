@@ -17,8 +17,10 @@ std::string printable(const std::string& text) {
   out.reserve(text.size());
   for (const char ch : text) {
     const auto c = static_cast<unsigned char>(ch);
-    if (c >= 0x20 && c != 0x7f) {
-      out += ch;  // printable ASCII, and the bytes of UTF-8 sequences as they are
+    if ((c >= 0x20 && c != 0x7f) || c == '\n') {
+      // Printable ASCII, the bytes of UTF-8 sequences as they are, and line breaks (the
+      // tool's messages list differences one per line).
+      out += ch;
     } else {
       static const char kHex[] = "0123456789abcdef";
       out += "\\x";

@@ -27,8 +27,9 @@ struct SourceLocation {
 };
 
 /// Thrown for any malformed user input (scene, seed, config or sweep file, CLI value).
-/// Text with every control byte (below 0x20, and 0x7f) written as \xNN: input quoted in a
-/// message (a binary file's bytes) can neither cut it at a NUL nor break the terminal.
+/// Text with every control byte but the line break (below 0x20, and 0x7f) written as \xNN:
+/// input quoted in a message (a binary file's bytes) can neither cut it at a NUL nor break the
+/// terminal; a message of several lines keeps them.
 std::string printable(const std::string& text);
 
 /// A well-formed input whose world leaves the task impossible (every graspable pose of the

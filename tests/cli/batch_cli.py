@@ -345,6 +345,15 @@ def test_usage():
         p = run(out, *bad, expect=2)
         check(what in p.stderr, f"{bad}: {p.stderr}")
         check(not os.path.exists(out), f"{bad}: created {out}")
+    # An empty path (an unset shell variable) is bad usage, not the defaults.
+    for argv in (["run", SCENES[0], "--config", "", "--out", out],
+                 ["run", SCENES[0], "--out", ""],
+                 ["validate", SCENES[0], "--config", ""],
+                 ["sweep", "configs/sweep_example.yaml", "--out", ""]):
+        p = subprocess.run([BIN, *argv], capture_output=True, text=True)
+        check(p.returncode == 2 and "expected a path, got an empty string" in p.stderr,
+              f"{argv}: exit {p.returncode}, {p.stderr}")
+        check(not os.path.exists(out), f"{argv}: created {out}")
     # Bad scenes among good ones, read on two threads: exit 2, the first bad file in the
     # order given is named, nothing is written.
     bad_a = "tests/scene/bad/bad_frame_id.yaml"

@@ -134,6 +134,9 @@ TEST(Error, ControlBytesInAMessageAreEscaped) {
   EXPECT_STREQ(e.what(), "w.scene:2:1: key: expected x, got a\\x00b\\x1b[31m\\x7f\xc3\xa9, in y");
   EXPECT_EQ(e.message(), "expected x, got a\\x00b\\x1b[31m\\x7f\xc3\xa9, in y");
   EXPECT_EQ(printable("tab\there"), "tab\\x09here");
+  // The tool's own messages of several lines keep their line breaks; a carriage return does not
+  // pass (it would let quoted input overwrite the start of the line).
+  EXPECT_EQ(printable("differences:\n  a\r\n"), "differences:\n  a\\x0d\n");
 }
 
 }  // namespace
