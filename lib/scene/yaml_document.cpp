@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <istream>
+#include <optional>
 #include <streambuf>
 
 namespace pgb {
@@ -113,12 +114,48 @@ class TextBuffer : public std::streambuf {
 
 }  // namespace
 
+namespace {
+// Where a document has its first node (none: an empty document, as a trailing "---").
+class FirstNode : public YAML::EventHandler {
+ public:
+  std::optional<YAML::Mark> mark;
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { note(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    note(m);
+  }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    note(m);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    note(m);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void note(const YAML::Mark& m) {
+    if (!mark) mark = m;
+  }
+};
+}  // namespace
+
 void parseDocument(Doc& d) {
   TextBuffer buffer(d.text);
   std::istream in(&buffer);
   YAML::Parser parser(in);
   Builder builder(d);
   parser.HandleNextDocument(builder);  // the first document, as YAML::Load
+  // YAML::Load ignores the rest; a second document with content would be lost silently.
+  FirstNode next;
+  while (!next.mark && parser.HandleNextDocument(next)) {
+  }
+  if (next.mark) throw ExtraDocument(*next.mark);
 }
 
 bool isExplicitNull(const std::string& text, int pos) {

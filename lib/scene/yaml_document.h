@@ -50,7 +50,15 @@ struct YamlNode::Doc {
 /// Longest rendering of a value in a message, characters.
 constexpr std::size_t kMaxDescribe = 60;
 
-/// Parses d.text's first document (as YAML::Load) into d; throws YAML::Exception.
+/// A second YAML document with content after the first (a "---" line starts it).
+class ExtraDocument : public YAML::ParserException {
+ public:
+  explicit ExtraDocument(const YAML::Mark& at)
+      : YAML::ParserException(at, "a second YAML document") {}
+};
+
+/// Parses d.text's first document (as YAML::Load) into d; throws YAML::Exception, and
+/// ExtraDocument when another document with content follows.
 void parseDocument(YamlNode::Doc& d);
 
 /// Flow-style rendering for messages, at most about `budget` characters: long collections are

@@ -84,6 +84,11 @@ YamlNode YamlNode::parse(std::string text, const std::string& file) {
   doc->text = std::move(text);
   try {
     parseDocument(*doc);
+  } catch (const ExtraDocument& e) {
+    SourceLocation where{file, e.mark.line + 1, e.mark.column + 1, ""};
+    throw InputError(where,
+                     "expected one YAML document, got a second (after a \"---\" line): every "
+                     "setting must be in the first");
   } catch (const YAML::Exception& e) {
     SourceLocation where{file, e.mark.is_null() ? 0 : e.mark.line + 1,
                          e.mark.is_null() ? 0 : e.mark.column + 1, ""};

@@ -154,6 +154,8 @@ const BadCase kCases[] = {
      "quaternion_three_numbers.yaml:43:48: object.grasp.orientation: expected a quaternion [x, y, z, w], got [1, 0, 0]"},
     {"robot_not_a_map.yaml",
      "robot_not_a_map.yaml:3:8: robot: expected a map, got herb"},
+    {"second_document.yaml",
+     "second_document.yaml:58:1: expected one YAML document, got a second (after a \"---\" line): every setting must be in the first"},
     {"size_two_numbers.yaml",
      "size_two_numbers.yaml:40:9: object.size: expected 3 positive numbers, got [0.24, 0.18]"},
     {"size_zero.yaml",
