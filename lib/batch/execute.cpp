@@ -204,6 +204,24 @@ void checkResume(const BatchRequest& req, ManifestInput& manifest, nlohmann::jso
   }
 }
 
+// A resumed directory holds only this batch's runs: one summary never mixes two batches (a
+// record appended from another directory would be counted in it).
+void requireOnlyExpectedRuns(const std::string& dir, const BatchPlan& plan) {
+  std::set<std::string> keys;
+  for (const ExpectedCase& c : plan.expected_cases) keys.insert(c.keys.begin(), c.keys.end());
+  const std::string path = (std::filesystem::path(dir) / "runs.jsonl").string();
+  const RunLogContents log = readRunLog(path);
+  for (std::size_t i = 0; i < log.records.size(); ++i) {
+    const RunRecord& r = log.records[i];
+    if (keys.count(r.key) != 0) continue;
+    throw InputError(SourceLocation{path, log.lines[i], 0, ""},
+                     "expected a run of this batch (the manifest's expected_cases), got key " +
+                         r.key + " (" + r.scene + " seed " + std::to_string(r.seed) + ", " +
+                         r.algorithm + ", " + toString(r.protocol) + ", alpha " +
+                         formatNumber(r.alpha) + "): a run of another batch");
+  }
+}
+
 // Runs the batch into the directory's log and writes the outputs; the exit code.
 int runAndWrite(const BatchRequest& req, const std::vector<SceneSetup*>& scenes,
                 BatchOptions& batch, ManifestInput& manifest, const nlohmann::json& now) {
@@ -272,7 +290,10 @@ int executeBatch(const BatchRequest& req) {
 
   // What the directory holds is checked under the lock.
   locked.keep();
-  if (hasRuns(req.dir)) checkResume(req, manifest, now);
+  if (hasRuns(req.dir)) {
+    checkResume(req, manifest, now);
+    requireOnlyExpectedRuns(req.dir, plan);
+  }
   return runAndWrite(req, loaded.scenes, batch, manifest, now);
 }
 

@@ -462,6 +462,17 @@ def test_resume_guard():
           "an edited scene kept the keys of its runs")
     with open(scene, "w") as f:
         f.write(text)
+    # A run of another batch appended to the log: refused naming its line, nothing written.
+    foreign = next(line for line in open(os.path.join(other, "runs.jsonl"))
+                   if json.loads(line)["scene"] == "book_01")
+    with open(os.path.join(out, "runs.jsonl"), "a") as f:
+        f.write(foreign)
+    p = go(out, "--resume", expect=2)
+    check(f"runs.jsonl:{RUNS + 1}: expected a run of this batch" in p.stderr and
+          "a run of another batch" in p.stderr, p.stderr)
+    with open(os.path.join(out, "runs.jsonl"), "wb") as f:
+        f.write(files["runs.jsonl"])
+    unchanged("a run of another batch")
     # An edited seed file: refused.
     seeds = os.path.join(scenes_dir, "seeds", "book_02.yaml")
     seeds_text = open(seeds).read()
