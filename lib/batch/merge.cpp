@@ -137,10 +137,23 @@ std::map<std::string, std::size_t> collectRecords(const std::vector<Part>& parts
   for (const Part& p : parts) {
     const auto [index, count] = shardOf(p.manifest);
     int expected = -1;
+    std::set<std::string> expected_keys;
     if (p.manifest.contains("expected_cases") && p.manifest["expected_cases"].is_array()) {
       expected = 0;
-      for (const json& c : p.manifest["expected_cases"])
+      for (const json& c : p.manifest["expected_cases"]) {
         expected += static_cast<int>(c["keys"].size());
+        for (const json& k : c["keys"]) expected_keys.insert(k.get<std::string>());
+      }
+    }
+    // Only the directory's own batch: a record appended from elsewhere would enter the summary.
+    for (std::size_t i = 0; expected >= 0 && i < p.log.records.size(); ++i) {
+      const RunRecord& r = p.log.records[i];
+      if (expected_keys.count(r.key) != 0) continue;
+      throw InputError(
+          SourceLocation{(std::filesystem::path(p.dir) / "runs.jsonl").string(), p.log.lines[i], 0,
+                         ""},
+          "expected a run of this directory's batch (its manifest's expected_cases), got key " +
+              r.key + " (" + describe(r) + "): a run of another batch");
     }
     report << p.dir << ": shard " << index << "/" << count << ", " << p.log.records.size()
            << " runs";

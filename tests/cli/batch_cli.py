@@ -309,6 +309,15 @@ def test_shards_merge():
     check("scene_files: the scenes differ" in p.stderr and "0123456789abcdef" in p.stderr,
           p.stderr)
     check(not os.path.exists(bad), "a refused merge wrote its output")
+    # A run of another batch appended to a shard's log: refused naming its line, nothing written.
+    mixed = os.path.join(TMP, "mixed_shard")
+    shutil.copytree(shards[2], mixed)
+    with open(os.path.join(mixed, "runs.jsonl"), "a") as f:
+        f.write(log_lines(other)[0] + "\n")
+    p = merge(shards[0], shards[1], mixed, out=bad, expect=2)
+    check(f"mixed_shard/runs.jsonl:{counts[2] + 1}: expected a run of this directory's batch"
+          in p.stderr and "a run of another batch" in p.stderr, p.stderr)
+    check(not os.path.exists(bad), "a refused merge wrote its output")
     # Into a directory that holds runs: refused.
     p = merge(shards[0], out=merged, expect=2)
     print(f"ok: shards of {counts} runs merged to the unsharded records")
