@@ -11,6 +11,11 @@
 
 namespace pgb {
 
+namespace {
+constexpr double kSeedPoseToleranceM = 1e-3;
+constexpr double kSeedPoseToleranceRad = 1e-2;
+}  // namespace
+
 std::optional<Seed> sampleSeed(const TaskContext& ctx, Rng& rng, const VecX& ik_seed,
                                KinematicsData& data, int draws) {
   for (int draw = 0; draw < draws; ++draw) {
@@ -145,6 +150,7 @@ SeedSet loadSeeds(const std::string& path, const TaskContext& ctx) {
     if (set.rejected < 0) r->fail("an integer >= 0");
   }
   const auto dof = static_cast<size_t>(ctx.model().dof());
+  KinematicsData data(ctx.model());
   const auto config = [&](const YamlNode& n) {
     const std::vector<double> v = n.numbers(dof);
     VecX q = Eigen::Map<const VecX>(v.data(), static_cast<Eigen::Index>(dof));
@@ -206,7 +212,19 @@ SeedSet loadSeeds(const std::string& path, const TaskContext& ctx) {
       o.fail("the object's pose at the seed's surface point, {x: " + formatNumber(at.x) + ", y: " +
              formatNumber(at.y) + ", theta: " + formatNumber(at.theta) + "} (within 1e-6)");
     }
-    s.start = config(n.get("start", std::to_string(dof) + " joint values"));
+    const YamlNode start = n.get("start", std::to_string(dof) + " joint values");
+    s.start = config(start);
+    // The start holds the object at that pose (to the tolerances the seeds are sampled to,
+    // with room): a start edited apart from its object would seed a run from another pose.
+    const Iso3 want = surfacePose(ctx.scene(), s.point);
+    const Iso3 held = ctx.objectPose(s.start, data);
+    const double pos = (held.translation() - want.translation()).norm();
+    const double rot = rotationLog(held.linear() * want.linear().transpose()).norm();
+    if (!(pos <= kSeedPoseToleranceM && rot <= kSeedPoseToleranceRad))
+      start.fail("a grasp of the seed's object pose (within " + formatNumber(kSeedPoseToleranceM) +
+                     " m and " + formatNumber(kSeedPoseToleranceRad) + " rad)",
+                 "it holds the object " + formatNumber(pos) + " m and " + formatNumber(rot) +
+                     " rad from it");
     set.seeds.push_back(s);
   }
   if (set.seeds.empty()) seeds.fail("at least one seed");

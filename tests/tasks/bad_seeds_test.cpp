@@ -55,6 +55,8 @@ const BadCase kCases[] = {
      "seeds_not_a_list.yaml:6:8: seeds: expected a list of seeds, got 14"},
     {"start_nan.yaml",
      "start_nan.yaml:11:96: seeds[0].start[4]: expected a finite number, got .nan"},
+    {"start_not_holding_object.yaml",
+     "start_not_holding_object.yaml:11:12: seeds[0].start: expected a grasp of the seed's object pose (within 0.001 m and 0.01 rad), got [-1.0759873915027742, 1.6097035851673946, 0.3386664036556113... (it holds the object 0.308532 m and 0.5 rad from it)"},
     {"start_outside_limits.yaml",
      "start_outside_limits.yaml:11:12: seeds[0].start: expected a configuration within the joint limits, got [-7.5759873915027742, 1.6097035851673946, 0.3386664036556113..."},
     {"start_wrong_length.yaml",
