@@ -22,17 +22,33 @@ struct SeedsArgs {
 int runSeeds(const SeedsArgs& a) {
   if (a.count < 1)
     throw InputError("--count: expected an integer >= 1, got " + std::to_string(a.count));
+  namespace fs = std::filesystem;
+  // A directory given as the file: said before the sampling, not after it.
+  std::error_code ec;
+  if (!a.out.empty() && fs::is_directory(a.out, ec))
+    throw InputError(a.out + ": --out: expected a file to write, got a directory");
   const TaskContext ctx =
       namingFile(a.scene, [&] { return TaskContext(loadScene(a.scene), ContextOptions{}); });
   const SeedSet set = sampleSeeds(ctx, a.count, a.rng_seed);
-  const std::filesystem::path out = a.out.empty() ? std::filesystem::path(a.scene).parent_path() /
-                                                        "seeds" / (ctx.scene().name + ".yaml")
-                                                  : std::filesystem::path(a.out);
-  if (!out.parent_path().empty()) std::filesystem::create_directories(out.parent_path());
-  // Write to a temporary file first so a failure never leaves a half-written seed file.
+  const fs::path out =
+      a.out.empty() ? fs::path(a.scene).parent_path() / "seeds" / (ctx.scene().name + ".yaml")
+                    : fs::path(a.out);
+  if (!out.parent_path().empty()) {
+    fs::create_directories(out.parent_path(), ec);
+    if (ec)
+      throw InputError(out.string() + ": --out: cannot create its directory (" + ec.message() +
+                       ")");
+  }
+  // Write to a temporary file first so a failure never leaves a half-written seed file, and
+  // no temporary file is left when the rename fails.
   const std::string tmp = out.string() + ".tmp";
   writeSeeds(set, tmp);
-  std::filesystem::rename(tmp, out);
+  fs::rename(tmp, out, ec);
+  if (ec) {
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+    throw InputError(out.string() + ": --out: cannot write the seed file (" + ec.message() + ")");
+  }
   std::cerr << out.string() << ": " << set.seeds.size() << " seeds (" << set.rejected
             << " samples without a collision-free grasp rejected)\n";
   return kExitOk;

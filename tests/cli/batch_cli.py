@@ -363,6 +363,14 @@ def test_usage():
         check(p.returncode == 2 and "expected a path, got an empty string" in p.stderr,
               f"{argv}: exit {p.returncode}, {p.stderr}")
         check(not os.path.exists(out), f"{argv}: created {out}")
+    # seeds --out naming a directory: bad usage before any sampling, nothing left behind.
+    os.makedirs(os.path.join(TMP, "seeds_dir"), exist_ok=True)
+    p = subprocess.run([BIN, "seeds", SCENES[0], "--count", "1", "--out",
+                        os.path.join(TMP, "seeds_dir")], capture_output=True, text=True)
+    check(p.returncode == 2 and "--out: expected a file to write, got a directory" in p.stderr,
+          f"seeds --out DIR: exit {p.returncode}, {p.stderr}")
+    check(os.listdir(os.path.join(TMP, "seeds_dir")) == [] and
+          not os.path.exists(os.path.join(TMP, "seeds_dir.tmp")), "seeds --out DIR left files")
     # Bad scenes among good ones, read on two threads: exit 2, the first bad file in the
     # order given is named, nothing is written.
     bad_a = "tests/scene/bad/bad_frame_id.yaml"
