@@ -1,6 +1,7 @@
 #include "records/run_log.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -174,7 +175,18 @@ void RunLog::append(const RunRecord& record) {
   const std::string line =
       toJson(record).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
   const std::lock_guard<std::mutex> lock(mutex_);
-  writeAll(fd_, line, path_);
+  // A write that fails part-way (a full disk) is cut back to the last complete line, so the
+  // log holds whole records only and --resume continues it.
+  struct stat before {};
+  const bool sized = ::fstat(fd_, &before) == 0;
+  try {
+    writeAll(fd_, line, path_);
+  } catch (...) {
+    if (sized && ::ftruncate(fd_, before.st_size) != 0) {
+      // The torn line stays; RunLog's reader drops it on --resume.
+    }
+    throw;
+  }
 }
 
 }  // namespace pgb::bench
