@@ -95,6 +95,15 @@ json parseSummary(std::string_view text, const std::string& path) {
           bad(path, key + "." + s.name,
               "expected a number or null, got " + (v ? describe(*v) : std::string("nothing")));
         }
+        // What no summary can hold: a malformed file, not a regression.
+        if (v->is_number()) {
+          const double x = v->get<double>();
+          const std::string name = s.name;
+          if (name == "cases" && !(x >= 0 && x == std::floor(x)))
+            bad(path, key + "." + s.name, "expected a whole number >= 0, got " + describe(*v));
+          if (name == "success_rate" && !(x >= 0 && x <= 1))
+            bad(path, key + "." + s.name, "expected a number in [0, 1], got " + describe(*v));
+        }
       }
     }
   }

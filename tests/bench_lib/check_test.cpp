@@ -109,6 +109,19 @@ TEST(Check, MalformedFilesExitTwo) {
   EXPECT_EQ(check(f, "", &out, &err), kExitBadInput);
   EXPECT_EQ(err, "error: " + f.summary + ": groups." + kGroup +
                      ".success_rate: expected a number or null, got \"high\"\n");
+  // Values no summary holds: malformed (2), not a regression (1).
+  bad = summaryJson(8);
+  bad["groups"][kGroup]["success_rate"] = 1.5;
+  writeFile(f.summary, bad.dump());
+  EXPECT_EQ(check(f, "", &out, &err), kExitBadInput);
+  EXPECT_EQ(err, "error: " + f.summary + ": groups." + kGroup +
+                     ".success_rate: expected a number in [0, 1], got 1.5\n");
+  bad = summaryJson(8);
+  bad["groups"][kGroup]["cases"] = 1.5;
+  writeFile(f.summary, bad.dump());
+  EXPECT_EQ(check(f, "", &out, &err), kExitBadInput);
+  EXPECT_EQ(err, "error: " + f.summary + ": groups." + kGroup +
+                     ".cases: expected a whole number >= 0, got 1.5\n");
 
   writeFile(f.summary, summaryJson(8).dump());
   writeFile(f.dir.file("tol.yaml"), "success_rate: 0.1\ncost_mena: 0.2\n");
