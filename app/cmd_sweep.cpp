@@ -18,6 +18,7 @@
 #include "app/json_output.h"
 #include "batch/sweep.h"
 #include "core/error.h"
+#include "records/json_input.h"
 #include "records/run_dir.h"
 
 namespace pgb::app {
@@ -51,9 +52,48 @@ int runSweep(const SweepArgs& a) {
   }
 }
 
+// DIR is this sweep's: a run directory is refused, and a sweep directory is continued only
+// with --resume and only when its index's points are this sweep's first points (names and
+// overrides), so that sweep.json never drops or mixes points of another grid.
+void requireSweepDir(const SweepArgs& a, const bench::SweepSpec& spec, const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(fs::path(dir) / "runs.jsonl", ec))
+    throw InputError(dir +
+                     ": --out: expected a sweep directory, got a run directory (it holds "
+                     "runs.jsonl): choose another --out");
+  const std::string index_file = (fs::path(dir) / "sweep.json").string();
+  if (!fs::exists(index_file, ec)) return;
+  if (!a.resume)
+    throw InputError(dir +
+                     " already holds a sweep (sweep.json): pass --resume to continue it, "
+                     "or choose another --out");
+  const nlohmann::json old = bench::loadJsonFile(index_file);
+  const nlohmann::json* points =
+      old.contains("points") && old["points"].is_array() ? &old["points"] : nullptr;
+  if (!points)
+    throw InputError(SourceLocation{index_file, 0, 0, "points"}, "expected a list of points");
+  for (std::size_t i = 0; i < points->size(); ++i) {
+    const nlohmann::json& p = (*points)[i];
+    nlohmann::json overrides = nlohmann::json::object();
+    if (i < spec.points.size())
+      for (const auto& [k, v] : spec.points[i].overrides) overrides[k] = v;
+    if (i >= spec.points.size() || !p.is_object() || p.value("name", "") != spec.points[i].name ||
+        p.value("overrides", nlohmann::json()) != overrides)
+      throw InputError(SourceLocation{index_file, 0, 0, "points"},
+                       "expected the points of " + spec.file + ", got another grid's (point " +
+                           std::to_string(i + 1) + ": " +
+                           (p.is_object() ? p.value("name", "?") : std::string("?")) +
+                           (i < spec.points.size() ? " there, " + spec.points[i].name + " now"
+                                                   : ", which this sweep does not have") +
+                           "): choose another --out");
+  }
+}
+
 int sweepPoints(const SweepArgs& a, const bench::SweepSpec& spec, int jobs,
                 const bench::Shard& shard, const std::string& dir) {
   using namespace bench;
+  requireSweepDir(a, spec, dir);
   nlohmann::json index = {{"sweep_file", spec.file},
                           {"scenes", spec.scenes},
                           {"config_file", spec.config},

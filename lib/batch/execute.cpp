@@ -278,6 +278,13 @@ int executeBatch(const BatchRequest& req) {
   batch.release_scenes = true;  // the scenes are not used after the batch
   if (req.sweep_alphas) batch.alphas = req.options.alphas;
   requireOutputDir(req.dir, "--out");
+  {
+    std::error_code ec;
+    if (std::filesystem::exists(std::filesystem::path(req.dir) / "sweep.json", ec))
+      throw InputError(req.dir +
+                       ": --out: expected a run directory, got a sweep directory (it "
+                       "holds sweep.json): choose another --out");
+  }
 
   // One process per directory, and a second one is told so before it spends time on the
   // scenes: the lock comes first. Everything else is read before anything is written.

@@ -612,6 +612,24 @@ def test_sweep():
             m = json.load(f)
         check(m["sweep"]["point"] == pt["name"], f"manifest of {pt['name']}: {m.get('sweep')}")
     check(len(keys) == 4 * 12, f"{len(keys)} distinct run keys over the points, expected 48")
+    # The sweep's directory is its own: the same sweep continues with --resume; another grid,
+    # a second sweep without --resume and a plain run into it are refused, the index untouched.
+    index_text = open(os.path.join(out, "sweep.json")).read()
+    p = subprocess.run([BIN, "sweep", sweep, "--out", out, "--resume", "--quiet"],
+                       capture_output=True, text=True)
+    check(p.returncode == 0, f"sweep --resume: exit {p.returncode}\n{p.stderr}")
+    other = os.path.join(TMP, "sweep_other.yaml")
+    with open(other, "w") as f:
+        f.write(f"scenes: [{scenes}]\nconfig: {base}\nprotocol: equal_iterations\n"
+                "grid:\n  alpha: [0.5]\n")
+    for argv, what in (([BIN, "sweep", other, "--out", out, "--resume"], "another grid's"),
+                       ([BIN, "sweep", sweep, "--out", out], "already holds a sweep"),
+                       ([BIN, "run", SCENES[0], "--config", base, "--out", out],
+                        "got a sweep directory")):
+        p = subprocess.run(argv, capture_output=True, text=True)
+        check(p.returncode == 2 and what in p.stderr, f"{argv}: exit {p.returncode}, {p.stderr}")
+        check(open(os.path.join(out, "sweep.json")).read() == index_text,
+              f"{argv}: sweep.json changed")
     with open(sweep, "a") as f:
         f.write("  chomp.max_iterations: [10, -3]\n")
     bad = os.path.join(TMP, "sweep_bad")
