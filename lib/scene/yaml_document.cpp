@@ -151,10 +151,11 @@ void parseDocument(Doc& d) {
   YAML::Parser parser(in);
   Builder builder(d);
   parser.HandleNextDocument(builder);  // the first document, as YAML::Load
-  // YAML::Load ignores the rest; a second document with content would be lost silently.
+  // YAML::Load ignores the rest; a second document with content would be lost silently. The
+  // next document only: on some malformed streams yaml-cpp reports empty documents without
+  // end (found by the scene loader's fuzz target), so no loop over them.
   FirstNode next;
-  while (!next.mark && parser.HandleNextDocument(next)) {
-  }
+  parser.HandleNextDocument(next);
   if (next.mark) throw ExtraDocument(*next.mark);
 }
 

@@ -22,6 +22,10 @@ using BadCase = test::BadFile;
 
 // clang-format off
 const BadCase kCases[] = {
+    // Found by the scene loader's fuzz target: yaml-cpp reports empty documents after it
+    // without end; the loader looks at the next document only.
+    {"anchors_without_end.yaml",
+     "anchors_without_end.yaml:1:1: expected a scene (a map of task, robot, world, ...), got null"},
     {"allowed_collision_triple.yaml",
      "allowed_collision_triple.yaml:54:22: allowed_collisions[0]: expected a pair [name, name], got [book, table, hand]"},
     {"allowed_collision_unknown_name.yaml",
