@@ -53,6 +53,8 @@ const OptionTable<ChompOptions>& ChompOptions::fields() {
        "exact collision check of the iterate every k accepted steps; 0 = at phase ends"},
       {"max_recoveries", &O::max_recoveries, "", 0, inf, false, false,
        "collision recoveries (collision weights raised, descent continued); 0 = none"},
+      {"planner_restarts", &O::planner_restarts, "", 0, inf, false, false,
+       "after the recoveries, restarts from the problem's collision-free path; 0 = none"},
       {"recovery_weight_factor", &O::recovery_weight_factor, "", 1, inf, false, false,
        "factor on the obstacle or the self-collision weight at each recovery"},
       {"recovery_iterations", &O::recovery_iterations, "iterations", 1, inf, false, false,

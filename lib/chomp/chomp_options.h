@@ -58,6 +58,9 @@ struct ChompOptions {
   /// recovery attempts (5).
   int collision_check_interval = 10;
   int max_recoveries = 5;
+  /// After max_recoveries, an iterate still in collision: restarts of the descent from the
+  /// problem's collision-free path from its start (ChompProblem::restart_path), at most this many.
+  int planner_restarts = 1;
   double recovery_weight_factor = 10.0;
   /// A recovery whose iterates are all still in collision after this many iterations ends
   /// (and the next one raises the weight again).
@@ -100,11 +103,12 @@ struct ChompResult {
   /// N x dof, row 0 the start, row N-1 the goal: the iterate of least U among those the exact
   /// checker found collision-free, or the last iterate when none was (or without a checker)
   MatX trajectory;
-  ChompCosts costs;          ///< of trajectory, with the options' weights; costs.total() is U
-  int iterations = 0;        ///< accepted steps
-  bool converged = false;    ///< the convergence test was met (whatever the final status)
-  int backtracks = 0;        ///< step halvings of the line search, summed over the iterations
-  int recoveries = 0;        ///< collision recoveries used (ChompOptions::max_recoveries)
+  ChompCosts costs;        ///< of trajectory, with the options' weights; costs.total() is U
+  int iterations = 0;      ///< accepted steps
+  bool converged = false;  ///< the convergence test was met (whatever the final status)
+  int backtracks = 0;      ///< step halvings of the line search, summed over the iterations
+  int recoveries = 0;      ///< collision recoveries used (ChompOptions::max_recoveries)
+  int restarts = 0;        ///< restarts from the problem's planner (ChompOptions::planner_restarts)
   int collision_checks = 0;  ///< exact checks of iterates (the final judgement included)
   /// Index into cost_history of the first iterate of each recovery: from there on
   /// cost_history holds U with the raised collision weights of that recovery.

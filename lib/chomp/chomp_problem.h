@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -45,6 +46,10 @@ struct ChompProblem {
   /// Seed of the collision recovery's perturbations (ChompOptions::recovery_perturbation_rad).
   std::uint64_t recovery_seed = 1;
   std::optional<CarriedObject> object;  ///< carried object; optional
+  /// A collision-free path from `start` to the goal, n_points x dof with row 0 = start (a
+  /// sampling planner's), or nothing: the collision recovery's last resort
+  /// (ChompOptions::planner_restarts). Empty = none.
+  std::function<std::optional<MatX>(const VecX& start)> restart_path;
 
   /// Plain CHOMP (both ends fixed) when neither a constraint nor a start cost is given.
   bool startFree() const { return constraint.has_value() || start_cost != nullptr; }

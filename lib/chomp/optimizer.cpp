@@ -15,6 +15,9 @@ namespace pgb {
 
 namespace {
 
+// The largest start constraint residual of an accepted iterate and of a result.
+constexpr double kResidualLimit = 1e-6;
+
 double reproject(ChompWorkspace& ws, MatX& xi, const JointMask* frozen) {
   const ChompProblem& p = ws.problem;
   if (!p.constraint) return 0.0;
@@ -173,7 +176,13 @@ bool lineSearch(ChompWorkspace& ws, MatX& xi, ChompCosts& costs, double slope,
   double t = std::min(t_max, step_fraction);
   for (int k = 0; k <= o.max_backtracks; ++k) {
     ws.trial = xi + t * ws.step;
-    enforceConstraints(ws, ws.trial, hold_start);
+    // A trial the projection cannot put back on the surface (a start pinned at joint limits
+    // the correction may not move) is rejected like one that does not lower U.
+    if (enforceConstraints(ws, ws.trial, hold_start) > kResidualLimit) {
+      ++out.backtracks;
+      t *= 0.5;
+      continue;
+    }
     const ChompCosts c = ws.evaluate(ws.trial, &ws.trial_grad, &ws.trial_start_grad);
     const double v = c.total();
     const double excess = v - u - t * slope;  // = curvature * t^2 / 2 for a quadratic
@@ -388,6 +397,7 @@ ChompResult optimizeTrajectory(ChompWorkspace& ws, const MatX& seed,
   int phase_start = 0;  // cost_history index where the current weights began
   int free_since = -1;  // in a recovery: the first iteration found collision-free
   Rng rng(p.recovery_seed);
+  bool in_restart = false;  // descending from the planner's path
   while (r.iterations < o.max_iterations) {
     const IterationOutcome step = chompIteration(ws, xi, r.costs);
     r.backtracks += step.backtracks;
@@ -406,7 +416,10 @@ ChompResult optimizeTrajectory(ChompWorkspace& ws, const MatX& seed,
       const double tol = o.relative_tolerance * std::abs(r.costs.total() - r.costs.start);
       const int h = static_cast<int>(r.cost_history.size()) - 1;
       phase_end = h - phase_start >= k && r.cost_history[static_cast<size_t>(h - k)] - now <= tol;
-      if (scales.raised()) {
+      if (in_restart) {
+        // Every iterate checked: the watch keeps the best collision-free one.
+        watch.check(xi, r.costs, scales, ws.scratch);
+      } else if (scales.raised()) {
         // A recovery checks every iterate until one is collision-free, then ends
         // convergence_window iterations later (MoveIt CHOMP's iterations after the first
         // collision-free one), or at the convergence test.
@@ -420,6 +433,31 @@ ChompResult optimizeTrajectory(ChompWorkspace& ws, const MatX& seed,
     }
     if (phase_end || stalled) {
       last_free = watch.check(xi, r.costs, scales, ws.scratch);
+      if (!last_free && r.recoveries >= o.max_recoveries && r.iterations < o.max_iterations &&
+          r.restarts < o.planner_restarts && p.restart_path) {
+        // The recoveries are spent and the iterate still collides: the descent goes on from
+        // a collision-free path of the problem's planner from the iterate's start, with the
+        // options' weights, every iterate checked (lib/chomp/README.md).
+        ++r.restarts;
+        std::optional<MatX> path = p.restart_path(xi.row(0).transpose());
+        if (path && path->rows() == xi.rows() && path->cols() == xi.cols() && allFinite(*path)) {
+          xi = *path;
+          xi.row(xi.rows() - 1) = p.goal.transpose();
+          scales = Scales();
+          ws.setCollisionScales(1.0, 1.0);
+          r.costs = ws.evaluate(xi, &ws.grad, &ws.start_grad);
+          ws.step_fraction = 1.0;
+          ws.held_step_fraction = 1.0;
+          ws.cg_valid = false;
+          phase_start = static_cast<int>(r.cost_history.size());
+          r.recovery_starts.push_back(phase_start);
+          r.cost_history.push_back(r.costs.total());
+          stalled = false;
+          free_since = watch.check(xi, r.costs, scales, ws.scratch) ? 0 : -1;
+          in_restart = true;
+          continue;
+        }
+      }
       if (last_free || r.recoveries >= o.max_recoveries || r.iterations >= o.max_iterations) {
         r.converged = true;
         break;
@@ -451,16 +489,17 @@ ChompResult optimizeTrajectory(ChompWorkspace& ws, const MatX& seed,
   // checked (the last one included, when free), else (after a recovery) the checked iterate
   // of least U, else the last; its costs with the options' weights. Before a recovery U falls at
   // every iteration, so a collision-free last iterate of a run without recoveries is its best.
-  const bool replaced = watch.found() && !(last_free && !scales.raised());
+  const bool adjusted = r.recoveries > 0 || r.restarts > 0;  // a recovery or a restart
+  const bool replaced = watch.found() && !(last_free && !adjusted);
   if (replaced) {
     xi = watch.best;
     last_free = true;
-  } else if (!last_free && std::isfinite(watch.best_colliding_u) && scales.raised()) {
+  } else if (!last_free && std::isfinite(watch.best_colliding_u) && adjusted) {
     // No collision-free iterate: the checked one of least U (a recovery's perturbation may
     // have left the last above it).
     xi = watch.best_colliding;
   }
-  if (scales.raised() || replaced) {
+  if (adjusted || replaced) {
     ws.setCollisionScales(1.0, 1.0);
     r.costs = ws.evaluate(xi, nullptr);
   }
@@ -468,13 +507,15 @@ ChompResult optimizeTrajectory(ChompWorkspace& ws, const MatX& seed,
     forwardKinematics(ws.model, ws.scratch, xi.row(0).transpose());
     r.constraint_residual = constraintResidual(ws.model, ws.scratch, *p.constraint);
   }
-  if (p.constraint && r.constraint_residual > 1e-6)
+  if (p.constraint && r.constraint_residual > kResidualLimit)
     return finish(ChompStatus::ConstraintViolated,
                   "start constraint residual " + std::to_string(r.constraint_residual));
   if (!last_free) return finish(ChompStatus::Collision, "exact checker reports a collision");
   if (timed_out) return finish(ChompStatus::Timeout, "time limit reached");
   const std::string recovered =
-      r.recoveries > 0 ? " (after " + std::to_string(r.recoveries) + " collision recoveries)" : "";
+      (r.recoveries > 0 ? " (after " + std::to_string(r.recoveries) + " collision recoveries" +
+                              (r.restarts > 0 ? " and a restart from the planner's path" : "") + ")"
+                        : "");
   if (stalled)
     return finish(ChompStatus::Converged,
                   "no step along the descent direction lowers the cost" + recovered);

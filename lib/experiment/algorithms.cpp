@@ -13,6 +13,7 @@
 #include "core/clock.h"
 #include "core/error.h"
 #include "experiment/book_run_steps.h"
+#include "experiment/restart_planner.h"
 #include "experiment/run_checks.h"
 #include "records/option_io.h"
 #include "robot/kinematics.h"
@@ -42,6 +43,7 @@ OptimizerTrace traceOf(const ChompResult& res) {
   t.converged = res.converged;
   t.backtracks = res.backtracks;
   t.recoveries = res.recoveries;
+  t.restarts = res.restarts;
   const std::vector<double>& h = res.cost_history;
   if (h.empty()) return t;
   // Up to the first recovery the history is U itself; each recovery starts a new objective.
@@ -266,6 +268,9 @@ void runChomp(SceneSetup& setup, const Seed& seed, const std::string& start_key,
     problem.check_step_rad = options.check_step_rad;
     // The case's, not the algorithm's: every algorithm of a case draws the same perturbations.
     problem.recovery_seed = deriveSeed(options.master_seed, "recovery/" + start_key);
+    problem.restart_path =
+        restartPlanner(ctx, goal, options, chomp.n_points,
+                       deriveSeed(options.master_seed, "restart/" + start_key), t_run, limit);
     if (limit > 0) {
       const double left = limit - since(t_run);
       if (!(left > 0))

@@ -10,6 +10,7 @@
 #include "core/clock.h"
 #include "core/error.h"
 #include "drill/drill_holding.h"
+#include "experiment/restart_planner.h"
 #include "experiment/run_checks.h"
 #include "robot/kinematics.h"
 #include "tasks/surface.h"
@@ -102,9 +103,11 @@ void runOne(SceneSetup& setup, int seed_index, const DrillWeights& w, const Runn
   chomp.validate();
   ChompProblem problem = transportProblem(ctx, seed.point.surface, isStartSet(w) ? nullptr : &cost);
   problem.check_step_rad = options.check_step_rad;
-  problem.recovery_seed =
-      deriveSeed(options.master_seed,
-                 "recovery/" + setup.context().scene().name + "/" + std::to_string(seed_index));
+  const std::string case_key = ctx.scene().name + "/" + std::to_string(seed_index);
+  problem.recovery_seed = deriveSeed(options.master_seed, "recovery/" + case_key);
+  problem.restart_path = restartPlanner(ctx, setup.seeds().goal, options, chomp.n_points,
+                                        deriveSeed(options.master_seed, "restart/" + case_key),
+                                        Clock::now(), options.run_time_limit_s);
   const MatX xi0 = straightLine(seed.start, setup.seeds().goal, chomp.n_points);
 
   tr.start = seed.object;

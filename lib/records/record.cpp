@@ -170,7 +170,8 @@ json toJson(const RunRecord& r) {
                       {"objective_min", finiteOrNull(o.objective_min)},
                       {"rises", o.rises},
                       {"backtracks", o.backtracks},
-                      {"recoveries", o.recoveries}};
+                      {"recoveries", o.recoveries},
+                      {"restarts", o.restarts}};
   }
   return j;
 }
@@ -283,7 +284,7 @@ OptimizerTrace readOptimizer(const Reader& in, const json& o) {
   in.checkFields(
       o, "optimizer",
       {"converged", "objective_seed", "objective", "objective_min", "rises", "backtracks"},
-      {"recoveries"});
+      {"recoveries", "restarts"});
   if (!o["converged"].is_boolean())
     in.expected("optimizer.converged", "true or false", o["converged"]);
   OptimizerTrace ot;
@@ -295,6 +296,7 @@ OptimizerTrace readOptimizer(const Reader& in, const json& o) {
   ot.backtracks = in.integer(o["backtracks"], "optimizer.backtracks", 0);
   if (o.contains("recoveries"))
     ot.recoveries = in.integer(o["recoveries"], "optimizer.recoveries", 0);
+  if (o.contains("restarts")) ot.restarts = in.integer(o["restarts"], "optimizer.restarts", 0);
   return ot;
 }
 

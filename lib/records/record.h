@@ -73,6 +73,8 @@ struct OptimizerTrace {
   int rises = 0;
   int backtracks = 0;
   int recoveries = 0;
+  int restarts =
+      0;  ///< descents restarted from the planner's path (ChompOptions::planner_restarts)
 };
 
 struct RunRecord {

@@ -1,6 +1,8 @@
 // Obstacle avoidance end to end, and the carried object's contact with its support.
 #include <gtest/gtest.h>
 
+#include <memory>
+
 #include "chomp_fixture.h"
 #include "world/collision_checker.h"
 
@@ -74,6 +76,123 @@ TEST(Chomp, SeedThroughABoxEndsCollisionFree) {
   const CollisionReport rep = checker.checkTrajectory(r.trajectory, kd, 0.02, &seg);
   EXPECT_FALSE(rep.collision) << rep.pair << " at segment " << seg;
   EXPECT_LT(r.cost_history.back(), r.cost_history.front());
+}
+
+// The box of the test above with a descent that cannot avoid it (collision weights 0, no
+// recoveries; no self-collision term): the run ends in collision unless the problem's planner gives
+// a collision-free path, from which the descent goes on with every iterate checked; the result is
+// then the collision-free iterate of least U, scored with the options' weights.
+struct BoxInTheWay {
+  RobotModel model = chompArm();
+  std::vector<BodySphere> spheres = testing::armSpheres(model);
+  VecX a = vec7(-0.9, 0.8, 0, 1.2, 0, 0.4, 0), b = vec7(0.9, 0.8, 0, 1.2, 0, 0.4, 0);
+  std::vector<CollisionObject> world;
+  std::unique_ptr<DistanceField> sdf;
+  std::unique_ptr<CollisionChecker> checker;
+  BoxInTheWay() {
+    KinematicsData d(model);
+    forwardKinematics(model, d, 0.5 * (a + b));
+    world = {testing::boxObject("box", Vec3(0.12, 0.12, 0.12), d.origins_world[4])};
+    sdf = std::make_unique<DistanceField>(testing::fieldOf(world));
+    checker = std::make_unique<CollisionChecker>(model, world, std::nullopt,
+                                                 builtInContacts(model, a, b));
+  }
+  ChompProblem problem() const {
+    ChompProblem p;
+    p.model = &model;
+    p.spheres = &spheres;
+    p.sdf = sdf.get();
+    p.goal = b;
+    p.checker = checker.get();
+    return p;
+  }
+  static ChompOptions options() {
+    ChompOptions o;
+    o.obstacle_weight = 0.0;
+    o.self_weight = 0.0;
+    o.max_recoveries = 0;
+    o.max_iterations = 300;
+    return o;
+  }
+  // a -> via -> b, piecewise straight, n waypoints; via lifts the arm over the box.
+  MatX detour(const VecX& via, int n) const {
+    MatX xi(n, model.dof());
+    const int h = n / 2;
+    for (int t = 0; t <= h; ++t) xi.row(t) = (a + (via - a) * (double(t) / h)).transpose();
+    for (int t = h; t < n; ++t)
+      xi.row(t) = (via + (b - via) * (double(t - h) / (n - 1 - h))).transpose();
+    return xi;
+  }
+};
+
+TEST(ChompRecovery, RestartsFromThePlannersPathWhenTheDescentEndsInCollision) {
+  BoxInTheWay s;
+  const ChompOptions o = BoxInTheWay::options();
+  const MatX seed = straightLineTrajectory(s.a, s.b, o.n_points);
+  KinematicsData kd(s.model);
+  ASSERT_TRUE(s.checker->checkTrajectory(seed, kd, 0.04).collision);
+  // Without a planner the descent ends in collision.
+  const ChompResult plain = optimizeTrajectory(s.problem(), o, seed);
+  ASSERT_EQ(plain.status, ChompStatus::Collision) << plain.message;
+  EXPECT_EQ(plain.restarts, 0);
+  // A detour the checker finds free: the arm's second joint lifted half-way.
+  MatX path;
+  for (double lift : {-0.6, -0.9, -1.2, 0.4, 0.7}) {
+    VecX via = 0.5 * (s.a + s.b);
+    via[1] += lift;
+    const MatX d = s.detour(via, o.n_points);
+    if (!s.checker->checkTrajectory(d, kd, 0.04).collision) {
+      path = d;
+      break;
+    }
+  }
+  ASSERT_GT(path.rows(), 0) << "no free detour for the test";
+  ChompProblem p = s.problem();
+  int calls = 0;
+  VecX asked;
+  p.restart_path = [&](const VecX& from) -> std::optional<MatX> {
+    ++calls;
+    asked = from;
+    return path;
+  };
+  const ChompResult r = optimizeTrajectory(p, o, seed);
+  EXPECT_EQ(calls, 1);
+  EXPECT_TRUE(asked == s.a) << "the planner plans from the iterate's start";
+  EXPECT_EQ(r.restarts, 1);
+  EXPECT_NE(r.status, ChompStatus::Collision) << r.message;
+  int seg = -1;
+  const CollisionReport rep = s.checker->checkTrajectory(r.trajectory, kd, 0.04, &seg);
+  EXPECT_FALSE(rep.collision) << rep.pair << " at segment " << seg;
+  // Scored with the options' weights, and no worse than the planner's path it started from.
+  ChompWorkspace ws(p, o);
+  const double u = ws.evaluate(r.trajectory, nullptr).total();
+  EXPECT_NEAR(r.costs.total(), u, 1e-9 * u);
+  EXPECT_LE(u, ws.evaluate(path, nullptr).total());
+  // The restart is a new phase of cost_history.
+  ASSERT_FALSE(r.recovery_starts.empty());
+  EXPECT_EQ(r.cost_history[static_cast<size_t>(r.recovery_starts.back())],
+            ws.evaluate(path, nullptr).total());
+}
+
+TEST(ChompRecovery, APlannerWithoutAPathLeavesTheRunAsItWas) {
+  BoxInTheWay s;
+  ChompOptions o = BoxInTheWay::options();
+  const MatX seed = straightLineTrajectory(s.a, s.b, o.n_points);
+  ChompProblem p = s.problem();
+  int calls = 0;
+  p.restart_path = [&](const VecX&) -> std::optional<MatX> {
+    ++calls;
+    return std::nullopt;
+  };
+  const ChompResult r = optimizeTrajectory(p, o, seed);
+  o.planner_restarts = 0;
+  const ChompResult none = optimizeTrajectory(p, o, seed);
+  EXPECT_EQ(calls, 1);
+  EXPECT_EQ(r.status, ChompStatus::Collision);
+  EXPECT_EQ(none.status, ChompStatus::Collision);
+  EXPECT_TRUE(r.trajectory == none.trajectory);
+  EXPECT_EQ(r.iterations, none.iterations);
+  EXPECT_EQ(r.costs.total(), none.costs.total());
 }
 
 // The object lies on a table at waypoint 0 and is lifted clear of it by the last waypoint.

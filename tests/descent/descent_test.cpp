@@ -176,6 +176,7 @@ TEST(BookDescent, AtAlphaZeroReconfigurationAndStartSetAreOneOptimiser) {
     ASSERT_EQ(r.optimizer.has_value(), s.optimizer.has_value());
     if (r.optimizer) {
       EXPECT_EQ(r.optimizer->recoveries, s.optimizer->recoveries);
+      EXPECT_EQ(r.optimizer->restarts, s.optimizer->restarts);
       EXPECT_EQ(r.optimizer->backtracks, s.optimizer->backtracks);
     }
     ++compared;

@@ -61,7 +61,7 @@ const BadCase kCases[] = {
     {"unknown_algorithm.yaml",
      "unknown_algorithm.yaml:24:37: algorithms[1]: expected one of reconfiguration_chomp, pregrasp_chomp, startset_chomp, best_of, pregrasp_rrtconnect, startset_rrtconnect, pregrasp_rrtstar, got rrt_connect"},
     {"unknown_chomp_key.yaml",
-     "unknown_chomp_key.yaml:5:3: chomp.lamda: expected one of the keys {n_points, smoothness, lambda, epsilon_m, obstacle_weight, self_epsilon_m, self_weight, max_joint_step_rad, max_start_step_m, max_iterations, relative_tolerance, convergence_window, sufficient_decrease, max_backtracks, time_limit_s, constraint_tolerance, max_newton_steps, max_limit_corrections, object_sphere_tolerance_m, collision_check_interval, max_recoveries, recovery_weight_factor, recovery_iterations, recovery_perturbation_rad}, got unknown key lamda"},
+     "unknown_chomp_key.yaml:5:3: chomp.lamda: expected one of the keys {n_points, smoothness, lambda, epsilon_m, obstacle_weight, self_epsilon_m, self_weight, max_joint_step_rad, max_start_step_m, max_iterations, relative_tolerance, convergence_window, sufficient_decrease, max_backtracks, time_limit_s, constraint_tolerance, max_newton_steps, max_limit_corrections, object_sphere_tolerance_m, collision_check_interval, max_recoveries, planner_restarts, recovery_weight_factor, recovery_iterations, recovery_perturbation_rad}, got unknown key lamda"},
     {"push_resolution_too_large.yaml",
      "push_resolution_too_large.yaml:32:17: push.resolution_m: expected a number in [0.001, 0.1], got 0.5"},
     {"context_ik_unknown_key.yaml",
