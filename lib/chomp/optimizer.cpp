@@ -398,6 +398,19 @@ ChompResult optimizeTrajectory(ChompWorkspace& ws, const MatX& seed,
   int free_since = -1;  // in a recovery: the first iteration found collision-free
   Rng rng(p.recovery_seed);
   bool in_restart = false;  // descending from the planner's path
+  // A new phase (a recovery's raised weights, or the planner's path) from xi: its costs, the
+  // line search and conjugate directions started afresh, a new objective in cost_history.
+  auto beginPhase = [&] {
+    r.costs = ws.evaluate(xi, &ws.grad, &ws.start_grad);
+    ws.step_fraction = 1.0;
+    ws.held_step_fraction = 1.0;
+    ws.cg_valid = false;
+    phase_start = static_cast<int>(r.cost_history.size());
+    r.recovery_starts.push_back(phase_start);
+    r.cost_history.push_back(r.costs.total());
+    stalled = false;
+    free_since = -1;
+  };
   while (r.iterations < o.max_iterations) {
     const IterationOutcome step = chompIteration(ws, xi, r.costs);
     r.backtracks += step.backtracks;
@@ -445,15 +458,8 @@ ChompResult optimizeTrajectory(ChompWorkspace& ws, const MatX& seed,
           xi.row(xi.rows() - 1) = p.goal.transpose();
           scales = Scales();
           ws.setCollisionScales(1.0, 1.0);
-          r.costs = ws.evaluate(xi, &ws.grad, &ws.start_grad);
-          ws.step_fraction = 1.0;
-          ws.held_step_fraction = 1.0;
-          ws.cg_valid = false;
-          phase_start = static_cast<int>(r.cost_history.size());
-          r.recovery_starts.push_back(phase_start);
-          r.cost_history.push_back(r.costs.total());
-          stalled = false;
-          free_since = watch.check(xi, r.costs, scales, ws.scratch) ? 0 : -1;
+          beginPhase();
+          watch.check(xi, r.costs, scales, ws.scratch);  // the planner's path, collision-free
           in_restart = true;
           continue;
         }
@@ -468,15 +474,7 @@ ChompResult optimizeTrajectory(ChompWorkspace& ws, const MatX& seed,
       (watch.last_self ? scales.self : scales.obstacle) *= o.recovery_weight_factor;
       ws.setCollisionScales(scales.obstacle, scales.self);
       if (o.recovery_perturbation_rad > 0.0) perturbInterior(ws, xi, rng);
-      r.costs = ws.evaluate(xi, &ws.grad, &ws.start_grad);
-      ws.step_fraction = 1.0;
-      ws.held_step_fraction = 1.0;
-      ws.cg_valid = false;
-      phase_start = static_cast<int>(r.cost_history.size());
-      r.recovery_starts.push_back(phase_start);
-      r.cost_history.push_back(r.costs.total());
-      stalled = false;
-      free_since = -1;
+      beginPhase();
       continue;
     }
     if (std::chrono::duration<double>(Clock::now() - t0).count() > o.time_limit_s) {
